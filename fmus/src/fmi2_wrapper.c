@@ -66,13 +66,20 @@ static const char *state_name(ModelState s) {
 static void log_message(const Instance *inst, fmi2Status status, const char *category, const char *fmt, ...) {
     if (!inst || !inst->cb.logger) return;
     if (!inst->logging_on && status < fmi2Warning) return;
-    char buf[512];
+    char buf[512], escaped[1024];
     va_list args;
     va_start(args, fmt);
     vsnprintf(buf, sizeof(buf), fmt, args);
     va_end(args);
-    /* The logger takes a printf-style format: pass the text as an argument so '%' survives. */
-    inst->cb.logger(inst->cb.componentEnvironment, inst->name, status, category, "%s", buf);
+    /* The logger's message is a printf format, but many importers print it without formatting:
+     * pass the finished text, with '%' doubled so a formatting importer prints it unchanged. */
+    size_t k = 0;
+    for (const char *p = buf; *p && k + 2 < sizeof(escaped); p++) {
+        if (*p == '%') escaped[k++] = '%';
+        escaped[k++] = *p;
+    }
+    escaped[k] = '\0';
+    inst->cb.logger(inst->cb.componentEnvironment, inst->name, status, category, escaped);
 }
 
 static fmi2Status fail(Instance *inst, const char *fmt, ...) {
@@ -503,7 +510,6 @@ fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status *va
 }
 
 fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real *value) {
-    (void)s;
     Instance *inst = (Instance *)c;
     if (s == fmi2LastSuccessfulTime && inst && !bad_state(inst, "fmi2GetRealStatus", StepComplete | Terminated | Error)) {
         *value = inst->time;

@@ -1,0 +1,240 @@
+"""An FMI 2.0 Co-Simulation FMU as a slave, through FMPy.
+
+The FMU is extracted and instantiated once; a second run of the same slave resets it instead of
+re-instantiating (repeated instantiation is what leaks in long sweeps). The hot-path calls go to
+the shared library's functions directly, with value references and buffers prepared in ``bind``.
+"""
+
+from __future__ import annotations
+
+import atexit
+import ctypes
+import shutil
+from collections import deque
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2Real, fmi2ValueReference
+from fmpy.fmi2 import defaultCallbacks as _fmpy_callbacks
+
+from orchestrator.errors import SimulationError
+from orchestrator.slave import Variable, Slave
+
+_STATUS = {0: "OK", 1: "Warning", 2: "Discard", 3: "Error", 4: "Fatal", 5: "Pending"}
+_TYPES = {"Real": "Real", "Integer": "Integer", "Enumeration": "Integer", "Boolean": "Boolean"}
+
+
+class FMUDescriptionError(ValueError):
+    """The FMU file cannot be used: missing, not an FMU, or without FMI 2.0 Co-Simulation."""
+
+
+def describe_fmu(path: str | Path) -> dict[str, Variable]:
+    """Read an FMU's variables without loading its binary.
+
+    Parameters
+    ----------
+    path : str or Path
+        The .fmu file.
+
+    Returns
+    -------
+    dict of str to Variable
+        Inputs, outputs and parameters; outputs carry whether they depend directly on an input.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise FMUDescriptionError(f"FMU file {path} does not exist")
+    try:
+        md = read_model_description(str(path), validate=False)
+    except Exception as exc:  # FMPy raises several types for a broken archive or XML
+        raise FMUDescriptionError(f"{path} is not a readable FMU: {exc}") from None
+    if md.fmiVersion != "2.0" or md.coSimulation is None:
+        raise FMUDescriptionError(
+            f"{path} is FMI {md.fmiVersion} {'with' if md.coSimulation else 'without'} Co-Simulation; "
+            "expected FMI 2.0 Co-Simulation"
+        )
+    inputs = {v.name for v in md.modelVariables if v.causality == "input"}
+    feedthrough: dict[str, bool] = {}
+    for unknown in md.outputs:
+        deps = unknown.dependencies
+        # No dependency list means "may depend on every input" (FMI 2.0, 3.3.3).
+        feedthrough[unknown.variable.name] = True if deps is None else any(d.name in inputs for d in deps)
+    out: dict[str, Variable] = {}
+    for v in md.modelVariables:
+        if v.causality not in ("input", "output", "parameter") or v.type not in _TYPES:
+            continue
+        unit = v.unit or (v.declaredType.unit if v.declaredType is not None else None)
+        start = float(v.start) if v.start not in (None, "") and v.type != "Boolean" else None
+        out[v.name] = Variable(
+            name=v.name,
+            causality=v.causality,
+            unit=unit,
+            type=_TYPES[v.type],
+            start=start,
+            feedthrough=feedthrough.get(v.name, v.causality == "output"),
+            description=v.description or "",
+        )
+    return out
+
+
+class FMUSlave(Slave):
+    """A co-simulation slave backed by an FMI 2.0 CS FMU.
+
+    Parameters
+    ----------
+    name : str
+        Instance name in the scenario.
+    path : str or Path
+        The .fmu file.
+    logging : bool
+        Ask the FMU for debug logging (errors and warnings are always captured).
+    """
+
+    def __init__(self, name: str, path: str | Path, logging: bool = False) -> None:
+        super().__init__(name)
+        self.path = Path(path)
+        self._variables = describe_fmu(self.path)
+        self._md = read_model_description(str(self.path), validate=False)
+        self._vr = {v.name: v.valueReference for v in self._md.modelVariables}
+        self._unzipdir = extract(str(self.path))
+        atexit.register(shutil.rmtree, self._unzipdir, ignore_errors=True)
+        self._logging = logging
+        self._log: deque[str] = deque(maxlen=40)
+        self._fmu: FMU2Slave | None = None
+        self._instantiated = False
+        self._t = 0.0
+        self._callbacks = self._make_callbacks()
+
+    def _make_callbacks(self) -> fmi2CallbackFunctions:
+        def logger(env: Any, instance: bytes, status: int, category: bytes, message: bytes) -> None:
+            text = message.decode("utf-8", "replace") if message else ""
+            self._log.append(f"[{_STATUS.get(status, status)}] {text}")
+
+        cb = fmi2CallbackFunctions()
+        cb.logger = fmi2CallbackLoggerTYPE(logger)
+        cb.allocateMemory = _fmpy_callbacks.allocateMemory
+        cb.freeMemory = _fmpy_callbacks.freeMemory
+        try:  # FMPy's proxy formats the printf-style message before it reaches the Python logger
+            from fmpy.logging import addLoggerProxy
+
+            addLoggerProxy(ctypes.byref(cb))
+        except Exception:  # the proxy library is optional; unformatted messages are still readable
+            pass
+        return cb
+
+    def variables(self) -> Mapping[str, Variable]:
+        return self._variables
+
+    def log_tail(self) -> list[str]:
+        return list(self._log)
+
+    def _check(self, status: int, what: str, variable: str | None = None) -> None:
+        if status > 1:
+            raise SimulationError(
+                self.name, self._t, f"{what} returned {_STATUS.get(status, status)}", variable, self.log_tail()
+            )
+
+    def setup(self, t0: float, values: Mapping[str, Any]) -> None:
+        self._t = t0
+        try:
+            if self._fmu is None:
+                self._fmu = FMU2Slave(
+                    guid=self._md.guid,
+                    unzipDirectory=self._unzipdir,
+                    modelIdentifier=self._md.coSimulation.modelIdentifier,
+                    instanceName=self.name,
+                )
+                self._fmu.instantiate(callbacks=self._callbacks, loggingOn=self._logging)
+                self._instantiated = True
+                dll = self._fmu.dll
+                self._set_real = dll.fmi2SetReal
+                self._get_real = dll.fmi2GetReal
+                self._do_step = dll.fmi2DoStep
+                self._do_step.argtypes = [ctypes.c_void_p, ctypes.c_double, ctypes.c_double, ctypes.c_int]
+                self._do_step.restype = ctypes.c_int
+                for f in (self._set_real, self._get_real):
+                    f.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_size_t, ctypes.c_void_p]
+                    f.restype = ctypes.c_int
+                self._component = self._fmu.component
+            else:
+                self._fmu.reset()
+            self._fmu.setupExperiment(startTime=t0)
+        except SimulationError:
+            raise
+        except Exception as exc:
+            raise SimulationError(self.name, t0, f"instantiation failed: {exc}", log=self.log_tail()) from None
+        for name, value in values.items():
+            self._set_one(name, value)
+
+    def _set_one(self, name: str, value: Any) -> None:
+        setter, cast = {
+            "Real": (self._fmu.setReal, float),
+            "Integer": (self._fmu.setInteger, int),
+            "Boolean": (self._fmu.setBoolean, bool),
+        }[self._variables[name].type]
+        self._guard(f"setting {name} = {value!r}", setter, [self._vr[name]], [cast(value)], variable=name)
+
+    def _guard(self, what: str, call: Any, *args: Any, variable: str | None = None) -> None:
+        """Run an FMPy call (which raises on an error status) and report failure as a SimulationError."""
+        try:
+            call(*args)
+        except Exception:
+            raise SimulationError(self.name, self._t, f"{what} failed", variable, self.log_tail()) from None
+
+    def enter_initialization(self) -> None:
+        self._guard("fmi2EnterInitializationMode", self._fmu.enterInitializationMode)
+
+    def exit_initialization(self) -> None:
+        self._guard("fmi2ExitInitializationMode", self._fmu.exitInitializationMode)
+
+    def bind(self, inputs: Sequence[str], outputs: Sequence[str]) -> None:
+        for name in (*inputs, *outputs):
+            if self._variables[name].type != "Real":
+                raise ValueError(f"{self.name}.{name}: only Real variables can be connected or recorded")
+        self._in_names = list(inputs)
+        self._out_names = list(outputs)
+        self._in_vr = (fmi2ValueReference * len(inputs))(*(self._vr[n] for n in inputs))
+        self._in_buf = (fmi2Real * len(inputs))()
+        self._n_in = len(inputs)
+        self._out_vr = (fmi2ValueReference * len(outputs))(*(self._vr[n] for n in outputs))
+        self._out_buf = (fmi2Real * len(outputs))()
+        self._n_out = len(outputs)
+
+    def set_inputs(self, values: Sequence[float]) -> None:
+        if self._n_in:
+            self._in_buf[:] = values
+            if self._set_real(self._component, self._in_vr, self._n_in, self._in_buf) > 1:
+                self._check(3, "fmi2SetReal of the inputs", ", ".join(self._in_names))
+
+    def get_outputs(self) -> Sequence[float]:
+        if self._get_real(self._component, self._out_vr, self._n_out, self._out_buf) > 1:
+            self._check(3, "fmi2GetReal of the outputs")
+        return self._out_buf
+
+    def do_step(self, t: float, h: float) -> None:
+        self._t = t
+        status = self._do_step(self._component, t, h, 1)
+        if status > 1:
+            self._check(status, f"fmi2DoStep(t = {t!r}, h = {h!r})")
+
+    def set_parameter(self, name: str, value: float) -> None:
+        self._set_one(name, value)
+
+    def terminate(self) -> None:
+        if self._fmu is not None and self._instantiated:
+            try:
+                self._fmu.terminate()
+            except Exception:  # a failed FMU may refuse; the run's own error is what matters
+                pass
+
+    def close(self) -> None:
+        """Free the instance and unload the library."""
+        if self._fmu is not None:
+            try:
+                self._fmu.freeInstance()
+            except Exception:
+                pass
+            self._fmu = None
+        shutil.rmtree(self._unzipdir, ignore_errors=True)

@@ -1,0 +1,283 @@
+"""The fixed-step co-simulation master.
+
+Time is ``t_k = t0 + k h`` from the integer tick k, never accumulated. At each tick:
+
+1. ``before_tick`` hooks run (scenario events, real-time pacing);
+2. the active slaves are evaluated at t_k. Gauss-Seidel (default): first every output without
+   direct feedthrough is read (it is already valid at t_k: it comes from the slave's last step);
+   then, in dependency order, each slave gets its inputs from the values known at t_k, and its
+   feedthrough outputs are read. Jacobi: every active slave's outputs are read first, then every
+   input is set from them, so feedthrough outputs reach their consumers one tick late;
+3. ``after_tick`` observers see every value at t_k (recording, progress);
+4. every active slave steps from t_k to t_k + m h (m is its step multiple).
+
+A slave with step multiple m is active at ticks that are multiples of m and holds its outputs in
+between. A delayed connection carries its source's value from tick k - 1 (its initial value at k = 0).
+docs/exchange-semantics.md has the timing diagram.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+
+from orchestrator.errors import SimulationError
+from orchestrator.graph import Connection, evaluation_order
+from orchestrator.slave import Slave
+
+ALGORITHMS = ("gauss-seidel", "jacobi")
+
+OutputHook = Callable[[float, list], None]
+
+
+@dataclass
+class _Stage:
+    """One slave's precomputed part of the tick."""
+
+    name: str
+    slave: Slave
+    multiple: int
+    in_slots: list[int]
+    # Per input: (index into values or delayed, gain, offset, from_delayed)
+    sources: list[tuple[int, float, float, bool]]
+    plain: bool  # every input is an undelayed copy with gain 1 and offset 0
+    plain_sources: list[int]
+    out_start: int
+    out_end: int
+    out_names: list[str]
+    pre_read: bool  # has outputs without feedthrough: read at the start of the tick
+    post_read: bool  # has feedthrough outputs: read again after its inputs are set
+    output_hooks: list[OutputHook] = field(default_factory=list)
+
+
+class Master:
+    """Steps a set of slaves at a fixed communication interval.
+
+    Parameters
+    ----------
+    slaves : mapping of str to Slave
+        The slaves, in scenario order (ties in the evaluation order follow it).
+    connections : sequence of Connection
+    h : float
+        Base communication interval (s).
+    t0 : float
+        Start time (s).
+    multiples : mapping of str to int, optional
+        Step multiple per slave (default 1).
+    algorithm : {"gauss-seidel", "jacobi"}
+    record : sequence of str, optional
+        Extra ``slave.variable`` names to keep in the value table although nothing is connected to them.
+    """
+
+    def __init__(
+        self,
+        slaves: Mapping[str, Slave],
+        connections: Sequence[Connection],
+        h: float,
+        t0: float = 0.0,
+        multiples: Mapping[str, int] | None = None,
+        algorithm: str = "gauss-seidel",
+        record: Sequence[str] = (),
+    ) -> None:
+        if algorithm not in ALGORITHMS:
+            raise ValueError(f"algorithm must be one of {', '.join(ALGORITHMS)}, found {algorithm!r}")
+        if not (h > 0.0 and math.isfinite(h)):
+            raise ValueError(f"step size must be a finite value > 0, found {h!r}")
+        self.slaves = dict(slaves)
+        self.connections = list(connections)
+        self.h = float(h)
+        self.t0 = float(t0)
+        self.algorithm = algorithm
+        self.multiples = {n: int((multiples or {}).get(n, 1)) for n in self.slaves}
+        variables = {n: s.variables() for n, s in self.slaves.items()}
+        names = list(self.slaves)
+        self.order = evaluation_order(names, variables, self.connections) if algorithm == "gauss-seidel" else names
+        self.delayed = [c for c in self.connections if c.delayed]
+        self.before_tick: list[Callable[[int, float], None]] = []
+        self.after_tick: list[Callable[[int, float, list], None]] = []
+        self._layout(record)
+        self.k = 0
+
+    # ------------------------------------------------------------------ set-up
+    def _layout(self, record: Sequence[str]) -> None:
+        """Assign every bound input and output a slot in one flat value list."""
+        inputs: dict[str, list[str]] = {n: [] for n in self.slaves}
+        outputs: dict[str, list[str]] = {n: [] for n in self.slaves}
+        for c in self.connections:
+            if c.dst_var not in inputs[c.dst]:
+                inputs[c.dst].append(c.dst_var)
+            if c.src_var not in outputs[c.src]:
+                outputs[c.src].append(c.src_var)
+        for name in record:
+            slave, var = name.split(".", 1)
+            causality = self.slaves[slave].variables()[var].causality
+            target = outputs if causality == "output" else inputs
+            if causality in ("input", "output") and var not in target[slave]:
+                target[slave].append(var)
+        self.index: dict[str, int] = {}
+        slot = 0
+        for n in self.order:
+            for v in (*inputs[n], *outputs[n]):
+                self.index[f"{n}.{v}"] = slot
+                slot += 1
+        self.values: list[float] = [0.0] * slot
+        self.delayed_values = [c.initial for c in self.delayed]
+        self._delayed_src = [self.index[f"{c.src}.{c.src_var}"] for c in self.delayed]
+        by_dst = {(c.dst, c.dst_var): c for c in self.connections}
+        self._stages: dict[str, _Stage] = {}
+        for n in self.order:
+            sources = []
+            for v in inputs[n]:
+                c = by_dst.get((n, v))
+                if c is None:  # recorded but unconnected input: keeps its start value
+                    continue
+                if c.delayed:
+                    sources.append((self.delayed.index(c), c.gain, c.offset, True))
+                else:
+                    sources.append((self.index[f"{c.src}.{c.src_var}"], c.gain, c.offset, False))
+            connected = [v for v in inputs[n] if (n, v) in by_dst]
+            in_slots = [self.index[f"{n}.{v}"] for v in connected]
+            plain = all(g == 1.0 and o == 0.0 and not d for _, g, o, d in sources)
+            outs = outputs[n]
+            declared = self.slaves[n].variables()
+            feedthrough = [declared[v].feedthrough for v in outs]
+            start = self.index[f"{n}.{outs[0]}"] if outs else slot
+            self._stages[n] = _Stage(
+                name=n,
+                slave=self.slaves[n],
+                multiple=self.multiples[n],
+                in_slots=in_slots,
+                sources=sources,
+                plain=plain,
+                plain_sources=[s[0] for s in sources],
+                out_start=start,
+                out_end=start + len(outs),
+                out_names=outs,
+                pre_read=not all(feedthrough),
+                post_read=any(feedthrough),
+            )
+            self.slaves[n].bind(connected, outs)
+        self._sequence = [self._stages[n] for n in self.order]
+
+    def add_output_hook(self, slave: str, hook: OutputHook) -> None:
+        """Call ``hook(t, values)`` right after ``slave``'s outputs are read (fault injection)."""
+        self._stages[slave].output_hooks.append(hook)
+
+    def remove_output_hook(self, slave: str, hook: OutputHook) -> None:
+        """Undo :meth:`add_output_hook`."""
+        self._stages[slave].output_hooks.remove(hook)
+
+    def initialize(self, values: Mapping[str, Mapping[str, object]]) -> None:
+        """Set up every slave with its parameter and start values and run FMI initialization."""
+        self.k = 0
+        self.delayed_values = [c.initial for c in self.delayed]
+        for n, s in self.slaves.items():
+            s.setup(self.t0, values.get(n, {}))
+        for s in self.slaves.values():
+            s.enter_initialization()
+        for s in self.slaves.values():
+            s.exit_initialization()
+
+    # ------------------------------------------------------------------ the tick
+    def time(self, k: int) -> float:
+        """t_k = t0 + k h."""
+        return self.t0 + k * self.h
+
+    def _inputs(self, st: _Stage) -> list[float]:
+        values = self.values
+        if st.plain:
+            vals = [values[i] for i in st.plain_sources]
+        else:
+            delayed = self.delayed_values
+            vals = [g * (delayed[i] if d else values[i]) + o for i, g, o, d in st.sources]
+        for slot, v in zip(st.in_slots, vals):
+            values[slot] = v
+        return vals
+
+    def _read(self, st: _Stage, t: float) -> None:
+        outs = st.slave.get_outputs()
+        if st.out_end > st.out_start:
+            self.values[st.out_start : st.out_end] = outs
+            if not math.isfinite(sum(outs)):
+                bad = next(n for n, v in zip(st.out_names, outs) if not math.isfinite(v))
+                value = outs[st.out_names.index(bad)]
+                raise SimulationError(st.name, t, f"output is {value!r}", bad, st.slave.log_tail())
+            for hook in st.output_hooks:
+                hook(t, self.values)
+
+    def evaluate(self, k: int) -> None:
+        """Bring every active slave's inputs and outputs to t_k (steps 1 to 3 of the tick)."""
+        t = self.t0 + k * self.h
+        for hook in self.before_tick:
+            hook(k, t)
+        if self.algorithm == "gauss-seidel":
+            for st in self._sequence:
+                if st.pre_read and k % st.multiple == 0:
+                    self._read(st, t)
+            for st in self._sequence:
+                if k % st.multiple == 0:
+                    st.slave.set_inputs(self._inputs(st))
+                    if st.post_read:
+                        self._read(st, t)
+        else:
+            active = [st for st in self._sequence if k % st.multiple == 0]
+            for st in active:
+                self._read(st, t)
+            for st in active:
+                st.slave.set_inputs(self._inputs(st))
+        for observer in self.after_tick:
+            observer(k, t, self.values)
+
+    def advance(self, k: int) -> None:
+        """Step every active slave from t_k (step 4 of the tick)."""
+        t = self.t0 + k * self.h
+        h = self.h
+        for st in self._sequence:
+            if k % st.multiple == 0:
+                st.slave.do_step(t, st.multiple * h)
+        values, delayed = self.values, self.delayed_values
+        for j, src in enumerate(self._delayed_src):
+            delayed[j] = values[src]
+        self.k = k + 1
+
+    def run(self, n_steps: int) -> None:
+        """Ticks 0 .. n_steps - 1 with steps, then tick n_steps evaluated (the final point).
+
+        Raises
+        ------
+        SimulationError
+            Naming the slave that failed; an error inside a Python slave is reported the same way.
+        """
+        k = self.k
+        try:
+            while k < n_steps:
+                self.evaluate(k)
+                self.advance(k)
+                k += 1
+            self.evaluate(n_steps)
+        except SimulationError:
+            raise
+        except Exception as exc:
+            raise self._blame(exc, k) from exc
+
+    def _blame(self, exc: Exception, k: int) -> SimulationError:
+        """Turn an exception raised by a slave's own code into a SimulationError naming that slave."""
+        tb = exc.__traceback__
+        culprit = None
+        while tb is not None:
+            owner = tb.tb_frame.f_locals.get("self")
+            for name, slave in self.slaves.items():
+                if owner is slave:
+                    culprit = name
+            tb = tb.tb_next
+        reason = f"{type(exc).__name__}: {exc}"
+        return SimulationError(culprit or "orchestrator", self.time(k), reason)
+
+    def terminate(self) -> None:
+        """Terminate every slave; safe to call after a failure."""
+        for s in self.slaves.values():
+            try:
+                s.terminate()
+            except Exception:  # one slave's failure to terminate must not hide the others
+                pass

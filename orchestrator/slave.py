@@ -1,0 +1,103 @@
+"""The one interface every co-simulation slave implements: FMUs, Python slaves, the hardware bridge.
+
+The lifecycle mirrors FMI 2.0 co-simulation::
+
+    setup(t0, values) -> enter_initialization() -> [set_inputs] -> exit_initialization()
+    -> loop { set_inputs(u_k); y_k = get_outputs(); do_step(t_k, h) } -> terminate()
+
+Before the loop, :meth:`Slave.bind` fixes which inputs the master will set and which outputs it
+reads, in which order, so the hot path passes plain sequences and no names.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+CAUSALITIES = ("input", "output", "parameter")
+
+
+@dataclass(frozen=True)
+class Variable:
+    """A variable a slave declares.
+
+    Parameters
+    ----------
+    name : str
+        Name used in scenarios (``slave.name``).
+    causality : {"input", "output", "parameter"}
+        Role of the variable.
+    unit : str, optional
+        Unit string; connections between two variables with units must agree.
+    type : str
+        ``Real``, ``Integer`` or ``Boolean``; connections must agree.
+    start : float, optional
+        Start value.
+    feedthrough : bool
+        Outputs only: True if the value at t depends on the inputs set at the same t.
+        Decides the evaluation order; an output that is False may be read before its inputs are set.
+    description : str
+        Free text for ``slfm info`` and error messages.
+    """
+
+    name: str
+    causality: str
+    unit: str | None = None
+    type: str = "Real"
+    start: float | None = None
+    feedthrough: bool = False
+    description: str = ""
+
+
+class Slave(ABC):
+    """Base of every co-simulation slave; the master cannot tell implementations apart."""
+
+    def __init__(self, name: str) -> None:
+        self.name = name
+
+    @abstractmethod
+    def variables(self) -> Mapping[str, Variable]:
+        """Every variable the slave offers, by name."""
+
+    @abstractmethod
+    def setup(self, t0: float, values: Mapping[str, Any]) -> None:
+        """Instantiate, and apply parameter and start values, before initialization."""
+
+    def enter_initialization(self) -> None:
+        """Enter initialization mode; inputs set from here on are the initial inputs."""
+
+    def exit_initialization(self) -> None:
+        """Leave initialization mode; outputs are now valid at t0."""
+
+    @abstractmethod
+    def bind(self, inputs: Sequence[str], outputs: Sequence[str]) -> None:
+        """Fix the order of the values passed to :meth:`set_inputs` and returned by :meth:`get_outputs`."""
+
+    @abstractmethod
+    def set_inputs(self, values: Sequence[float]) -> None:
+        """Set the bound inputs, in bind order, valid from the current communication point."""
+
+    @abstractmethod
+    def get_outputs(self) -> Sequence[float]:
+        """Values of the bound outputs at the current communication point, in bind order."""
+
+    @abstractmethod
+    def do_step(self, t: float, h: float) -> None:
+        """Advance from t to t + h with the inputs held."""
+
+    def set_parameter(self, name: str, value: float) -> None:
+        """Change a parameter during the run (scenario events)."""
+        raise ValueError(f"slave {self.name!r} does not support changing parameter {name!r} during a run")
+
+    def terminate(self) -> None:
+        """End the run; called once, also after a failure. Must not raise for a slave that failed."""
+
+    def report(self) -> dict[str, dict[str, float]]:
+        """Numbers the slave computed for the run's metrics, grouped (for example ``{"bounds": {...}}``)."""
+        return {}
+
+    def log_tail(self) -> list[str]:
+        """The slave's most recent log lines, for error messages."""
+        return []
