@@ -15,13 +15,13 @@ import numpy as np
 from scipy.optimize import brentq
 
 __all__ = [
+    "PAPER_BEAM",
+    "PRESETS",
     "Beam",
     "ModalData",
     "PlantParameters",
-    "PAPER_BEAM",
-    "solve_modes",
     "preset",
-    "PRESETS",
+    "solve_modes",
 ]
 
 

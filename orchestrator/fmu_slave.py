@@ -15,12 +15,11 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-from fmpy import extract, read_model_description
+from fmpy import extract, fmi2, read_model_description
 from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2Real, fmi2ValueReference
-from fmpy.fmi2 import defaultCallbacks as _fmpy_callbacks
 
 from orchestrator.errors import SimulationError
-from orchestrator.slave import Variable, Slave
+from orchestrator.slave import Slave, Variable
 
 _STATUS = {0: "OK", 1: "Warning", 2: "Discard", 3: "Error", 4: "Fatal", 5: "Pending"}
 _TYPES = {"Real": "Real", "Integer": "Integer", "Enumeration": "Integer", "Boolean": "Boolean"}
@@ -114,8 +113,8 @@ class FMUSlave(Slave):
 
         cb = fmi2CallbackFunctions()
         cb.logger = fmi2CallbackLoggerTYPE(logger)
-        cb.allocateMemory = _fmpy_callbacks.allocateMemory
-        cb.freeMemory = _fmpy_callbacks.freeMemory
+        cb.allocateMemory = fmi2.defaultCallbacks.allocateMemory
+        cb.freeMemory = fmi2.defaultCallbacks.freeMemory
         try:  # FMPy's proxy formats the printf-style message before it reaches the Python logger
             from fmpy.logging import addLoggerProxy
 

@@ -160,6 +160,18 @@ class Master:
             self.slaves[n].bind(connected, outs)
         self._sequence = [self._stages[n] for n in self.order]
 
+    def describe(self) -> dict[str, object]:
+        """The derived exchange plan: what is read first, the evaluation order, multiples, delays."""
+        gauss_seidel = self.algorithm == "gauss-seidel"
+        return {
+            "algorithm": self.algorithm,
+            "step": self.h,
+            "read_first": [st.name for st in self._sequence if st.pre_read] if gauss_seidel else [],
+            "evaluation_order": list(self.order),
+            "step_multiples": {n: m for n, m in self.multiples.items() if m != 1},
+            "delayed": [f"{c} (initial {c.initial!r})" for c in self.delayed],
+        }
+
     def add_output_hook(self, slave: str, hook: OutputHook) -> None:
         """Call ``hook(t, values)`` right after ``slave``'s outputs are read (fault injection)."""
         self._stages[slave].output_hooks.append(hook)

@@ -11,8 +11,8 @@ hooks, in the (t, x, u, params) spirit of python-control: the slave keeps x itse
 from __future__ import annotations
 
 import importlib
-from abc import abstractmethod
 import math
+from abc import abstractmethod
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, ClassVar

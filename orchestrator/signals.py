@@ -75,7 +75,9 @@ class Sine(PythonSlave):
         p = self.params
         if t < p["start"]:
             return (p["offset"],)
-        return (p["offset"] + p["amplitude"] * math.sin(2.0 * math.pi * p["frequency"] * (t - p["start"]) + p["phase"]),)
+        return (
+            p["offset"] + p["amplitude"] * math.sin(2.0 * math.pi * p["frequency"] * (t - p["start"]) + p["phase"]),
+        )
 
 
 class TableError(ValueError):

@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
-import pytest
-
 import mock_slaves
+import pytest
 from mock_slaves import Clock, Gain, Integrator, UnitDelay
+
 from orchestrator.graph import AlgebraicLoopError, Connection
 from orchestrator.master import Master
 
@@ -19,7 +19,9 @@ def conn(text: str, **kw) -> Connection:
 
 def simulate(slaves, connections, steps, params=None, **kw):
     """Run and return one dict of every slot's value per tick."""
-    everything = [f"{n}.{v}" for n, s in slaves.items() for v, var in s.variables().items() if var.causality != "parameter"]
+    everything = [
+        f"{n}.{v}" for n, s in slaves.items() for v, var in s.variables().items() if var.causality != "parameter"
+    ]
     master = Master(slaves, connections, h=1.0, record=everything, **kw)
     rows = []
     master.after_tick.append(lambda k, t, values: rows.append({n: values[i] for n, i in master.index.items()}))
@@ -88,7 +90,7 @@ def test_decimated_slave_samples_inputs_and_holds_outputs():
 
 def test_jacobi_delays_every_feedthrough_connection_by_one_step():
     slaves = {"clk": Clock("clk"), "g1": Gain("g1"), "g2": Gain("g2")}
-    master, rows = simulate(
+    _master, rows = simulate(
         slaves, [conn("clk.y -> g1.u"), conn("g1.y -> g2.u")], 4, {"g1": {"k": 2.0}}, algorithm="jacobi"
     )
     # g1 reads clk (no feedthrough, so no delay) but shows the input set one tick earlier; g2 lags one more.

@@ -1,0 +1,35 @@
+"""Turn a validated :class:`~orchestrator.scenario.Scenario` into slave objects and a master."""
+
+from __future__ import annotations
+
+from orchestrator.fmu_slave import FMUSlave
+from orchestrator.master import Master
+from orchestrator.scenario import Scenario, SlaveConfig
+from orchestrator.slave import Slave
+
+
+def make_slave(cfg: SlaveConfig) -> Slave:
+    """The slave object for one configuration (not yet set up)."""
+    if cfg.type == "fmu":
+        return FMUSlave(cfg.name, cfg.fmu, logging=cfg.logging)
+    assert cfg.cls is not None  # the validator guarantees a class for python slaves and signals
+    return cfg.cls(cfg.name)
+
+
+def build_master(scn: Scenario, slaves: dict[str, Slave] | None = None) -> Master:
+    """A master for ``scn``; pass ``slaves`` to reuse already created slaves (sweeps, benchmarks)."""
+    slaves = slaves or {name: make_slave(cfg) for name, cfg in scn.slaves.items()}
+    return Master(
+        slaves,
+        scn.connections,
+        h=scn.h,
+        t0=scn.t0,
+        multiples={name: cfg.step_multiple for name, cfg in scn.slaves.items()},
+        algorithm=scn.algorithm,
+        record=scn.record,
+    )
+
+
+def start_values(scn: Scenario) -> dict[str, dict[str, object]]:
+    """Parameter and start values per slave, as passed to :meth:`Master.initialize`."""
+    return {name: dict(cfg.values) for name, cfg in scn.slaves.items()}

@@ -1,0 +1,187 @@
+"""The ``slfm`` command.
+
+Exit codes: 0 success, 1 the simulation failed, 2 bad input (scenario, options, files),
+130 interrupted by the user (results up to that point are kept).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import traceback
+from collections.abc import Callable, Sequence
+from datetime import datetime
+from importlib import resources
+from pathlib import Path
+
+from orchestrator.errors import ScenarioError
+
+EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_INTERRUPTED = 0, 1, 2, 130
+
+
+def default_scenario() -> Path:
+    """The paper regulation scenario shipped with the package."""
+    return Path(str(resources.files("scenarios") / "paper_regulation.yaml"))
+
+
+def _load(args: argparse.Namespace):
+    from orchestrator.scenario import load_scenario
+
+    path = Path(args.scenario) if args.scenario else default_scenario()
+    return load_scenario(path, args.set or [], getattr(args, "variant", None))
+
+
+def _fmt(value: object) -> str:
+    if isinstance(value, float):
+        return f"{value:.4g}"
+    return "-" if value is None else str(value)
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    from orchestrator.runner import run_scenarios
+
+    scenarios = _load(args)
+    stamp = datetime.now().strftime("%Y%m%d-%H%M%S")
+    out = Path(args.out) if args.out else Path(scenarios[0].output or "runs") / f"{scenarios[0].name}-{stamp}"
+    results = run_scenarios(scenarios, out, progress=not args.quiet, plots=not args.no_plots)
+    print(f"results in {out}")
+    for r in results:
+        tip = r.metrics.get("tip", {})
+        line = f"  {r.variant:<12} {r.status:<11} {r.ticks} steps in {r.wall_time:.2f} s"
+        if tip:
+            line += (
+                f"  tip: settling {_fmt(tip['settling_time'])} s, overshoot {_fmt(tip['overshoot_pct'])} %,"
+                f" ISE {_fmt(tip['ise'])}, IAE {_fmt(tip['iae'])}, ITSE {_fmt(tip['itse'])}, ITAE {_fmt(tip['itae'])}"
+            )
+        print(line)
+        if r.error:
+            print(f"    {r.error}", file=sys.stderr)
+    if any(r.status == "interrupted" for r in results):
+        return EXIT_INTERRUPTED
+    return EXIT_FAILED if any(r.status != "completed" for r in results) else EXIT_OK
+
+
+def cmd_validate(args: argparse.Namespace) -> int:
+    scenarios = _load(args)
+    names = ", ".join(s.variant for s in scenarios)
+    print(f"{scenarios[0].file}: valid ({len(scenarios)} variant{'s' if len(scenarios) > 1 else ''}: {names})")
+    return EXIT_OK
+
+
+def cmd_info(args: argparse.Namespace) -> int:
+    from orchestrator.assemble import build_master
+
+    for scn in _load(args):
+        master = build_master(scn)
+        plan = master.describe()
+        print(f"{scn.name} [{scn.variant}]: t = {scn.t0:g} .. {scn.stop:g} s, h = {scn.h:g} s, {scn.n_steps} steps")
+        if scn.plant is not None:
+            print(f"  plant parameters ({scn.plant.source}):")
+            print("    " + ", ".join(f"{k} = {v:.6g}" for k, v in scn.plant.fmu_parameters().items()))
+        print(f"  algorithm: {plan['algorithm']}")
+        if plan["read_first"]:
+            print(f"  read first at each step (outputs without direct feedthrough): {', '.join(plan['read_first'])}")
+        print(f"  evaluation order: {' -> '.join(plan['evaluation_order'])}")
+        for name, m in plan["step_multiples"].items():
+            print(f"  {name} steps every {m} communication steps ({m * scn.h:g} s)")
+        print("  connections:")
+        for c in scn.connections:
+            src = master.slaves[c.src].variables()[c.src_var]
+            extra = []
+            if c.gain != 1.0 or c.offset != 0.0:
+                extra.append(f"x {c.gain:g} + {c.offset:g}")
+            if c.delayed:
+                extra.append(f"delayed one step, initial {c.initial:g}")
+            elif scn.algorithm == "jacobi" and src.feedthrough:
+                extra.append("one step late (Jacobi, feedthrough source)")
+            elif src.feedthrough:
+                extra.append("same step (feedthrough)")
+            else:
+                extra.append("same step (source has no feedthrough)")
+            print(f"    {c}   [{'; '.join(extra)}]")
+        print(f"  delayed signals: {', '.join(plan['delayed']) or 'none'}")
+        print(f"  recorded: {len(scn.record)} signals every {scn.decimation} step(s)")
+    return EXIT_OK
+
+
+def cmd_build_fmu(args: argparse.Namespace) -> int:
+    from fmus.build import main as build_main
+
+    argv = ["--modes", str(args.modes)] + (["--out", str(args.out)] if args.out else [])
+    return build_main(argv)
+
+
+def _scenario_args(p: argparse.ArgumentParser, optional: bool = False) -> None:
+    p.add_argument(
+        "scenario",
+        nargs="?" if optional else None,
+        help="scenario YAML file" + (" (default: the paper regulation scenario)" if optional else ""),
+    )
+    p.add_argument(
+        "--set",
+        action="append",
+        metavar="KEY=VALUE",
+        help="override a value, e.g. --set slaves.controller.parameters.eta=0.2 (repeatable)",
+    )
+    p.add_argument("--variant", help="only this variant")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of ``slfm`` (also used to document the commands)."""
+    parser = argparse.ArgumentParser(
+        prog="slfm",
+        description="Co-simulation of a single-link flexible manipulator with fixed-time sliding-mode control.",
+    )
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    p = sub.add_parser("run", help="run a scenario", description="Run a scenario and write results to a folder.")
+    _scenario_args(p, optional=True)
+    p.add_argument("--out", help="output folder (default runs/<scenario>-<timestamp>)")
+    p.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=cmd_run)
+
+    p = sub.add_parser("validate", help="check a scenario without running it", description="Validate a scenario.")
+    _scenario_args(p)
+    p.set_defaults(func=cmd_validate)
+
+    p = sub.add_parser(
+        "info", help="print the evaluation order and delayed signals", description="Show how a scenario is stepped."
+    )
+    _scenario_args(p)
+    p.set_defaults(func=cmd_info)
+
+    p = sub.add_parser("build-fmu", help="compile the plant FMU", description="Compile SLFMPlant.fmu from C.")
+    p.add_argument("--modes", type=int, default=2, help="number of flexible modes (default 2)")
+    p.add_argument("--out", type=Path, help="output path (default fmus/SLFMPlant.fmu)")
+    p.set_defaults(func=cmd_build_fmu)
+
+    for register in EXTRA_COMMANDS:
+        register(sub)
+    return parser
+
+
+EXTRA_COMMANDS: list[Callable[[argparse._SubParsersAction], None]] = []
+"""Functions that add further subcommands (benchmarks, sweeps, HIL tools) to the parser."""
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``slfm`` console script."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return args.func(args)
+    except ScenarioError as exc:
+        print(f"slfm {args.command}: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        print(f"slfm {args.command}: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    except Exception as exc:  # a bug in slfm itself, not a user's mistake: keep the details
+        print(f"slfm {args.command}: internal error: {type(exc).__name__}: {exc}", file=sys.stderr)
+        traceback.print_exc()
+        return EXIT_FAILED
+
+
+if __name__ == "__main__":
+    sys.exit(main())

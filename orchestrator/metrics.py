@@ -1,0 +1,115 @@
+"""Performance metrics computed from recorded signals (definitions: docs/metrics.md).
+
+- settling time: first t after which |y - target| <= band * |target - y(0)| for the rest of the run
+  (MATLAB ``stepinfo`` convention); ``abs_band_time`` is the same with an absolute band in the
+  signal's unit, which is what fixed-time claims are about;
+- overshoot / undershoot in percent of the step;
+- ISE, IAE, ITSE, ITAE of e = y - target over the run (trapezoidal rule);
+- steady state: RMS of e over the last ``steady_window`` seconds.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+
+
+def _trapz(y: np.ndarray, t: np.ndarray) -> float:
+    return float(np.sum(0.5 * (y[1:] + y[:-1]) * np.diff(t))) if len(t) > 1 else 0.0
+
+
+def first_time_inside(t: np.ndarray, inside: np.ndarray) -> float:
+    """First time from which ``inside`` holds to the end; NaN if it does not hold at the end."""
+    if len(inside) == 0 or not inside[-1]:
+        return math.nan
+    outside = np.flatnonzero(~inside)
+    return float(t[0]) if len(outside) == 0 else float(t[outside[-1] + 1])
+
+
+def step_metrics(
+    t: np.ndarray,
+    y: np.ndarray,
+    target: float | np.ndarray,
+    band: float = 0.02,
+    abs_band: float = 1e-2,
+    steady_window: float = 1.0,
+) -> dict[str, float]:
+    """Step-response metrics of ``y`` against ``target``.
+
+    Parameters
+    ----------
+    t, y : ndarray
+        Time and signal.
+    target : float or ndarray
+        Set-point (a constant or a signal of the same length; its final value defines the band).
+    band : float
+        Relative settling band.
+    abs_band : float
+        Absolute band for ``abs_band_time``.
+    steady_window : float
+        Length of the final window for ``steady_state_rms`` (s).
+
+    Returns
+    -------
+    dict
+        settling_time, abs_band_time, overshoot_pct, undershoot_pct, steady_state_rms, ise, iae,
+        itse, itae, final_error. Times are NaN where the signal never settles.
+    """
+    ref = np.broadcast_to(np.asarray(target, dtype=float), y.shape)
+    final = float(ref[-1])
+    e = y - ref
+    step = final - float(y[0])
+    scale = abs(step) if step != 0.0 else 1.0
+    direction = 1.0 if step >= 0.0 else -1.0
+    over = direction * (y - final)
+    under = direction * (float(y[0]) - y)
+    last = t >= t[-1] - steady_window
+    return {
+        "settling_time": first_time_inside(t, np.abs(y - final) <= band * scale),
+        "abs_band_time": first_time_inside(t, np.abs(e) <= abs_band),
+        "overshoot_pct": max(0.0, float(np.max(over)) / scale * 100.0),
+        "undershoot_pct": max(0.0, float(np.max(under)) / scale * 100.0),
+        "steady_state_rms": float(np.sqrt(np.mean(e[last] ** 2))),
+        "ise": _trapz(e**2, t),
+        "iae": _trapz(np.abs(e), t),
+        "itse": _trapz(t * e**2, t),
+        "itae": _trapz(t * np.abs(e), t),
+        "final_error": float(e[-1]),
+    }
+
+
+def control_metrics(t: np.ndarray, u: np.ndarray, limit: float | None = None) -> dict[str, float]:
+    """Peak, energy (integral of u^2), total variation (sum |u_k+1 - u_k|, the chattering measure)
+    and the fraction of samples at the actuator limit."""
+    saturated = float(np.mean(np.abs(u) >= limit * (1.0 - 1e-9))) if limit else 0.0
+    return {
+        "peak_abs": float(np.max(np.abs(u))),
+        "energy": _trapz(u**2, t),
+        "total_variation": float(np.sum(np.abs(np.diff(u)))),
+        "saturated_fraction": saturated,
+    }
+
+
+def observer_metrics(
+    t: np.ndarray, estimates: Sequence[np.ndarray], truths: Sequence[np.ndarray], band: float = 0.02
+) -> dict[str, float]:
+    """Convergence of an observer.
+
+    Each channel's error is divided by the largest magnitude of its true signal, and the worst
+    channel is taken: ``convergence_time`` is when that normalised error enters ``band`` for good,
+    ``rms_error`` its RMS from then on (over the whole run if it never converges).
+    """
+    errors = []
+    for est, truth in zip(estimates, truths):
+        scale = float(np.max(np.abs(truth))) or 1.0
+        errors.append(np.abs(est - truth) / scale)
+    worst = np.max(np.vstack(errors), axis=0)
+    tc = first_time_inside(t, worst <= band)
+    after = worst[t >= tc] if math.isfinite(tc) else worst
+    return {
+        "convergence_time": tc,
+        "rms_error": float(np.sqrt(np.mean(after**2))),
+        "max_error_after": float(np.max(after)),
+    }

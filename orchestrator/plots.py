@@ -1,0 +1,75 @@
+"""PNG plots of recorded runs: one figure per plot spec, one panel per signal, variants overlaid."""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+
+def default_plots(names: Sequence[str]) -> list[dict[str, Any]]:
+    """One figure per slave with its recorded signals, when a scenario asks for no plots."""
+    by_slave: dict[str, list[str]] = {}
+    for name in names:
+        by_slave.setdefault(name.split(".", 1)[0], []).append(name)
+    return [{"name": slave, "title": slave, "signals": sigs[:8], "ylabel": ""} for slave, sigs in by_slave.items()]
+
+
+def _safe(name: str) -> str:
+    return re.sub(r"[^A-Za-z0-9_.-]+", "_", name)
+
+
+def plot_runs(
+    out_dir: Path,
+    runs: Mapping[str, tuple[Sequence[str], np.ndarray]],
+    specs: Sequence[Mapping[str, Any]],
+    references: Mapping[str, float] | None = None,
+) -> list[Path]:
+    """Write one PNG per spec into ``out_dir``.
+
+    Parameters
+    ----------
+    out_dir : Path
+    runs : mapping
+        Variant name to (column names without ``time``, table with time in column 0).
+    specs : sequence of mapping
+        Each with ``name``, ``signals``, optional ``title`` and ``ylabel``.
+    references : mapping, optional
+        Signal name to a constant drawn as a dashed line (set-points).
+
+    Returns
+    -------
+    list of Path
+    """
+    out_dir.mkdir(parents=True, exist_ok=True)
+    written = []
+    for spec in specs:
+        signals = list(spec["signals"])
+        fig, axes = plt.subplots(len(signals), 1, figsize=(8, 2.2 * len(signals) + 0.8), sharex=True, squeeze=False)
+        for ax, signal in zip(axes[:, 0], signals):
+            for variant, (names, table) in runs.items():
+                if signal in names and len(table):
+                    label = variant if len(runs) > 1 else signal
+                    ax.plot(table[:, 0], table[:, 1 + list(names).index(signal)], label=label, linewidth=1.0)
+            if references and signal in references:
+                ax.axhline(references[signal], color="m", linestyle=":", linewidth=1.0, label="reference")
+            ax.set_ylabel(spec.get("ylabel") or signal, fontsize=8)
+            ax.set_title(signal, fontsize=8, loc="left")
+            ax.grid(True, alpha=0.3)
+            if len(runs) > 1 or (references and signal in references):
+                ax.legend(fontsize=7, loc="best")
+        axes[-1, 0].set_xlabel("time (s)")
+        fig.suptitle(spec.get("title") or spec["name"], fontsize=10)
+        fig.tight_layout()
+        path = out_dir / f"{_safe(spec['name'])}.png"
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        written.append(path)
+    return written

@@ -1,0 +1,790 @@
+"""Scenario files: loading, overrides, variants and complete validation before anything runs.
+
+:func:`load_scenario` returns one :class:`Scenario` per variant, or raises
+:class:`~orchestrator.errors.ScenarioError` listing every problem of the file at once, each with
+file, line, key path, what was expected and what was found.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from fmus.beam import PRESETS, Beam, PlantParameters, preset
+from orchestrator.errors import ScenarioError
+from orchestrator.graph import AlgebraicLoopError, Connection, evaluation_order
+from orchestrator.python_slave import PythonSlave, SlaveClassError, load_slave_class
+from orchestrator.schema import (
+    INVALID,
+    Bool,
+    Ctx,
+    Either,
+    Enum,
+    Field,
+    ListOf,
+    MapOf,
+    Num,
+    Obj,
+    Spec,
+    Str,
+    did_you_mean,
+    found,
+)
+from orchestrator.signals import SIGNAL_TYPES
+from orchestrator.slave import Variable
+from orchestrator.yaml_lines import LDict, LList, Origin, YAMLSyntaxError, load, plain
+
+BUILTIN_PLANT = "builtin:SLFMPlant"
+FAULT_KINDS = ("bias", "gain", "stuck", "noise", "dropout")
+_NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+
+
+def _name_problem(key: Any) -> str | None:
+    if isinstance(key, str) and _NAME.match(key):
+        return None
+    return f"expected a name of letters, digits and '_' (not starting with a digit), found {found(key)}"
+
+
+CONNECTION_OBJ = Obj(
+    {
+        "from": Field(Str(), required=True, doc="source 'slave.output'"),
+        "to": Field(Str(), required=True, doc="destination 'slave.input'"),
+        "gain": Field(Num(), default=1.0),
+        "offset": Field(Num(), default=0.0),
+        "delayed": Field(Bool(), default=False),
+        "initial": Field(Num(), default=0.0),
+    }
+)
+
+SCHEMA = Obj(
+    {
+        "name": Field(Str()),
+        "description": Field(Str(), default=""),
+        "time": Field(
+            Obj(
+                {
+                    "start": Field(Num(), default=0.0),
+                    "stop": Field(Num(), required=True, doc="end time in s"),
+                    "step": Field(Num(gt=0.0), required=True, doc="communication step in s"),
+                }
+            ),
+            required=True,
+        ),
+        "algorithm": Field(Enum(("gauss-seidel", "jacobi")), default="gauss-seidel"),
+        "model": Field(
+            Obj(
+                {
+                    "preset": Field(Enum(PRESETS), default="paper"),
+                    "modes": Field(Num(integer=True, ge=1), default=2),
+                    "zeta": Field(Num(ge=0.0), default=0.01),
+                    "beam": Field(Obj({k: Field(Num()) for k in ("EI", "rho", "l", "J_h", "m_p", "J_p")})),
+                }
+            )
+        ),
+        "slaves": Field(
+            MapOf(
+                Obj(
+                    {
+                        "type": Field(Enum(("fmu", "python")), required=True),
+                        "fmu": Field(Str()),
+                        "class": Field(Str()),
+                        "parameters": Field(MapOf(Spec()), default={}),
+                        "initial": Field(MapOf(Num()), default={}),
+                        "step_multiple": Field(Num(integer=True, ge=1), default=1),
+                        "logging": Field(Bool(), default=False),
+                    }
+                ),
+                key_check=_name_problem,
+            ),
+            required=True,
+        ),
+        "signals": Field(MapOf(MapOf(Spec()), key_check=_name_problem), default={}),
+        "connections": Field(
+            ListOf(
+                Either(
+                    lambda v: Str() if isinstance(v, str) else CONNECTION_OBJ if isinstance(v, dict) else None,
+                    "'a.out -> b.in' or a mapping with from and to",
+                )
+            ),
+            default=[],
+        ),
+        "events": Field(
+            ListOf(
+                Obj(
+                    {
+                        "time": Field(Num(), required=True),
+                        "set": Field(MapOf(Num())),
+                        "fault": Field(
+                            Obj(
+                                {
+                                    "target": Field(Str(), required=True, doc="'slave.output'"),
+                                    "kind": Field(Enum(FAULT_KINDS), required=True),
+                                    "value": Field(Num(), default=0.0),
+                                    "duration": Field(Num(gt=0.0), default=math.inf),
+                                    "seed": Field(Num(integer=True, ge=0), default=0),
+                                }
+                            )
+                        ),
+                        "note": Field(Str(), default=""),
+                    }
+                )
+            ),
+            default=[],
+        ),
+        "record": Field(
+            Obj(
+                {
+                    "signals": Field(
+                        Either(
+                            lambda v: Enum(("all",)) if isinstance(v, str) else ListOf(Str()),
+                            "'all' or a list of 'slave.variable'",
+                        ),
+                        default="all",
+                    ),
+                    "decimation": Field(Num(integer=True, ge=1), default=1),
+                    "flush_rows": Field(Num(integer=True, ge=1), default=500),
+                }
+            )
+        ),
+        "metrics": Field(
+            Obj(
+                {
+                    "tip": Field(Obj({"signal": Field(Str(), required=True), "target": Field(Spec())})),
+                    "joint": Field(Obj({"signal": Field(Str(), required=True), "target": Field(Spec())})),
+                    "control": Field(Obj({"signal": Field(Str(), required=True), "limit": Field(Num(ge=0.0))})),
+                    "observer": Field(
+                        Obj(
+                            {
+                                "estimate": Field(ListOf(Str(), min_len=1), required=True),
+                                "truth": Field(ListOf(Str(), min_len=1), required=True),
+                                "band": Field(Num(gt=0.0), default=0.02),
+                            }
+                        )
+                    ),
+                    "band": Field(Num(gt=0.0, lt=1.0), default=0.02),
+                    "abs_band": Field(Num(gt=0.0), default=1e-2),
+                    "steady_window": Field(Num(gt=0.0), default=1.0),
+                }
+            )
+        ),
+        "plots": Field(
+            ListOf(
+                Obj(
+                    {
+                        "name": Field(Str(), required=True),
+                        "title": Field(Str(), default=""),
+                        "signals": Field(ListOf(Str(), min_len=1), required=True),
+                        "ylabel": Field(Str(), default=""),
+                        "compare": Field(Bool(), default=True),
+                    }
+                )
+            ),
+            default=[],
+        ),
+        "variants": Field(MapOf(MapOf(Spec()), key_check=_name_problem), default={}),
+        "output": Field(Str()),
+    }
+)
+
+
+@dataclass
+class SlaveConfig:
+    """A slave as the scenario asks for it, resolved."""
+
+    name: str
+    type: str  # fmu, python, hil, signal
+    variables: dict[str, Variable]
+    values: dict[str, Any]
+    step_multiple: int = 1
+    fmu: Path | None = None
+    cls: type[PythonSlave] | None = None
+    logging: bool = False
+
+
+@dataclass
+class Scenario:
+    """One fully validated run configuration (one variant of a file)."""
+
+    file: Path
+    name: str
+    variant: str
+    description: str
+    t0: float
+    stop: float
+    h: float
+    n_steps: int
+    algorithm: str
+    plant: PlantParameters | None
+    slaves: dict[str, SlaveConfig]
+    connections: list[Connection]
+    events: list[dict[str, Any]]
+    record: list[str]
+    decimation: int
+    flush_rows: int
+    metrics: dict[str, Any]
+    plots: list[dict[str, Any]]
+    output: str | None
+    tree: dict[str, Any]
+
+    def time(self, k: int) -> float:
+        """t_k = t0 + k h."""
+        return self.t0 + k * self.h
+
+
+# ---------------------------------------------------------------------------------------- overrides
+def parse_set(text: str) -> tuple[str, Any]:
+    """``path.to.key=value`` with the value parsed as YAML (so 0.5 is a number, [1, 2] a list)."""
+    if "=" not in text:
+        raise ScenarioError([_cli_problem(text, "expected KEY=VALUE")])
+    key, raw = text.split("=", 1)
+    try:
+        value = load(raw, "--set")
+    except YAMLSyntaxError as exc:
+        raise ScenarioError([_cli_problem(key, exc.message)]) from None
+    return key.strip(), value
+
+
+def _cli_problem(key: str, message: str):
+    from orchestrator.errors import Problem
+
+    return Problem("--set", None, key, message)
+
+
+def apply_override(tree: LDict, dotted: str, value: Any, origin: Origin, ctx: Ctx) -> None:
+    """Replace the value at ``dotted`` (created if missing); list items are addressed by index."""
+    parts = dotted.split(".")
+    node: Any = tree
+    for i, part in enumerate(parts[:-1]):
+        if isinstance(node, list):
+            if not part.isdigit() or int(part) >= len(node):
+                ctx.add(origin, dotted, f"{'.'.join(parts[: i + 1])}: no list item {part!r}")
+                return
+            node = node[int(part)]
+            continue
+        if not isinstance(node, dict):
+            ctx.add(origin, dotted, f"{'.'.join(parts[:i])} is {found(node)}, not a mapping")
+            return
+        if part not in node or not isinstance(node[part], dict | list):
+            child = LDict()
+            child.origin = origin
+            node[part] = child
+            if isinstance(node, LDict):
+                node.origins[part] = origin
+        node = node[part]
+    last = parts[-1]
+    if isinstance(node, list):
+        if not last.isdigit() or int(last) >= len(node):
+            ctx.add(origin, dotted, f"no list item {last!r}")
+            return
+        node[int(last)] = value
+        if isinstance(node, LList):
+            node.origins[int(last)] = origin
+        return
+    node[last] = value
+    if isinstance(node, LDict):
+        node.origins[last] = origin
+
+
+# ---------------------------------------------------------------------------------------- helpers
+def _origin(tree: Any, path: Sequence[Any], default: Origin) -> Origin:
+    """Origin of the deepest existing key on ``path``."""
+    node, where = tree, default
+    for key in path:
+        if isinstance(node, LDict) and key in node:
+            where = node.where(key)
+            node = node[key]
+        elif isinstance(node, LList) and isinstance(key, int) and key < len(node):
+            where = node.where(key)
+            node = node[key]
+        else:
+            break
+    return where
+
+
+def _parse_endpoint(text: str) -> tuple[str, str | None]:
+    text = text.strip()
+    if "." in text:
+        slave, var = text.split(".", 1)
+        return slave.strip(), var.strip()
+    return text, None
+
+
+# ---------------------------------------------------------------------------------------- validation
+class _Validator:
+    def __init__(self, file: Path, tree: LDict, variant: str, ctx: Ctx) -> None:
+        self.file, self.tree, self.variant, self.ctx = file, tree, variant, ctx
+        self.base = file.parent
+        self.root_origin: Origin = (str(file), 1)
+
+    def where(self, *path: Any) -> Origin:
+        return _origin(self.tree, path, self.root_origin)
+
+    def add(self, path: Sequence[Any], message: str) -> None:
+        key = ".".join(str(p) for p in path)
+        key = re.sub(r"\.(\d+)(?=\.|$)", r"[\1]", key)
+        self.ctx.add(self.where(*path), key, message)
+
+    def run(self) -> Scenario | None:
+        n_before = len(self.ctx.problems)
+        data = SCHEMA.check(self.tree, "", self.root_origin, self.ctx)
+        if data is INVALID:
+            data = self._salvage()
+        t = data.get("time") or {}
+        t0, stop, h = t.get("start", 0.0), t.get("stop"), t.get("step")
+        n_steps = self._check_time(t0, stop, h)
+        plant = self._model(data.get("model"))
+        slaves = self._slaves(data.get("slaves") or {}, plant)
+        self._signals(data.get("signals") or {}, slaves)
+        connections = self._connections(data.get("connections") or [], slaves)
+        if len(self.ctx.problems) == n_before:
+            self._order(data.get("algorithm"), slaves, connections)
+        record = self._record(data.get("record") or {}, slaves)
+        metrics = self._metrics(data.get("metrics") or {}, slaves, record)
+        plots = self._plots(data.get("plots") or [], slaves, record)
+        events = self._events(data.get("events") or [], slaves, t0, stop)
+        if len(self.ctx.problems) > n_before:
+            return None
+        return Scenario(
+            file=self.file,
+            name=data.get("name") or self.file.stem,
+            variant=self.variant,
+            description=data.get("description") or "",
+            t0=t0,
+            stop=stop,
+            h=h,
+            n_steps=n_steps,
+            algorithm=data.get("algorithm") or "gauss-seidel",
+            plant=plant,
+            slaves=slaves,
+            connections=connections,
+            events=events,
+            record=record,
+            decimation=(data.get("record") or {}).get("decimation") or 1,
+            flush_rows=(data.get("record") or {}).get("flush_rows") or 500,
+            metrics=metrics,
+            plots=plots,
+            output=data.get("output"),
+            tree=plain(self.tree),
+        )
+
+    def _salvage(self) -> dict[str, Any]:
+        """Per-section values after a schema failure, so the semantic checks still report what they can."""
+        out = {}
+        for name, f in SCHEMA.fields.items():
+            if isinstance(self.tree, dict) and name in self.tree:
+                value = f.spec.check(self.tree[name], name, self.where(name), Ctx())
+                out[name] = None if value is INVALID else value
+            else:
+                out[name] = f.default
+        return out
+
+    def _check_time(self, t0: float | None, stop: float | None, h: float | None) -> int:
+        if not all(isinstance(x, float) for x in (t0, stop, h)):
+            return 0
+        if stop <= t0:
+            self.add(("time", "stop"), f"expected a stop time after start = {t0:g}, found {stop:g}")
+            return 0
+        n = (stop - t0) / h
+        if abs(n - round(n)) > 1e-6 * max(1.0, n):
+            self.add(("time", "step"), f"(stop - start) / step = {n:.6g} is not a whole number of steps")
+            return 0
+        return round(n)
+
+    def _model(self, model: dict[str, Any] | None) -> PlantParameters | None:
+        if not model:
+            return None
+        try:
+            beam = Beam(**{k: v for k, v in model["beam"].items() if v is not None}) if model.get("beam") else None
+            if beam is not None and model.get("preset") == "paper":
+                self.add(("model", "beam"), "a beam is only used with preset: physical (the paper preset is fixed)")
+                return None
+            return preset(model.get("preset") or "paper", model.get("modes") or 2, model.get("zeta") or 0.0, beam)
+        except ValueError as exc:
+            self.add(("model",), str(exc))
+            return None
+
+    def _slaves(self, specs: dict[str, Any], plant: PlantParameters | None) -> dict[str, SlaveConfig]:
+        from fmus.build import ensure_fmu
+        from orchestrator.fmu_slave import FMUDescriptionError, describe_fmu
+
+        out: dict[str, SlaveConfig] = {}
+        for name, spec in specs.items():
+            if spec is INVALID or spec is None:
+                continue
+            kind = spec["type"]
+            path = ("slaves", name)
+            if kind == "fmu":
+                fmu_ref = spec.get("fmu")
+                if not fmu_ref:
+                    self.add((*path, "type"), "a slave of type fmu needs a key 'fmu' (a file or builtin:SLFMPlant)")
+                    continue
+                if fmu_ref == BUILTIN_PLANT:
+                    modes = plant.n_modes if plant else 2
+                    fmu_path = ensure_fmu(modes)
+                elif fmu_ref.startswith("builtin:"):
+                    self.add((*path, "fmu"), f"unknown built-in FMU {fmu_ref!r}; expected {BUILTIN_PLANT}")
+                    continue
+                else:
+                    fmu_path = (self.base / fmu_ref).resolve()
+                try:
+                    variables = describe_fmu(fmu_path)
+                except FMUDescriptionError as exc:
+                    self.add((*path, "fmu"), str(exc))
+                    continue
+                values: dict[str, Any] = {}
+                if fmu_ref == BUILTIN_PLANT and plant is not None:
+                    values.update(plant.fmu_parameters())
+                values.update(self._fmu_values(path, variables, spec))
+                out[name] = SlaveConfig(
+                    name=name,
+                    type=kind,
+                    variables=dict(variables),
+                    values=values,
+                    step_multiple=spec["step_multiple"],
+                    fmu=fmu_path,
+                    logging=spec["logging"],
+                )
+            else:
+                if not spec.get("class"):
+                    self.add((*path, "type"), "a slave of type python needs a key 'class' (package.module:Class)")
+                    continue
+                try:
+                    cls = load_slave_class(spec["class"])
+                except SlaveClassError as exc:
+                    self.add((*path, "class"), str(exc))
+                    continue
+                values = self._python_values((*path, "parameters"), cls, spec.get("parameters") or {}, plant)
+                for var, value in (spec.get("initial") or {}).items():
+                    if var not in {v.name for v in cls.INPUTS}:
+                        names = [v.name for v in cls.INPUTS]
+                        self.add(
+                            (*path, "initial", var),
+                            f"{cls.__name__} has no input {var!r}{did_you_mean(var, names)}",
+                        )
+                    values[var] = value
+                out[name] = SlaveConfig(
+                    name=name,
+                    type="python",
+                    variables=cls.declared_variables(),
+                    values=values,
+                    step_multiple=spec["step_multiple"],
+                    cls=cls,
+                )
+        return out
+
+    def _fmu_values(self, path: tuple, variables: dict[str, Variable], spec: dict[str, Any]) -> dict[str, Any]:
+        values: dict[str, Any] = {}
+        for section, allowed in (("parameters", ("parameter",)), ("initial", ("output", "input", "parameter"))):
+            for var, value in (spec.get(section) or {}).items():
+                v = variables.get(var)
+                if v is None or v.causality not in allowed:
+                    names = [n for n, x in variables.items() if x.causality in allowed]
+                    what = "parameter" if section == "parameters" else "variable with a start value"
+                    self.add(
+                        (*path, section, var),
+                        f"the FMU has no {what} {var!r}{did_you_mean(var, names)}",
+                    )
+                    continue
+                if section == "parameters" and (isinstance(value, bool) or not isinstance(value, int | float)):
+                    self.add((*path, section, var), f"expected a number, found {found(value)}")
+                    continue
+                values[var] = value
+        return values
+
+    def _python_values(
+        self, path: tuple, cls: type[PythonSlave], given: dict[str, Any], plant: PlantParameters | None
+    ) -> dict[str, Any]:
+        """Parameters of a Python slave given at key ``path``, checked against the class."""
+        values = dict(given)
+        for key in given:
+            if key not in cls.PARAMETERS:
+                self.add(
+                    (*path, key),
+                    f"{cls.__name__} has no parameter {key!r}{did_you_mean(key, list(cls.PARAMETERS))}",
+                )
+                values.pop(key)
+        if "model" in cls.PARAMETERS and "model" not in values and plant is not None:
+            values["model"] = plant
+        for key, message in cls.check_parameters(values):
+            self.add((*path, key), message)
+        return values
+
+    def _signals(self, specs: dict[str, Any], slaves: dict[str, SlaveConfig]) -> None:
+        for name, spec in specs.items():
+            path = ("signals", name)
+            if spec is INVALID:
+                continue
+            if name in slaves:
+                self.add(path, f"a signal cannot have the name of slave {name!r}")
+                continue
+            kind = spec.get("type")
+            if kind not in SIGNAL_TYPES:
+                hint = did_you_mean(kind, list(SIGNAL_TYPES)) if isinstance(kind, str) else ""
+                self.add((*path, "type"), f"expected one of {', '.join(SIGNAL_TYPES)}, found {found(kind)}{hint}")
+                continue
+            cls = SIGNAL_TYPES[kind]
+            given = {k: v for k, v in spec.items() if k != "type"}
+            if kind == "table":
+                given.setdefault("base_dir", str(self.base))
+            values = self._python_values(path, cls, given, None)
+            if kind == "table" and "file" in values and not (self.base / str(values["file"])).is_file():
+                self.add((*path, "file"), f"table file {self.base / str(values['file'])} does not exist")
+            slaves[name] = SlaveConfig(
+                name=name, type="signal", variables=cls.declared_variables(), values=values, cls=cls
+            )
+
+    def _endpoint(
+        self, text: str, path: tuple, slaves: dict[str, SlaveConfig], causality: str
+    ) -> tuple[str, str] | None:
+        slave, var = _parse_endpoint(text)
+        if slave not in slaves:
+            self.add(path, f"no slave or signal named {slave!r}{did_you_mean(slave, list(slaves))}")
+            return None
+        cfg = slaves[slave]
+        if var is None:
+            if cfg.type != "signal":
+                self.add(path, f"expected 'slave.variable', found {text!r}")
+                return None
+            var = "y"
+        v = cfg.variables.get(var)
+        if v is None or v.causality != causality:
+            names = [n for n, x in cfg.variables.items() if x.causality == causality]
+            self.add(
+                path,
+                f"{slave} has no {causality} {var!r}{did_you_mean(var, names)} ({causality}s: {', '.join(names)})",
+            )
+            return None
+        return slave, var
+
+    def _connections(self, items: list[Any], slaves: dict[str, SlaveConfig]) -> list[Connection]:
+        out: list[Connection] = []
+        seen: dict[tuple[str, str], int] = {}
+        for i, item in enumerate(items):
+            path = ("connections", i)
+            if item is INVALID:
+                continue
+            if isinstance(item, str):
+                if item.count("->") != 1:
+                    self.add(path, f"expected 'slave.output -> slave.input', found {item!r}")
+                    continue
+                src_text, dst_text = item.split("->")
+                opts: dict[str, Any] = {"gain": 1.0, "offset": 0.0, "delayed": False, "initial": 0.0}
+            else:
+                src_text, dst_text = item["from"], item["to"]
+                opts = {k: item[k] for k in ("gain", "offset", "delayed", "initial")}
+            src = self._endpoint(src_text, path, slaves, "output")
+            dst = self._endpoint(dst_text, path, slaves, "input")
+            if not (src and dst):
+                continue
+            sv, dv = slaves[src[0]].variables[src[1]], slaves[dst[0]].variables[dst[1]]
+            if sv.type != dv.type:
+                self.add(path, f"type mismatch: {src[0]}.{src[1]} is {sv.type} but {dst[0]}.{dst[1]} is {dv.type}")
+                continue
+            if sv.unit and dv.unit and sv.unit != dv.unit:
+                self.add(
+                    path,
+                    f"unit mismatch: {src[0]}.{src[1]} is in {sv.unit} but {dst[0]}.{dst[1]} expects {dv.unit}",
+                )
+                continue
+            if dst in seen:
+                self.add(path, f"{dst[0]}.{dst[1]} is already connected by connections[{seen[dst]}]")
+                continue
+            seen[dst] = i
+            out.append(Connection(src[0], src[1], dst[0], dst[1], **opts))
+        return out
+
+    def _order(self, algorithm: str | None, slaves: dict[str, SlaveConfig], connections: list[Connection]) -> None:
+        if algorithm == "jacobi":
+            return
+        try:
+            evaluation_order(list(slaves), {n: s.variables for n, s in slaves.items()}, connections)
+        except AlgebraicLoopError as exc:
+            self.add(("connections",), str(exc))
+
+    def _signal_ref(self, text: Any, path: tuple, slaves: dict[str, SlaveConfig]) -> str | None:
+        if not isinstance(text, str):
+            self.add(path, f"expected 'slave.variable', found {found(text)}")
+            return None
+        slave, var = _parse_endpoint(text)
+        if slave not in slaves:
+            self.add(path, f"no slave or signal named {slave!r}{did_you_mean(slave, list(slaves))}")
+            return None
+        var = var or ("y" if slaves[slave].type == "signal" else None)
+        variables = slaves[slave].variables
+        if var is None or var not in variables or variables[var].causality == "parameter":
+            names = [n for n, v in variables.items() if v.causality != "parameter"]
+            self.add(path, f"{slave} has no input or output {var!r}{did_you_mean(str(var), names)}")
+            return None
+        return f"{slave}.{var}"
+
+    def _record(self, record: dict[str, Any], slaves: dict[str, SlaveConfig]) -> list[str]:
+        wanted = record.get("signals", "all")
+        if wanted in ("all", None):
+            return [
+                f"{n}.{v}"
+                for n, s in slaves.items()
+                for v, var in s.variables.items()
+                if var.causality in ("input", "output") and var.type == "Real"
+            ]
+        out = []
+        for i, text in enumerate(wanted):
+            ref = self._signal_ref(text, ("record", "signals", i), slaves)
+            if ref and ref not in out:
+                out.append(ref)
+        return out
+
+    def _metrics(self, metrics: dict[str, Any], slaves: dict[str, SlaveConfig], record: list[str]) -> dict[str, Any]:
+        out = dict(metrics)
+        for group in ("tip", "joint", "control"):
+            spec = metrics.get(group)
+            if not spec:
+                continue
+            ref = self._signal_ref(spec["signal"], ("metrics", group, "signal"), slaves)
+            target = spec.get("target")
+            if isinstance(target, str):
+                target = self._signal_ref(target, ("metrics", group, "target"), slaves)
+                if target and target not in record:
+                    record.append(target)
+            elif target is not None and (isinstance(target, bool) or not isinstance(target, int | float)):
+                self.add(("metrics", group, "target"), f"expected a number or 'slave.variable', found {found(target)}")
+            if ref and ref not in record:
+                record.append(ref)
+            out[group] = {**spec, "signal": ref, "target": target}
+        obs = metrics.get("observer")
+        if obs:
+            if len(obs["estimate"]) != len(obs["truth"]):
+                self.add(("metrics", "observer"), "estimate and truth must list the same number of signals")
+            for key in ("estimate", "truth"):
+                for i, text in enumerate(obs[key]):
+                    ref = self._signal_ref(text, ("metrics", "observer", key, i), slaves)
+                    if ref and ref not in record:
+                        record.append(ref)
+        return out
+
+    def _plots(self, plots: list[Any], slaves: dict[str, SlaveConfig], record: list[str]) -> list[dict[str, Any]]:
+        for i, spec in enumerate(plots):
+            if spec is INVALID:
+                continue
+            for j, text in enumerate(spec["signals"]):
+                ref = self._signal_ref(text, ("plots", i, "signals", j), slaves)
+                if ref and ref not in record:
+                    record.append(ref)
+        return [p for p in plots if p is not INVALID]
+
+    def _events(self, events: list[Any], slaves: dict[str, SlaveConfig], t0: Any, stop: Any) -> list[dict[str, Any]]:
+        out = []
+        for i, ev in enumerate(events):
+            path = ("events", i)
+            if ev is INVALID:
+                continue
+            if (ev.get("set") is None) == (ev.get("fault") is None):
+                self.add(path, "an event needs exactly one of 'set' or 'fault'")
+                continue
+            if isinstance(t0, float) and isinstance(stop, float) and not t0 <= ev["time"] <= stop:
+                self.add((*path, "time"), f"expected a time within [{t0:g}, {stop:g}], found {ev['time']:g}")
+            for target in ev.get("set") or {}:
+                slave, var = _parse_endpoint(target)
+                cfg = slaves.get(slave)
+                if cfg is None or var is None or var not in cfg.variables:
+                    names = [
+                        f"{n}.{v}"
+                        for n, s in slaves.items()
+                        for v, x in s.variables.items()
+                        if x.causality == "parameter"
+                    ]
+                    self.add((*path, "set", target), f"no parameter {target!r}{did_you_mean(target, names)}")
+                elif cfg.variables[var].causality != "parameter":
+                    self.add((*path, "set", target), f"{target} is an {cfg.variables[var].causality}, not a parameter")
+            fault = ev.get("fault")
+            if fault:
+                slave, var = _parse_endpoint(fault["target"])
+                cfg = slaves.get(slave)
+                if cfg is None or var not in cfg.variables or cfg.variables[var].causality != "output":
+                    names = [
+                        f"{n}.{v}" for n, s in slaves.items() for v, x in s.variables.items() if x.causality == "output"
+                    ]
+                    self.add(
+                        (*path, "fault", "target"),
+                        f"no output {fault['target']!r}{did_you_mean(fault['target'], names)}",
+                    )
+            out.append(ev)
+        return out
+
+
+def load_scenario(path: str | Path, sets: Sequence[str] = (), variant: str | None = None) -> list[Scenario]:
+    """Load, override and validate a scenario file.
+
+    Parameters
+    ----------
+    path : str or Path
+        The YAML file.
+    sets : sequence of str
+        ``path.to.key=value`` overrides, applied before variants.
+    variant : str, optional
+        Only this variant.
+
+    Returns
+    -------
+    list of Scenario
+        One per variant (one named ``main`` if the file has none).
+
+    Raises
+    ------
+    ScenarioError
+        Listing every problem found, in every variant.
+    """
+    path = Path(path)
+    ctx = Ctx()
+    try:
+        text = path.read_text()
+    except OSError as exc:
+        ctx.add((str(path), None), "", f"cannot read the scenario file: {exc.strerror}")
+        raise ScenarioError(ctx.problems) from None
+    try:
+        tree = load(text, str(path))
+    except YAMLSyntaxError as exc:
+        ctx.add((exc.file, exc.line), "", exc.message)
+        raise ScenarioError(ctx.problems) from None
+    if not isinstance(tree, LDict):
+        ctx.add((str(path), 1), "", f"expected a mapping at the top of the file, found {found(tree)}")
+        raise ScenarioError(ctx.problems)
+    for text_set in sets:
+        key, value = parse_set(text_set)
+        apply_override(tree, key, value, ("--set", None), ctx)
+    variants = tree.pop("variants", None) or {}
+    variants_origin = tree.origins.pop("variants", (str(path), None))
+    if not isinstance(variants, dict):
+        ctx.add(variants_origin, "variants", f"expected a mapping of variant names, found {found(variants)}")
+        variants = {}
+    names = list(variants) or ["main"]
+    if variant is not None:
+        if variant not in names:
+            ctx.add(variants_origin, "variants", f"no variant {variant!r}{did_you_mean(variant, names)}")
+            raise ScenarioError(ctx.problems)
+        names = [variant]
+    scenarios = []
+    for name in names:
+        overrides = variants.get(name) or {}
+        branch = copy.deepcopy(tree)
+        if not isinstance(overrides, dict):
+            ctx.add(
+                variants.where(name), f"variants.{name}", f"expected a mapping of overrides, found {found(overrides)}"
+            )
+            continue
+        if _name_problem(name):
+            ctx.add(variants.where(name), f"variants.{name}", _name_problem(name) or "")
+            continue
+        for key, value in overrides.items():
+            origin = overrides.where(key) if isinstance(overrides, LDict) else variants_origin
+            apply_override(branch, str(key), copy.deepcopy(value), origin, ctx)
+        scenario = _Validator(path, branch, name, ctx).run()
+        if scenario is not None:
+            scenarios.append(scenario)
+    if ctx.problems:
+        raise ScenarioError(ctx.problems)
+    return scenarios
