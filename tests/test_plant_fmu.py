@@ -201,17 +201,26 @@ def test_cosimulation_and_model_exchange_agree(fmu2):
 def test_start_values_and_parameters_change_the_first_sample(fmu2):
     base = simulate_fmu(fmu2, stop_time=0.01, output_interval=1e-3, output=["theta_t", "theta_c", "theta"])
     moved = simulate_fmu(
-        fmu2, stop_time=0.01, output_interval=1e-3, output=["theta_t", "theta_c", "theta"],
+        fmu2,
+        stop_time=0.01,
+        output_interval=1e-3,
+        output=["theta_t", "theta_c", "theta"],
         start_values={"theta": 0.3, "p1": 0.01},
-    )  # fmt: skip
+    )
     assert base["theta"][0] == 0.0
     assert moved["theta"][0] == 0.3
     assert moved["theta_t"][0] == pytest.approx(0.3 + 0.3214 * 0.01, abs=1e-15)
     assert moved["theta_c"][0] == pytest.approx(0.3 + 32.8184 * 0.01, abs=1e-15)
     # a parameter: the same torque accelerates a lighter link faster
     sig = np.array([(0.0, 0.1), (1.0, 0.1)], dtype=[("time", float), ("tau", float)])
-    light = simulate_fmu(fmu2, stop_time=0.01, output_interval=1e-3, output=["theta"], input=sig,
-                         start_values={"J_t": 0.05, "dphi1_0": 0.0, "dphi2_0": 0.0})  # fmt: skip
+    light = simulate_fmu(
+        fmu2,
+        stop_time=0.01,
+        output_interval=1e-3,
+        output=["theta"],
+        input=sig,
+        start_values={"J_t": 0.05, "dphi1_0": 0.0, "dphi2_0": 0.0},
+    )
     assert light["theta"][-1] == pytest.approx(0.5 * 0.1 / 0.05 * 0.01**2, rel=1e-12)
 
 

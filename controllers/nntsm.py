@@ -1,0 +1,148 @@
+"""The nested non-singular terminal sliding-mode controller (paper eq. 17, composite form eq. 23).
+
+Inputs are the one-mode physical state (estimates from the observer, or the plant's own states
+for a state-feedback run) and the set-point; the controller maps them to scaled canonical
+coordinates zbar (controllers.design_model), builds the nested surfaces, and applies
+
+    v = -fbar(zbar) - Phi - c1 |s3|^p sgn(s3) - c2 |s3|^q sgn(s3) - eta sw(s3),   tau = T00 v
+
+where sw is the chosen replacement of sgn (controllers.switching) and T00 the coordinate scale.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+from controllers.bounds import controller_bound
+from controllers.design_model import design_model
+from controllers.surfaces import HIGH_POWER, SurfaceGains, surfaces
+from controllers.switching import SWITCHING, signed_pow, switch
+from orchestrator.python_slave import REQUIRED, Param, PythonSlave
+from orchestrator.slave import Variable
+
+STATE_INPUTS = (
+    Variable("theta", "input", unit="rad", description="rigid-body angle (estimate)"),
+    Variable("dtheta", "input", unit="rad/s", description="rigid-body rate (estimate)"),
+    Variable("p1", "input", description="first modal coordinate (estimate)"),
+    Variable("dp1", "input", description="first modal rate (estimate)"),
+    Variable("theta_d", "input", unit="rad", description="tip set-point"),
+)
+
+
+def canonical_error(ctrl: PythonSlave, u: Sequence[float]) -> tuple[float, float, float, float]:
+    """e = zbar - zbar_d (rad, rad/s, rad/s^2, rad/s^3) from the state inputs of a controller."""
+    rows, col0 = ctrl._T_rows, ctrl._zd_col
+    psi = u[0], u[1], u[2], u[3]
+    theta_d = u[4]
+    return tuple(  # type: ignore[return-value]
+        r[0] * psi[0] + r[1] * psi[1] + r[2] * psi[2] + r[3] * psi[3] - c * theta_d for r, c in zip(rows, col0)
+    )
+
+
+def prepare_model(ctrl: PythonSlave, params: Mapping[str, Any]) -> None:
+    """Cache the design model's scaled transformation on a controller (shared by NNTSM and SMC)."""
+    dm = design_model(params["model"])
+    ctrl.dm = dm
+    ctrl._T_rows = [tuple(map(float, row)) for row in dm.T_bar]
+    ctrl._zd_col = tuple(map(float, dm.T_bar[:, 0]))
+    ctrl._f = tuple(map(float, dm.f))
+    ctrl._scale = dm.scale
+
+
+def limit(tau: float, tau_max: float) -> float:
+    """Actuator limit; 0 means none."""
+    if tau_max > 0.0:
+        return max(-tau_max, min(tau_max, tau))
+    return tau
+
+
+class NestedTerminalSMC(PythonSlave):
+    """Nested non-singular terminal sliding-mode controller with fixed-time reaching."""
+
+    INPUTS = STATE_INPUTS
+    OUTPUTS = (
+        Variable("tau", "output", unit="N.m", feedthrough=True, description="hub torque command"),
+        Variable("s0", "output", feedthrough=True, description="s0 = e = zbar1 - zbar1_d (rad)"),
+        Variable("s1", "output", feedthrough=True, description="first nested surface"),
+        Variable("s2", "output", feedthrough=True, description="second nested surface"),
+        Variable("s3", "output", feedthrough=True, description="terminal surface"),
+        Variable("Phi", "output", feedthrough=True, description="ds3/dt without e'''' (scaled units)"),
+    )
+    PARAMETERS = {
+        "model": Param(REQUIRED, "plant parameters of the design model (from the scenario's model section)", "any"),
+        "alpha": Param([2.0, 2.0, 2.0], "linear gains alpha_0..2 (1/s)", "floats", gt=0.0),
+        "kappa1": Param([0.5, 0.5, 0.5], "sub-linear gains kappa_01..21", "floats", gt=0.0),
+        "kappa2": Param([0.5, 0.5, 0.5], "super-linear gains kappa_02..22", "floats", gt=0.0),
+        "gamma1": Param(0.7, "sub-linear exponent, 0 < gamma1 < 1"),
+        "gamma2": Param(1.3, "super-linear exponent, > 1 (>= 3 with high_power exact)"),
+        "eps": Param(0.01, "regularisation of phi_eps (rad)", gt=0.0),
+        "high_power": Param("smooth", "treatment of |s|^gamma2 sgn(s): smooth or exact", "str", choices=HIGH_POWER),
+        "c1": Param(2.0, "reaching gain of |s3|^p", gt=0.0),
+        "c2": Param(0.5, "reaching gain of |s3|^q", gt=0.0),
+        "p": Param(0.5, "reaching exponent, 0 < p < 1"),
+        "q": Param(1.5, "reaching exponent, q > 1"),
+        "eta": Param(0.05, "switching gain (scaled units rad/s^4), eta > disturbance_bound", gt=0.0),
+        "disturbance_bound": Param(0.0, "bound d of the matched disturbance in scaled units", ge=0.0),
+        "switching": Param("sat", "replacement of sgn(s3)", "str", choices=SWITCHING),
+        "width": Param(0.05, "boundary layer of sat and tanh (units of s3)", gt=0.0),
+        "sample_time": Param(1e-3, "sampling period used by implicit switching before the first step (s)", gt=0.0),
+        "tau_max": Param(0.0, "torque limit (N m); 0: none", ge=0.0),
+    }
+
+    @classmethod
+    def check_parameters(cls, params: Mapping[str, Any]) -> list[tuple[str, str]]:
+        problems = super().check_parameters(params)
+        if problems:
+            return problems
+        problems += _gains(params).problems()
+        if not 0.0 < params["p"] < 1.0:
+            problems.append(("p", f"expected 0 < p < 1 (eq. 17), found {params['p']:g}"))
+        if not params["q"] > 1.0:
+            problems.append(("q", f"expected q > 1 (eq. 17), found {params['q']:g}"))
+        if not params["eta"] > params["disturbance_bound"]:
+            problems.append(
+                ("eta", f"expected eta > disturbance_bound = {params['disturbance_bound']:g}, found {params['eta']:g}")
+            )
+        return problems
+
+    def configure(self, params: Mapping[str, Any]) -> None:
+        prepare_model(self, params)
+        self.gains = _gains(params)
+        self._h = params["sample_time"]
+
+    def output(self, t: float, u: Sequence[float]) -> Sequence[float]:
+        p = self.params
+        e = canonical_error(self, u)
+        s, Phi = surfaces(e, self.gains)
+        s3 = s[3]
+        f = self._f
+        # zbar4' = -f . zbar + v and e = zbar - zbar_d with f0 = f1 = 0, so -f . zbar = -f . e here.
+        fbar = -(f[0] * (e[0] + self._zd_col[0] * u[4]) + f[1] * e[1] + f[2] * e[2] + f[3] * e[3])
+        reach = p["c1"] * signed_pow(s3, p["p"]) + p["c2"] * signed_pow(s3, p["q"])
+        sw = switch(p["switching"], s3, p["width"], s3 - self._h * reach, self._h * p["eta"])
+        v = -fbar - Phi - reach - p["eta"] * sw
+        return (limit(self._scale * v, p["tau_max"]), s[0], s[1], s[2], s3, Phi)
+
+    def update(self, t: float, h: float, u: Sequence[float]) -> None:
+        self._h = h
+
+    def report(self) -> dict[str, dict[str, float]]:
+        p = self.params
+        return {
+            "bounds": controller_bound(
+                p["kappa1"], p["kappa2"], p["gamma1"], p["gamma2"], p["c1"], p["c2"], p["p"], p["q"]
+            )
+        }
+
+
+def _gains(params: Mapping[str, Any]) -> SurfaceGains:
+    return SurfaceGains(
+        alpha=tuple(params["alpha"]),
+        kappa1=tuple(params["kappa1"]),
+        kappa2=tuple(params["kappa2"]),
+        gamma1=params["gamma1"],
+        gamma2=params["gamma2"],
+        eps=params["eps"],
+        high_power=params["high_power"],
+    )

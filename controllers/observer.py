@@ -1,0 +1,159 @@
+"""The fixed-time sliding-mode observer of eq. (18), on the one-mode model, fed by the plant's outputs.
+
+In scaled canonical coordinates (controllers.design_model):
+
+    zbar' = A_c zbar + B_c v + L ey + K1 |ey|^mu1 sgn(ey) + K2 |ey_c|^mu2 sgn(ey_c),  ey = y - C_bar zbar
+
+with v = tau / T00, y = [theta_t, theta_c] measured on the (two-mode) plant, and ey_c = ey clipped
+to +-e_clip before the super-linear power. K_i = k_i L / ||L|| (the nonlinear injection acts along
+the linear gain's direction).
+
+The paper leaves L as "a design constant". Two designs are offered:
+
+- ``kalman`` (default): the steady-state Kalman gain for a disturbance of intensity q on zbar4' and
+  measurement noise intensities R = diag(r_t, r_c). The unmodelled second mode deflects quasi-
+  statically under torque and enters theta_c about six times more than theta_t (relative to their
+  mode-1 content); a larger r_c tells the observer to trust theta_c less, which is what keeps the
+  observer-based loop as fast as state feedback on the two-mode plant;
+- ``poles``: place the poles of A_c - L C_bar.
+
+Discretization, chosen to stay stable for large initial errors: over each of ``substeps`` sub-steps
+the linear part is solved exactly (matrix exponential, inputs held), and the nonlinear injection is
+held at its value at the start of the sub-step. Without the clip, the mu2 > 1 term is only
+conditionally stable under such a scheme (h k |e|^(mu2 - 1) < 2); with it, any error is bounded.
+The second mode is not in the model, so ey does not vanish: expect a small oscillating bias.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import numpy as np
+from scipy.linalg import expm, solve_continuous_are
+from scipy.signal import place_poles
+
+from controllers.bounds import observer_bound
+from controllers.design_model import DesignModel, design_model
+from orchestrator.python_slave import REQUIRED, Param, PythonSlave
+from orchestrator.slave import Variable
+
+
+def _signed_pow(e: np.ndarray, a: float) -> np.ndarray:
+    return np.sign(e) * np.abs(e) ** a
+
+
+def linear_gain(dm: DesignModel, params: Mapping[str, Any]) -> np.ndarray:
+    """The observer's linear injection gain L (4x2) by the chosen design."""
+    if params["gain_design"] == "poles":
+        return place_poles(dm.A_c.T, dm.C_bar.T, np.array(params["poles"], dtype=float)).gain_matrix.T
+    Q = params["process_noise"] * np.outer(dm.B_c, dm.B_c)
+    R = np.diag(np.array(params["measurement_noise"], dtype=float))
+    P = solve_continuous_are(dm.A_c.T, dm.C_bar.T, Q, R)
+    return P @ dm.C_bar.T @ np.linalg.inv(R)
+
+
+class FixedTimeObserver(PythonSlave):
+    """Fixed-time sliding-mode observer of the first-mode canonical state."""
+
+    INPUTS = (
+        Variable("y1", "input", unit="rad", description="measured tip angle theta_t"),
+        Variable("y2", "input", unit="rad", description="measured clamped-joint angle theta_c"),
+        Variable("u", "input", unit="N.m", description="torque applied to the plant"),
+    )
+    OUTPUTS = (
+        Variable("theta_hat", "output", unit="rad"),
+        Variable("dtheta_hat", "output", unit="rad/s"),
+        Variable("p1_hat", "output"),
+        Variable("dp1_hat", "output"),
+        Variable("z1_hat", "output", unit="rad", description="scaled canonical estimate (flat output)"),
+        Variable("z2_hat", "output"),
+        Variable("z3_hat", "output"),
+        Variable("z4_hat", "output"),
+        Variable("ey1", "output", unit="rad", description="output error of theta_t"),
+        Variable("ey2", "output", unit="rad", description="output error of theta_c"),
+    )
+    PARAMETERS = {
+        "model": Param(REQUIRED, "plant parameters of the design model (from the scenario's model section)", "any"),
+        "gain_design": Param("kalman", "linear gain L: kalman or poles", "str", choices=("kalman", "poles")),
+        "process_noise": Param(1e6, "kalman: intensity q of the disturbance on zbar4'", gt=0.0),
+        "measurement_noise": Param([1.0, 1e4], "kalman: intensities [r_t, r_c] of the output noise", "floats", gt=0.0),
+        "poles": Param(
+            [-30.0, -35.0, -40.0, -45.0], "poles: eigenvalues of A_c - L C_bar (1/s, distinct)", "floats", lt=0.0
+        ),
+        "k1": Param(5.0, "gain of the sub-linear injection, K1 = k1 L/||L||", gt=0.0),
+        "k2": Param(5.0, "gain of the super-linear injection, K2 = k2 L/||L||", gt=0.0),
+        "mu1": Param(0.5, "sub-linear exponent, 0 < mu1 < 1"),
+        "mu2": Param(1.5, "super-linear exponent, mu2 > 1"),
+        "e_clip": Param(1.0, "output error clip before the mu2 power (rad)", gt=0.0),
+        "substeps": Param(4, "sub-steps per communication step", "int", ge=1),
+        "initial": Param([0.0, 0.0, 0.0, 0.0], "initial estimate of [theta, dtheta, p1, dp1]", "floats"),
+    }
+
+    @classmethod
+    def check_parameters(cls, params: Mapping[str, Any]) -> list[tuple[str, str]]:
+        problems = super().check_parameters(params)
+        if problems:
+            return problems
+        if not 0.0 < params["mu1"] < 1.0:
+            problems.append(("mu1", f"expected 0 < mu1 < 1 (eq. 18), found {params['mu1']:g}"))
+        if not params["mu2"] > 1.0:
+            problems.append(("mu2", f"expected mu2 > 1 (eq. 18), found {params['mu2']:g}"))
+        if len(params["measurement_noise"]) != 2:
+            problems.append(("measurement_noise", f"expected 2 values [r_t, r_c], found {params['measurement_noise']}"))
+        if len(params["poles"]) != 4 or len(set(params["poles"])) != 4:
+            problems.append(("poles", f"expected 4 distinct negative poles, found {list(params['poles'])}"))
+        if len(params["initial"]) != 4:
+            problems.append(("initial", f"expected 4 values [theta, dtheta, p1, dp1], found {list(params['initial'])}"))
+        return problems
+
+    def configure(self, params: Mapping[str, Any]) -> None:
+        dm = design_model(params["model"])
+        self.dm = dm
+        self.L = linear_gain(dm, params)
+        direction = self.L / np.linalg.norm(self.L, 2)
+        self.K1 = params["k1"] * direction
+        self.K2 = params["k2"] * direction
+        self._h_sub = None
+
+    def _discretize(self, h_sub: float) -> None:
+        dm = self.dm
+        F = dm.A_c - self.L @ dm.C_bar
+        # Inputs held over the sub-step: v (1), y (2), nonlinear injection w (4).
+        G = np.column_stack([dm.B_c, self.L, np.eye(4)])
+        M = np.zeros((11, 11))
+        M[:4, :4] = F
+        M[:4, 4:] = G
+        E = expm(M * h_sub)
+        self._Ad, self._Gv, self._Gy, self._Gw = E[:4, :4], E[:4, 4], E[:4, 5:7], E[:4, 7:]
+        self._h_sub = h_sub
+
+    def initialize(self, t0: float) -> None:
+        self.z = self.dm.T_bar @ np.array(self.params["initial"], dtype=float)
+        self._ey = self.y_error(np.zeros(2))
+
+    def y_error(self, y: np.ndarray) -> np.ndarray:
+        """ey = y - C_bar zbar for the current estimate."""
+        return y - self.dm.C_bar @ self.z
+
+    def output(self, t: float, u: Sequence[float]) -> Sequence[float]:
+        psi = self.dm.to_physical(self.z)
+        ey = self.y_error(np.array([u[0], u[1]]))
+        return (*map(float, psi), *map(float, self.z), float(ey[0]), float(ey[1]))
+
+    def update(self, t: float, h: float, u: Sequence[float]) -> None:
+        n = self.params["substeps"]
+        if self._h_sub is None or abs(self._h_sub - h / n) > 1e-15:
+            self._discretize(h / n)
+        y = np.array([u[0], u[1]])
+        v = u[2] / self.dm.scale
+        mu1, mu2, clip = self.params["mu1"], self.params["mu2"], self.params["e_clip"]
+        drive = self._Gv * v + self._Gy @ y
+        for _ in range(n):
+            ey = self.y_error(y)
+            w = self.K1 @ _signed_pow(ey, mu1) + self.K2 @ _signed_pow(np.clip(ey, -clip, clip), mu2)
+            self.z = self._Ad @ self.z + drive + self._Gw @ w
+
+    def report(self) -> dict[str, dict[str, float]]:
+        b = observer_bound(self.dm.C_bar, self.K1, self.K2, self.params["mu1"], self.params["mu2"])
+        return {"bounds": {"T_ftsmo": b["T_ftsmo"]}, "observer_design": {"eps1": b["eps1"], "eps2": b["eps2"]}}

@@ -1,0 +1,49 @@
+"""Collocated joint PD controller (Zollo et al. 2007), the paper's PD baseline.
+
+    tau = K_P (theta_d - theta_c) - K_D d/dt theta_c
+
+acting on the clamped-joint angle theta_c, the angle measured at the hub. The rate is a filtered
+("dirty") derivative of theta_c with time constant tau_f, discretised exactly for the step taken.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+from controllers.nntsm import limit
+from orchestrator.python_slave import Param, PythonSlave
+from orchestrator.slave import Variable
+
+
+class JointPD(PythonSlave):
+    """PD on the measured joint angle with a first-order derivative filter."""
+
+    INPUTS = (
+        Variable("theta_c", "input", unit="rad", description="measured clamped-joint angle"),
+        Variable("theta_d", "input", unit="rad", description="set-point"),
+    )
+    OUTPUTS = (
+        Variable("tau", "output", unit="N.m", feedthrough=True, description="hub torque command"),
+        Variable("rate", "output", unit="rad/s", feedthrough=True, description="filtered joint rate"),
+    )
+    PARAMETERS = {
+        "kp": Param(0.5, "proportional gain (N m/rad)", gt=0.0),
+        "kd": Param(0.1, "derivative gain (N m s/rad)", ge=0.0),
+        "tau_f": Param(0.01, "derivative filter time constant (s)", gt=0.0),
+        "tau_max": Param(0.0, "torque limit (N m); 0: none", ge=0.0),
+    }
+
+    def initialize(self, t0: float) -> None:
+        self._x = None  # filter state, set from the first measurement so the rate starts at zero
+
+    def output(self, t: float, u: Sequence[float]) -> Sequence[float]:
+        theta_c, theta_d = u[0], u[1]
+        x = theta_c if self._x is None else self._x
+        rate = (theta_c - x) / self.params["tau_f"]
+        tau = self.params["kp"] * (theta_d - theta_c) - self.params["kd"] * rate
+        return (limit(tau, self.params["tau_max"]), rate)
+
+    def update(self, t: float, h: float, u: Sequence[float]) -> None:
+        x = u[0] if self._x is None else self._x
+        self._x = x + (1.0 - math.exp(-h / self.params["tau_f"])) * (u[0] - x)
