@@ -40,7 +40,8 @@ def plot_runs(
     runs : mapping
         Variant name to (column names without ``time``, table with time in column 0).
     specs : sequence of mapping
-        Each with ``name``, ``signals``, optional ``title`` and ``ylabel``.
+        Each with ``name``, ``signals`` (a name per panel, or a list of names sharing a panel),
+        optional ``title`` and ``ylabel``.
     references : mapping, optional
         Signal name to a constant drawn as a dashed line (set-points).
 
@@ -51,19 +52,29 @@ def plot_runs(
     out_dir.mkdir(parents=True, exist_ok=True)
     written = []
     for spec in specs:
-        signals = list(spec["signals"])
-        fig, axes = plt.subplots(len(signals), 1, figsize=(8, 2.2 * len(signals) + 0.8), sharex=True, squeeze=False)
-        for ax, signal in zip(axes[:, 0], signals):
-            for variant, (names, table) in runs.items():
-                if signal in names and len(table):
-                    label = variant if len(runs) > 1 else signal
-                    ax.plot(table[:, 0], table[:, 1 + list(names).index(signal)], label=label, linewidth=1.0)
-            if references and signal in references:
-                ax.axhline(references[signal], color="m", linestyle=":", linewidth=1.0, label="reference")
-            ax.set_ylabel(spec.get("ylabel") or signal, fontsize=8)
-            ax.set_title(signal, fontsize=8, loc="left")
+        panels = [[item] if isinstance(item, str) else list(item) for item in spec["signals"]]
+        fig, axes = plt.subplots(len(panels), 1, figsize=(8, 2.2 * len(panels) + 0.8), sharex=True, squeeze=False)
+        for ax, panel in zip(axes[:, 0], panels):
+            for signal in panel:
+                for variant, (names, table) in runs.items():
+                    if signal in names and len(table):
+                        label = " ".join(
+                            x for x in (variant if len(runs) > 1 else "", signal if len(panel) > 1 else "") if x
+                        )
+                        style = "--" if panel.index(signal) else "-"
+                        ax.plot(
+                            table[:, 0],
+                            table[:, 1 + list(names).index(signal)],
+                            style,
+                            label=label or signal,
+                            linewidth=1.0,
+                        )
+                if references and signal in references:
+                    ax.axhline(references[signal], color="m", linestyle=":", linewidth=1.0, label="reference")
+            ax.set_ylabel(spec.get("ylabel") or panel[0], fontsize=8)
+            ax.set_title(", ".join(panel), fontsize=8, loc="left")
             ax.grid(True, alpha=0.3)
-            if len(runs) > 1 or (references and signal in references):
+            if len(runs) > 1 or len(panel) > 1 or (references and any(s in references for s in panel)):
                 ax.legend(fontsize=7, loc="best")
         axes[-1, 0].set_xlabel("time (s)")
         fig.suptitle(spec.get("title") or spec["name"], fontsize=10)

@@ -122,14 +122,14 @@ class PythonSlave(Slave):
 
     @classmethod
     def check_parameters(cls, params: Mapping[str, Any]) -> list[tuple[str, str]]:
-        """Problems with a full parameter set, as (parameter name, message) pairs.
+        """Problems with a complete parameter set (see :meth:`with_defaults`), as (name, message) pairs.
 
         The base checks each value against its :class:`Param`; subclasses add conditions that
-        involve several parameters and call ``super()``.
+        involve several parameters, call ``super()`` first and return early if it found problems.
         """
         problems = []
         for name, spec in cls.PARAMETERS.items():
-            value = params.get(name, spec.default)
+            value = params[name]
             if value is REQUIRED:
                 problems.append((name, "is required"))
                 continue
@@ -139,12 +139,17 @@ class PythonSlave(Slave):
         return problems
 
     @classmethod
+    def with_defaults(cls, given: Mapping[str, Any]) -> dict[str, Any]:
+        """Every declared parameter: the given value, else the default (unknown names dropped)."""
+        return {name: given.get(name, spec.default) for name, spec in cls.PARAMETERS.items()}
+
+    @classmethod
     def resolve_parameters(cls, given: Mapping[str, Any]) -> dict[str, Any]:
         """Defaults completed with ``given``; raises ValueError listing every problem."""
         unknown = sorted(set(given) - set(cls.PARAMETERS))
         if unknown:
             raise ValueError(f"{cls.__name__} has no parameter {', '.join(unknown)}")
-        params = {name: given.get(name, spec.default) for name, spec in cls.PARAMETERS.items()}
+        params = cls.with_defaults(given)
         problems = cls.check_parameters(params)
         if problems:
             raise ValueError("; ".join(f"{name}: {msg}" for name, msg in problems))

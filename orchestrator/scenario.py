@@ -63,6 +63,7 @@ CONNECTION_OBJ = Obj(
 
 SCHEMA = Obj(
     {
+        "extends": Field(Str(), doc="a scenario file this one builds on (merged before this file's keys)"),
         "name": Field(Str()),
         "description": Field(Str(), default=""),
         "time": Field(
@@ -178,7 +179,16 @@ SCHEMA = Obj(
                     {
                         "name": Field(Str(), required=True),
                         "title": Field(Str(), default=""),
-                        "signals": Field(ListOf(Str(), min_len=1), required=True),
+                        "signals": Field(
+                            ListOf(
+                                Either(
+                                    lambda v: Str() if isinstance(v, str) else ListOf(Str(), min_len=1),
+                                    "'slave.variable' or a list of them (drawn in one panel)",
+                                ),
+                                min_len=1,
+                            ),
+                            required=True,
+                        ),
                         "ylabel": Field(Str(), default=""),
                         "compare": Field(Bool(), default=True),
                     }
@@ -510,7 +520,7 @@ class _Validator:
                 values.pop(key)
         if "model" in cls.PARAMETERS and "model" not in values and plant is not None:
             values["model"] = plant
-        for key, message in cls.check_parameters(values):
+        for key, message in cls.check_parameters(cls.with_defaults(values)):
             self.add((*path, key), message)
         return values
 
@@ -670,10 +680,13 @@ class _Validator:
         for i, spec in enumerate(plots):
             if spec is INVALID:
                 continue
-            for j, text in enumerate(spec["signals"]):
-                ref = self._signal_ref(text, ("plots", i, "signals", j), slaves)
-                if ref and ref not in record:
-                    record.append(ref)
+            for j, item in enumerate(spec["signals"]):
+                panel = [item] if isinstance(item, str) else item
+                for m, text in enumerate(panel):
+                    where = ("plots", i, "signals", j) if isinstance(item, str) else ("plots", i, "signals", j, m)
+                    ref = self._signal_ref(text, where, slaves)
+                    if ref and ref not in record:
+                        record.append(ref)
         return [p for p in plots if p is not INVALID]
 
     def _events(self, events: list[Any], slaves: dict[str, SlaveConfig], t0: Any, stop: Any) -> list[dict[str, Any]]:
@@ -716,6 +729,59 @@ class _Validator:
         return out
 
 
+def merge(base: Any, child: Any) -> Any:
+    """``child`` over ``base``: mappings merge key by key (recursively), anything else is replaced."""
+    if not (isinstance(base, LDict) and isinstance(child, LDict)):
+        return child
+    out = LDict(base)
+    out.origin = child.origin
+    out.origins = dict(base.origins)
+    for key, value in child.items():
+        out[key] = merge(base[key], value) if key in base else value
+        out.origins[key] = child.origins.get(key, child.origin)
+    return out
+
+
+def _read_tree(path: Path, ctx: Ctx, chain: tuple[Path, ...] = (), cited: Origin | None = None) -> LDict | None:
+    """Parse a scenario file and, recursively, the file it ``extends``; None after recording a problem.
+
+    ``cited`` is where the file was named (the ``extends`` line of the file that extends it).
+    """
+    try:
+        text = path.read_text()
+    except OSError as exc:
+        where, key = (cited, "extends") if cited else ((str(path), None), "")
+        ctx.add(where, key, f"cannot read scenario file {path}: {exc.strerror}")
+        return None
+    try:
+        tree = load(text, str(path))
+    except YAMLSyntaxError as exc:
+        ctx.add((exc.file, exc.line), "", exc.message)
+        return None
+    if not isinstance(tree, LDict):
+        where = getattr(tree, "origin", (str(path), 1))
+        ctx.add(where, "", f"expected a mapping at the top of the file, found {found(tree)}")
+        return None
+    parent = tree.get("extends")
+    if parent is None:
+        return tree
+    if not isinstance(parent, str):
+        ctx.add(tree.where("extends"), "extends", f"expected a file name, found {found(parent)}")
+        return None
+    base_path = (path.parent / parent).resolve()
+    if base_path in (*chain, path.resolve()):
+        ctx.add(tree.where("extends"), "extends", f"{parent} extends itself (through {', '.join(map(str, chain))})")
+        return None
+    base = _read_tree(base_path, ctx, (*chain, path.resolve()), tree.where("extends"))
+    if base is None:
+        return None
+    del tree["extends"]
+    tree.origins.pop("extends", None)
+    if "variants" in tree:  # a file's own variants replace the base's, they do not merge with them
+        base.pop("variants", None)
+    return merge(base, tree)
+
+
 def load_scenario(path: str | Path, sets: Sequence[str] = (), variant: str | None = None) -> list[Scenario]:
     """Load, override and validate a scenario file.
 
@@ -740,18 +806,8 @@ def load_scenario(path: str | Path, sets: Sequence[str] = (), variant: str | Non
     """
     path = Path(path)
     ctx = Ctx()
-    try:
-        text = path.read_text()
-    except OSError as exc:
-        ctx.add((str(path), None), "", f"cannot read the scenario file: {exc.strerror}")
-        raise ScenarioError(ctx.problems) from None
-    try:
-        tree = load(text, str(path))
-    except YAMLSyntaxError as exc:
-        ctx.add((exc.file, exc.line), "", exc.message)
-        raise ScenarioError(ctx.problems) from None
-    if not isinstance(tree, LDict):
-        ctx.add((str(path), 1), "", f"expected a mapping at the top of the file, found {found(tree)}")
+    tree = _read_tree(path, ctx)
+    if tree is None:
         raise ScenarioError(ctx.problems)
     for text_set in sets:
         key, value = parse_set(text_set)

@@ -43,9 +43,19 @@ def found(value: Any) -> str:
     return f"{type(value).__name__} {value!r}"
 
 
+def _abbreviates(word: str, option: str) -> bool:
+    """True if the letters of ``word`` appear in ``option`` in order, starting with its first (ctrl, controller)."""
+    if len(word) < 3 or not option.startswith(word[0]):
+        return False
+    rest = iter(option)
+    return all(ch in rest for ch in word)
+
+
 def did_you_mean(word: str, options: list[str]) -> str:
     """A ``; did you mean 'x'?`` suffix, or an empty string."""
     close = difflib.get_close_matches(str(word), options, n=1, cutoff=0.6)
+    if not close:
+        close = [o for o in options if _abbreviates(str(word).lower(), o.lower())][:1]
     return f"; did you mean {close[0]!r}?" if close else ""
 
 

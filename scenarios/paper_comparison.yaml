@@ -1,0 +1,44 @@
+# The paper's comparison (Tables 1 and 2, Figs. 2, 7, 8): the proposed controller against a
+# linear-surface SMC with the same observer (stand-in for FOSMC / "SMC 2-Mode", whose surface and
+# gains are not public) and a collocated joint PD. Same plant, observer and assumptions as
+# paper_regulation.yaml.
+extends: paper_regulation.yaml
+name: paper_comparison
+description: Proposed controller vs linear-surface SMC vs joint PD, paper preset.
+
+plots:
+  - {name: outputs, title: "Tip and joint angle (paper Fig. 2)", signals: [plant.theta_t, plant.theta_c]}
+  - {name: sliding, title: "Sliding variable: proposed s0 = e, SMC s0 (paper Fig. 7)", signals: [controller.s0]}
+  - {name: control, title: "Control input (paper Fig. 8)", signals: [controller.tau]}
+
+variants:
+  proposed: {}
+  smc:
+    slaves.controller:
+      type: python
+      class: controllers.smc:LinearSMC
+      parameters:
+        surface: tip      # s = de_t/dt + lam_s e_t on the (estimated) tip angle
+        lam_s: 2.0
+        k: 0.5
+        lam: 5.0
+        switching: sign   # the classical discontinuous control
+    plots:
+      - {name: outputs, title: "Tip and joint angle", signals: [plant.theta_t, plant.theta_c]}
+      - {name: sliding, title: "Sliding variables", signals: [controller.s, controller.s0]}
+      - {name: control, title: "Control input", signals: [controller.tau]}
+  pd:
+    slaves.controller:
+      type: python
+      class: controllers.pd:JointPD
+      parameters: {kp: 0.2, kd: 0.3, tau_f: 0.01}
+    connections:
+      - plant.theta_t -> observer.y1
+      - plant.theta_c -> observer.y2
+      - plant.tau_applied -> observer.u
+      - plant.theta_c -> controller.theta_c
+      - theta_d -> controller.theta_d
+      - controller.tau -> plant.tau
+    plots:
+      - {name: outputs, title: "Tip and joint angle", signals: [plant.theta_t, plant.theta_c]}
+      - {name: control, title: "Control input", signals: [controller.tau]}

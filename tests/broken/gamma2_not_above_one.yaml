@@ -1,0 +1,11 @@
+# broken on purpose: tests/test_broken_scenarios.py
+# key: slaves.controller.parameters.gamma2
+# expect: expected gamma2 > 1 \(Definition 2\), found 0.9
+time: {start: 0.0, stop: 1.0, step: 0.001}
+model: {preset: paper}
+slaves:
+  controller:
+    type: python
+    class: controllers.nntsm:NestedTerminalSMC
+    parameters:
+      gamma2: 0.9   # <- error

@@ -1,0 +1,14 @@
+# broken on purpose: tests/test_broken_scenarios.py
+# key: connections[1]
+# expect: observer.y1 is already connected by connections\[0\]
+time: {start: 0.0, stop: 1.0, step: 0.001}
+model: {preset: paper}
+slaves:
+  plant: {type: fmu, fmu: "builtin:SLFMPlant"}
+  observer: {type: python, class: "controllers.observer:FixedTimeObserver"}
+  controller: {type: python, class: "controllers.nntsm:NestedTerminalSMC"}
+signals:
+  theta_d: {type: constant, value: 0.5}
+connections:
+  - plant.theta_t -> observer.y1
+  - plant.theta_c -> observer.y1   # <- error
