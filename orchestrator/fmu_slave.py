@@ -213,10 +213,11 @@ class FMUSlave(Slave):
         return self._out_buf
 
     def do_step(self, t: float, h: float) -> None:
-        self._t = t
         status = self._do_step(self._component, t, h, 1)
         if status > 1:
+            self._t = t
             self._check(status, f"fmi2DoStep(t = {t!r}, h = {h!r})")
+        self._t = t + h  # the current communication point, for errors raised before the next step
 
     def set_parameter(self, name: str, value: float) -> None:
         self._set_one(name, value)

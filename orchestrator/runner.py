@@ -14,6 +14,8 @@ from __future__ import annotations
 import json
 import logging
 import math
+import signal
+import threading
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -31,6 +33,35 @@ from orchestrator.plots import default_plots, plot_runs
 from orchestrator.progress import ProgressBar
 from orchestrator.recorder import Recorder
 from orchestrator.scenario import Scenario
+
+
+class StopRequest:
+    """Turns SIGINT / SIGTERM into a clean stop at the next tick boundary.
+
+    The handler only sets a flag; the ``before_tick`` hook raises KeyboardInterrupt between two
+    ticks, so no recording or slave call is ever cut in half.
+    """
+
+    def __init__(self) -> None:
+        self.signal: int | None = None
+        self._previous: dict[int, Any] = {}
+
+    def __enter__(self) -> StopRequest:
+        if threading.current_thread() is threading.main_thread():
+            for sig in (signal.SIGINT, signal.SIGTERM):
+                self._previous[sig] = signal.signal(sig, self._handle)
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        for sig, handler in self._previous.items():
+            signal.signal(sig, handler)
+
+    def _handle(self, signum: int, frame: object) -> None:
+        self.signal = signum
+
+    def __call__(self, k: int, t: float) -> None:
+        if self.signal is not None:
+            raise KeyboardInterrupt(signal.Signals(self.signal).name)
 
 
 @dataclass
@@ -106,14 +137,18 @@ def run_variant(scn: Scenario, out_dir: Path, log: logging.Logger, progress: boo
     if bar:
         master.after_tick.append(bar)
     status, error = "completed", None
+    stop = StopRequest()
+    master.before_tick.append(stop)
     start = time.perf_counter()
     try:
-        master.initialize(start_values(scn))
-        master.run(scn.n_steps)
+        with stop:
+            master.initialize(start_values(scn))
+            master.run(scn.n_steps)
     except SimulationError as exc:
         status, error = "failed", str(exc)
     except KeyboardInterrupt:
-        status, error = "interrupted", f"interrupted by the user at t = {master.time(master.k):.6g} s"
+        why = signal.Signals(stop.signal).name if stop.signal else "SIGINT"
+        status, error = "interrupted", f"interrupted ({why}) at t = {master.time(master.k):.6g} s"
     finally:
         wall = time.perf_counter() - start
         master.terminate()

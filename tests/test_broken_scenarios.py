@@ -89,3 +89,4 @@ def test_broken_scenarios_through_the_command_line(name):
     assert proc.returncode == 2
     assert "Traceback" not in proc.stderr
     assert re.search(expect, proc.stderr) and f":{line}:" in proc.stderr
+    assert f" {key}: " in proc.stderr if key else True

@@ -1,0 +1,273 @@
+"""Runs end to end: the command line, output files, failures, interruption, third-party FMUs, events."""
+
+from __future__ import annotations
+
+import json
+import os
+import random
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import scipy.io
+
+from orchestrator.cli import main
+from orchestrator.recorder import read_csv
+
+ROOT = Path(__file__).resolve().parents[1]
+TESTS = Path(__file__).parent
+ENV = {**os.environ, "PYTHONPATH": f"{TESTS}{os.pathsep}{os.environ.get('PYTHONPATH', '')}"}
+
+OPEN_LOOP = """
+name: open_loop
+time: {{stop: {stop}, step: 0.001}}
+model: {{preset: paper, modes: 2}}
+slaves:
+  plant: {{type: fmu, fmu: "builtin:SLFMPlant"}}
+signals:
+  torque: {{type: step, time: 0.1, after: 0.02}}
+connections:
+  - torque -> plant.tau
+record: {{flush_rows: 200}}
+metrics:
+  tip: {{signal: plant.theta_t, target: 0.0}}
+  control: {{signal: plant.tau}}
+"""
+
+
+def write(tmp_path: Path, text: str, name: str = "scenario.yaml") -> Path:
+    path = tmp_path / name
+    path.write_text(text)
+    return path
+
+
+def slfm(*args: str, **kw) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "orchestrator", *args], capture_output=True, text=True, env=ENV, **kw)
+
+
+def test_run_writes_every_output_file(tmp_path):
+    scenario = write(tmp_path, OPEN_LOOP.format(stop=1.0))
+    out = tmp_path / "out"
+    proc = slfm("run", str(scenario), "--out", str(out))
+    assert proc.returncode == 0, proc.stderr
+    for name in ("results.csv", "results.mat", "metrics.json", "scenario.resolved.yaml", "run.log", "plant.png"):
+        assert (out / name).is_file(), name
+    header, data = read_csv(out / "results.csv")
+    assert header[0] == "time" and "plant.theta_t" in header and "torque.y" in header
+    assert data.shape[0] == 1001
+    np.testing.assert_array_equal(data[:, 0], np.arange(1001) * 0.001)
+    # full precision: the CSV text reads back bit for bit equal to the binary doubles of the MAT file
+    mat = scipy.io.loadmat(out / "results.mat")
+    np.testing.assert_array_equal(mat["plant_theta_t"].ravel(), data[:, header.index("plant.theta_t")])
+    assert data[-1, header.index("plant.theta_t")] != 0.0
+    metrics = json.loads((out / "metrics.json").read_text())
+    assert metrics["variants"]["main"]["run"]["status"] == "completed"
+    assert metrics["variants"]["main"]["control"]["peak_abs"] == pytest.approx(0.02)
+    # the open-loop response is the exact double integrator plus modes: theta = 0.5 tau / J_t t^2
+    theta_rigid = data[:, header.index("plant.theta")]
+    t = data[:, 0]
+    expected = np.where(t > 0.1, 0.5 * 0.02 / 0.16866666666666666 * (t - 0.1) ** 2, 0.0)
+    np.testing.assert_allclose(theta_rigid, expected, atol=1e-13)
+    assert "plant parameters" in (out / "run.log").read_text()
+
+
+def test_set_overrides_a_value_from_the_command_line(tmp_path):
+    scenario = write(tmp_path, OPEN_LOOP.format(stop=0.5))
+    out = tmp_path / "o"
+    assert main(["run", str(scenario), "--out", str(out), "--no-plots", "--set", "signals.torque.after=0.04"]) == 0
+    metrics = json.loads((out / "metrics.json").read_text())
+    assert metrics["variants"]["main"]["control"]["peak_abs"] == pytest.approx(0.04)
+    resolved = (out / "scenario.resolved.yaml").read_text()
+    assert "after: 0.04" in resolved
+
+
+def test_help_of_every_command():
+    for command in ("run", "validate", "info", "build-fmu"):
+        proc = slfm(command, "--help")
+        assert proc.returncode == 0 and "usage: slfm" in proc.stdout
+    assert slfm("frobnicate").returncode == 2
+
+
+def test_info_prints_order_and_delays():
+    proc = slfm("info", str(ROOT / "scenarios" / "paper_regulation.yaml"))
+    assert proc.returncode == 0, proc.stderr
+    assert "evaluation order: controller -> plant -> observer -> theta_d" in proc.stdout
+    assert "read first at each step (outputs without direct feedthrough): plant, observer, theta_d" in proc.stdout
+    assert "controller.tau -> plant.tau   [same step (feedthrough)]" in proc.stdout
+    assert "delayed signals: none" in proc.stdout
+
+
+def test_nan_output_names_slave_time_and_variable(tmp_path, capsys):
+    scenario = write(
+        tmp_path,
+        """
+time: {stop: 3.0, step: 0.001}
+slaves:
+  controller: {type: python, class: "mock_slaves:Faulty", parameters: {fail_at: 1.234}}
+record: {flush_rows: 100}
+""",
+    )
+    out = tmp_path / "out"
+    assert main(["run", str(scenario), "--out", str(out), "--no-plots"]) == 1
+    err = capsys.readouterr().err
+    assert "slave controller.y failed at t = 1.234 s: output is nan" in err
+    _, data = read_csv(out / "results.csv")
+    assert data.shape[0] == 1234  # every computed step up to the failure
+    assert data[-1, 0] == pytest.approx(1.233)
+    metrics = json.loads((out / "metrics.json").read_text())["variants"]["main"]["run"]
+    assert metrics["status"] == "failed" and "output is nan" in metrics["error"]
+    assert "failed at t = 1.234" in (out / "run.log").read_text()
+
+
+def test_exception_in_a_python_slave_names_the_slave(tmp_path, capsys):
+    scenario = write(
+        tmp_path,
+        """
+time: {stop: 1.0, step: 0.01}
+slaves:
+  buggy: {type: python, class: "mock_slaves:Faulty", parameters: {fail_at: 0.5, mode: raise}}
+""",
+    )
+    assert main(["run", str(scenario), "--out", str(tmp_path / "o"), "--no-plots"]) == 1
+    err = capsys.readouterr().err
+    assert "slave buggy failed at t = 0.5 s: ZeroDivisionError: division by zero in the slave's own code" in err
+
+
+def test_fmu_error_carries_the_fmus_own_log(tmp_path, capsys):
+    scenario = write(
+        tmp_path,
+        OPEN_LOOP.format(stop=1.0) + "events:\n  - {time: 0.5, set: {plant.J_t: -1.0}}\n",
+    )
+    out = tmp_path / "o"
+    assert main(["run", str(scenario), "--out", str(out), "--no-plots"]) == 1
+    err = capsys.readouterr().err
+    assert "slave plant.J_t failed at t = 0.5 s: setting J_t = -1.0 failed" in err
+    assert "parameter J_t = -1 is invalid: expected a finite value > 0" in err  # the FMU's log line
+    _, data = read_csv(out / "results.csv")
+    assert data[-1, 0] == pytest.approx(0.499)
+
+
+def test_events_change_parameters_and_inject_faults(tmp_path):
+    scenario = write(
+        tmp_path,
+        OPEN_LOOP.format(stop=1.0)
+        + """
+events:
+  - {time: 0.3, set: {torque.after: 0.0}}
+  - {time: 0.6, fault: {target: plant.theta_t, kind: bias, value: 0.5, duration: 0.2}}
+  - {time: 0.9, fault: {target: plant.theta_c, kind: stuck}}
+""",
+    )
+    out = tmp_path / "o"
+    assert main(["run", str(scenario), "--out", str(out), "--no-plots"]) == 0
+    header, data = read_csv(out / "results.csv")
+    col = {n: data[:, i] for i, n in enumerate(header)}
+    k = lambda t: int(round(t * 1000))  # noqa: E731
+    assert col["torque.y"][k(0.299)] == 0.02 and col["torque.y"][k(0.3)] == 0.0
+    assert col["plant.theta_t"][k(0.6)] - col["plant.theta"][k(0.6)] == pytest.approx(0.5, abs=0.01)
+    assert col["plant.theta_t"][k(0.8)] - col["plant.theta"][k(0.8)] == pytest.approx(0.0, abs=0.01)
+    assert np.all(col["plant.theta_c"][k(0.9) :] == col["plant.theta_c"][k(0.9)])
+    log = (out / "run.log").read_text()
+    assert "t = 0.6 s: fault bias (0.5) on plant.theta_t" in log and "fault on plant ended" in log
+
+
+def _start_long_run(tmp_path: Path) -> tuple[subprocess.Popen, Path]:
+    scenario = write(tmp_path, OPEN_LOOP.format(stop=600.0))
+    out = tmp_path / "out"
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "orchestrator", "run", str(scenario), "--out", str(out), "--no-plots", "--quiet"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=ENV,
+    )
+    deadline = time.monotonic() + 60
+    while not (out / "results.csv").exists() or (out / "results.csv").stat().st_size < 50_000:
+        assert proc.poll() is None, proc.communicate()
+        assert time.monotonic() < deadline
+        time.sleep(0.05)
+    time.sleep(random.uniform(0.0, 1.0))
+    return proc, out
+
+
+def _check_rows(path: Path) -> np.ndarray:
+    header, data = read_csv(path)
+    assert header[0] == "time"
+    assert data.shape[0] > 200
+    np.testing.assert_allclose(data[:, 0], np.arange(data.shape[0]) * 0.001, rtol=0, atol=1e-12)
+    assert np.all(np.isfinite(data))
+    return data
+
+
+def test_sigint_stops_cleanly_and_keeps_every_step(tmp_path):
+    proc, out = _start_long_run(tmp_path)
+    proc.send_signal(signal.SIGINT)
+    _, stderr = proc.communicate(timeout=60)
+    assert proc.returncode == 130, stderr
+    assert "interrupted (SIGINT) at t = " in stderr
+    data = _check_rows(out / "results.csv")
+    metrics = json.loads((out / "metrics.json").read_text())["variants"]["main"]["run"]
+    assert metrics["status"] == "interrupted"
+    assert metrics["ticks"] == data.shape[0]  # every tick recorded, none lost at the interruption
+    assert scipy.io.loadmat(out / "results.mat")["time"].size == data.shape[0]
+
+
+def test_sigkill_leaves_a_readable_csv_up_to_the_last_flush(tmp_path):
+    proc, out = _start_long_run(tmp_path)
+    proc.kill()
+    proc.communicate(timeout=30)
+    assert proc.returncode == -signal.SIGKILL
+    data = _check_rows(out / "results.csv")
+    assert data.shape[0] % 200 == 0  # whole chunks only
+
+
+def test_a_third_party_fmu_runs_in_a_scenario(tmp_path):
+    """An FMU generated by pythonfmu (not written by this project) beside our plant."""
+    source = tmp_path / "Gain3.py"
+    source.write_text(
+        "from pythonfmu import Fmi2Causality, Fmi2Slave, Fmi2Variability, Real\n\n\n"
+        "class Gain3(Fmi2Slave):\n"
+        "    author = 'slfm tests'\n"
+        "    description = 'y = k u, computed in do_step'\n\n"
+        "    def __init__(self, **kwargs):\n"
+        "        super().__init__(**kwargs)\n"
+        "        self.u, self.k, self.y = 0.0, 3.0, 0.0\n"
+        "        self.register_variable(Real('u', causality=Fmi2Causality.input))\n"
+        "        self.register_variable(Real('k', causality=Fmi2Causality.parameter,"
+        " variability=Fmi2Variability.tunable))\n"
+        "        self.register_variable(Real('y', causality=Fmi2Causality.output))\n\n"
+        "    def do_step(self, current_time, step_size):\n"
+        "        self.y = self.k * self.u\n"
+        "        return True\n"
+    )
+    build = subprocess.run(
+        [sys.executable, "-m", "pythonfmu", "build", "-f", str(source), "-d", str(tmp_path)],
+        capture_output=True,
+        text=True,
+    )
+    assert build.returncode == 0, build.stderr
+    scenario = write(
+        tmp_path,
+        """
+time: {stop: 0.5, step: 0.001}
+slaves:
+  plant: {type: fmu, fmu: "builtin:SLFMPlant"}
+  gain: {type: fmu, fmu: Gain3.fmu, parameters: {k: 2.5}}
+signals:
+  torque: {type: step, time: 0.1, after: 0.02}
+connections:
+  - torque -> plant.tau
+  - plant.theta_t -> gain.u
+""",
+    )
+    out = tmp_path / "out"
+    assert main(["run", str(scenario), "--out", str(out), "--no-plots"]) == 0
+    header, data = read_csv(out / "results.csv")
+    y, u = data[:, header.index("gain.y")], data[:, header.index("gain.u")]
+    # pythonfmu computes y inside do_step, so y(t_k+1) = k u(t_k): its own one-step lag
+    np.testing.assert_allclose(y[1:], 2.5 * u[:-1], rtol=1e-15, atol=0)
+    assert u[-1] > 0.0
