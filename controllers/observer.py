@@ -10,8 +10,8 @@ the linear gain's direction).
 
 The paper leaves L as "a design constant". Two designs are offered:
 
-- ``kalman`` (default): the steady-state Kalman gain for a disturbance of intensity q on zbar4' and
-  measurement noise intensities R = diag(r_t, r_c). The unmodelled second mode deflects quasi-
+- ``kalman`` (default): the steady-state Kalman gain for process noise intensities
+  Q = diag(q1..q4) on zbar' and measurement noise intensities R = diag(r_t, r_c). The unmodelled second mode deflects quasi-
   statically under torque and enters theta_c about six times more than theta_t (relative to their
   mode-1 content); a larger r_c tells the observer to trust theta_c less, which is what keeps the
   observer-based loop as fast as state feedback on the two-mode plant;
@@ -47,7 +47,7 @@ def linear_gain(dm: DesignModel, params: Mapping[str, Any]) -> np.ndarray:
     """The observer's linear injection gain L (4x2) by the chosen design."""
     if params["gain_design"] == "poles":
         return place_poles(dm.A_c.T, dm.C_bar.T, np.array(params["poles"], dtype=float)).gain_matrix.T
-    Q = params["process_noise"] * np.outer(dm.B_c, dm.B_c)
+    Q = np.diag(np.array(params["process_noise"], dtype=float))
     R = np.diag(np.array(params["measurement_noise"], dtype=float))
     P = solve_continuous_are(dm.A_c.T, dm.C_bar.T, Q, R)
     return P @ dm.C_bar.T @ np.linalg.inv(R)
@@ -76,16 +76,18 @@ class FixedTimeObserver(PythonSlave):
     PARAMETERS = {
         "model": Param(REQUIRED, "plant parameters of the design model (from the scenario's model section)", "any"),
         "gain_design": Param("kalman", "linear gain L: kalman or poles", "str", choices=("kalman", "poles")),
-        "process_noise": Param(1e6, "kalman: intensity q of the disturbance on zbar4'", gt=0.0),
+        "process_noise": Param(
+            [1e2, 1e2, 1e2, 1e10], "kalman: intensities [q1..q4] on zbar1'..zbar4'", "floats", gt=0.0
+        ),
         "measurement_noise": Param([1.0, 1e4], "kalman: intensities [r_t, r_c] of the output noise", "floats", gt=0.0),
         "poles": Param(
             [-30.0, -35.0, -40.0, -45.0], "poles: eigenvalues of A_c - L C_bar (1/s, distinct)", "floats", lt=0.0
         ),
-        "k1": Param(5.0, "gain of the sub-linear injection, K1 = k1 L/||L||", gt=0.0),
-        "k2": Param(5.0, "gain of the super-linear injection, K2 = k2 L/||L||", gt=0.0),
+        "k1": Param(1.0, "gain of the sub-linear injection, K1 = k1 L/||L||", gt=0.0),
+        "k2": Param(1.0, "gain of the super-linear injection, K2 = k2 L/||L||", gt=0.0),
         "mu1": Param(0.5, "sub-linear exponent, 0 < mu1 < 1"),
         "mu2": Param(1.5, "super-linear exponent, mu2 > 1"),
-        "e_clip": Param(1.0, "output error clip before the mu2 power (rad)", gt=0.0),
+        "e_clip": Param(1e3, "output error clip before the mu2 power (rad)", gt=0.0),
         "substeps": Param(4, "sub-steps per communication step", "int", ge=1),
         "initial": Param([0.0, 0.0, 0.0, 0.0], "initial estimate of [theta, dtheta, p1, dp1]", "floats"),
     }
@@ -99,6 +101,8 @@ class FixedTimeObserver(PythonSlave):
             problems.append(("mu1", f"expected 0 < mu1 < 1 (eq. 18), found {params['mu1']:g}"))
         if not params["mu2"] > 1.0:
             problems.append(("mu2", f"expected mu2 > 1 (eq. 18), found {params['mu2']:g}"))
+        if len(params["process_noise"]) != 4:
+            problems.append(("process_noise", f"expected 4 values [q1..q4], found {params['process_noise']}"))
         if len(params["measurement_noise"]) != 2:
             problems.append(("measurement_noise", f"expected 2 values [r_t, r_c], found {params['measurement_noise']}"))
         if len(params["poles"]) != 4 or len(set(params["poles"])) != 4:

@@ -47,7 +47,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     print(f"results in {out}")
     for r in results:
         tip = r.metrics.get("tip", {})
-        line = f"  {r.variant:<12} {r.status:<11} {r.ticks} steps in {r.wall_time:.2f} s"
+        line = f"  {r.variant:<14} {r.status:<11} {r.ticks} steps in {r.wall_time:.2f} s"
         if tip:
             line += (
                 f"  tip: settling {_fmt(tip['settling_time'])} s, overshoot {_fmt(tip['overshoot_pct'])} %,"

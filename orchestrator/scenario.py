@@ -790,7 +790,7 @@ def load_scenario(path: str | Path, sets: Sequence[str] = (), variant: str | Non
     path : str or Path
         The YAML file.
     sets : sequence of str
-        ``path.to.key=value`` overrides, applied before variants.
+        ``path.to.key=value`` overrides, applied last (after a variant's own overrides).
     variant : str, optional
         Only this variant.
 
@@ -809,9 +809,7 @@ def load_scenario(path: str | Path, sets: Sequence[str] = (), variant: str | Non
     tree = _read_tree(path, ctx)
     if tree is None:
         raise ScenarioError(ctx.problems)
-    for text_set in sets:
-        key, value = parse_set(text_set)
-        apply_override(tree, key, value, ("--set", None), ctx)
+    overrides_cli = [parse_set(text) for text in sets]
     variants = tree.pop("variants", None) or {}
     variants_origin = tree.origins.pop("variants", (str(path), None))
     if not isinstance(variants, dict):
@@ -838,6 +836,9 @@ def load_scenario(path: str | Path, sets: Sequence[str] = (), variant: str | Non
         for key, value in overrides.items():
             origin = overrides.where(key) if isinstance(overrides, LDict) else variants_origin
             apply_override(branch, str(key), copy.deepcopy(value), origin, ctx)
+        # The command line has the last word, over the file and over the variant.
+        for key, value in overrides_cli:
+            apply_override(branch, key, copy.deepcopy(value), ("--set", None), ctx)
         scenario = _Validator(path, branch, name, ctx).run()
         if scenario is not None:
             scenarios.append(scenario)

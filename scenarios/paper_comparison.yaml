@@ -1,10 +1,10 @@
-# The paper's comparison (Tables 1 and 2, Figs. 2, 7, 8): the proposed controller against a
-# linear-surface SMC with the same observer (stand-in for FOSMC / "SMC 2-Mode", whose surface and
-# gains are not public) and a collocated joint PD. Same plant, observer and assumptions as
+# The paper's comparison (Tables 1 and 2, Figs. 2, 7, 8): the proposed controller against linear-
+# surface SMCs with the same observer (stand-ins for FOSMC / "SMC 2-Mode", whose surface and gains
+# are not public) and a collocated joint PD. Same plant, observer and assumptions as
 # paper_regulation.yaml.
 extends: paper_regulation.yaml
 name: paper_comparison
-description: Proposed controller vs linear-surface SMC vs joint PD, paper preset.
+description: Proposed controller vs linear-surface SMCs vs joint PD, paper preset.
 
 plots:
   - {name: outputs, title: "Tip and joint angle (paper Fig. 2)", signals: [plant.theta_t, plant.theta_c]}
@@ -14,19 +14,24 @@ plots:
 variants:
   proposed: {}
   smc:
+    # Stand-in for FOSMC: the paper's surface is not public. This is the classical linear surface
+    # on the hub measurement, s = de_c/dt + lam_s e_c, with u = -(cB)^-1 (cA x + lam s + k sgn s).
     slaves.controller:
       type: python
       class: controllers.smc:LinearSMC
-      parameters:
-        surface: tip      # s = de_t/dt + lam_s e_t on the (estimated) tip angle
-        lam_s: 2.0
-        k: 0.5
-        lam: 5.0
-        switching: sign   # the classical discontinuous control
-    plots:
+      parameters: {surface: joint, lam_s: 2.0, k: 0.5, lam: 5.0, switching: sign}
+    plots: &smc_plots
       - {name: outputs, title: "Tip and joint angle", signals: [plant.theta_t, plant.theta_c]}
       - {name: sliding, title: "Sliding variables", signals: [controller.s, controller.s0]}
       - {name: control, title: "Control input", signals: [controller.tau]}
+  smc_canonical:
+    # The best a linear surface does on this model: s on the flat-output error and its derivatives,
+    # roots of s^3 + c2 s^2 + c1 s + c0 at -2, -2.5, -3.
+    slaves.controller:
+      type: python
+      class: controllers.smc:LinearSMC
+      parameters: {surface: canonical, poles: [-2.0, -2.5, -3.0], k: 0.5, lam: 5.0, switching: sign}
+    plots: *smc_plots
   pd:
     slaves.controller:
       type: python

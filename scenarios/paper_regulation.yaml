@@ -24,13 +24,13 @@ slaves:
     class: controllers.observer:FixedTimeObserver
     parameters:
       gain_design: kalman
-      process_noise: 1.0e+6
+      process_noise: [1.0e+2, 1.0e+2, 1.0e+2, 1.0e+10]
       measurement_noise: [1.0, 1.0e+4]   # trust theta_c less: the second mode pollutes it most
-      k1: 5.0
-      k2: 5.0
+      k1: 1.0
+      k2: 1.0
       mu1: 0.5
       mu2: 1.5
-      e_clip: 1.0
+      e_clip: 1000.0
       substeps: 4
   controller:
     type: python
