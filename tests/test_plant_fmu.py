@@ -353,14 +353,19 @@ def test_stale_fmu_is_rebuilt(tmp_path, monkeypatch):
     import fmus.build as build
 
     target = tmp_path / "SLFMPlant.fmu"
+    source = tmp_path / "model.c"
+    source.write_text("/* stands for a source file */")
     monkeypatch.setattr(build, "default_path", lambda n=2: target)
-    first = build.ensure_fmu(2)
-    stamp = first.stat().st_mtime
-    os.utime(first, (stamp - 1000, stamp - 1000))  # older than its sources now
-    assert build.is_stale(first)
+    monkeypatch.setattr(build, "_inputs", lambda: [source])
     build.ensure_fmu(2)
-    assert target.stat().st_mtime > stamp - 1000
     assert not build.is_stale(target)
+    changed = source.stat().st_mtime
+    os.utime(target, (changed - 10, changed - 10))  # the FMU is older than the source now
+    assert build.is_stale(target)
+    build.ensure_fmu(2)
+    assert not build.is_stale(target)
+    target.unlink()
+    assert build.is_stale(target)
 
 
 def test_second_importer_ecos_matches_fmpy():
