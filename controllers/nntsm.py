@@ -71,14 +71,14 @@ class NestedTerminalSMC(PythonSlave):
     )
     PARAMETERS = {
         "model": Param(REQUIRED, "plant parameters of the design model (from the scenario's model section)", "any"),
-        "alpha": Param([2.0, 2.0, 2.0], "linear gains alpha_0..2 (1/s)", "floats", gt=0.0),
-        "kappa1": Param([0.5, 0.5, 0.5], "sub-linear gains kappa_01..21", "floats", gt=0.0),
+        "alpha": Param([1.0, 1.0, 1.0], "linear gains alpha_0..2 (1/s)", "floats", gt=0.0),
+        "kappa1": Param([1.0, 1.0, 1.0], "sub-linear gains kappa_01..21", "floats", gt=0.0),
         "kappa2": Param([0.5, 0.5, 0.5], "super-linear gains kappa_02..22", "floats", gt=0.0),
-        "gamma1": Param(0.7, "sub-linear exponent, 0 < gamma1 < 1"),
+        "gamma1": Param(0.6, "sub-linear exponent, 0 < gamma1 < 1"),
         "gamma2": Param(1.3, "super-linear exponent, > 1 (>= 3 with high_power exact)"),
         "eps": Param(0.01, "regularisation of phi_eps (rad)", gt=0.0),
         "high_power": Param("smooth", "treatment of |s|^gamma2 sgn(s): smooth or exact", "str", choices=HIGH_POWER),
-        "c1": Param(2.0, "reaching gain of |s3|^p", gt=0.0),
+        "c1": Param(3.0, "reaching gain of |s3|^p", gt=0.0),
         "c2": Param(0.5, "reaching gain of |s3|^q", gt=0.0),
         "p": Param(0.5, "reaching exponent, 0 < p < 1"),
         "q": Param(1.5, "reaching exponent, q > 1"),

@@ -11,10 +11,10 @@ the linear gain's direction).
 The paper leaves L as "a design constant". Two designs are offered:
 
 - ``kalman`` (default): the steady-state Kalman gain for process noise intensities
-  Q = diag(q1..q4) on zbar' and measurement noise intensities R = diag(r_t, r_c). The unmodelled second mode deflects quasi-
-  statically under torque and enters theta_c about six times more than theta_t (relative to their
-  mode-1 content); a larger r_c tells the observer to trust theta_c less, which is what keeps the
-  observer-based loop as fast as state feedback on the two-mode plant;
+  Q = diag(q1..q4) on zbar' and measurement noise intensities R = diag(r_t, r_c). The unmodelled
+  second mode deflects quasi-statically under torque and enters theta_c about six times more than
+  theta_t (relative to their mode-1 content); a larger r_c tells the observer to trust theta_c
+  less, which is what keeps the observer-based loop as fast as state feedback on the two-mode plant;
 - ``poles``: place the poles of A_c - L C_bar.
 
 Discretization, chosen to stay stable for large initial errors: over each of ``substeps`` sub-steps

@@ -166,7 +166,7 @@ events:
     assert main(["run", str(scenario), "--out", str(out), "--no-plots"]) == 0
     header, data = read_csv(out / "results.csv")
     col = {n: data[:, i] for i, n in enumerate(header)}
-    k = lambda t: int(round(t * 1000))  # noqa: E731
+    k = lambda t: round(t * 1000)  # noqa: E731
     assert col["torque.y"][k(0.299)] == 0.02 and col["torque.y"][k(0.3)] == 0.0
     assert col["plant.theta_t"][k(0.6)] - col["plant.theta"][k(0.6)] == pytest.approx(0.5, abs=0.01)
     assert col["plant.theta_t"][k(0.8)] - col["plant.theta"][k(0.8)] == pytest.approx(0.0, abs=0.01)
