@@ -35,12 +35,9 @@ from scipy.signal import place_poles
 
 from controllers.bounds import observer_bound
 from controllers.design_model import DesignModel, design_model
+from controllers.switching import signed_pow
 from orchestrator.python_slave import REQUIRED, Param, PythonSlave
 from orchestrator.slave import Variable
-
-
-def _signed_pow(e: np.ndarray, a: float) -> np.ndarray:
-    return np.sign(e) * np.abs(e) ** a
 
 
 def linear_gain(dm: DesignModel, params: Mapping[str, Any]) -> np.ndarray:
@@ -88,7 +85,7 @@ class FixedTimeObserver(PythonSlave):
         "mu1": Param(0.5, "sub-linear exponent, 0 < mu1 < 1"),
         "mu2": Param(1.5, "super-linear exponent, mu2 > 1"),
         "e_clip": Param(1e3, "output error clip before the mu2 power (rad)", gt=0.0),
-        "substeps": Param(4, "sub-steps per communication step", "int", ge=1),
+        "substeps": Param(1, "sub-steps per communication step", "int", ge=1),
         "initial": Param([0.0, 0.0, 0.0, 0.0], "initial estimate of [theta, dtheta, p1, dp1]", "floats"),
     }
 
@@ -118,45 +115,66 @@ class FixedTimeObserver(PythonSlave):
         direction = self.L / np.linalg.norm(self.L, 2)
         self.K1 = params["k1"] * direction
         self.K2 = params["k2"] * direction
+        self._direction = direction
+        self._C = [tuple(map(float, row)) for row in dm.C_bar]
+        self._Ti = [tuple(map(float, row)) for row in np.linalg.inv(dm.T_bar)]
         self._h_sub = None
 
     def _discretize(self, h_sub: float) -> None:
+        """Exact sub-step of the linear part with v, y and the injection held (one matrix exponential)."""
         dm = self.dm
         F = dm.A_c - self.L @ dm.C_bar
-        # Inputs held over the sub-step: v (1), y (2), nonlinear injection w (4).
         G = np.column_stack([dm.B_c, self.L, np.eye(4)])
         M = np.zeros((11, 11))
         M[:4, :4] = F
         M[:4, 4:] = G
         E = expm(M * h_sub)
-        self._Ad, self._Gv, self._Gy, self._Gw = E[:4, :4], E[:4, 4], E[:4, 5:7], E[:4, 7:]
+        Ad, Gv, Gy, Gw = E[:4, :4], E[:4, 4], E[:4, 5:7], E[:4, 7:]
+        # K_i = k_i D, so the injection K1 |e|^mu1 + K2 |e|^mu2 is D m with m a 2-vector: fold Gw D.
+        GwD = Gw @ self._direction
+        # Scalar rows: for 4 states, plain floats are several times faster than numpy calls.
+        self._rows = [tuple(map(float, (*Ad[i], *GwD[i]))) for i in range(4)]
+        self._Gv = tuple(map(float, Gv))
+        self._Gy = [tuple(map(float, row)) for row in Gy]
         self._h_sub = h_sub
 
     def initialize(self, t0: float) -> None:
-        self.z = self.dm.T_bar @ np.array(self.params["initial"], dtype=float)
-        self._ey = self.y_error(np.zeros(2))
+        self.z = [float(v) for v in self.dm.T_bar @ np.array(self.params["initial"], dtype=float)]
 
-    def y_error(self, y: np.ndarray) -> np.ndarray:
+    def _errors(self, y0: float, y1: float) -> tuple[float, float]:
         """ey = y - C_bar zbar for the current estimate."""
-        return y - self.dm.C_bar @ self.z
+        z0, z1, z2, z3 = self.z
+        c0, c1 = self._C
+        return (
+            y0 - (c0[0] * z0 + c0[1] * z1 + c0[2] * z2 + c0[3] * z3),
+            y1 - (c1[0] * z0 + c1[1] * z1 + c1[2] * z2 + c1[3] * z3),
+        )
 
     def output(self, t: float, u: Sequence[float]) -> Sequence[float]:
-        psi = self.dm.to_physical(self.z)
-        ey = self.y_error(np.array([u[0], u[1]]))
-        return (*map(float, psi), *map(float, self.z), float(ey[0]), float(ey[1]))
+        z = self.z
+        psi = [r[0] * z[0] + r[1] * z[1] + r[2] * z[2] + r[3] * z[3] for r in self._Ti]
+        ey0, ey1 = self._errors(u[0], u[1])
+        return (*psi, *z, ey0, ey1)
 
     def update(self, t: float, h: float, u: Sequence[float]) -> None:
-        n = self.params["substeps"]
+        p = self.params
+        n = p["substeps"]
         if self._h_sub is None or abs(self._h_sub - h / n) > 1e-15:
             self._discretize(h / n)
-        y = np.array([u[0], u[1]])
+        y0, y1 = u[0], u[1]
         v = u[2] / self.dm.scale
-        mu1, mu2, clip = self.params["mu1"], self.params["mu2"], self.params["e_clip"]
-        drive = self._Gv * v + self._Gy @ y
+        mu1, mu2, clip, k1, k2 = p["mu1"], p["mu2"], p["e_clip"], p["k1"], p["k2"]
+        drive = [gv * v + gy[0] * y0 + gy[1] * y1 for gv, gy in zip(self._Gv, self._Gy)]
         for _ in range(n):
-            ey = self.y_error(y)
-            w = self.K1 @ _signed_pow(ey, mu1) + self.K2 @ _signed_pow(np.clip(ey, -clip, clip), mu2)
-            self.z = self._Ad @ self.z + drive + self._Gw @ w
+            ey0, ey1 = self._errors(y0, y1)
+            c0, c1 = max(-clip, min(clip, ey0)), max(-clip, min(clip, ey1))
+            m0 = k1 * signed_pow(ey0, mu1) + k2 * signed_pow(c0, mu2)
+            m1 = k1 * signed_pow(ey1, mu1) + k2 * signed_pow(c1, mu2)
+            z0, z1, z2, z3 = self.z
+            self.z = [
+                r[0] * z0 + r[1] * z1 + r[2] * z2 + r[3] * z3 + r[4] * m0 + r[5] * m1 + d
+                for r, d in zip(self._rows, drive)
+            ]
 
     def report(self) -> dict[str, dict[str, float]]:
         b = observer_bound(self.dm.C_bar, self.K1, self.K2, self.params["mu1"], self.params["mu2"])

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from controllers.jets import add, derivative, scale, signed_power, smooth_power, truncate
+from controllers.jets import signed_power
 
 HIGH_POWER = ("smooth", "exact")
 
@@ -73,13 +73,47 @@ class SurfaceGains:
         return out
 
 
+def _regularised_power(x: tuple[float, ...], a: float, eps2: float) -> tuple[float, ...]:
+    """Jet of x (x^2 + eps^2)^a, unrolled: the hot path of the controller.
+
+    The same quantity as ``jets.smooth_power`` (the tests use that as the oracle), written out by
+    Leibniz and Faa di Bruno for jets of length 2 to 4: r = x^2 + eps^2, q = r^a, y = x q.
+    """
+    n = len(x)
+    x0 = x[0]
+    r = x0 * x0 + eps2
+    q0 = r**a
+    g1 = a * q0 / r  # dq/dr
+    if n == 2:
+        x1 = x[1]
+        return (x0 * q0, x1 * q0 + x0 * g1 * 2.0 * x0 * x1)
+    x1, x2 = x[1], x[2]
+    r1 = 2.0 * x0 * x1
+    r2 = 2.0 * (x1 * x1 + x0 * x2)
+    g2 = (a - 1.0) * g1 / r  # d2q/dr2
+    q1 = g1 * r1
+    q2 = g2 * r1 * r1 + g1 * r2
+    if n == 3:
+        return (x0 * q0, x1 * q0 + x0 * q1, x2 * q0 + 2.0 * x1 * q1 + x0 * q2)
+    x3 = x[3]
+    r3 = 2.0 * (3.0 * x1 * x2 + x0 * x3)
+    g3 = (a - 2.0) * g2 / r  # d3q/dr3
+    q3 = g3 * r1 * r1 * r1 + 3.0 * g2 * r1 * r2 + g1 * r3
+    return (
+        x0 * q0,
+        x1 * q0 + x0 * q1,
+        x2 * q0 + 2.0 * x1 * q1 + x0 * q2,
+        x3 * q0 + 3.0 * x2 * q1 + 3.0 * x1 * q2 + x0 * q3,
+    )
+
+
 def surfaces(e: tuple[float, float, float, float], g: SurfaceGains) -> tuple[list[float], float]:
     """Sliding variables s0..s3 and Phi for the error and its first three derivatives.
 
     Parameters
     ----------
     e : tuple
-        (e, e', e'', e''') in scaled units.
+        The error and its first three time derivatives, in scaled units.
     g : SurfaceGains
 
     Returns
@@ -87,15 +121,17 @@ def surfaces(e: tuple[float, float, float, float], g: SurfaceGains) -> tuple[lis
     s : list of 4 floats
         s0, s1, s2, s3.
     Phi : float
-        ds3/dt without the e'''' term, so that ds3/dt = e'''' + Phi.
+        ds3/dt without the fourth derivative of e, so that ds3/dt = e^(4) + Phi.
     """
     jet = (*e, 0.0)
     values = [jet[0]]
-    high = signed_power if g.high_power == "exact" else None
+    a1, a2, eps2 = 0.5 * (g.gamma1 - 1.0), 0.5 * (g.gamma2 - 1.0), g.eps * g.eps
+    exact = g.high_power == "exact"
     for i in range(3):
-        x = truncate(jet, len(jet) - 2)
-        sub = smooth_power(x, g.gamma1, g.eps)
-        sup = high(x, g.gamma2) if high else smooth_power(x, g.gamma2, g.eps)
-        jet = add(derivative(jet), scale(g.alpha[i], x), scale(g.kappa1[i], sub), scale(g.kappa2[i], sup))
+        x = jet[:-1]  # s_i to one order less than the jet: what s_{i+1} needs besides d/dt s_i
+        sub = _regularised_power(x, a1, eps2)
+        sup = signed_power(x, g.gamma2) if exact else _regularised_power(x, a2, eps2)
+        alpha, k1, k2 = g.alpha[i], g.kappa1[i], g.kappa2[i]
+        jet = tuple(d + alpha * xv + k1 * sv + k2 * pv for d, xv, sv, pv in zip(jet[1:], x, sub, sup))
         values.append(jet[0])
     return values, jet[1]

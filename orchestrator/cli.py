@@ -9,7 +9,7 @@ from __future__ import annotations
 import argparse
 import sys
 import traceback
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from datetime import datetime
 from importlib import resources
 from pathlib import Path
@@ -156,13 +156,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, help="output path (default fmus/SLFMPlant.fmu)")
     p.set_defaults(func=cmd_build_fmu)
 
-    for register in EXTRA_COMMANDS:
-        register(sub)
+    from orchestrator.bench import register as register_bench
+
+    register_bench(sub)
     return parser
-
-
-EXTRA_COMMANDS: list[Callable[[argparse._SubParsersAction], None]] = []
-"""Functions that add further subcommands (benchmarks, sweeps, HIL tools) to the parser."""
 
 
 def main(argv: Sequence[str] | None = None) -> int:

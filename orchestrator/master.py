@@ -38,7 +38,7 @@ class _Stage:
     name: str
     slave: Slave
     multiple: int
-    in_slots: list[int]
+    in_slots: list[tuple[int, int]]  # (position among the inputs, slot) of the recorded inputs
     # Per input: (index into values or delayed, gain, offset, from_delayed)
     sources: list[tuple[int, float, float, bool]]
     plain: bool  # every input is an undelayed copy with gain 1 and offset 0
@@ -109,16 +109,21 @@ class Master:
                 inputs[c.dst].append(c.dst_var)
             if c.src_var not in outputs[c.src]:
                 outputs[c.src].append(c.src_var)
+        recorded_inputs: dict[str, list[str]] = {n: [] for n in self.slaves}
         for name in record:
             slave, var = name.split(".", 1)
             causality = self.slaves[slave].variables()[var].causality
-            target = outputs if causality == "output" else inputs
-            if causality in ("input", "output") and var not in target[slave]:
-                target[slave].append(var)
+            if causality == "output" and var not in outputs[slave]:
+                outputs[slave].append(var)
+            elif causality == "input" and var not in recorded_inputs[slave]:
+                recorded_inputs[slave].append(var)
+                if var not in inputs[slave]:
+                    inputs[slave].append(var)
+        # Only recorded inputs get a slot: an input is otherwise just a copy of its source.
         self.index: dict[str, int] = {}
         slot = 0
         for n in self.order:
-            for v in (*inputs[n], *outputs[n]):
+            for v in (*recorded_inputs[n], *outputs[n]):
                 self.index[f"{n}.{v}"] = slot
                 slot += 1
         self.values: list[float] = [0.0] * slot
@@ -137,7 +142,7 @@ class Master:
                 else:
                     sources.append((self.index[f"{c.src}.{c.src_var}"], c.gain, c.offset, False))
             connected = [v for v in inputs[n] if (n, v) in by_dst]
-            in_slots = [self.index[f"{n}.{v}"] for v in connected]
+            in_slots = [(i, self.index[f"{n}.{v}"]) for i, v in enumerate(connected) if v in recorded_inputs[n]]
             plain = all(g == 1.0 and o == 0.0 and not d for _, g, o, d in sources)
             outs = outputs[n]
             declared = self.slaves[n].variables()
@@ -159,6 +164,8 @@ class Master:
             )
             self.slaves[n].bind(connected, outs)
         self._sequence = [self._stages[n] for n in self.order]
+        self._pre_read = [st for st in self._sequence if st.pre_read]
+        self._decimated = any(st.multiple != 1 for st in self._sequence)
 
     def describe(self) -> dict[str, object]:
         """The derived exchange plan: what is read first, the evaluation order, multiples, delays."""
@@ -203,8 +210,8 @@ class Master:
         else:
             delayed = self.delayed_values
             vals = [g * (delayed[i] if d else values[i]) + o for i, g, o, d in st.sources]
-        for slot, v in zip(st.in_slots, vals):
-            values[slot] = v
+        for pos, slot in st.in_slots:
+            values[slot] = vals[pos]
         return vals
 
     def _read(self, st: _Stage, t: float) -> None:
@@ -223,9 +230,16 @@ class Master:
         t = self.t0 + k * self.h
         for hook in self.before_tick:
             hook(k, t)
-        if self.algorithm == "gauss-seidel":
+        if self.algorithm == "gauss-seidel" and not self._decimated:
+            for st in self._pre_read:
+                self._read(st, t)
             for st in self._sequence:
-                if st.pre_read and k % st.multiple == 0:
+                st.slave.set_inputs(self._inputs(st))
+                if st.post_read:
+                    self._read(st, t)
+        elif self.algorithm == "gauss-seidel":
+            for st in self._pre_read:
+                if k % st.multiple == 0:
                     self._read(st, t)
             for st in self._sequence:
                 if k % st.multiple == 0:

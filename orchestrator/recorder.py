@@ -1,19 +1,31 @@
-"""Recording: every sampled row goes into a preallocated table and is streamed to CSV in chunks.
+"""Recording: every sampled row is kept in memory and streamed to results.csv as the run goes.
 
-The CSV is written as the run goes (one ``write`` of whole lines per chunk), so a crash, a slave
-error, Ctrl-C or even SIGKILL leaves every row up to the last chunk on disk. Values are written with
-``repr``, the shortest text that reads back to the same double.
+Rows go into a flat array of doubles (one C-level append per tick). Every ``flush_rows`` rows the
+new ones are sent, as raw bytes, to a separate process (orchestrator.csv_sink) that formats them
+and appends whole lines to the CSV. The text formatting, the dearest part of recording, thus runs
+on another core; a crash, a slave error, Ctrl-C or even SIGKILL of the simulation leaves every row
+sent so far on disk, because the sink finishes its input before it exits. Values are written with
+``repr``, the shortest text that reads back to the same double. If the sink cannot be started or
+dies, the recorder formats in-process instead, with the same function.
 """
 
 from __future__ import annotations
 
+import fcntl
 import operator
 import os
+import subprocess
+import sys
+from array import array
 from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
 import scipy.io
+
+from orchestrator.csv_sink import format_rows
+
+_F_SETPIPE_SZ = 1031  # Linux: enlarge the pipe so the loop does not wait for the sink
 
 
 class Recorder:
@@ -22,17 +34,19 @@ class Recorder:
     Parameters
     ----------
     path : Path
-        The CSV file (created or truncated).
+        The CSV file (created or truncated; the header is written at once).
     names : sequence of str
         Column names (``slave.variable``), after ``time``.
     slots : sequence of int
         Index of each column in the master's value list.
     n_steps : int
-        Number of ticks of the run (rows are preallocated for ticks 0..n_steps).
+        Number of ticks of the run (a hint; the recorder grows as needed).
     decimation : int
         Record every ``decimation``-th tick.
     flush_rows : int
-        Rows per CSV write.
+        Rows per chunk sent to the CSV.
+    sink : bool
+        Format in a separate process (default); False formats in-process.
     """
 
     def __init__(
@@ -43,48 +57,81 @@ class Recorder:
         n_steps: int,
         decimation: int = 1,
         flush_rows: int = 500,
+        sink: bool = True,
     ) -> None:
         self.path = Path(path)
         self.names = list(names)
         self.decimation = int(decimation)
         self.flush_rows = int(flush_rows)
-        self.data = np.empty((n_steps // self.decimation + 1, 1 + len(self.names)))
+        self.width = 1 + len(self.names)
+        self._buf = array("d")
         self.rows = 0
         self.written = 0
-        self._get = operator.itemgetter(*slots) if len(slots) > 1 else (lambda v, i=slots[0]: (v[i],))
-        self._fd = os.open(self.path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
-        os.write(self._fd, (",".join(["time", *self.names]) + "\n").encode())
+        self._table: np.ndarray | None = None
+        if len(slots) > 1:
+            self._get = operator.itemgetter(*slots)
+        else:
+            self._get = (lambda v, i=slots[0]: (v[i],)) if slots else (lambda v: ())
+        with open(self.path, "w") as fh:
+            fh.write(",".join(["time", *self.names]) + "\n")
+        self._proc: subprocess.Popen | None = None
+        self._fd = -1
+        if sink:
+            try:
+                self._proc = subprocess.Popen(
+                    [sys.executable, "-m", "orchestrator.csv_sink", str(self.path), str(self.width)],
+                    stdin=subprocess.PIPE,
+                    cwd=str(Path(__file__).resolve().parents[1]),
+                )
+                self._fd = self._proc.stdin.fileno()
+                try:
+                    fcntl.fcntl(self._fd, _F_SETPIPE_SZ, 1 << 20)
+                except OSError:  # a smaller pipe only means the loop may wait for the sink
+                    pass
+            except OSError:
+                self._proc = None
 
     def __call__(self, k: int, t: float, values: list) -> None:
         if k % self.decimation:
             return
-        row = self.data[self.rows]
-        row[0] = t
-        row[1:] = self._get(values)
+        buf = self._buf
+        buf.append(t)
+        buf.extend(self._get(values))
         self.rows += 1
         if self.rows - self.written >= self.flush_rows:
             self.flush()
 
     def flush(self) -> None:
-        """Append every row not yet on disk."""
-        if self.rows == self.written or self._fd < 0:
+        """Send every row not yet on its way to the CSV."""
+        if self.rows == self.written:
             return
-        block = self.data[self.written : self.rows].tolist()
-        text = "".join(",".join(map(repr, row)) + "\n" for row in block)
-        os.write(self._fd, text.encode())
+        data = self._buf[self.written * self.width : self.rows * self.width].tobytes()
         self.written = self.rows
+        if self._proc is not None:
+            try:
+                view = memoryview(data)
+                while view:
+                    view = view[os.write(self._fd, view) :]
+                return
+            except OSError:  # the sink died: keep recording, format here
+                self._proc = None
+        with open(self.path, "ab") as fh:
+            fh.write(format_rows(data, self.width))
 
     def close(self) -> None:
-        """Flush and close; safe to call twice."""
-        if self._fd >= 0:
-            self.flush()
-            os.close(self._fd)
-            self._fd = -1
+        """Flush, then wait until the CSV is complete; safe to call twice."""
+        self.flush()
+        if self._proc is not None:
+            self._proc.stdin.close()
+            self._proc.wait()
+            self._proc = None
 
     @property
     def table(self) -> np.ndarray:
         """The recorded rows: column 0 is time."""
-        return self.data[: self.rows]
+        if self._table is None or len(self._table) != self.rows:
+            self._table = np.frombuffer(self._buf.tobytes(), dtype=float).reshape(-1, self.width)
+        return self._table
 
     def column(self, name: str) -> np.ndarray:
         """One recorded signal by ``slave.variable`` name (or ``time``)."""

@@ -635,11 +635,12 @@ class _Validator:
     def _record(self, record: dict[str, Any], slaves: dict[str, SlaveConfig]) -> list[str]:
         wanted = record.get("signals", "all")
         if wanted in ("all", None):
+            # Every output; inputs are copies of the outputs connected to them (list one to record it).
             return [
                 f"{n}.{v}"
                 for n, s in slaves.items()
                 for v, var in s.variables.items()
-                if var.causality in ("input", "output") and var.type == "Real"
+                if var.causality == "output" and var.type == "Real"
             ]
         out = []
         for i, text in enumerate(wanted):

@@ -31,7 +31,7 @@ slaves:
       mu1: 0.5
       mu2: 1.5
       e_clip: 1000.0
-      substeps: 4
+      substeps: 1          # the linear part is exact: more sub-steps change nothing measurable
   controller:
     type: python
     class: controllers.nntsm:NestedTerminalSMC

@@ -344,3 +344,29 @@ def test_physical_preset_tip_reaches_the_set_point(tmp_path):
     assert m["tip"]["settling_time"] <= 5.0
     assert abs(m["tip"]["final_error"]) < 1e-3
     assert (out / "estimates.png").exists() and (out / "sliding.png").exists()
+
+
+def test_unrolled_surfaces_equal_the_generic_jet_arithmetic():
+    from controllers.jets import add, derivative, scale, smooth_power, truncate
+
+    def reference(e, g):
+        jet = (*e, 0.0)
+        out = [jet[0]]
+        for i in range(3):
+            x = truncate(jet, len(jet) - 2)
+            jet = add(
+                derivative(jet),
+                scale(g.alpha[i], x),
+                scale(g.kappa1[i], smooth_power(x, g.gamma1, g.eps)),
+                scale(g.kappa2[i], smooth_power(x, g.gamma2, g.eps)),
+            )
+            out.append(jet[0])
+        return out, jet[1]
+
+    rng = np.random.default_rng(5)
+    for _ in range(200):
+        e = tuple(rng.normal(scale=[0.5, 1.0, 3.0, 10.0]))
+        s, phi = surfaces(e, GAINS)
+        s_ref, phi_ref = reference(e, GAINS)
+        np.testing.assert_allclose(s, s_ref, rtol=1e-12, atol=1e-12)
+        assert phi == pytest.approx(phi_ref, rel=1e-11, abs=1e-11)

@@ -262,6 +262,8 @@ signals:
 connections:
   - torque -> plant.tau
   - plant.theta_t -> gain.u
+record:
+  signals: [gain.u, gain.y, plant.theta_t]
 """,
     )
     out = tmp_path / "out"

@@ -1,0 +1,51 @@
+"""The process that turns recorded rows into CSV text, off the simulation loop.
+
+Formatting doubles to the shortest exact text costs about 0.8 us per value, more than a whole
+co-simulation step of the paper's loop; on a second core it costs the loop nothing. The recorder
+writes raw little-endian float64 rows to this process's standard input; each chunk is formatted
+and appended to the CSV with one write of whole lines.
+
+It ignores SIGINT and SIGTERM (a Ctrl-C reaches the whole process group) and ends when its
+input closes, so whatever the simulation sent is on disk even if the simulation was killed.
+
+Usage: ``python -m orchestrator.csv_sink FILE COLUMNS`` (the header is already in FILE).
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import struct
+import sys
+
+
+def format_rows(data: bytes, columns: int) -> bytes:
+    """CSV lines for whole rows of little-endian float64 (``repr``: the shortest exact text)."""
+    fmt = ",".join(["%r"] * columns) + "\n"
+    return "".join([fmt % row for row in struct.iter_unpack(f"<{columns}d", data)]).encode()
+
+
+def main(argv: list[str]) -> int:
+    """Append rows read from standard input to the CSV file ``argv[0]`` with ``argv[1]`` columns."""
+    path, columns = argv[0], int(argv[1])
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, signal.SIG_IGN)
+    row_bytes = 8 * columns
+    fd = os.open(path, os.O_WRONLY | os.O_APPEND)
+    stdin = sys.stdin.buffer
+    pending = b""
+    while True:
+        data = stdin.read1(1 << 20)
+        if not data:
+            break
+        data = pending + data
+        whole = len(data) - len(data) % row_bytes
+        pending = data[whole:]
+        if whole:
+            os.write(fd, format_rows(data[:whole], columns))
+    os.close(fd)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
