@@ -104,6 +104,35 @@ def cmd_info(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def cmd_sweep(args: argparse.Namespace) -> int:
+    from orchestrator.sweep import SweepError, run_sweep
+
+    path = Path(args.scenario)
+    out = Path(args.out) if args.out else Path("runs") / f"{path.stem}-sweep"
+    if args.workers is not None and args.workers < 1:
+        print(f"slfm sweep: --workers must be >= 1, found {args.workers}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    try:
+        summary = run_sweep(
+            path,
+            out,
+            args.set or [],
+            args.workers,
+            args.scheduler,
+            args.dask_local,
+            progress=True,
+            plots=not args.no_plots,
+        )
+    except SweepError as exc:
+        print(f"slfm sweep: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    print(
+        f"sweep in {out}: {summary['runs']} runs, {summary['done_now']} run now, {summary['skipped']} already done, "
+        f"{summary['failed_now']} failed, {summary['wall_time_s']:.1f} s ({summary['runs_per_s']:.2f} runs/s)"
+    )
+    return EXIT_OK
+
+
 def cmd_build_fmu(args: argparse.Namespace) -> int:
     from fmus.build import main as build_main
 
@@ -155,6 +184,20 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--modes", type=int, default=2, help="number of flexible modes (default 2)")
     p.add_argument("--out", type=Path, help="output path (default fmus/SLFMPlant.fmu)")
     p.set_defaults(func=cmd_build_fmu)
+
+    p = sub.add_parser(
+        "sweep",
+        help="run a parameter sweep (sweep: section of a scenario)",
+        description="Run every sample of a scenario's sweep: section; resumes a partly done sweep in the same folder.",
+    )
+    p.add_argument("scenario", help="scenario YAML file with a sweep: section")
+    p.add_argument("--out", help="output folder (default runs/<scenario>-sweep)")
+    p.add_argument("--set", action="append", metavar="KEY=VALUE", help="override a value in every run (repeatable)")
+    p.add_argument("--workers", type=int, help="local worker processes (default: every core)")
+    p.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="run on this Dask scheduler")
+    p.add_argument("--dask-local", type=int, metavar="N", help="start a local Dask cluster of N workers")
+    p.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
+    p.set_defaults(func=cmd_sweep)
 
     from orchestrator.bench import register as register_bench
 

@@ -33,8 +33,9 @@ class Recorder:
 
     Parameters
     ----------
-    path : Path
-        The CSV file (created or truncated; the header is written at once).
+    path : Path or None
+        The CSV file (created or truncated; the header is written at once); None keeps the rows
+        in memory only (sweeps).
     names : sequence of str
         Column names (``slave.variable``), after ``time``.
     slots : sequence of int
@@ -51,7 +52,7 @@ class Recorder:
 
     def __init__(
         self,
-        path: Path,
+        path: Path | None,
         names: Sequence[str],
         slots: Sequence[int],
         n_steps: int,
@@ -59,7 +60,7 @@ class Recorder:
         flush_rows: int = 500,
         sink: bool = True,
     ) -> None:
-        self.path = Path(path)
+        self.path = Path(path) if path is not None else None
         self.names = list(names)
         self.decimation = int(decimation)
         self.flush_rows = int(flush_rows)
@@ -72,10 +73,13 @@ class Recorder:
             self._get = operator.itemgetter(*slots)
         else:
             self._get = (lambda v, i=slots[0]: (v[i],)) if slots else (lambda v: ())
-        with open(self.path, "w") as fh:
-            fh.write(",".join(["time", *self.names]) + "\n")
         self._proc: subprocess.Popen | None = None
         self._fd = -1
+        if self.path is None:
+            self.flush_rows = 1 << 62  # nothing to stream
+            return
+        with open(self.path, "w") as fh:
+            fh.write(",".join(["time", *self.names]) + "\n")
         if sink:
             try:
                 self._proc = subprocess.Popen(
@@ -103,7 +107,7 @@ class Recorder:
 
     def flush(self) -> None:
         """Send every row not yet on its way to the CSV."""
-        if self.rows == self.written:
+        if self.rows == self.written or self.path is None:
             return
         data = self._buf[self.written * self.width : self.rows * self.width].tobytes()
         self.written = self.rows

@@ -116,6 +116,40 @@ def compute_metrics(scn: Scenario, rec: Recorder) -> dict[str, Any]:
     return out
 
 
+def simulate(scn: Scenario, slaves: dict | None = None) -> dict[str, Any]:
+    """Run one variant in memory and return its metrics (sweeps): no files, no plots.
+
+    Parameters
+    ----------
+    scn : Scenario
+    slaves : dict, optional
+        Slave objects to reuse (an FMU slave is then reset instead of instantiated again).
+
+    Returns
+    -------
+    dict
+        The metrics groups as in metrics.json, with ``run.status`` ``completed`` or ``failed``.
+    """
+    master = build_master(scn, slaves)
+    rec = Recorder(None, scn.record, [master.index[n] for n in scn.record], scn.n_steps, scn.decimation)
+    master.after_tick.append(rec)
+    status, error = "completed", None
+    start = time.perf_counter()
+    try:
+        master.initialize(start_values(scn))
+        master.run(scn.n_steps)
+    except SimulationError as exc:
+        status, error = "failed", str(exc)
+    finally:
+        master.terminate()
+    metrics = compute_metrics(scn, rec)
+    for slave in master.slaves.values():
+        for group, values in slave.report().items():
+            metrics.setdefault(group, {}).update(values)
+    metrics["run"] = {"status": status, "error": error, "ticks": master.k, "wall_time_s": time.perf_counter() - start}
+    return metrics
+
+
 def run_variant(scn: Scenario, out_dir: Path, log: logging.Logger, progress: bool = True) -> RunResult:
     """Run one variant into ``out_dir``; never raises for a failing simulation."""
     out_dir.mkdir(parents=True, exist_ok=True)

@@ -198,6 +198,48 @@ SCHEMA = Obj(
         ),
         "variants": Field(MapOf(MapOf(Spec()), key_check=_name_problem), default={}),
         "output": Field(Str()),
+        "sweep": Field(
+            Obj(
+                {
+                    "mode": Field(Enum(("grid", "random")), default="grid"),
+                    "samples": Field(Num(integer=True, ge=1), default=100, doc="random mode: number of samples"),
+                    "seed": Field(Num(integer=True, ge=0), default=0),
+                    "variants": Field(ListOf(Str(), min_len=1)),
+                    "parameters": Field(
+                        MapOf(
+                            Obj(
+                                {
+                                    "values": Field(ListOf(Spec(), min_len=1)),
+                                    "logspace": Field(ListOf(Num(), min_len=3), doc="[start exponent, stop, count]"),
+                                    "linspace": Field(ListOf(Num(), min_len=3), doc="[start, stop, count]"),
+                                    "uniform": Field(ListOf(Num(), min_len=2), doc="[low, high]"),
+                                    "normal": Field(ListOf(Num(), min_len=2), doc="[mean, standard deviation]"),
+                                    "percent": Field(Num(ge=0.0), doc="+- percent of the nominal value"),
+                                    "also": Field(ListOf(Str()), default=[], doc="keys that get the same value"),
+                                }
+                            )
+                        ),
+                        required=True,
+                    ),
+                    "plots": Field(
+                        Obj(
+                            {
+                                "metrics": Field(ListOf(Str())),
+                                "fixed_time": Field(
+                                    Obj(
+                                        {
+                                            "x": Field(Str(), required=True, doc="the swept key on the x axis"),
+                                            "y": Field(Str(), default="tip.abs_band_time"),
+                                            "group": Field(ListOf(Str()), default=[]),
+                                        }
+                                    )
+                                ),
+                            }
+                        )
+                    ),
+                }
+            )
+        ),
     }
 )
 

@@ -1,0 +1,111 @@
+"""Plots and the fixed-time table of a sweep: histograms, scatter against each swept value, and the
+time to an absolute error band against the initial error on a log axis with the paper's bound."""
+
+from __future__ import annotations
+
+import csv
+import math
+import re
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+DEFAULT_METRICS = ("tip.settling_time", "tip.abs_band_time", "tip.overshoot_pct", "tip.ise", "control.peak_abs")
+
+
+def _num(text: str | None) -> float:
+    try:
+        return float(text) if text not in (None, "") else math.nan
+    except ValueError:
+        return math.nan
+
+
+def _safe(name: str) -> str:
+    return re.sub(r"[^A-Za-z0-9_.-]+", "_", name)
+
+
+def plot_sweep(out: Path, rows: Sequence[dict[str, str]], keys: Sequence[str], spec: dict[str, Any]) -> list[Path]:
+    """Write the sweep's PNGs (and fixed_time.csv) into ``out``; returns the files written."""
+    conf = spec.get("plots") or {}
+    metrics = conf.get("metrics") or DEFAULT_METRICS
+    variants = sorted({r["variant"] for r in rows})
+    written: list[Path] = []
+    for metric in metrics:
+        fig, ax = plt.subplots(figsize=(7, 4))
+        for v in variants:
+            data = [_num(r.get(metric)) for r in rows if r["variant"] == v]
+            data = [d for d in data if math.isfinite(d)]
+            if data:
+                ax.hist(data, bins=30, alpha=0.6, label=f"{v} ({len(data)} runs)")
+        ax.set_xlabel(metric)
+        ax.set_ylabel("runs")
+        ax.legend(fontsize=7)
+        ax.grid(True, alpha=0.3)
+        fig.tight_layout()
+        path = out / f"hist_{_safe(metric)}.png"
+        fig.savefig(path, dpi=100)
+        plt.close(fig)
+        written.append(path)
+
+        numeric_keys = [k for k in keys if any(math.isfinite(_num(r.get(k))) for r in rows)]
+        if numeric_keys:
+            fig, axes = plt.subplots(1, len(numeric_keys), figsize=(4 * len(numeric_keys), 3.5), squeeze=False)
+            for ax, key in zip(axes[0], numeric_keys):
+                for v in variants:
+                    sel = [r for r in rows if r["variant"] == v]
+                    ax.scatter([_num(r.get(key)) for r in sel], [_num(r.get(metric)) for r in sel], s=8, label=v)
+                ax.set_xlabel(key, fontsize=7)
+                ax.set_ylabel(metric, fontsize=7)
+                ax.grid(True, alpha=0.3)
+            axes[0, 0].legend(fontsize=7)
+            fig.tight_layout()
+            path = out / f"scatter_{_safe(metric)}.png"
+            fig.savefig(path, dpi=100)
+            plt.close(fig)
+            written.append(path)
+    if conf.get("fixed_time"):
+        written += fixed_time_figure(out, rows, conf["fixed_time"])
+    return written
+
+
+def fixed_time_figure(out: Path, rows: Sequence[dict[str, str]], conf: dict[str, Any]) -> list[Path]:
+    """Time to the absolute band against |x| (log axis) per variant and group, with T_ctrl + T_FTSMO."""
+    x_key, y_key = conf["x"], conf.get("y") or "tip.abs_band_time"
+    groups = conf.get("group") or []
+    series: dict[str, list[tuple[float, float]]] = {}
+    bounds = []
+    for r in rows:
+        label = r["variant"] + "".join(f", {g.split('.')[-1]} = {r.get(g)}" for g in groups)
+        series.setdefault(label, []).append((abs(_num(r.get(x_key))), _num(r.get(y_key))))
+        total = _num(r.get("bounds.T_ctrl")) + _num(r.get("bounds.T_ftsmo"))
+        if math.isfinite(total):
+            bounds.append(total)
+    fig, ax = plt.subplots(figsize=(7.5, 4.5))
+    table = []
+    for label, points in sorted(series.items()):
+        points.sort()
+        ax.plot([p[0] for p in points], [p[1] for p in points], "o-", label=label, markersize=4)
+        table += [(label, x, y) for x, y in points]
+    if bounds:
+        bound = max(bounds)
+        ax.axhline(bound, color="k", linestyle="--", linewidth=1, label=f"T_ctrl + T_FTSMO = {bound:.3g} s (paper)")
+    ax.set_xscale("log")
+    ax.set_xlabel(f"|{x_key}| (initial error)")
+    ax.set_ylabel(f"{y_key} (s); missing: never reached")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    png = out / "fixed_time.png"
+    fig.savefig(png, dpi=110)
+    plt.close(fig)
+    csv_path = out / "fixed_time.csv"
+    with open(csv_path, "w", newline="") as fh:
+        writer = csv.writer(fh)
+        writer.writerow(["series", x_key, y_key])
+        writer.writerows([(label, repr(x), "" if math.isnan(y) else repr(y)) for label, x, y in table])
+    return [png, csv_path]
