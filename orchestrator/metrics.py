@@ -84,9 +84,11 @@ def control_metrics(t: np.ndarray, u: np.ndarray, limit: float | None = None) ->
     """Peak, energy (integral of u^2), total variation (sum |u_k+1 - u_k|, the chattering measure)
     and the fraction of samples at the actuator limit."""
     saturated = float(np.mean(np.abs(u) >= limit * (1.0 - 1e-9))) if limit else 0.0
+    with np.errstate(over="ignore", invalid="ignore"):  # a diverged run gives inf, which is the answer
+        energy = _trapz(u**2, t)
     return {
         "peak_abs": float(np.max(np.abs(u))),
-        "energy": _trapz(u**2, t),
+        "energy": energy,
         "total_variation": float(np.sum(np.abs(np.diff(u)))),
         "saturated_fraction": saturated,
     }

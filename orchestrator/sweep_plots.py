@@ -44,7 +44,10 @@ def plot_sweep(out: Path, rows: Sequence[dict[str, str]], keys: Sequence[str], s
                 ax.hist(data, bins=30, alpha=0.6, label=f"{v} ({len(data)} runs)")
         ax.set_xlabel(metric)
         ax.set_ylabel("runs")
-        ax.legend(fontsize=7)
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=7)
+        else:
+            ax.set_title(f"no finite value of {metric} in any run", fontsize=8)
         ax.grid(True, alpha=0.3)
         fig.tight_layout()
         path = out / f"hist_{_safe(metric)}.png"

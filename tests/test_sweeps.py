@@ -1,0 +1,145 @@
+"""Sweeps: a 200-run sweep, the Dask executor, resumption after an interruption, the fixed-time study."""
+
+from __future__ import annotations
+
+import csv
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from orchestrator.cli import main
+from orchestrator.sweep import SweepError, read_table, run_sweep
+
+ROOT = Path(__file__).resolve().parents[1]
+MONTE_CARLO = ROOT / "scenarios" / "robustness_montecarlo.yaml"
+SHORT = ["time.stop=0.5"]  # the sweep machinery, not the physics, is under test here
+COMPARE = [c for c in ("tip.ise", "tip.iae", "tip.final_error", "control.peak_abs", "control.energy", "run.ticks")]
+
+
+def test_a_200_run_sweep_completes_with_one_row_per_run(tmp_path):
+    summary = run_sweep(MONTE_CARLO, tmp_path / "mc", SHORT, workers=2, progress=False, plots=True)
+    rows = read_table(tmp_path / "mc" / "sweep.csv")
+    assert summary["runs"] == 200 and len(rows) == 200
+    assert [int(r["run"]) for r in rows] == list(range(200))
+    assert {r["variant"] for r in rows} == {"proposed", "smc_canonical"}
+    assert all(r["status"] == "completed" for r in rows)
+    # the sampled values are in the table, within their ranges, and reproducible from the seed
+    j = [float(r["slaves.plant.parameters.J_t"]) for r in rows]
+    assert min(j) >= 0.168667 * 0.8 - 1e-9 and max(j) <= 0.168667 * 1.2 + 1e-9 and len(set(j)) == 100
+    zeta = [float(r["slaves.plant.parameters.zeta1"]) for r in rows]
+    assert min(zeta) >= 0.005 and max(zeta) <= 0.05
+    assert all(float(r["run.ticks"]) == 500 for r in rows)
+    assert (tmp_path / "mc" / "hist_tip.ise.png").exists() and (tmp_path / "mc" / "scatter_tip.ise.png").exists()
+
+
+def test_dask_local_cluster_gives_the_same_table_as_local_processes(tmp_path):
+    sets = [*SHORT, "sweep.samples=6"]
+    run_sweep(MONTE_CARLO, tmp_path / "local", sets, workers=2, progress=False, plots=False)
+    run_sweep(MONTE_CARLO, tmp_path / "dask", sets, dask_local=2, progress=False, plots=False)
+    local = read_table(tmp_path / "local" / "sweep.csv")
+    dask = read_table(tmp_path / "dask" / "sweep.csv")
+    assert len(local) == len(dask) == 12
+    for a, b in zip(local, dask):
+        assert {k: v for k, v in a.items() if k != "run.wall_time_s"} == {
+            k: v for k, v in b.items() if k != "run.wall_time_s"
+        }
+    assert local[0]["tip.ise"] != ""  # the compared cells are real numbers, written with repr
+
+
+def test_an_interrupted_sweep_resumes_with_only_the_missing_runs(tmp_path):
+    out = tmp_path / "mc"
+    args = [
+        sys.executable,
+        "-m",
+        "orchestrator",
+        "sweep",
+        str(MONTE_CARLO),
+        "--out",
+        str(out),
+        "--workers",
+        "1",
+        "--no-plots",
+        "--set",
+        "time.stop=1.0",
+        "--set",
+        "sweep.samples=30",
+    ]
+    proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 120
+    while len(read_table(out / "sweep.csv")) < 5:
+        assert proc.poll() is None and time.monotonic() < deadline, proc.communicate()
+        time.sleep(0.1)
+    proc.send_signal(signal.SIGINT)
+    proc.communicate(timeout=60)
+    assert proc.returncode == 130
+    before = read_table(out / "sweep.csv")
+    assert 5 <= len(before) < 60
+    resumed = subprocess.run(args, capture_output=True, text=True)
+    assert resumed.returncode == 0, resumed.stderr
+    assert f"60 runs, {60 - len(before)} run now, {len(before)} already done" in resumed.stdout
+    after = read_table(out / "sweep.csv")
+    assert [int(r["run"]) for r in after] == list(range(60))
+    # the rows kept from before the interruption are untouched
+    kept = {r["run"]: r for r in before}
+    assert all(kept[r["run"]] == r for r in after if r["run"] in kept)
+
+
+def test_a_different_sweep_into_the_same_folder_is_refused(tmp_path):
+    run_sweep(MONTE_CARLO, tmp_path / "s", [*SHORT, "sweep.samples=2"], workers=1, progress=False, plots=False)
+    with pytest.raises(SweepError, match=r"holds a different sweep"):
+        run_sweep(MONTE_CARLO, tmp_path / "s", [*SHORT, "sweep.samples=3"], workers=1, progress=False, plots=False)
+
+
+def test_failed_and_invalid_runs_are_rows_with_their_error(tmp_path):
+    # omega1 swept through 0 and negative values: the FMU refuses them at initialization
+    sets = [*SHORT, "sweep.samples=4", 'sweep.parameters={"slaves.plant.parameters.omega1": {"values": [20.0, -1.0]}}']
+    run_sweep(MONTE_CARLO, tmp_path / "f", sets, workers=1, progress=False, plots=False)
+    rows = read_table(tmp_path / "f" / "sweep.csv")
+    bad = [r for r in rows if r["slaves.plant.parameters.omega1"] == "-1.0"]
+    assert bad and all(r["status"] == "failed" for r in bad)
+    assert all("parameter omega1 = -1 is invalid" in r["error"] for r in bad)
+    assert all(r["status"] == "completed" for r in rows if r not in bad)
+
+
+def test_the_fixed_time_study(tmp_path):
+    out = tmp_path / "ft"
+    code = main(
+        [
+            "sweep",
+            str(ROOT / "scenarios" / "fixed_time_sweep.yaml"),
+            "--out",
+            str(out),
+            "--workers",
+            "2",
+            "--set",
+            "time.stop=8.0",
+            "--set",
+            "sweep.variants=[proposed, smc_canonical]",
+        ]
+    )
+    assert code == 0
+    assert (out / "fixed_time.png").stat().st_size > 10_000
+    with open(out / "fixed_time.csv") as fh:
+        table = list(csv.DictReader(fh))
+    series = {}
+    for r in table:
+        series.setdefault(r["series"], []).append((float(r["signals.theta_d.value"]), r["tip.abs_band_time"]))
+    assert set(series) == {f"{v}, tau_max = {t}" for v in ("proposed", "smc_canonical") for t in ("0.0", "0.5")}
+    unlimited = [float(y) for _, y in sorted(series["proposed, tau_max = 0.0"])]
+    assert len(unlimited) == 9  # four decades of initial error
+    # measured: the band time grows with the initial error (not uniform), faster for the linear SMC
+    assert unlimited[0] < unlimited[-1]
+    canonical = [y for _, y in sorted(series["smc_canonical, tau_max = 0.0"])]
+    assert all(p < float(c) for p, c in zip(unlimited, canonical) if c)
+    # under the torque limit the largest errors are not reached within the run
+    limited = dict(sorted(series["proposed, tau_max = 0.5"]))
+    assert limited[100.0] == ""
+
+
+def test_sweep_without_a_sweep_section(tmp_path, capsys):
+    assert main(["sweep", str(ROOT / "scenarios" / "paper_regulation.yaml"), "--out", str(tmp_path / "x")]) == 2
+    assert "this scenario has no sweep section" in capsys.readouterr().err
