@@ -15,46 +15,11 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from controllers.bounds import controller_bound
-from controllers.design_model import design_model
+from controllers.common import STATE_INPUTS, canonical_error, limit, prepare_model, shared_parameters
 from controllers.surfaces import HIGH_POWER, SurfaceGains, surfaces
-from controllers.switching import SWITCHING, signed_pow, switch
-from orchestrator.python_slave import REQUIRED, Param, PythonSlave
+from controllers.switching import signed_pow, switch
+from orchestrator.python_slave import Param, PythonSlave
 from orchestrator.slave import Variable
-
-STATE_INPUTS = (
-    Variable("theta", "input", unit="rad", description="rigid-body angle (estimate)"),
-    Variable("dtheta", "input", unit="rad/s", description="rigid-body rate (estimate)"),
-    Variable("p1", "input", description="first modal coordinate (estimate)"),
-    Variable("dp1", "input", description="first modal rate (estimate)"),
-    Variable("theta_d", "input", unit="rad", description="tip set-point"),
-)
-
-
-def canonical_error(ctrl: PythonSlave, u: Sequence[float]) -> tuple[float, float, float, float]:
-    """e = zbar - zbar_d (rad, rad/s, rad/s^2, rad/s^3) from the state inputs of a controller."""
-    rows, col0 = ctrl._T_rows, ctrl._zd_col
-    psi = u[0], u[1], u[2], u[3]
-    theta_d = u[4]
-    return tuple(  # type: ignore[return-value]
-        r[0] * psi[0] + r[1] * psi[1] + r[2] * psi[2] + r[3] * psi[3] - c * theta_d for r, c in zip(rows, col0)
-    )
-
-
-def prepare_model(ctrl: PythonSlave, params: Mapping[str, Any]) -> None:
-    """Cache the design model's scaled transformation on a controller (shared by NNTSM and SMC)."""
-    dm = design_model(params["model"])
-    ctrl.dm = dm
-    ctrl._T_rows = [tuple(map(float, row)) for row in dm.T_bar]
-    ctrl._zd_col = tuple(map(float, dm.T_bar[:, 0]))
-    ctrl._f = tuple(map(float, dm.f))
-    ctrl._scale = dm.scale
-
-
-def limit(tau: float, tau_max: float) -> float:
-    """Actuator limit; 0 means none."""
-    if tau_max > 0.0:
-        return max(-tau_max, min(tau_max, tau))
-    return tau
 
 
 class NestedTerminalSMC(PythonSlave):
@@ -70,7 +35,7 @@ class NestedTerminalSMC(PythonSlave):
         Variable("Phi", "output", feedthrough=True, description="ds3/dt without e'''' (scaled units)"),
     )
     PARAMETERS = {
-        "model": Param(REQUIRED, "plant parameters of the design model (from the scenario's model section)", "any"),
+        **shared_parameters("sat"),
         "alpha": Param([1.0, 1.0, 1.0], "linear gains alpha_0..2 (1/s)", "floats", gt=0.0),
         "kappa1": Param([1.0, 1.0, 1.0], "sub-linear gains kappa_01..21", "floats", gt=0.0),
         "kappa2": Param([0.5, 0.5, 0.5], "super-linear gains kappa_02..22", "floats", gt=0.0),
@@ -84,10 +49,6 @@ class NestedTerminalSMC(PythonSlave):
         "q": Param(1.5, "reaching exponent, q > 1"),
         "eta": Param(0.05, "switching gain (scaled units rad/s^4), eta > disturbance_bound", gt=0.0),
         "disturbance_bound": Param(0.0, "bound d of the matched disturbance in scaled units", ge=0.0),
-        "switching": Param("sat", "replacement of sgn(s3)", "str", choices=SWITCHING),
-        "width": Param(0.05, "boundary layer of sat and tanh (units of s3)", gt=0.0),
-        "sample_time": Param(1e-3, "sampling period used by implicit switching before the first step (s)", gt=0.0),
-        "tau_max": Param(0.0, "torque limit (N m); 0: none", ge=0.0),
     }
 
     @classmethod

@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from controllers.nntsm import limit
+from controllers.common import limit
 from orchestrator.python_slave import Param, PythonSlave
 from orchestrator.slave import Variable
 

@@ -24,10 +24,10 @@ from typing import Any
 
 import numpy as np
 
+from controllers.common import STATE_INPUTS, canonical_error, limit, prepare_model, shared_parameters
 from controllers.design_model import design_model, one_mode_matrices
-from controllers.nntsm import STATE_INPUTS, canonical_error, limit, prepare_model
-from controllers.switching import SWITCHING, switch
-from orchestrator.python_slave import REQUIRED, Param, PythonSlave
+from controllers.switching import switch
+from orchestrator.python_slave import Param, PythonSlave
 from orchestrator.slave import Variable
 
 SURFACES = ("joint", "tip", "canonical", "custom")
@@ -59,17 +59,13 @@ class LinearSMC(PythonSlave):
         Variable("s0", "output", feedthrough=True, description="flat-output error zbar1 - zbar1_d (rad)"),
     )
     PARAMETERS = {
-        "model": Param(REQUIRED, "plant parameters of the design model (from the scenario's model section)", "any"),
+        **shared_parameters("sign"),
         "surface": Param("joint", "joint, tip, canonical or custom", "str", choices=SURFACES),
         "lam_s": Param(2.0, "joint/tip: surface slope (1/s)", gt=0.0),
         "poles": Param([-2.0, -2.5, -3.0], "canonical: roots of the surface polynomial (1/s)", "floats", lt=0.0),
         "coefficients": Param([1.0, 1.0, 0.0, 0.0], "custom: c on [theta, theta', p1, p1']", "floats"),
         "k": Param(0.5, "switching gain (units of s per second)", gt=0.0),
         "lam": Param(5.0, "linear reaching gain (1/s)", ge=0.0),
-        "switching": Param("sign", "replacement of sgn(s)", "str", choices=SWITCHING),
-        "width": Param(0.05, "boundary layer of sat and tanh (units of s)", gt=0.0),
-        "sample_time": Param(1e-3, "sampling period used by implicit switching before the first step (s)", gt=0.0),
-        "tau_max": Param(0.0, "torque limit (N m); 0: none", ge=0.0),
     }
 
     @classmethod
