@@ -12,6 +12,10 @@ def make_slave(cfg: SlaveConfig) -> Slave:
     """The slave object for one configuration (not yet set up)."""
     if cfg.type == "fmu":
         return FMUSlave(cfg.name, cfg.fmu, logging=cfg.logging)
+    if cfg.type == "hil":
+        from orchestrator.hil.bridge import HILSlave
+
+        return HILSlave(cfg.name, cfg.variables, cfg.hil or {})
     assert cfg.cls is not None  # the validator guarantees a class for python slaves and signals
     return cfg.cls(cfg.name)
 

@@ -167,6 +167,14 @@ class Master:
         self._pre_read = [st for st in self._sequence if st.pre_read]
         self._decimated = any(st.multiple != 1 for st in self._sequence)
 
+    def reports(self) -> dict[str, dict[str, float]]:
+        """Every set-up slave's report, merged by group (a slave that failed to set up has none)."""
+        out: dict[str, dict[str, float]] = {}
+        for name in getattr(self, "set_up", []):
+            for group, values in self.slaves[name].report().items():
+                out.setdefault(group, {}).update(values)
+        return out
+
     def describe(self) -> dict[str, object]:
         """The derived exchange plan: what is read first, the evaluation order, multiples, delays."""
         gauss_seidel = self.algorithm == "gauss-seidel"
@@ -191,8 +199,10 @@ class Master:
         """Set up every slave with its parameter and start values and run FMI initialization."""
         self.k = 0
         self.delayed_values = [c.initial for c in self.delayed]
+        self.set_up: list[str] = []
         for n, s in self.slaves.items():
             s.setup(self.t0, values.get(n, {}))
+            self.set_up.append(n)
         for s in self.slaves.values():
             s.enter_initialization()
         for s in self.slaves.values():

@@ -84,3 +84,21 @@ def plot_runs(
         plt.close(fig)
         written.append(path)
     return written
+
+
+def plot_lateness(out_dir: Path, lateness_s: np.ndarray, h: float) -> Path:
+    """Histogram of the real-time lateness of every tick (log count axis), with the period marked."""
+    out_dir.mkdir(parents=True, exist_ok=True)
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    us = np.asarray(lateness_s) * 1e6
+    ax.hist(us, bins=100, log=bool(len(us)))
+    ax.axvline(h * 1e6, color="r", linestyle="--", linewidth=1, label=f"period {h * 1e6:g} us")
+    ax.set_xlabel("lateness of the tick (us)")
+    ax.set_ylabel("ticks")
+    ax.legend(fontsize=7)
+    ax.grid(True, alpha=0.3)
+    fig.tight_layout()
+    path = out_dir / "lateness.png"
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path

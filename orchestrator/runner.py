@@ -29,7 +29,8 @@ from orchestrator.assemble import build_master, start_values
 from orchestrator.errors import SimulationError
 from orchestrator.events import EventSchedule
 from orchestrator.metrics import control_metrics, observer_metrics, step_metrics
-from orchestrator.plots import default_plots, plot_runs
+from orchestrator.pacing import RealTimePacer
+from orchestrator.plots import default_plots, plot_lateness, plot_runs
 from orchestrator.progress import ProgressBar
 from orchestrator.recorder import Recorder
 from orchestrator.scenario import Scenario
@@ -143,9 +144,8 @@ def simulate(scn: Scenario, slaves: dict | None = None) -> dict[str, Any]:
     finally:
         master.terminate()
     metrics = compute_metrics(scn, rec)
-    for slave in master.slaves.values():
-        for group, values in slave.report().items():
-            metrics.setdefault(group, {}).update(values)
+    for group, values in master.reports().items():
+        metrics.setdefault(group, {}).update(values)
     metrics["run"] = {"status": status, "error": error, "ticks": master.k, "wall_time_s": time.perf_counter() - start}
     return metrics
 
@@ -173,10 +173,26 @@ def run_variant(scn: Scenario, out_dir: Path, log: logging.Logger, progress: boo
     status, error = "completed", None
     stop = StopRequest()
     master.before_tick.append(stop)
+    pacer = None
+    if scn.realtime is not None:
+        rt = scn.realtime
+        pacer = RealTimePacer(
+            scn.h,
+            scn.n_steps,
+            rt.get("speed", 1.0),
+            rt.get("busy_wait_us", 200.0),
+            rt.get("overrun", "skip"),
+            rt.get("max_overruns", 10),
+            rt.get("fifo", True),
+            rt.get("cpu"),
+        )
+        master.before_tick.append(pacer)  # last: evaluation starts right at the deadline
     start = time.perf_counter()
     try:
         with stop:
             master.initialize(start_values(scn))
+            if pacer:
+                pacer.start()
             master.run(scn.n_steps)
     except SimulationError as exc:
         status, error = "failed", str(exc)
@@ -185,6 +201,8 @@ def run_variant(scn: Scenario, out_dir: Path, log: logging.Logger, progress: boo
         status, error = "interrupted", f"interrupted ({why}) at t = {master.time(master.k):.6g} s"
     finally:
         wall = time.perf_counter() - start
+        if pacer:
+            pacer.stop()
         master.terminate()
         rec.close()
         if bar:
@@ -194,9 +212,12 @@ def run_variant(scn: Scenario, out_dir: Path, log: logging.Logger, progress: boo
         log.error("[%s] %d recorded rows kept in %s", scn.variant, rec.rows, rec.path)
     rec.write_mat(out_dir / "results.mat")
     metrics = compute_metrics(scn, rec)
-    for slave in master.slaves.values():
-        for group, values in slave.report().items():
-            metrics.setdefault(group, {}).update(values)
+    for group, values in master.reports().items():
+        metrics.setdefault(group, {}).update(values)
+    if pacer:
+        metrics["realtime"] = pacer.report()
+        log.info("[%s] real time: %s", scn.variant, json.dumps(metrics["realtime"]))
+        plot_lateness(out_dir, pacer.lateness[: pacer.ticks], scn.h)
     sim_time = master.time(master.k) - scn.t0
     metrics["run"] = {
         "status": status,

@@ -77,6 +77,19 @@ SCHEMA = Obj(
             required=True,
         ),
         "algorithm": Field(Enum(("gauss-seidel", "jacobi")), default="gauss-seidel"),
+        "realtime": Field(
+            Obj(
+                {
+                    "enabled": Field(Bool(), doc="pace to the wall clock (default: on when a slave is hil)"),
+                    "speed": Field(Num(gt=0.0), default=1.0),
+                    "busy_wait_us": Field(Num(ge=0.0), default=200.0),
+                    "overrun": Field(Enum(("skip", "strict")), default="skip"),
+                    "max_overruns": Field(Num(integer=True, ge=0), default=10),
+                    "fifo": Field(Bool(), default=True),
+                    "cpu": Field(Num(integer=True, ge=0)),
+                }
+            )
+        ),
         "model": Field(
             Obj(
                 {
@@ -91,13 +104,31 @@ SCHEMA = Obj(
             MapOf(
                 Obj(
                     {
-                        "type": Field(Enum(("fmu", "python")), required=True),
+                        "type": Field(Enum(("fmu", "python", "hil")), required=True),
                         "fmu": Field(Str()),
                         "class": Field(Str()),
                         "parameters": Field(MapOf(Spec()), default={}),
                         "initial": Field(MapOf(Num()), default={}),
                         "step_multiple": Field(Num(integer=True, ge=1), default=1),
                         "logging": Field(Bool(), default=False),
+                        "hil": Field(
+                            Obj(
+                                {
+                                    "address": Field(Str(), doc="HOST:PORT of the rig"),
+                                    "bind": Field(Str(), default="127.0.0.1:0"),
+                                    "configure_timeout": Field(Num(gt=0.0), default=2.0),
+                                    "watchdog": Field(
+                                        Obj(
+                                            {
+                                                "misses": Field(Num(integer=True, ge=1), default=20),
+                                                "timeout": Field(Num(gt=0.0), default=0.1),
+                                            }
+                                        )
+                                    ),
+                                    "emulator": Field(MapOf(Spec()), doc="options of slfm hil-emulator"),
+                                }
+                            )
+                        ),
                     }
                 ),
                 key_check=_name_problem,
@@ -256,6 +287,7 @@ class SlaveConfig:
     fmu: Path | None = None
     cls: type[PythonSlave] | None = None
     logging: bool = False
+    hil: dict[str, Any] | None = None
 
 
 @dataclass
@@ -282,6 +314,7 @@ class Scenario:
     plots: list[dict[str, Any]]
     output: str | None
     tree: dict[str, Any]
+    realtime: dict[str, Any] | None = None
 
     def time(self, k: int) -> float:
         """t_k = t0 + k h."""
@@ -422,7 +455,17 @@ class _Validator:
             plots=plots,
             output=data.get("output"),
             tree=plain(self.tree),
+            realtime=self._realtime(data.get("realtime"), slaves),
         )
+
+    @staticmethod
+    def _realtime(spec: dict[str, Any] | None, slaves: dict[str, SlaveConfig]) -> dict[str, Any] | None:
+        """The pacing settings, or None; a hil slave switches pacing on unless it is turned off."""
+        spec = dict(spec or {})
+        enabled = spec.get("enabled")
+        if enabled is None:
+            enabled = any(cfg.type == "hil" for cfg in slaves.values())
+        return spec if enabled else None
 
     def _salvage(self) -> dict[str, Any]:
         """Per-section values after a schema failure, so the semantic checks still report what they can."""
@@ -470,10 +513,12 @@ class _Validator:
                 continue
             kind = spec["type"]
             path = ("slaves", name)
-            if kind == "fmu":
-                fmu_ref = spec.get("fmu")
+            if kind in ("fmu", "hil"):
+                fmu_ref = spec.get("fmu") or (BUILTIN_PLANT if kind == "hil" else None)
                 if not fmu_ref:
                     self.add((*path, "type"), "a slave of type fmu needs a key 'fmu' (a file or builtin:SLFMPlant)")
+                    continue
+                if kind == "hil" and not self._hil(path, spec.get("hil")):
                     continue
                 if fmu_ref == BUILTIN_PLANT:
                     modes = plant.n_modes if plant else 2
@@ -500,6 +545,7 @@ class _Validator:
                     step_multiple=spec["step_multiple"],
                     fmu=fmu_path,
                     logging=spec["logging"],
+                    hil=spec.get("hil") if kind == "hil" else None,
                 )
             else:
                 if not spec.get("class"):
@@ -528,6 +574,33 @@ class _Validator:
                     cls=cls,
                 )
         return out
+
+    def _hil(self, path: tuple, hil: dict[str, Any] | None) -> bool:
+        """Check a hil section: an address or an emulator, addresses and emulator options that exist."""
+        from orchestrator.hil.bridge import parse_address
+        from orchestrator.hil.emulator import build_parser
+
+        if not hil or (not hil.get("address") and hil.get("emulator") is None):
+            self.add((*path, "hil"), "a slave of type hil needs hil.address (HOST:PORT of the rig) or hil.emulator")
+            return False
+        ok = True
+        for key in ("address", "bind"):
+            if hil.get(key):
+                try:
+                    parse_address(hil[key])
+                except ValueError as exc:
+                    self.add((*path, "hil", key), str(exc))
+                    ok = False
+        options = {a.dest for a in build_parser()._actions} - {"help", "listen"}
+        for key in hil.get("emulator") or {}:
+            if key not in options:
+                self.add(
+                    (*path, "hil", "emulator", key),
+                    f"unknown emulator option {key!r}{did_you_mean(key, sorted(options))} "
+                    f"(expected one of: {', '.join(sorted(options))})",
+                )
+                ok = False
+        return ok
 
     def _fmu_values(self, path: tuple, variables: dict[str, Variable], spec: dict[str, Any]) -> dict[str, Any]:
         values: dict[str, Any] = {}

@@ -229,6 +229,9 @@ class Obj(Spec):
                     bad = True
                 out[name] = f.default
                 continue
+            if value[name] is None and f.default is None and not f.required:
+                out[name] = None  # an explicit null means "not given" (it can remove what a base file set)
+                continue
             out[name] = f.spec.check(value[name], sub, where(name), ctx)
             bad = bad or out[name] is INVALID
         return INVALID if bad else out

@@ -1,0 +1,129 @@
+"""Real-time pacing: a ``before_tick`` hook that holds tick k until its wall-clock deadline.
+
+Deadlines are absolute (start + k h / speed), so lateness never accumulates; the hook sleeps to a
+short margin before the deadline and busy-waits the rest, which holds 1 ms periods to a few
+microseconds on a stock kernel. During the loop the garbage collector is frozen (it can pause for
+milliseconds); SCHED_FIFO and CPU pinning are requested and the outcome is reported, not assumed.
+Every tick's lateness is kept in a preallocated array.
+"""
+
+from __future__ import annotations
+
+import gc
+import os
+import time
+
+import numpy as np
+
+from orchestrator.errors import SimulationError
+
+OVERRUN_POLICIES = ("skip", "strict")
+
+
+class RealTimePacer:
+    """Paces a master to the wall clock.
+
+    Parameters
+    ----------
+    h : float
+        Communication step (s).
+    n_steps : int
+        Ticks of the run (for the lateness buffer).
+    speed : float
+        Real-time factor wanted (1: real time, 2: twice as fast).
+    busy_wait_us : float
+        Busy-wait this long before each deadline instead of sleeping.
+    overrun : {"skip", "strict"}
+        ``skip``: count late ticks and go on; ``strict``: stop after ``max_overruns`` of them.
+    max_overruns : int
+    fifo : bool
+        Ask for SCHED_FIFO (needs privileges; the report says whether it was granted).
+    cpu : int, optional
+        Pin the process to this CPU.
+    """
+
+    def __init__(
+        self,
+        h: float,
+        n_steps: int,
+        speed: float = 1.0,
+        busy_wait_us: float = 200.0,
+        overrun: str = "skip",
+        max_overruns: int = 10,
+        fifo: bool = True,
+        cpu: int | None = None,
+    ) -> None:
+        self.h = h
+        self.period = h / speed
+        self.busy = busy_wait_us * 1e-6
+        self.overrun = overrun
+        self.max_overruns = max_overruns
+        self.lateness = np.zeros(n_steps + 1)
+        self.overruns = 0
+        self.ticks = 0
+        self.notes: list[str] = []
+        self._fifo, self._cpu = fifo, cpu
+        self._start = self._last = 0.0
+
+    def start(self) -> None:
+        """Prepare the process: GC frozen, scheduling and pinning requested."""
+        gc.collect()
+        gc.freeze()
+        gc.disable()
+        if self._cpu is not None:
+            try:
+                os.sched_setaffinity(0, {self._cpu})
+                self.notes.append(f"pinned to CPU {self._cpu}")
+            except (OSError, AttributeError) as exc:
+                self.notes.append(f"CPU pinning refused: {exc}")
+        if self._fifo:
+            try:
+                os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(10))
+                self.notes.append("SCHED_FIFO priority 10")
+            except (OSError, AttributeError) as exc:
+                self.notes.append(f"SCHED_FIFO not permitted ({exc}); running with the default scheduler")
+
+    def stop(self) -> None:
+        """Undo :meth:`start` (the scheduler is put back to SCHED_OTHER)."""
+        gc.enable()
+        gc.unfreeze()
+        if self._fifo:
+            try:
+                os.sched_setscheduler(0, os.SCHED_OTHER, os.sched_param(0))
+            except (OSError, AttributeError):
+                pass
+
+    def __call__(self, k: int, t: float) -> None:
+        if k == 0:
+            self._start = time.perf_counter()
+        deadline = self._start + k * self.period
+        now = time.perf_counter()
+        if deadline - now > self.busy:
+            time.sleep(deadline - now - self.busy)
+        while time.perf_counter() < deadline:
+            pass
+        self._last = time.perf_counter()
+        late = self._last - deadline
+        if k < len(self.lateness):
+            self.lateness[k] = late
+        self.ticks = k + 1
+        if late > self.period:
+            self.overruns += 1
+            if self.overrun == "strict" and self.overruns > self.max_overruns:
+                raise SimulationError(
+                    "realtime", t, f"{self.overruns} deadlines missed by more than a period (limit {self.max_overruns})"
+                )
+
+    def report(self) -> dict[str, float | str]:
+        """Lateness p50/p99/max (us), overruns and the achieved real-time factor."""
+        late = self.lateness[: self.ticks] * 1e6
+        wall = self._last - self._start if self.ticks > 1 else 0.0
+        out: dict[str, float | str] = {
+            "lateness_us_p50": float(np.median(late)) if len(late) else 0.0,
+            "lateness_us_p99": float(np.percentile(late, 99)) if len(late) else 0.0,
+            "lateness_us_max": float(late.max()) if len(late) else 0.0,
+            "overruns": float(self.overruns),
+            "realtime_factor": (self.ticks - 1) * self.h / wall if wall > 0 else 0.0,
+            "notes": "; ".join(self.notes),
+        }
+        return out

@@ -1,0 +1,9 @@
+# broken on purpose: tests/test_broken_scenarios.py
+# key: slaves.plant.hil.address
+# expect: expected HOST:PORT, found 'localhost'
+time: {start: 0.0, stop: 1.0, step: 0.001}
+slaves:
+  plant:
+    type: hil
+    hil:
+      address: localhost   # <- error

@@ -1,0 +1,328 @@
+"""Hardware-in-the-loop: protocol, bridge, watchdog, emulator faults, real-time pacing."""
+
+from __future__ import annotations
+
+import json
+import signal
+import socket
+import struct
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from orchestrator.cli import main
+from orchestrator.errors import SimulationError
+from orchestrator.hil import protocol as pr
+from orchestrator.hil.bridge import HILSlave
+from orchestrator.recorder import read_csv
+from orchestrator.slave import Variable
+
+ROOT = Path(__file__).resolve().parents[1]
+HIL = ROOT / "scenarios" / "hil_loopback.yaml"
+
+
+# ---------------------------------------------------------------- protocol
+def test_round_trip_and_layout():
+    p = pr.Packet(pr.MEASUREMENT, 7, 1.5, 3, 1.25, 0.002, (0.1, -2.0, 3e-9))
+    data = pr.encode(p)
+    assert len(data) == pr.HEADER_SIZE + 3 * 8 + 4 == 72
+    assert data[:4] == b"SLFM" and data[4] == 1 and data[5] == pr.MEASUREMENT
+    assert struct.unpack_from("<I", data, 8)[0] == 7
+    assert pr.decode(data) == p
+    hello = pr.Packet(pr.HELLO, 0, 0.0, text=pr.signals_text(["tau"], ["theta_t", "theta_c"]))
+    assert pr.parse_signals(pr.decode(pr.encode(hello)).text) == (["tau"], ["theta_t", "theta_c"])
+
+
+@pytest.mark.parametrize(
+    ("mutate", "message"),
+    [
+        (lambda d: d[:10], r"shorter than a header"),
+        (lambda d: b"XXXX" + d[4:], r"bad magic"),
+        (lambda d: d[:4] + b"\x02" + d[5:], r"protocol version 2"),
+        (lambda d: d[:5] + b"\x09" + d[6:], r"unknown packet kind 9"),
+        (lambda d: d[:-12] + d[-4:], r"declares 3 items but the datagram has"),
+        (lambda d: d[:50] + bytes([d[50] ^ 1]) + d[51:], r"CRC mismatch"),
+    ],
+)
+def test_invalid_datagrams_are_refused_with_a_reason(mutate, message):
+    data = pr.encode(pr.Packet(pr.MEASUREMENT, 1, 0.0, values=(1.0, 2.0, 3.0)))
+    with pytest.raises(pr.ProtocolError, match=message):
+        pr.decode(mutate(data))
+
+
+def test_sequence_comparison_wraps_around():
+    assert pr.newer(5, 4) and not pr.newer(4, 5) and not pr.newer(4, 4)
+    assert pr.newer(2, 0xFFFFFFFE)  # after wrap-around
+    assert not pr.newer(0xFFFFFFFE, 2)
+
+
+@settings(max_examples=3000, deadline=None)
+@given(st.binary(max_size=200))
+def test_random_bytes_never_escape_as_anything_but_protocol_error(data):
+    try:
+        pr.decode(data)
+    except pr.ProtocolError:
+        pass
+
+
+@settings(max_examples=500, deadline=None)
+@given(st.lists(st.floats(allow_nan=False), max_size=20), st.integers(0, 2**32 - 1), st.integers(0, 1))
+def test_mutated_packets_decode_exactly_or_are_refused(values, seq, flip):
+    data = bytearray(pr.encode(pr.Packet(pr.MEASUREMENT, seq, 1.0, values=tuple(values))))
+    if flip:
+        data[len(data) // 2] ^= 0x40
+    try:
+        packet = pr.decode(bytes(data))
+    except pr.ProtocolError:
+        assert flip
+        return
+    assert not flip and packet.values == tuple(values) and packet.seq == seq
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.binary(min_size=0, max_size=120), min_size=1, max_size=30))
+def test_the_bridge_receive_path_survives_random_datagrams(datagrams):
+    """Random bytes sent to a configured bridge: counted as invalid, no exception, values held."""
+    rig = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    rig.bind(("127.0.0.1", 0))
+    bridge = HILSlave(
+        "plant",
+        {"tau": Variable("tau", "input"), "y": Variable("y", "output", start=0.5)},
+        {"address": f"127.0.0.1:{rig.getsockname()[1]}"},
+    )
+    bridge.bind(["tau"], ["y"])
+    # a minimal rig: answer the HELLO, then send garbage
+    import threading
+
+    def serve():
+        _data, addr = rig.recvfrom(4096)
+        rig.sendto(pr.encode(pr.Packet(pr.WELCOME, 0, 0.0, text="in=tau;out=y")), addr)
+        for d in datagrams:
+            rig.sendto(d, addr)
+
+    thread = threading.Thread(target=serve)
+    thread.start()
+    bridge.setup(0.0, {})
+    thread.join()
+    time.sleep(0.01)
+    assert bridge.get_outputs() == [0.5]  # nothing valid arrived: the start value is held
+    assert bridge.stats["received"] == 0
+    bridge.terminate()
+    rig.close()
+
+
+# ---------------------------------------------------------------- configure
+def test_a_rig_that_does_not_answer_the_handshake_is_a_clear_error():
+    silent = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    silent.bind(("127.0.0.1", 0))  # listens, never answers
+    bridge = HILSlave(
+        "plant",
+        {"tau": Variable("tau", "input")},
+        {"address": f"127.0.0.1:{silent.getsockname()[1]}", "configure_timeout": 0.5},
+    )
+    bridge.bind(["tau"], [])
+    start = time.perf_counter()
+    with pytest.raises(SimulationError, match=r"did not answer the handshake within 0.5 s"):
+        bridge.setup(0.0, {})
+    assert time.perf_counter() - start < 1.5
+    silent.close()
+
+
+def test_a_rig_with_other_signals_is_refused_with_both_lists(tmp_path, capsys):
+    out = tmp_path / "o"
+    code = main(
+        [
+            "run",
+            str(HIL),
+            "--out",
+            str(out),
+            "--no-plots",
+            "--quiet",
+            "--set",
+            "time.stop=0.2",
+            "--set",
+            "record.signals=[plant.theta_t, plant.encoder]",
+            "--set",
+            "slaves.plant.fmu=" + str(_fmu_with_extra_output(tmp_path)),
+        ]
+    )
+    err = capsys.readouterr().err
+    assert code == 1
+    assert "declares inputs [tau, tau_d] and outputs [theta_t, theta_c, tau_applied" in err
+    assert "but the scenario needs inputs [tau] and outputs [" in err and "encoder" in err
+
+
+def _fmu_with_extra_output(tmp_path: Path) -> Path:
+    """A copy of the plant FMU whose description also lists an output 'encoder' the rig lacks."""
+    import zipfile
+
+    from fmus.build import ensure_fmu
+
+    src = ensure_fmu(2)
+    dst = tmp_path / "plant_with_encoder.fmu"
+    with zipfile.ZipFile(src) as zin, zipfile.ZipFile(dst, "w") as zout:
+        for item in zin.infolist():
+            data = zin.read(item)
+            if item.filename == "modelDescription.xml":
+                text = data.decode()
+                var = (
+                    '    <ScalarVariable name="encoder" valueReference="900" causality="output" '
+                    'variability="continuous" initial="calculated">\n      <Real unit="rad"/>\n'
+                    "    </ScalarVariable>\n  </ModelVariables>"
+                )
+                text = text.replace("  </ModelVariables>", var)
+                data = text.encode()
+            zout.writestr(item, data)
+    return dst
+
+
+# ---------------------------------------------------------------- the loop
+def _run(tmp_path: Path, name: str, scenario: Path, *sets: str) -> tuple[int, dict, Path]:
+    out = tmp_path / name
+    args = ["run", str(scenario), "--out", str(out), "--no-plots", "--quiet"]
+    for s in sets:
+        args += ["--set", s]
+    code = main(args)
+    return code, json.loads((out / "metrics.json").read_text())["variants"]["main"], out
+
+
+def test_loopback_follows_the_pure_simulation(tmp_path):
+    code, m, out = _run(tmp_path, "hil", HIL, "time.stop=4.0")
+    assert code == 0, m["run"]
+    _, _, sim_out = _run(tmp_path, "sim", ROOT / "scenarios" / "paper_regulation.yaml", "time.stop=4.0")
+    h_names, hil = read_csv(out / "results.csv")
+    s_names, sim = read_csv(sim_out / "results.csv")
+    a, b = hil[:, h_names.index("plant.theta_t")], sim[:, s_names.index("plant.theta_t")]
+    rms = float(np.sqrt(np.mean((a - b) ** 2)))
+    assert rms <= 1e-3, rms
+    rt = m["realtime"]
+    assert rt["realtime_factor"] == pytest.approx(1.0, abs=0.05)
+    assert m["hil"]["received"] > 3900 and m["hil"]["watchdog_tripped"] == 0.0
+    assert 0.0 < m["hil"]["rtt_ms_p50"] < 5.0
+
+
+def test_loss_and_jitter_are_survived_and_counted(tmp_path):
+    code, m, _out = _run(
+        tmp_path,
+        "lossy",
+        HIL,
+        "time.stop=4.0",
+        "slaves.plant.hil.emulator.loss=0.1",
+        "slaves.plant.hil.emulator.jitter_ms=2.0",
+        "slaves.plant.hil.emulator.latency_ms=2.0",
+    )
+    assert code == 0, m["run"]
+    assert m["hil"]["lost"] > 200 or m["hil"]["stale"] > 0
+    assert m["hil"]["lost"] + m["hil"]["received"] > 3500
+    assert m["tip"]["final_error"] is not None and abs(m["tip"]["final_error"]) < 0.02  # still regulates
+    assert m["tip"]["overshoot_pct"] < 20.0
+
+
+def _start_emulator(tmp_path: Path, *extra: str) -> tuple[subprocess.Popen, str, Path]:
+    log = tmp_path / "commands.csv"
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "orchestrator.hil.emulator", "--listen", "127.0.0.1:0", "--log", str(log), *extra],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    line = proc.stdout.readline()
+    assert line.startswith("listening on "), line + proc.stderr.read()
+    return proc, line.split("listening on ")[1].strip(), log
+
+
+def _external(tmp_path: Path, address: str) -> Path:
+    path = tmp_path / "external.yaml"
+    path.write_text(
+        f"extends: {ROOT / 'scenarios' / 'paper_regulation.yaml'}\nplots: []\nslaves:\n  plant:\n    type: hil\n"
+        f"    hil: {{address: '{address}', watchdog: {{misses: 20, timeout: 0.1}}}}\n"
+    )
+    return path
+
+
+def test_a_rig_that_falls_silent_trips_the_watchdog_into_the_safe_command(tmp_path, capsys):
+    proc, address, log = _start_emulator(tmp_path, "--stop-after", "1.5")
+    try:
+        code, m, out = _run(tmp_path, "silent", _external(tmp_path, address), "time.stop=5.0")
+    finally:
+        proc.terminate()
+        proc.wait(timeout=10)
+    err = capsys.readouterr().err
+    assert code == 1
+    assert "watchdog tripped" in err and "the safe command (zero) was sent" in err
+    _, data = read_csv(out / "results.csv")
+    assert 1.0 < data[-1, 0] < 1.9  # every step up to the trip is kept, and the trip came within the limit
+    last = log.read_text().strip().splitlines()[-1].split(",")
+    assert int(last[1]) & pr.FLAG_SAFE and all(float(v) == 0.0 for v in last[2:])  # the rig's last command: zero
+    assert m["hil"]["watchdog_tripped"] == 1.0
+
+
+def test_a_killed_emulator_trips_the_watchdog_and_keeps_the_results(tmp_path, capsys):
+    proc, address, _ = _start_emulator(tmp_path)
+    scenario = _external(tmp_path, address)
+    runner = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "orchestrator",
+            "run",
+            str(scenario),
+            "--out",
+            str(tmp_path / "k"),
+            "--no-plots",
+            "--quiet",
+            "--set",
+            "time.stop=6.0",
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    time.sleep(3.0)
+    proc.send_signal(signal.SIGKILL)
+    killed_at = time.monotonic()
+    _, err = runner.communicate(timeout=60)
+    assert runner.returncode == 1, err
+    assert "watchdog tripped" in err
+    _, data = read_csv(tmp_path / "k" / "results.csv")
+    assert data.shape[0] > 500
+    m = json.loads((tmp_path / "k" / "metrics.json").read_text())["variants"]["main"]
+    assert m["run"]["status"] == "failed" and m["hil"]["watchdog_tripped"] == 1.0
+    assert time.monotonic() - killed_at < 30
+
+
+def test_realtime_pacing_report(tmp_path):
+    code, m, _out = _run(
+        tmp_path,
+        "rt",
+        ROOT / "scenarios" / "paper_regulation.yaml",
+        "time.stop=1.0",
+        "realtime.enabled=true",
+        "realtime.overrun=strict",
+        "realtime.max_overruns=50",
+    )
+    assert code == 0
+    rt = m["realtime"]
+    assert rt["realtime_factor"] == pytest.approx(1.0, abs=0.05)
+    assert rt["lateness_us_p99"] < 1000.0
+    assert {"lateness_us_p50", "lateness_us_max", "overruns", "notes"} <= set(rt)
+    main(
+        [
+            "run",
+            str(ROOT / "scenarios" / "paper_regulation.yaml"),
+            "--out",
+            str(tmp_path / "p"),
+            "--quiet",
+            "--set",
+            "time.stop=0.3",
+            "--set",
+            "realtime.enabled=true",
+        ]
+    )
+    assert (tmp_path / "p" / "lateness.png").exists()
