@@ -218,8 +218,10 @@ def test_loss_and_jitter_are_survived_and_counted(tmp_path):
         "slaves.plant.hil.emulator.latency_ms=2.0",
     )
     assert code == 0, m["run"]
-    assert m["hil"]["lost"] > 200 or m["hil"]["stale"] > 0
-    assert m["hil"]["lost"] + m["hil"]["received"] > 3500
+    # about 10 % of some 4000 measurements never arrive; jitter makes others late (dropped as stale)
+    assert 200 < m["hil"]["lost"] < 700
+    assert m["hil"]["late"] > 0
+    assert m["hil"]["received"] + m["hil"]["late"] + m["hil"]["lost"] > 3900
     assert m["tip"]["final_error"] is not None and abs(m["tip"]["final_error"]) < 0.02  # still regulates
     assert m["tip"]["overshoot_pct"] < 20.0
 

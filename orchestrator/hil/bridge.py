@@ -89,7 +89,9 @@ class HILSlave(Slave):
         self._fresh = False
         self._misses = 0
         self._tripped = False
-        self.stats = {"received": 0, "lost": 0, "stale": 0, "invalid": 0, "sent": 0, "max_missed_in_a_row": 0}
+        # gaps: sequence numbers skipped when a newer packet was accepted; late: packets that came after a
+        # newer one (dropped as stale); lost = gaps - late is what never arrived.
+        self.stats = {"received": 0, "gaps": 0, "late": 0, "invalid": 0, "sent": 0, "max_missed_in_a_row": 0}
         self._rtt: list[float] = []
         if values:
             self._log.append(f"{len(values)} parameter/start values are not sent to a rig: {', '.join(values)}")
@@ -179,11 +181,10 @@ class HILSlave(Slave):
                 self.stats["invalid"] += 1
                 continue
             if self._have_rx and not pr.newer(packet.seq, self._last_rx_seq):
-                self.stats["stale"] += 1
+                self.stats["late"] += 1
                 continue
             if self._have_rx:
-                gap = (packet.seq - self._last_rx_seq - 1) & 0xFFFFFFFF
-                self.stats["lost"] += gap
+                self.stats["gaps"] += (packet.seq - self._last_rx_seq - 1) & 0xFFFFFFFF
             self._have_rx = True
             self._last_rx_seq, self._last_rx_sent = packet.seq, packet.sent
             self._y = list(packet.values)
@@ -264,6 +265,7 @@ class HILSlave(Slave):
     def report(self) -> dict[str, dict[str, float]]:
         rtt = np.array(self._rtt) * 1e3
         out = {f"{k}": float(v) for k, v in self.stats.items()}
+        out["lost"] = float(max(self.stats["gaps"] - self.stats["late"], 0))
         if len(rtt):
             out.update(
                 rtt_ms_p50=float(np.median(rtt)), rtt_ms_p99=float(np.percentile(rtt, 99)), rtt_ms_max=float(rtt.max())
