@@ -8,271 +8,26 @@ file, line, key path, what was expected and what was found.
 from __future__ import annotations
 
 import copy
-import math
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from fmus.beam import PRESETS, Beam, PlantParameters, preset
+from fmus.beam import Beam, PlantParameters, preset
 from orchestrator.errors import ScenarioError
 from orchestrator.graph import AlgebraicLoopError, Connection, evaluation_order
 from orchestrator.python_slave import PythonSlave, SlaveClassError, load_slave_class
+from orchestrator.scenario_schema import BUILTIN_PLANT, SCHEMA, name_problem
 from orchestrator.schema import (
     INVALID,
-    Bool,
     Ctx,
-    Either,
-    Enum,
-    Field,
-    ListOf,
-    MapOf,
-    Num,
-    Obj,
-    Spec,
-    Str,
     did_you_mean,
     found,
 )
 from orchestrator.signals import SIGNAL_TYPES
 from orchestrator.slave import Variable
 from orchestrator.yaml_lines import LDict, LList, Origin, YAMLSyntaxError, load, plain
-
-BUILTIN_PLANT = "builtin:SLFMPlant"
-FAULT_KINDS = ("bias", "gain", "stuck", "noise", "dropout")
-_NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
-
-
-def _name_problem(key: Any) -> str | None:
-    if isinstance(key, str) and _NAME.match(key):
-        return None
-    return f"expected a name of letters, digits and '_' (not starting with a digit), found {found(key)}"
-
-
-CONNECTION_OBJ = Obj(
-    {
-        "from": Field(Str(), required=True, doc="source 'slave.output'"),
-        "to": Field(Str(), required=True, doc="destination 'slave.input'"),
-        "gain": Field(Num(), default=1.0),
-        "offset": Field(Num(), default=0.0),
-        "delayed": Field(Bool(), default=False),
-        "initial": Field(Num(), default=0.0),
-    }
-)
-
-SCHEMA = Obj(
-    {
-        "extends": Field(Str(), doc="a scenario file this one builds on (merged before this file's keys)"),
-        "name": Field(Str()),
-        "description": Field(Str(), default=""),
-        "time": Field(
-            Obj(
-                {
-                    "start": Field(Num(), default=0.0),
-                    "stop": Field(Num(), required=True, doc="end time in s"),
-                    "step": Field(Num(gt=0.0), required=True, doc="communication step in s"),
-                }
-            ),
-            required=True,
-        ),
-        "algorithm": Field(Enum(("gauss-seidel", "jacobi")), default="gauss-seidel"),
-        "realtime": Field(
-            Obj(
-                {
-                    "enabled": Field(Bool(), doc="pace to the wall clock (default: on when a slave is hil)"),
-                    "speed": Field(Num(gt=0.0), default=1.0),
-                    "busy_wait_us": Field(Num(ge=0.0), default=200.0),
-                    "overrun": Field(Enum(("skip", "strict")), default="skip"),
-                    "max_overruns": Field(Num(integer=True, ge=0), default=10),
-                    "fifo": Field(Bool(), default=True),
-                    "cpu": Field(Num(integer=True, ge=0)),
-                }
-            )
-        ),
-        "model": Field(
-            Obj(
-                {
-                    "preset": Field(Enum(PRESETS), default="paper"),
-                    "modes": Field(Num(integer=True, ge=1), default=2),
-                    "zeta": Field(Num(ge=0.0), default=0.01),
-                    "beam": Field(Obj({k: Field(Num()) for k in ("EI", "rho", "l", "J_h", "m_p", "J_p")})),
-                }
-            )
-        ),
-        "slaves": Field(
-            MapOf(
-                Obj(
-                    {
-                        "type": Field(Enum(("fmu", "python", "hil")), required=True),
-                        "fmu": Field(Str()),
-                        "class": Field(Str()),
-                        "parameters": Field(MapOf(Spec()), default={}),
-                        "initial": Field(MapOf(Num()), default={}),
-                        "step_multiple": Field(Num(integer=True, ge=1), default=1),
-                        "logging": Field(Bool(), default=False),
-                        "hil": Field(
-                            Obj(
-                                {
-                                    "address": Field(Str(), doc="HOST:PORT of the rig"),
-                                    "bind": Field(Str(), default="127.0.0.1:0"),
-                                    "configure_timeout": Field(Num(gt=0.0), default=2.0),
-                                    "watchdog": Field(
-                                        Obj(
-                                            {
-                                                "misses": Field(Num(integer=True, ge=1), default=20),
-                                                "timeout": Field(Num(gt=0.0), default=0.1),
-                                            }
-                                        )
-                                    ),
-                                    "emulator": Field(MapOf(Spec()), doc="options of slfm hil-emulator"),
-                                }
-                            )
-                        ),
-                    }
-                ),
-                key_check=_name_problem,
-            ),
-            required=True,
-        ),
-        "signals": Field(MapOf(MapOf(Spec()), key_check=_name_problem), default={}),
-        "connections": Field(
-            ListOf(
-                Either(
-                    lambda v: Str() if isinstance(v, str) else CONNECTION_OBJ if isinstance(v, dict) else None,
-                    "'a.out -> b.in' or a mapping with from and to",
-                )
-            ),
-            default=[],
-        ),
-        "events": Field(
-            ListOf(
-                Obj(
-                    {
-                        "time": Field(Num(), required=True),
-                        "set": Field(MapOf(Num())),
-                        "fault": Field(
-                            Obj(
-                                {
-                                    "target": Field(Str(), required=True, doc="'slave.output'"),
-                                    "kind": Field(Enum(FAULT_KINDS), required=True),
-                                    "value": Field(Num(), default=0.0),
-                                    "duration": Field(Num(gt=0.0), default=math.inf),
-                                    "seed": Field(Num(integer=True, ge=0), default=0),
-                                }
-                            )
-                        ),
-                        "note": Field(Str(), default=""),
-                    }
-                )
-            ),
-            default=[],
-        ),
-        "record": Field(
-            Obj(
-                {
-                    "signals": Field(
-                        Either(
-                            lambda v: Enum(("all",)) if isinstance(v, str) else ListOf(Str()),
-                            "'all' or a list of 'slave.variable'",
-                        ),
-                        default="all",
-                    ),
-                    "decimation": Field(Num(integer=True, ge=1), default=1),
-                    "flush_rows": Field(Num(integer=True, ge=1), default=500),
-                }
-            )
-        ),
-        "metrics": Field(
-            Obj(
-                {
-                    "tip": Field(Obj({"signal": Field(Str(), required=True), "target": Field(Spec())})),
-                    "joint": Field(Obj({"signal": Field(Str(), required=True), "target": Field(Spec())})),
-                    "control": Field(Obj({"signal": Field(Str(), required=True), "limit": Field(Num(ge=0.0))})),
-                    "observer": Field(
-                        Obj(
-                            {
-                                "estimate": Field(ListOf(Str(), min_len=1), required=True),
-                                "truth": Field(ListOf(Str(), min_len=1), required=True),
-                                "band": Field(Num(gt=0.0), default=0.02),
-                            }
-                        )
-                    ),
-                    "band": Field(Num(gt=0.0, lt=1.0), default=0.02),
-                    "abs_band": Field(Num(gt=0.0), default=1e-2),
-                    "steady_window": Field(Num(gt=0.0), default=1.0),
-                }
-            )
-        ),
-        "plots": Field(
-            ListOf(
-                Obj(
-                    {
-                        "name": Field(Str(), required=True),
-                        "title": Field(Str(), default=""),
-                        "signals": Field(
-                            ListOf(
-                                Either(
-                                    lambda v: Str() if isinstance(v, str) else ListOf(Str(), min_len=1),
-                                    "'slave.variable' or a list of them (drawn in one panel)",
-                                ),
-                                min_len=1,
-                            ),
-                            required=True,
-                        ),
-                        "ylabel": Field(Str(), default=""),
-                        "compare": Field(Bool(), default=True),
-                    }
-                )
-            ),
-            default=[],
-        ),
-        "variants": Field(MapOf(MapOf(Spec()), key_check=_name_problem), default={}),
-        "output": Field(Str()),
-        "sweep": Field(
-            Obj(
-                {
-                    "mode": Field(Enum(("grid", "random")), default="grid"),
-                    "samples": Field(Num(integer=True, ge=1), default=100, doc="random mode: number of samples"),
-                    "seed": Field(Num(integer=True, ge=0), default=0),
-                    "variants": Field(ListOf(Str(), min_len=1)),
-                    "parameters": Field(
-                        MapOf(
-                            Obj(
-                                {
-                                    "values": Field(ListOf(Spec(), min_len=1)),
-                                    "logspace": Field(ListOf(Num(), min_len=3), doc="[start exponent, stop, count]"),
-                                    "linspace": Field(ListOf(Num(), min_len=3), doc="[start, stop, count]"),
-                                    "uniform": Field(ListOf(Num(), min_len=2), doc="[low, high]"),
-                                    "normal": Field(ListOf(Num(), min_len=2), doc="[mean, standard deviation]"),
-                                    "percent": Field(Num(ge=0.0), doc="+- percent of the nominal value"),
-                                    "also": Field(ListOf(Str()), default=[], doc="keys that get the same value"),
-                                }
-                            )
-                        ),
-                        required=True,
-                    ),
-                    "plots": Field(
-                        Obj(
-                            {
-                                "metrics": Field(ListOf(Str())),
-                                "fixed_time": Field(
-                                    Obj(
-                                        {
-                                            "x": Field(Str(), required=True, doc="the swept key on the x axis"),
-                                            "y": Field(Str(), default="tip.abs_band_time"),
-                                            "group": Field(ListOf(Str()), default=[]),
-                                        }
-                                    )
-                                ),
-                            }
-                        )
-                    ),
-                }
-            )
-        ),
-    }
-)
 
 
 @dataclass
@@ -946,8 +701,8 @@ def load_scenario(path: str | Path, sets: Sequence[str] = (), variant: str | Non
                 variants.where(name), f"variants.{name}", f"expected a mapping of overrides, found {found(overrides)}"
             )
             continue
-        if _name_problem(name):
-            ctx.add(variants.where(name), f"variants.{name}", _name_problem(name) or "")
+        if name_problem(name):
+            ctx.add(variants.where(name), f"variants.{name}", name_problem(name) or "")
             continue
         for key, value in overrides.items():
             origin = overrides.where(key) if isinstance(overrides, LDict) else variants_origin
