@@ -14,10 +14,13 @@ import subprocess
 import sys
 import tempfile
 import zipfile
+from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 
 import fmpy
 
+from fmus import fmi_xml, quanser
 from fmus import model_description as md
 from fmus.beam import PlantParameters, preset
 
@@ -30,23 +33,74 @@ class BuildError(RuntimeError):
     """The C compiler failed or is missing; the message carries its output."""
 
 
-def default_path(n_modes: int = 2) -> Path:
-    """Where the FMU for ``n_modes`` modes is written unless told otherwise."""
+@dataclass(frozen=True)
+class ModelSpec:
+    """What the generic build needs to know of one model."""
+
+    identifier: str
+    source_files: tuple[str, ...]
+    header_files: tuple[str, ...]
+    render: Callable[[str], str]  # modelDescription.xml for a GUID
+    config: Callable[[str], str]  # model_config.h for a GUID
+    guid: Callable[[bytes], str]  # GUID from the sources
+    label: str
+
+
+def slfm_spec(n_modes: int = 2, params: PlantParameters | None = None) -> ModelSpec:
+    """SLFMPlant with ``n_modes`` flexible modes (defaults: the paper preset)."""
+    if not isinstance(n_modes, int) or n_modes < 1:
+        raise ValueError(f"--modes must be an integer >= 1, got {n_modes!r}")
+    params = params or preset("paper", n_modes)
+    if params.n_modes != n_modes:
+        raise ValueError(f"params have {params.n_modes} modes but n_modes = {n_modes}")
+    return ModelSpec(
+        md.MODEL_IDENTIFIER,
+        md.SOURCE_FILES,
+        md.HEADER_FILES,
+        lambda g: md.render(params, g),
+        lambda g: md.config_header(params, g),
+        lambda src: md.guid_for(params, src),
+        f"SLFMPlant with {n_modes} flexible modes",
+    )
+
+
+def quanser_spec(params: quanser.QuanserParameters | None = None) -> ModelSpec:
+    """QuanserRFL (defaults: the literature values of the rig)."""
+    params = params or quanser.QuanserParameters()
+    return ModelSpec(
+        quanser.MODEL_IDENTIFIER,
+        quanser.SOURCE_FILES,
+        quanser.HEADER_FILES,
+        lambda g: quanser.render(params, g),
+        lambda g: quanser.config_header(params, g),
+        lambda src: quanser.guid_for(params, src),
+        "Quanser Rotary Flexible Link, voltage input",
+    )
+
+
+BUILTINS = ("SLFMPlant", "QuanserRFL")
+
+
+def default_path(n_modes: int = 2, model: str = "SLFMPlant") -> Path:
+    """Where a built-in FMU is written unless told otherwise."""
+    if model == "QuanserRFL":
+        return PACKAGE_DIR / "QuanserRFL.fmu"
     name = "SLFMPlant.fmu" if n_modes == 2 else f"SLFMPlant_{n_modes}modes.fmu"
     return PACKAGE_DIR / name
 
 
 def _inputs() -> list[Path]:
     """Files whose change makes a built FMU stale."""
-    sources = [md.SOURCE_DIR / f for f in (*md.SOURCE_FILES, *md.HEADER_FILES)]
-    return [*sources, PACKAGE_DIR / "build.py", PACKAGE_DIR / "model_description.py", PACKAGE_DIR / "beam.py"]
+    files = {*md.SOURCE_FILES, *md.HEADER_FILES, *quanser.SOURCE_FILES, *quanser.HEADER_FILES}
+    python = ("build.py", "model_description.py", "beam.py", "fmi_xml.py", "quanser.py")
+    return [*(fmi_xml.SOURCE_DIR / f for f in sorted(files)), *(PACKAGE_DIR / f for f in python)]
 
 
-def _build_description(n_modes: int) -> str:
-    files = "\n".join(f'      <SourceFile name="{f}"/>' for f in md.SOURCE_FILES)
+def _build_description(spec: ModelSpec) -> str:
+    files = "\n".join(f'      <SourceFile name="{f}"/>' for f in spec.source_files)
     return f"""<?xml version="1.0" encoding="UTF-8"?>
 <fmiBuildDescription fmiVersion="3.0">
-  <BuildConfiguration modelIdentifier="{md.MODEL_IDENTIFIER}" description="SLFMPlant with {n_modes} flexible modes">
+  <BuildConfiguration modelIdentifier="{spec.identifier}" description="{spec.label}">
     <SourceFileSet language="C99">
 {files}
     </SourceFileSet>
@@ -55,57 +109,43 @@ def _build_description(n_modes: int) -> str:
 """
 
 
-def build_fmu(n_modes: int = 2, out: Path | None = None, params: PlantParameters | None = None) -> Path:
-    """Compile the plant and package it as an FMI 2.0 FMU (Co-Simulation and Model Exchange).
+def build_model(spec: ModelSpec, out: Path) -> Path:
+    """Compile a model with the generic FMI wrapper and package it as an FMI 2.0 FMU (CS and ME).
 
     Parameters
     ----------
-    n_modes : int
-        Number of flexible modes (>= 1).
-    out : Path, optional
-        Output file; default :func:`default_path`.
-    params : PlantParameters, optional
-        Default parameter values baked into the FMU; default the ``paper`` preset.
+    spec : ModelSpec
+    out : Path
+        The FMU to write (atomically).
 
     Returns
     -------
     Path
-        The written FMU.
     """
-    if not isinstance(n_modes, int) or n_modes < 1:
-        raise ValueError(f"--modes must be an integer >= 1, got {n_modes!r}")
-    params = params or preset("paper", n_modes)
-    if params.n_modes != n_modes:
-        raise ValueError(f"params have {params.n_modes} modes but n_modes = {n_modes}")
-    out = Path(out) if out else default_path(n_modes)
     cc = os.environ.get("CC", "cc")
     if shutil.which(cc) is None:
         raise BuildError(f"C compiler {cc!r} not found; install gcc (apt-get install gcc) or set CC")
-
-    sources = b"".join((md.SOURCE_DIR / f).read_bytes() for f in (*md.SOURCE_FILES, *md.HEADER_FILES))
-    guid = md.guid_for(params, sources)
+    files = (*spec.source_files, *spec.header_files)
+    guid = spec.guid(b"".join((fmi_xml.SOURCE_DIR / f).read_bytes() for f in files))
     fmi_include = Path(fmpy.__file__).parent / "c-code"
-
     with tempfile.TemporaryDirectory(prefix="slfm-fmu-") as tmp:
         root = Path(tmp)
         src = root / "sources"
         src.mkdir()
-        for f in (*md.SOURCE_FILES, *md.HEADER_FILES):
-            shutil.copy2(md.SOURCE_DIR / f, src / f)
+        for f in files:
+            shutil.copy2(fmi_xml.SOURCE_DIR / f, src / f)
         for f in FMI_HEADERS:
             shutil.copy2(fmi_include / f, src / f)
-        (src / "slfm_config.h").write_text(md.config_header(params, guid))
-        (src / "buildDescription.xml").write_text(_build_description(n_modes))
-        (root / "modelDescription.xml").write_text(md.render(params, guid))
-
+        (src / "model_config.h").write_text(spec.config(guid))
+        (src / "buildDescription.xml").write_text(_build_description(spec))
+        (root / "modelDescription.xml").write_text(spec.render(guid))
         bindir = root / "binaries" / fmpy.platform
         bindir.mkdir(parents=True)
-        library = bindir / f"{md.MODEL_IDENTIFIER}{fmpy.sharedLibraryExtension}"
-        cmd = [cc, *CFLAGS, "-I", str(src), *(str(src / f) for f in md.SOURCE_FILES), "-o", str(library), "-lm"]
+        library = bindir / f"{spec.identifier}{fmpy.sharedLibraryExtension}"
+        cmd = [cc, *CFLAGS, "-I", str(src), *(str(src / f) for f in spec.source_files), "-o", str(library), "-lm"]
         proc = subprocess.run(cmd, capture_output=True, text=True)
         if proc.returncode != 0:
-            raise BuildError(f"compiling SLFMPlant failed ({' '.join(cmd)}):\n{proc.stderr}")
-
+            raise BuildError(f"compiling {spec.identifier} failed ({' '.join(cmd)}):\n{proc.stderr}")
         out.parent.mkdir(parents=True, exist_ok=True)
         partial = out.with_name(f".{out.name}.{os.getpid()}.tmp")
         with zipfile.ZipFile(partial, "w", zipfile.ZIP_DEFLATED) as zf:
@@ -116,6 +156,12 @@ def build_fmu(n_modes: int = 2, out: Path | None = None, params: PlantParameters
     return out
 
 
+def build_fmu(n_modes: int = 2, out: Path | None = None, params: PlantParameters | None = None) -> Path:
+    """Compile SLFMPlant with ``n_modes`` flexible modes (defaults: the paper preset) into ``out``."""
+    spec = slfm_spec(n_modes, params)
+    return build_model(spec, Path(out) if out else default_path(n_modes))
+
+
 def is_stale(fmu: Path) -> bool:
     """True if ``fmu`` is missing or older than any of its sources."""
     if not fmu.exists():
@@ -124,30 +170,41 @@ def is_stale(fmu: Path) -> bool:
     return any(p.stat().st_mtime > built for p in _inputs())
 
 
-def ensure_fmu(n_modes: int = 2) -> Path:
-    """The default FMU for ``n_modes`` modes, built first if it is missing or stale.
+def ensure_builtin(model: str = "SLFMPlant", n_modes: int = 2) -> Path:
+    """A built-in FMU at its default path, built first if it is missing or stale.
 
     Concurrent callers (parallel tests, sweep workers) serialise on a lock file, so it is built once.
     """
-    fmu = default_path(n_modes)
+    if model not in BUILTINS:
+        raise ValueError(f"unknown built-in model {model!r}: expected one of {', '.join(BUILTINS)}")
+    fmu = default_path(n_modes, model)
     if not is_stale(fmu):
         return fmu
     lock = fmu.with_name(f".{fmu.name}.lock")
     with open(lock, "w") as fh:
         fcntl.flock(fh, fcntl.LOCK_EX)
         if is_stale(fmu):
-            build_fmu(n_modes, fmu)
+            build_model(quanser_spec() if model == "QuanserRFL" else slfm_spec(n_modes), fmu)
     return fmu
+
+
+def ensure_fmu(n_modes: int = 2) -> Path:
+    """The default SLFMPlant FMU for ``n_modes`` modes, built first if it is missing or stale."""
+    return ensure_builtin("SLFMPlant", n_modes)
 
 
 def main(argv: list[str] | None = None) -> int:
     """Command-line entry point; returns the exit code."""
     parser = argparse.ArgumentParser(prog="slfm build-fmu", description=__doc__.splitlines()[0])
-    parser.add_argument("--modes", type=int, default=2, help="number of flexible modes (default 2)")
-    parser.add_argument("--out", type=Path, help="output FMU path (default fmus/SLFMPlant.fmu for 2 modes)")
+    parser.add_argument("--model", choices=BUILTINS, default="SLFMPlant", help="which plant (default SLFMPlant)")
+    parser.add_argument("--modes", type=int, default=2, help="SLFMPlant: number of flexible modes (default 2)")
+    parser.add_argument("--out", type=Path, help="output FMU path (default fmus/<model>.fmu)")
     args = parser.parse_args(argv)
     try:
-        path = build_fmu(args.modes, args.out)
+        if args.model == "QuanserRFL":
+            path = build_model(quanser_spec(), args.out or default_path(model="QuanserRFL"))
+        else:
+            path = build_fmu(args.modes, args.out)
     except (BuildError, ValueError) as exc:
         print(f"slfm build-fmu: error: {exc}", file=sys.stderr)
         return 2 if isinstance(exc, ValueError) else 1

@@ -6,50 +6,22 @@ apart; the default (start) values come from a :class:`fmus.beam.PlantParameters`
 
 from __future__ import annotations
 
-import hashlib
 import re
-import uuid
-from dataclasses import dataclass
+from dataclasses import replace
 from pathlib import Path
-from xml.sax.saxutils import quoteattr
 
+from fmus import fmi_xml
 from fmus.beam import PlantParameters
+from fmus.fmi_xml import SOURCE_DIR, Variable
 
 MODEL_IDENTIFIER = "SLFMPlant"
-SOURCE_DIR = Path(__file__).with_name("src")
 SOURCE_FILES = ("slfm_plant.c", "fmi2_wrapper.c")
 HEADER_FILES = ("model_api.h", "slfm_vr.h")
-
-UNITS = {
-    # unit: SI base-unit exponents
-    "rad": {"rad": 1},
-    "rad/s": {"rad": 1, "s": -1},
-    "rad/s2": {"rad": 1, "s": -2},
-    "N.m": {"kg": 1, "m": 2, "s": -2},
-    "kg.m2": {"kg": 1, "m": 2},
-    "m": {"m": 1},
-    "1/s": {"s": -1},
-}
 
 
 def value_references(header: Path = SOURCE_DIR / "slfm_vr.h") -> dict[str, int]:
     """The ``#define VR_*`` constants of the C header."""
     return {m[1]: int(m[2]) for m in re.finditer(r"#define\s+(VR_\w+)\s+(\d+)", header.read_text())}
-
-
-@dataclass(frozen=True)
-class Variable:
-    """One scalar variable of the plant."""
-
-    name: str
-    vr: int
-    causality: str
-    variability: str
-    initial: str | None
-    start: float | None
-    unit: str | None
-    description: str
-    derivative_of: str | None = None
 
 
 def plant_variables(params: PlantParameters) -> list[Variable]:
@@ -232,65 +204,22 @@ def plant_variables(params: PlantParameters) -> list[Variable]:
                 f"tip deflection phi_{j}(l) of the unit-mass mode shape",
             ),
         ]
-    return out
-
-
-def _dependencies(variables: list[Variable], names: list[str]) -> str:
-    index = {v.name: i for i, v in enumerate(variables, start=1)}
-    return " ".join(str(index[n]) for n in names)
-
-
-def _model_structure(variables: list[Variable], n: int) -> list[str]:
-    states = ["theta"] + [f"p{j}" for j in range(1, n + 1)]
-    idx = {v.name: i for i, v in enumerate(variables, start=1)}
-    dep = {
+    states = ("theta", *(f"p{j}" for j in range(1, n + 1)))
+    deps: dict[str, tuple[str, ...]] = {
         "theta_t": states,
         "theta_c": states,
-        "tau_applied": ["tau", "tau_d"],
-        "der(theta)": ["dtheta"],
-        "der(dtheta)": ["tau", "tau_d"],
+        "tau_applied": ("tau", "tau_d"),
+        "der(theta)": ("dtheta",),
+        "der(dtheta)": ("tau", "tau_d"),
     }
     for j in range(1, n + 1):
-        dep[f"der(p{j})"] = [f"dp{j}"]
-        dep[f"der(dp{j})"] = [f"p{j}", f"dp{j}", "tau", "tau_d"]
-    lines = ["  <ModelStructure>", "    <Outputs>"]
-    for v in variables:
-        if v.causality == "output":
-            # A state output depends on that state only: no direct feedthrough from the inputs.
-            names = dep.get(v.name, [v.name])
-            lines.append(f'      <Unknown index="{idx[v.name]}" dependencies="{_dependencies(variables, names)}"/>')
-    lines += ["    </Outputs>", "    <Derivatives>"]
-    for v in variables:
-        if v.derivative_of:
-            lines.append(
-                f'      <Unknown index="{idx[v.name]}" dependencies="{_dependencies(variables, dep[v.name])}"/>'
-            )
-    lines += ["    </Derivatives>", "    <InitialUnknowns>"]
-    for v in variables:
-        if v.initial == "calculated":
-            lines.append(f'      <Unknown index="{idx[v.name]}"/>')
-    lines += ["    </InitialUnknowns>", "  </ModelStructure>"]
-    return lines
-
-
-def _scalar_variable(v: Variable, index: dict[str, int]) -> str:
-    attrs = [
-        f"name={quoteattr(v.name)}",
-        f'valueReference="{v.vr}"',
-        f"description={quoteattr(v.description)}",
-        f'causality="{v.causality}"',
-        f'variability="{v.variability}"',
+        deps[f"der(p{j})"] = (f"dp{j}",)
+        deps[f"der(dp{j})"] = (f"p{j}", f"dp{j}", "tau", "tau_d")
+    # A state output depends on that state only: no direct feedthrough from the inputs.
+    return [
+        replace(v, depends=deps.get(v.name, (v.name,))) if v.causality == "output" or v.derivative_of else v
+        for v in out
     ]
-    if v.initial and v.causality != "input":
-        attrs.append(f'initial="{v.initial}"')
-    real = []
-    if v.unit:
-        real.append(f'unit="{v.unit}"')
-    if v.start is not None:
-        real.append(f'start="{v.start!r}"')
-    if v.derivative_of:
-        real.append(f'derivative="{index[v.derivative_of]}"')
-    return f"    <ScalarVariable {' '.join(attrs)}>\n      <Real {' '.join(real)}/>\n    </ScalarVariable>"
 
 
 def _description(params: PlantParameters) -> str:
@@ -302,71 +231,26 @@ def _description(params: PlantParameters) -> str:
 
 def render(params: PlantParameters, guid: str = "{GUID}") -> str:
     """modelDescription.xml for ``params`` (number of modes and default values)."""
-    variables = plant_variables(params)
-    index = {v.name: i for i, v in enumerate(variables, start=1)}
-    files = "\n".join(f'      <File name="{f}"/>' for f in SOURCE_FILES)
-    units = []
-    for name, exps in UNITS.items():
-        base = " ".join(f'{k}="{e}"' for k, e in exps.items())
-        units.append(f'    <Unit name="{name}">\n      <BaseUnit {base}/>\n    </Unit>')
-    lines = [
-        '<?xml version="1.0" encoding="UTF-8"?>',
-        "<fmiModelDescription",
-        '  fmiVersion="2.0"',
-        f'  modelName="{MODEL_IDENTIFIER}"',
-        f'  guid="{guid}"',
-        f"  description={quoteattr(_description(params))}",
-        '  generationTool="slfm-cosim"',
-        '  variableNamingConvention="structured"',
-        '  numberOfEventIndicators="0">',
-        f'  <ModelExchange modelIdentifier="{MODEL_IDENTIFIER}" canGetAndSetFMUstate="true" '
-        'canSerializeFMUstate="true" completedIntegratorStepNotNeeded="true">',
-        f"    <SourceFiles>\n{files}\n    </SourceFiles>",
-        "  </ModelExchange>",
-        f'  <CoSimulation modelIdentifier="{MODEL_IDENTIFIER}" canHandleVariableCommunicationStepSize="true" '
-        'canGetAndSetFMUstate="true" canSerializeFMUstate="true">',
-        f"    <SourceFiles>\n{files}\n    </SourceFiles>",
-        "  </CoSimulation>",
-        "  <UnitDefinitions>",
-        *units,
-        "  </UnitDefinitions>",
-        '  <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>',
-        "  <ModelVariables>",
-        *(_scalar_variable(v, index) for v in variables),
-        "  </ModelVariables>",
-        *_model_structure(variables, params.n_modes),
-        "</fmiModelDescription>",
-        "",
-    ]
-    return "\n".join(lines)
+    return fmi_xml.render(MODEL_IDENTIFIER, _description(params), plant_variables(params), SOURCE_FILES, guid)
 
 
 def guid_for(params: PlantParameters, sources: bytes) -> str:
-    """Deterministic GUID from the description and the C sources: a rebuild of the same input gives the same GUID."""
-    digest = hashlib.sha256(render(params).encode() + sources).digest()
-    return "{" + str(uuid.UUID(bytes=digest[:16])) + "}"
+    """Deterministic GUID from the description and the C sources."""
+    return fmi_xml.guid_for(render(params), sources)
 
 
 def config_header(params: PlantParameters, guid: str) -> str:
-    """slfm_config.h: number of modes, default parameters and GUID compiled into the binary."""
-
-    def arr(values: list[float]) -> str:
-        return "{" + ", ".join(repr(float(x)) for x in values) + "}"
-
-    return "\n".join(
-        [
-            "/* Generated by fmus/build.py; do not edit. */",
-            "#ifndef SLFM_CONFIG_H",
-            "#define SLFM_CONFIG_H",
-            f"#define SLFM_N_MODES {params.n_modes}",
-            f'#define SLFM_GUID "{guid}"',
-            f"#define SLFM_DEFAULT_J_T {params.J_t!r}",
-            f"#define SLFM_DEFAULT_L {params.l!r}",
-            f"#define SLFM_DEFAULT_OMEGA {arr([m.omega for m in params.modes])}",
-            f"#define SLFM_DEFAULT_ZETA {arr(list(params.zeta))}",
-            f"#define SLFM_DEFAULT_DPHI0 {arr([m.dphi0 for m in params.modes])}",
-            f"#define SLFM_DEFAULT_PHIL {arr([m.phil for m in params.modes])}",
-            "#endif",
-            "",
-        ]
+    """model_config.h: number of modes, default parameters and GUID compiled into the binary."""
+    arr = fmi_xml.c_array
+    return fmi_xml.config_header(
+        guid,
+        {
+            "SLFM_N_MODES": params.n_modes,
+            "SLFM_DEFAULT_J_T": repr(params.J_t),
+            "SLFM_DEFAULT_L": repr(params.l),
+            "SLFM_DEFAULT_OMEGA": arr([m.omega for m in params.modes]),
+            "SLFM_DEFAULT_ZETA": arr(list(params.zeta)),
+            "SLFM_DEFAULT_DPHI0": arr([m.dphi0 for m in params.modes]),
+            "SLFM_DEFAULT_PHIL": arr([m.phil for m in params.modes]),
+        },
     )

@@ -105,7 +105,7 @@ def test_fmpy_validate_passes(tmp_path, modes):
 
 def test_fmu_carries_sources_and_build_description(fmu2):
     names = zipfile.ZipFile(fmu2).namelist()
-    for f in (*md.SOURCE_FILES, *md.HEADER_FILES, "slfm_config.h", "buildDescription.xml", "fmi2Functions.h"):
+    for f in (*md.SOURCE_FILES, *md.HEADER_FILES, "model_config.h", "buildDescription.xml", "fmi2Functions.h"):
         assert f"sources/{f}" in names
     assert not any(n.endswith(".o") for n in names)
 
@@ -355,7 +355,7 @@ def test_stale_fmu_is_rebuilt(tmp_path, monkeypatch):
     target = tmp_path / "SLFMPlant.fmu"
     source = tmp_path / "model.c"
     source.write_text("/* stands for a source file */")
-    monkeypatch.setattr(build, "default_path", lambda n=2: target)
+    monkeypatch.setattr(build, "default_path", lambda n=2, model="SLFMPlant": target)
     monkeypatch.setattr(build, "_inputs", lambda: [source])
     build.ensure_fmu(2)
     assert not build.is_stale(target)

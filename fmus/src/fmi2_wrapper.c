@@ -3,7 +3,7 @@
  * model_api.h. The call order is enforced here, once, with a bit mask of the states in which
  * each function may be called; models never check it themselves.
  *
- * The model identifier and instantiation token come from the generated slfm_config.h.
+ * The instantiation token (MODEL_GUID) comes from the generated model_config.h.
  */
 #include <math.h>
 #include <stdarg.h>
@@ -13,7 +13,7 @@
 
 #include "fmi2Functions.h"
 #include "model_api.h"
-#include "slfm_config.h"
+#include "model_config.h"
 
 typedef enum {
     StartAndEnd = 1 << 0,
@@ -147,9 +147,9 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     probe.cb = *functions;
     probe.name = (char *)(instanceName ? instanceName : "?");
     probe.logging_on = loggingOn;
-    if (!fmuGUID || strcmp(fmuGUID, SLFM_GUID) != 0) {
+    if (!fmuGUID || strcmp(fmuGUID, MODEL_GUID) != 0) {
         log_message(&probe, fmi2Error, "logStatusError", "fmi2Instantiate: GUID %s does not match this binary's %s",
-                    fmuGUID ? fmuGUID : "(null)", SLFM_GUID);
+                    fmuGUID ? fmuGUID : "(null)", MODEL_GUID);
         return NULL;
     }
     Instance *inst = (Instance *)alloc_mem(&probe, sizeof(Instance));
