@@ -235,7 +235,7 @@ def _physical(n_modes: int, zeta: float, beam: Beam = PAPER_BEAM) -> PlantParame
     )
 
 
-PRESETS = ("paper", "physical")
+PRESETS = ("paper", "physical", "quanser")
 
 
 def preset(name: str, n_modes: int = 2, zeta: float = 0.01, beam: Beam | None = None) -> PlantParameters:
@@ -243,9 +243,10 @@ def preset(name: str, n_modes: int = 2, zeta: float = 0.01, beam: Beam | None = 
 
     Parameters
     ----------
-    name : {"paper", "physical"}
+    name : {"paper", "physical", "quanser"}
         ``paper``: mode 1 exactly as printed in the paper, higher modes from the beam physics.
         ``physical``: every mode from the beam solver.
+        ``quanser``: the Quanser Rotary Flexible Link in modal form (one mode; fmus.quanser).
     n_modes : int
         Number of flexible modes.
     zeta : float
@@ -265,4 +266,10 @@ def preset(name: str, n_modes: int = 2, zeta: float = 0.01, beam: Beam | None = 
         return _paper(n_modes, zeta)
     if name == "physical":
         return _physical(n_modes, zeta, beam or PAPER_BEAM)
+    if name == "quanser":
+        if n_modes != 1 or beam is not None:
+            raise ValueError("the 'quanser' preset is the lumped rig: modes must be 1 and no beam can be given")
+        from fmus.quanser import design_parameters
+
+        return design_parameters(zeta=zeta)
     raise ValueError(f"unknown plant preset {name!r}: expected one of {', '.join(PRESETS)}")

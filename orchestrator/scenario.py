@@ -259,7 +259,7 @@ class _Validator:
             return None
 
     def _slaves(self, specs: dict[str, Any], plant: PlantParameters | None) -> dict[str, SlaveConfig]:
-        from fmus.build import ensure_fmu
+        from fmus.build import BUILTINS, ensure_builtin
         from orchestrator.fmu_slave import FMUDescriptionError, describe_fmu
 
         out: dict[str, SlaveConfig] = {}
@@ -275,12 +275,13 @@ class _Validator:
                     continue
                 if kind == "hil" and not self._hil(path, spec.get("hil")):
                     continue
-                if fmu_ref == BUILTIN_PLANT:
-                    modes = plant.n_modes if plant else 2
-                    fmu_path = ensure_fmu(modes)
-                elif fmu_ref.startswith("builtin:"):
-                    self.add((*path, "fmu"), f"unknown built-in FMU {fmu_ref!r}; expected {BUILTIN_PLANT}")
-                    continue
+                if fmu_ref.startswith("builtin:"):
+                    model = fmu_ref.split(":", 1)[1]
+                    if model not in BUILTINS:
+                        choices = ", ".join(f"builtin:{b}" for b in BUILTINS)
+                        self.add((*path, "fmu"), f"unknown built-in FMU {fmu_ref!r}; expected one of {choices}")
+                        continue
+                    fmu_path = ensure_builtin(model, plant.n_modes if plant and model == "SLFMPlant" else 2)
                 else:
                     fmu_path = (self.base / fmu_ref).resolve()
                 try:

@@ -30,11 +30,14 @@ class Emulator:
     """The real-time rig emulator; see the module docstring and ``--help`` for the knobs."""
 
     def __init__(self, args: argparse.Namespace) -> None:
-        from fmus.build import ensure_fmu
+        from fmus.build import ensure_builtin
         from orchestrator.fmu_slave import FMUSlave, describe_fmu
 
         self.args = args
-        path = ensure_fmu(2) if args.plant == "builtin" else Path(args.plant)
+        if args.plant.startswith("builtin"):
+            path = ensure_builtin(args.plant.partition(":")[2] or "SLFMPlant")
+        else:
+            path = Path(args.plant)
         variables = describe_fmu(path)
         self.offered_in = [n for n, v in variables.items() if v.causality == "input" and v.type == "Real"]
         self.offered_out = [n for n, v in variables.items() if v.causality == "output" and v.type == "Real"]
@@ -201,7 +204,7 @@ def build_parser() -> argparse.ArgumentParser:
     """Options of ``slfm hil-emulator``."""
     p = argparse.ArgumentParser(prog="slfm hil-emulator", description="Run the plant FMU in real time as a HIL rig.")
     p.add_argument("--listen", default="127.0.0.1:0", help="HOST:PORT to bind (default 127.0.0.1, any free port)")
-    p.add_argument("--plant", default="builtin", help="builtin (SLFMPlant, paper preset) or an FMU file")
+    p.add_argument("--plant", default="builtin", help="builtin (SLFMPlant), builtin:QuanserRFL, or an FMU file")
     p.add_argument("--rate", type=float, default=1000.0, help="rig loop rate in Hz (default 1000)")
     p.add_argument("--latency-ms", type=float, default=0.0, help="added latency of each measurement (ms)")
     p.add_argument("--jitter-ms", type=float, default=0.0, help="uniform +- jitter on the latency (ms)")
