@@ -107,20 +107,22 @@ class FMUSlave(Slave):
         self._callbacks = self._make_callbacks()
 
     def _make_callbacks(self) -> fmi2CallbackFunctions:
+        """Callbacks of this instance, kept alive as long as it is.
+
+        FMPy's formatting proxy (fmpy.logging.addLoggerProxy) is not used: it keeps one process-wide
+        pointer to the last logger it was given, so a freed slave's logger would be called by every
+        later FMU (a crash). The message is taken as it comes; this project's FMUs send it already
+        formatted, with '%' doubled, which is undone here.
+        """
+
         def logger(env: Any, instance: bytes, status: int, category: bytes, message: bytes) -> None:
-            text = message.decode("utf-8", "replace") if message else ""
+            text = message.decode("utf-8", "replace").replace("%%", "%") if message else ""
             self._log.append(f"[{_STATUS.get(status, status)}] {text}")
 
         cb = fmi2CallbackFunctions()
         cb.logger = fmi2CallbackLoggerTYPE(logger)
         cb.allocateMemory = fmi2.defaultCallbacks.allocateMemory
         cb.freeMemory = fmi2.defaultCallbacks.freeMemory
-        try:  # FMPy's proxy formats the printf-style message before it reaches the Python logger
-            from fmpy.logging import addLoggerProxy
-
-            addLoggerProxy(ctypes.byref(cb))
-        except Exception:  # the proxy library is optional; unformatted messages are still readable
-            pass
         return cb
 
     def variables(self) -> Mapping[str, Variable]:

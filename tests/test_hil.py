@@ -193,7 +193,14 @@ def _run(tmp_path: Path, name: str, scenario: Path, *sets: str) -> tuple[int, di
 
 
 def test_loopback_follows_the_pure_simulation(tmp_path):
-    code, m, out = _run(tmp_path, "hil", HIL, "time.stop=4.0")
+    code, m, out = _run(
+        tmp_path,
+        "hil",
+        HIL,
+        "time.stop=4.0",
+        "slaves.plant.hil.watchdog.misses=500",
+        "slaves.plant.hil.watchdog.timeout=1.0",
+    )
     assert code == 0, m["run"]
     _, _, sim_out = _run(tmp_path, "sim", ROOT / "scenarios" / "paper_regulation.yaml", "time.stop=4.0")
     h_names, hil = read_csv(out / "results.csv")
@@ -216,6 +223,9 @@ def test_loss_and_jitter_are_survived_and_counted(tmp_path):
         "slaves.plant.hil.emulator.loss=0.1",
         "slaves.plant.hil.emulator.jitter_ms=2.0",
         "slaves.plant.hil.emulator.latency_ms=2.0",
+        # the watchdog is not under test here: do not let a loaded CI machine trip it
+        "slaves.plant.hil.watchdog.misses=500",
+        "slaves.plant.hil.watchdog.timeout=1.0",
     )
     assert code == 0, m["run"]
     # about 10 % of some 4000 measurements never arrive; jitter makes others late (dropped as stale)

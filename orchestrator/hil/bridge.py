@@ -9,9 +9,10 @@ Lifecycle (ros2_control style, mapped onto the slave interface):
 - active (``set_inputs`` / ``do_step`` / ``get_outputs``): each step sends one COMMAND; the
   newest valid MEASUREMENT is used, stale, reordered, wrong-sized or corrupt packets are counted
   and dropped, the last value is held on a loss, round-trip time is measured from the echo;
-- watchdog: ``misses`` consecutive steps without a new measurement, or ``timeout`` seconds
-  without one, trip the bridge: it sends the safe command (zero) and latches it, and the run
-  stops with a WatchdogError naming what tripped and when;
+- watchdog: ``misses`` consecutive steps without a new measurement (counted once measurements
+  flow), or ``timeout`` seconds without one (from the first step), trip the bridge: it sends the
+  safe command (zero) and latches it, and the run stops with a WatchdogError naming what tripped
+  and when;
 - deactivate (``terminate``): safe command, BYE, socket closed, emulator stopped.
 """
 
@@ -220,7 +221,8 @@ class HILSlave(Slave):
     def do_step(self, t: float, h: float) -> None:
         self._t = t
         self._send(self._command)
-        self._misses = 0 if self._fresh else self._misses + 1
+        # Consecutive misses count once measurements flow; before the first, the timeout alone applies.
+        self._misses = 0 if (self._fresh or not self._have_rx) else self._misses + 1
         self.stats["max_missed_in_a_row"] = max(self.stats["max_missed_in_a_row"], self._misses)
         self._fresh = False
         now = time.perf_counter()

@@ -56,23 +56,8 @@ class Emulator:
     def _welcome(self, packet: pr.Packet, addr: tuple[str, int]) -> None:
         want_in, want_out = pr.parse_signals(packet.text)
         ok = all(n in self.offered_in for n in want_in) and all(n in self.offered_out for n in want_out)
-        text = pr.signals_text(self.offered_in, self.offered_out)
-        self.sock.sendto(
-            pr.encode(
-                pr.Packet(
-                    pr.WELCOME,
-                    0,
-                    time.perf_counter(),
-                    packet.seq,
-                    packet.sent,
-                    text=text,
-                    flags=0 if ok else pr.FLAG_FAULT,
-                )
-            ),
-            addr,
-        )
-        if ok:
-            self.peer, self.inputs, self.outputs = addr, want_in, want_out
+        if ok:  # be ready before saying so: measurements start right after the WELCOME
+            self.inputs, self.outputs = want_in, want_out
             self.plant.bind(want_in, want_out)
             self.plant.setup(0.0, {})
             self.plant.enter_initialization()
@@ -80,6 +65,12 @@ class Emulator:
             self.command = [0.0] * len(want_in)
             self.cmd_seq, self.cmd_sent, self.have_cmd = 0, 0.0, False
             self.rig_k = 0  # the plant's own time starts at the handshake
+        text = pr.signals_text(self.offered_in, self.offered_out)
+        flags = 0 if ok else pr.FLAG_FAULT
+        welcome = pr.Packet(pr.WELCOME, 0, time.perf_counter(), packet.seq, packet.sent, text=text, flags=flags)
+        self.sock.sendto(pr.encode(welcome), addr)
+        if ok:
+            self.peer = addr
 
     def _receive(self) -> None:
         while True:
