@@ -157,6 +157,10 @@ def test_quanser_regulation_in_simulation_and_through_the_emulator(tmp_path):
                 "--no-plots",
                 "--set",
                 "time.stop=4.0",
+                "--set",
+                "slaves.plant.hil.watchdog.misses=500",  # the watchdog is not under test here
+                "--set",
+                "slaves.plant.hil.watchdog.timeout=1.0",
             ]
         )
         == 0
