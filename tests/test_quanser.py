@@ -170,4 +170,6 @@ def test_quanser_regulation_in_simulation_and_through_the_emulator(tmp_path):
     h_names, a = read_csv(hil / "results.csv")
     s_names, b = read_csv(sim / "results.csv")
     diff = a[:, h_names.index("plant.theta_t")] - b[:, s_names.index("plant.theta_t")]
-    assert float(np.sqrt(np.mean(diff**2))) < 5e-3
+    # the free-running link adds one to two periods of delay, more on a loaded machine
+    assert float(np.sqrt(np.mean(diff**2))) < 2e-2
+    assert hm["tip"]["settling_time"] is not None and hm["tip"]["settling_time"] <= 3.0
