@@ -193,16 +193,12 @@ def _run(tmp_path: Path, name: str, scenario: Path, *sets: str) -> tuple[int, di
 
 
 def test_loopback_follows_the_pure_simulation(tmp_path):
+    # 10 s at 1 kHz, as the issue asks: the difference sits in the transient, a shorter run inflates its RMS
     code, m, out = _run(
-        tmp_path,
-        "hil",
-        HIL,
-        "time.stop=4.0",
-        "slaves.plant.hil.watchdog.misses=500",
-        "slaves.plant.hil.watchdog.timeout=1.0",
+        tmp_path, "hil", HIL, "slaves.plant.hil.watchdog.misses=500", "slaves.plant.hil.watchdog.timeout=1.0"
     )
     assert code == 0, m["run"]
-    _, _, sim_out = _run(tmp_path, "sim", ROOT / "scenarios" / "paper_regulation.yaml", "time.stop=4.0")
+    _, _, sim_out = _run(tmp_path, "sim", ROOT / "scenarios" / "paper_regulation.yaml")
     h_names, hil = read_csv(out / "results.csv")
     s_names, sim = read_csv(sim_out / "results.csv")
     a, b = hil[:, h_names.index("plant.theta_t")], sim[:, s_names.index("plant.theta_t")]
@@ -210,7 +206,7 @@ def test_loopback_follows_the_pure_simulation(tmp_path):
     assert rms <= 1e-3, rms
     rt = m["realtime"]
     assert rt["realtime_factor"] == pytest.approx(1.0, abs=0.05)
-    assert m["hil"]["received"] > 3900 and m["hil"]["watchdog_tripped"] == 0.0
+    assert m["hil"]["received"] > 9900 and m["hil"]["watchdog_tripped"] == 0.0
     assert 0.0 < m["hil"]["rtt_ms_p50"] < 5.0
 
 

@@ -65,6 +65,7 @@ class Emulator:
             self.command = [0.0] * len(want_in)
             self.cmd_seq, self.cmd_sent, self.have_cmd = 0, 0.0, False
             self.rig_k = 0  # the plant's own time starts at the handshake
+            self.connected = time.perf_counter()  # and so does --stop-after
         text = pr.signals_text(self.offered_in, self.offered_out)
         flags = 0 if ok else pr.FLAG_FAULT
         welcome = pr.Packet(pr.WELCOME, 0, time.perf_counter(), packet.seq, packet.sent, text=text, flags=flags)
@@ -180,7 +181,7 @@ class Emulator:
         if a.quantization:
             q = a.quantization
             y = [round(v / q) * q if self._angle(n) else v for v, n in zip(y, self.outputs)]
-        if not (a.stop_after and elapsed > a.stop_after):
+        if not (a.stop_after and now - self.connected > a.stop_after):
             self.seq += 1
             packet = pr.Packet(pr.MEASUREMENT, self.seq, now, self.cmd_seq, self.cmd_sent, t + self.h, tuple(y))
             self._emit(pr.encode(packet), now)
@@ -204,7 +205,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--corrupt", type=float, default=0.0, help="probability a byte of a measurement is flipped")
     p.add_argument("--noise", type=float, default=0.0, help="standard deviation of sensor noise (signal units)")
     p.add_argument("--quantization", type=float, default=0.0, help="angle quantum, e.g. 0.00153 rad (4096/rev)")
-    p.add_argument("--stop-after", type=float, default=0.0, help="stop answering after this many seconds")
+    p.add_argument("--stop-after", type=float, default=0.0, help="stop answering this many seconds after the handshake")
     p.add_argument("--duration", type=float, default=0.0, help="exit after this many seconds (0: until BYE)")
     p.add_argument("--log", help="append every received command to this CSV (time, flags, values)")
     p.add_argument("--seed", type=int, default=0, help="seed of the fault knobs")
