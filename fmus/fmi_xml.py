@@ -8,6 +8,7 @@ into modelDescription.xml and model_config.h.
 from __future__ import annotations
 
 import hashlib
+import re
 import uuid
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -32,6 +33,11 @@ UNITS = {
     "N.m/A": {"kg": 1, "m": 2, "s": -2, "A": -1},
     "V.s/rad": {"kg": 1, "m": 2, "s": -2, "A": -1, "rad": -1},
 }
+
+
+def value_references(header: Path) -> dict[str, int]:
+    """The ``#define VR_*`` constants of a model's C header (the XML is built from them)."""
+    return {m[1]: int(m[2]) for m in re.finditer(r"#define\s+(VR_\w+)\s+(\d+)", header.read_text())}
 
 
 @dataclass(frozen=True)

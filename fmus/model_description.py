@@ -6,9 +6,7 @@ apart; the default (start) values come from a :class:`fmus.beam.PlantParameters`
 
 from __future__ import annotations
 
-import re
 from dataclasses import replace
-from pathlib import Path
 
 from fmus import fmi_xml
 from fmus.beam import PlantParameters
@@ -19,14 +17,9 @@ SOURCE_FILES = ("slfm_plant.c", "fmi2_wrapper.c")
 HEADER_FILES = ("model_api.h", "slfm_vr.h")
 
 
-def value_references(header: Path = SOURCE_DIR / "slfm_vr.h") -> dict[str, int]:
-    """The ``#define VR_*`` constants of the C header."""
-    return {m[1]: int(m[2]) for m in re.finditer(r"#define\s+(VR_\w+)\s+(\d+)", header.read_text())}
-
-
 def plant_variables(params: PlantParameters) -> list[Variable]:
     """All variables of the FMU in modelDescription order, start values from ``params``."""
-    vr = value_references()
+    vr = fmi_xml.value_references(SOURCE_DIR / "slfm_vr.h")
     n = params.n_modes
     out: list[Variable] = [
         Variable("tau", vr["VR_TAU"], "input", "continuous", None, 0.0, "N.m", "hub torque command"),

@@ -10,9 +10,7 @@ controllers can be designed on it.
 from __future__ import annotations
 
 import math
-import re
 from dataclasses import asdict, dataclass
-from pathlib import Path
 
 from fmus import fmi_xml
 from fmus.beam import ModalData, PlantParameters
@@ -63,14 +61,9 @@ _UNITS = {
 }
 
 
-def value_references(header: Path = SOURCE_DIR / "quanser_vr.h") -> dict[str, int]:
-    """The ``#define VR_*`` constants of the C header."""
-    return {m[1]: int(m[2]) for m in re.finditer(r"#define\s+(VR_\w+)\s+(\d+)", header.read_text())}
-
-
 def variables(params: QuanserParameters) -> list[Variable]:
     """Every variable of QuanserRFL in modelDescription order."""
-    vr = value_references()
+    vr = fmi_xml.value_references(SOURCE_DIR / "quanser_vr.h")
     states = ("theta", "alpha")
     out = [
         Variable("V", vr["VR_V"], "input", "continuous", None, 0.0, "V", "motor voltage command"),
