@@ -142,7 +142,7 @@ def cmd_hil_emulator(args: argparse.Namespace) -> int:
 def cmd_build_fmu(args: argparse.Namespace) -> int:
     from fmus.build import main as build_main
 
-    argv = ["--modes", str(args.modes)] + (["--out", str(args.out)] if args.out else [])
+    argv = ["--model", args.model, "--modes", str(args.modes)] + (["--out", str(args.out)] if args.out else [])
     return build_main(argv)
 
 
@@ -187,8 +187,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_info)
 
     p = sub.add_parser("build-fmu", help="compile the plant FMU", description="Compile SLFMPlant.fmu from C.")
-    p.add_argument("--modes", type=int, default=2, help="number of flexible modes (default 2)")
-    p.add_argument("--out", type=Path, help="output path (default fmus/SLFMPlant.fmu)")
+    p.add_argument("--model", choices=("SLFMPlant", "QuanserRFL"), default="SLFMPlant", help="which plant")
+    p.add_argument("--modes", type=int, default=2, help="SLFMPlant: number of flexible modes (default 2)")
+    p.add_argument("--out", type=Path, help="output path (default fmus/<model>.fmu)")
     p.set_defaults(func=cmd_build_fmu)
 
     p = sub.add_parser(
@@ -222,6 +223,11 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``slfm`` console script."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if argv[:1] == ["hil-emulator"]:  # its own options, --help included, go to the emulator untouched
+        from orchestrator.hil.emulator import main as emulator_main
+
+        return emulator_main(argv[1:])
     parser = build_parser()
     args = parser.parse_args(argv)
     try:

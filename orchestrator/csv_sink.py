@@ -31,7 +31,11 @@ def main(argv: list[str]) -> int:
     for sig in (signal.SIGINT, signal.SIGTERM):
         signal.signal(sig, signal.SIG_IGN)
     row_bytes = 8 * columns
-    fd = os.open(path, os.O_WRONLY | os.O_APPEND)
+    try:
+        fd = os.open(path, os.O_WRONLY | os.O_APPEND)
+    except OSError as exc:  # the recorder sees the closed pipe and formats in-process instead
+        print(f"slfm csv sink: cannot open {path}: {exc.strerror}", file=sys.stderr)
+        return 1
     stdin = sys.stdin.buffer
     pending = b""
     while True:

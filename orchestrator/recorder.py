@@ -83,7 +83,7 @@ class Recorder:
         if sink:
             try:
                 self._proc = subprocess.Popen(
-                    [sys.executable, "-m", "orchestrator.csv_sink", str(self.path), str(self.width)],
+                    [sys.executable, "-m", "orchestrator.csv_sink", str(self.path.resolve()), str(self.width)],
                     stdin=subprocess.PIPE,
                     cwd=str(Path(__file__).resolve().parents[1]),
                 )

@@ -85,8 +85,26 @@ def test_set_overrides_a_value_from_the_command_line(tmp_path):
     assert "after: 0.04" in resolved
 
 
+def test_relative_output_folder(tmp_path):
+    scenario = write(tmp_path, OPEN_LOOP.format(stop=0.5))
+    proc = slfm("run", str(scenario), "--out", "rel", "--no-plots", cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    assert "Traceback" not in proc.stderr
+    _, data = read_csv(tmp_path / "rel" / "results.csv")
+    assert data.shape[0] == 501
+
+
+def test_build_fmu_command_builds_both_models(tmp_path):
+    for model in ("SLFMPlant", "QuanserRFL"):
+        proc = slfm("build-fmu", "--model", model, "--out", str(tmp_path / f"{model}.fmu"))
+        assert proc.returncode == 0, proc.stderr
+        assert (tmp_path / f"{model}.fmu").stat().st_size > 10_000
+
+
 def test_help_of_every_command():
-    for command in ("run", "validate", "info", "build-fmu"):
+    proc = slfm("hil-emulator", "--help")
+    assert proc.returncode == 0 and "--stop-after" in proc.stdout
+    for command in ("run", "validate", "info", "build-fmu", "sweep", "bench"):
         proc = slfm(command, "--help")
         assert proc.returncode == 0 and "usage: slfm" in proc.stdout
     assert slfm("frobnicate").returncode == 2
