@@ -98,6 +98,7 @@ class Master:
         self.after_tick: list[Callable[[int, float, list], None]] = []
         self._layout(record)
         self.k = 0
+        self.set_up: list[str] = []  # slaves whose setup succeeded, in order
 
     # ------------------------------------------------------------------ set-up
     def _layout(self, record: Sequence[str]) -> None:
@@ -127,6 +128,10 @@ class Master:
                 self.index[f"{n}.{v}"] = slot
                 slot += 1
         self.values: list[float] = [0.0] * slot
+        for n, names in recorded_inputs.items():  # an unconnected input shows its start value
+            declared = self.slaves[n].variables()
+            for v in names:
+                self.values[self.index[f"{n}.{v}"]] = declared[v].start or 0.0
         self.delayed_values = [c.initial for c in self.delayed]
         self._delayed_src = [self.index[f"{c.src}.{c.src_var}"] for c in self.delayed]
         by_dst = {(c.dst, c.dst_var): c for c in self.connections}
@@ -170,7 +175,7 @@ class Master:
     def reports(self) -> dict[str, dict[str, float]]:
         """Every set-up slave's report, merged by group (a slave that failed to set up has none)."""
         out: dict[str, dict[str, float]] = {}
-        for name in getattr(self, "set_up", []):
+        for name in self.set_up:
             for group, values in self.slaves[name].report().items():
                 out.setdefault(group, {}).update(values)
         return out
@@ -199,7 +204,7 @@ class Master:
         """Set up every slave with its parameter and start values and run FMI initialization."""
         self.k = 0
         self.delayed_values = [c.initial for c in self.delayed]
-        self.set_up: list[str] = []
+        self.set_up = []
         for n, s in self.slaves.items():
             s.setup(self.t0, values.get(n, {}))
             self.set_up.append(n)

@@ -8,6 +8,7 @@ from mock_slaves import Clock, Gain, Integrator, UnitDelay
 
 from orchestrator.graph import AlgebraicLoopError, Connection
 from orchestrator.master import Master
+from orchestrator.slave import Variable
 
 
 def conn(text: str, **kw) -> Connection:
@@ -130,3 +131,16 @@ def test_time_is_computed_from_the_tick_not_accumulated():
     master.initialize({})
     master.run(1000)
     assert times[-1] == 0.3 + 1000 * 0.1
+
+
+def test_a_recorded_input_without_a_connection_shows_its_start_value():
+    master = Master({"clk": Clock("clk"), "g": Gain("g")}, [], h=1.0, record=["g.u", "g.y"])
+    master.initialize({})
+    master.run(2)
+    assert master.values[master.index["g.u"]] == 0.0  # Gain.u declares no start value
+
+    class StartedDelay(UnitDelay):
+        INPUTS = (Variable("u", "input", start=2.5),)
+
+    m = Master({"d": StartedDelay("d")}, [], h=1.0, record=["d.u"])
+    assert m.values[m.index["d.u"]] == 2.5
