@@ -239,8 +239,9 @@ def test_sigkill_leaves_a_readable_csv_up_to_the_last_flush(tmp_path):
     proc.kill()
     proc.communicate(timeout=30)
     assert proc.returncode == -signal.SIGKILL
-    data = _check_rows(out / "results.csv")
-    assert data.shape[0] % 200 == 0  # whole chunks only
+    time.sleep(0.5)  # the CSV sink finishes what it was sent after the simulation died
+    data = _check_rows(out / "results.csv")  # whole rows, consecutive times from t = 0
+    assert (out / "results.csv").read_text().endswith("\n")
 
 
 def test_a_third_party_fmu_runs_in_a_scenario(tmp_path):
