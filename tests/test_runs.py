@@ -240,7 +240,7 @@ def test_sigkill_leaves_a_readable_csv_up_to_the_last_flush(tmp_path):
     proc.communicate(timeout=30)
     assert proc.returncode == -signal.SIGKILL
     time.sleep(0.5)  # the CSV sink finishes what it was sent after the simulation died
-    data = _check_rows(out / "results.csv")  # whole rows, consecutive times from t = 0
+    _check_rows(out / "results.csv")  # whole rows, consecutive times from t = 0
     assert (out / "results.csv").read_text().endswith("\n")
 
 
