@@ -73,31 +73,38 @@ class SurfaceGains:
         return out
 
 
-def _regularised_power(x: tuple[float, ...], a: float, eps2: float) -> tuple[float, ...]:
-    """Jet of x (x^2 + eps^2)^a, unrolled: the hot path of the controller.
-
-    The same quantity as ``jets.smooth_power`` (the tests use that as the oracle), written out by
-    Leibniz and Faa di Bruno for jets of length 2 to 4: r = x^2 + eps^2, q = r^a, y = x q.
-    """
-    n = len(x)
-    x0 = x[0]
+# Jets of x (x^2 + eps^2)^a for jet lengths 2, 3 and 4, unrolled (Leibniz and Faa di Bruno with
+# r = x^2 + eps^2, q = r^a, y = x q): the controller's hot path. ``jets.smooth_power`` computes the
+# same and serves as the oracle in tests/test_controllers.py.
+def _p2(x0: float, x1: float, a: float, eps2: float) -> tuple[float, float]:
     r = x0 * x0 + eps2
     q0 = r**a
-    g1 = a * q0 / r  # dq/dr
-    if n == 2:
-        x1 = x[1]
-        return (x0 * q0, x1 * q0 + x0 * g1 * 2.0 * x0 * x1)
-    x1, x2 = x[1], x[2]
+    g1 = a * q0 / r
+    return x0 * q0, x1 * q0 + x0 * g1 * 2.0 * x0 * x1
+
+
+def _p3(x0: float, x1: float, x2: float, a: float, eps2: float) -> tuple[float, float, float]:
+    r = x0 * x0 + eps2
+    q0 = r**a
+    g1 = a * q0 / r
+    g2 = (a - 1.0) * g1 / r
+    r1 = 2.0 * x0 * x1
+    q1 = g1 * r1
+    q2 = g2 * r1 * r1 + g1 * 2.0 * (x1 * x1 + x0 * x2)
+    return x0 * q0, x1 * q0 + x0 * q1, x2 * q0 + 2.0 * x1 * q1 + x0 * q2
+
+
+def _p4(x0: float, x1: float, x2: float, x3: float, a: float, eps2: float) -> tuple[float, ...]:
+    r = x0 * x0 + eps2
+    q0 = r**a
+    g1 = a * q0 / r
+    g2 = (a - 1.0) * g1 / r
+    g3 = (a - 2.0) * g2 / r
     r1 = 2.0 * x0 * x1
     r2 = 2.0 * (x1 * x1 + x0 * x2)
-    g2 = (a - 1.0) * g1 / r  # d2q/dr2
+    r3 = 2.0 * (3.0 * x1 * x2 + x0 * x3)
     q1 = g1 * r1
     q2 = g2 * r1 * r1 + g1 * r2
-    if n == 3:
-        return (x0 * q0, x1 * q0 + x0 * q1, x2 * q0 + 2.0 * x1 * q1 + x0 * q2)
-    x3 = x[3]
-    r3 = 2.0 * (3.0 * x1 * x2 + x0 * x3)
-    g3 = (a - 2.0) * g2 / r  # d3q/dr3
     q3 = g3 * r1 * r1 * r1 + 3.0 * g2 * r1 * r2 + g1 * r3
     return (
         x0 * q0,
@@ -123,15 +130,24 @@ def surfaces(e: tuple[float, float, float, float], g: SurfaceGains) -> tuple[lis
     Phi : float
         ds3/dt without the fourth derivative of e, so that ds3/dt = e^(4) + Phi.
     """
-    jet = (*e, 0.0)
-    values = [jet[0]]
+    # Level i needs s_i and its derivatives to one order less than s_i's jet; d/dt s_i shifts it.
+    e0, e1, e2, e3 = e
     a1, a2, eps2 = 0.5 * (g.gamma1 - 1.0), 0.5 * (g.gamma2 - 1.0), g.eps * g.eps
+    (al0, al1, al2), (k10, k11, k12), (k20, k21, k22) = g.alpha, g.kappa1, g.kappa2
     exact = g.high_power == "exact"
-    for i in range(3):
-        x = jet[:-1]  # s_i to one order less than the jet: what s_{i+1} needs besides d/dt s_i
-        sub = _regularised_power(x, a1, eps2)
-        sup = signed_power(x, g.gamma2) if exact else _regularised_power(x, a2, eps2)
-        alpha, k1, k2 = g.alpha[i], g.kappa1[i], g.kappa2[i]
-        jet = tuple(d + alpha * xv + k1 * sv + k2 * pv for d, xv, sv, pv in zip(jet[1:], x, sub, sup))
-        values.append(jet[0])
-    return values, jet[1]
+    p = _p4(e0, e1, e2, e3, a1, eps2)
+    q = signed_power((e0, e1, e2, e3), g.gamma2) if exact else _p4(e0, e1, e2, e3, a2, eps2)
+    s10 = e1 + al0 * e0 + k10 * p[0] + k20 * q[0]
+    s11 = e2 + al0 * e1 + k10 * p[1] + k20 * q[1]
+    s12 = e3 + al0 * e2 + k10 * p[2] + k20 * q[2]
+    s13 = al0 * e3 + k10 * p[3] + k20 * q[3]
+    p = _p3(s10, s11, s12, a1, eps2)
+    q = signed_power((s10, s11, s12), g.gamma2) if exact else _p3(s10, s11, s12, a2, eps2)
+    s20 = s11 + al1 * s10 + k11 * p[0] + k21 * q[0]
+    s21 = s12 + al1 * s11 + k11 * p[1] + k21 * q[1]
+    s22 = s13 + al1 * s12 + k11 * p[2] + k21 * q[2]
+    p = _p2(s20, s21, a1, eps2)
+    q = signed_power((s20, s21), g.gamma2) if exact else _p2(s20, s21, a2, eps2)
+    s30 = s21 + al2 * s20 + k12 * p[0] + k22 * q[0]
+    s31 = s22 + al2 * s21 + k12 * p[1] + k22 * q[1]
+    return [e0, s10, s20, s30], s31
