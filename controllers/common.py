@@ -21,11 +21,14 @@ STATE_INPUTS = (
 
 def canonical_error(ctrl: PythonSlave, u: Sequence[float]) -> tuple[float, float, float, float]:
     """e = zbar - zbar_d (rad, rad/s, rad/s^2, rad/s^3) from the state inputs of a controller."""
-    rows, col0 = ctrl._T_rows, ctrl._zd_col
-    psi = u[0], u[1], u[2], u[3]
-    theta_d = u[4]
-    return tuple(  # type: ignore[return-value]
-        r[0] * psi[0] + r[1] * psi[1] + r[2] * psi[2] + r[3] * psi[3] - c * theta_d for r, c in zip(rows, col0)
+    r0, r1, r2, r3 = ctrl._T_rows
+    c0, c1, c2, c3 = ctrl._zd_col
+    x0, x1, x2, x3, theta_d = u[0], u[1], u[2], u[3], u[4]
+    return (
+        r0[0] * x0 + r0[1] * x1 + r0[2] * x2 + r0[3] * x3 - c0 * theta_d,
+        r1[0] * x0 + r1[1] * x1 + r1[2] * x2 + r1[3] * x3 - c1 * theta_d,
+        r2[0] * x0 + r2[1] * x1 + r2[2] * x2 + r2[3] * x3 - c2 * theta_d,
+        r3[0] * x0 + r3[1] * x1 + r3[2] * x2 + r3[3] * x3 - c3 * theta_d,
     )
 
 

@@ -29,6 +29,7 @@ from orchestrator.slave import Slave
 ALGORITHMS = ("gauss-seidel", "jacobi")
 
 OutputHook = Callable[[float, list], None]
+_isfinite = math.isfinite
 
 
 @dataclass
@@ -231,14 +232,17 @@ class Master:
 
     def _read(self, st: _Stage, t: float) -> None:
         outs = st.slave.get_outputs()
-        if st.out_end > st.out_start:
-            self.values[st.out_start : st.out_end] = outs
-            if not math.isfinite(sum(outs)):
-                bad = next(n for n, v in zip(st.out_names, outs) if not math.isfinite(v))
-                value = outs[st.out_names.index(bad)]
-                raise SimulationError(st.name, t, f"output is {value!r}", bad, st.slave.log_tail())
+        self.values[st.out_start : st.out_end] = outs
+        if not _isfinite(sum(outs)):  # one sum catches any NaN or inf among the outputs
+            raise self._not_finite(st, t, outs)
+        if st.output_hooks:
             for hook in st.output_hooks:
                 hook(t, self.values)
+
+    @staticmethod
+    def _not_finite(st: _Stage, t: float, outs: Sequence[float]) -> SimulationError:
+        name, value = next((n, v) for n, v in zip(st.out_names, outs) if not _isfinite(v))
+        return SimulationError(st.name, t, f"output is {value!r}", name, st.slave.log_tail())
 
     def evaluate(self, k: int) -> None:
         """Bring every active slave's inputs and outputs to t_k (steps 1 to 3 of the tick)."""
@@ -274,9 +278,13 @@ class Master:
         """Step every active slave from t_k (step 4 of the tick)."""
         t = self.t0 + k * self.h
         h = self.h
-        for st in self._sequence:
-            if k % st.multiple == 0:
-                st.slave.do_step(t, st.multiple * h)
+        if self._decimated:
+            for st in self._sequence:
+                if k % st.multiple == 0:
+                    st.slave.do_step(t, st.multiple * h)
+        else:
+            for st in self._sequence:
+                st.slave.do_step(t, h)
         values, delayed = self.values, self.delayed_values
         for j, src in enumerate(self._delayed_src):
             delayed[j] = values[src]
