@@ -43,7 +43,7 @@ def test_round_trip_and_layout():
     ("mutate", "message"),
     [
         (lambda d: d[:10], r"shorter than a header"),
-        (lambda d: b"XXXX" + d[4:], r"bad magic"),
+        (lambda d: b"ABCD" + d[4:], r"bad magic"),
         (lambda d: d[:4] + b"\x02" + d[5:], r"protocol version 2"),
         (lambda d: d[:5] + b"\x09" + d[6:], r"unknown packet kind 9"),
         (lambda d: d[:-12] + d[-4:], r"declares 3 items but the datagram has"),
