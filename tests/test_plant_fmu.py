@@ -87,6 +87,13 @@ def open_slave(path: str, log: Logged | None = None, kind=FMU2Slave):
     return slave, vr
 
 
+def start(slave) -> None:
+    """Through initialization with the FMU's defaults, into StepComplete."""
+    slave.setupExperiment(startTime=0.0)
+    slave.enterInitializationMode()
+    slave.exitInitializationMode()
+
+
 @pytest.mark.parametrize("modes", [1, 2, 3])
 def test_fmpy_validate_passes(tmp_path, modes):
     path = build_fmu(modes, tmp_path / f"p{modes}.fmu")
@@ -263,9 +270,7 @@ def test_bad_parameter_is_refused_at_initialization(fmu2, name, value, message):
 def test_bad_input_during_the_run_is_refused_and_named(fmu2):
     log = Logged()
     slave, vr = open_slave(fmu2, log)
-    slave.setupExperiment(startTime=0.0)
-    slave.enterInitializationMode()
-    slave.exitInitializationMode()
+    start(slave)
     with pytest.raises(Exception, match="fmi2SetReal"):
         slave.setReal([vr["tau"]], [float("nan")])
     assert any("input tau = nan is invalid" in m for m in log.messages), log.messages
@@ -278,9 +283,7 @@ def test_wrong_call_order_names_the_expected_state(fmu2):
     with pytest.raises(Exception, match="fmi2DoStep"):
         slave.doStep(0.0, 1e-3)
     assert "fmi2DoStep: expected state StepComplete but was Instantiated" in log.messages
-    slave.setupExperiment(startTime=0.0)
-    slave.enterInitializationMode()
-    slave.exitInitializationMode()
+    start(slave)
     with pytest.raises(Exception, match="fmi2SetReal"):
         slave.setReal([vr["theta"]], [1.0])  # a start value, after initialization
     assert any("cannot be set in state StepComplete" in m for m in log.messages)
@@ -290,18 +293,14 @@ def test_wrong_call_order_names_the_expected_state(fmu2):
 def test_step_at_a_wrong_time_or_size_is_refused(fmu2):
     log = Logged()
     slave, _ = open_slave(fmu2, log)
-    slave.setupExperiment(startTime=0.0)
-    slave.enterInitializationMode()
-    slave.exitInitializationMode()
+    start(slave)
     with pytest.raises(Exception, match="fmi2DoStep"):
         slave.doStep(0.5, 1e-3)
     assert any("currentCommunicationPoint = 0.5 but the FMU is at t = 0" in m for m in log.messages)
     slave.freeInstance()
     log2 = Logged()
     slave, _ = open_slave(fmu2, log2)
-    slave.setupExperiment(startTime=0.0)
-    slave.enterInitializationMode()
-    slave.exitInitializationMode()
+    start(slave)
     with pytest.raises(Exception, match="fmi2DoStep"):
         slave.doStep(0.0, -1e-3)
     assert any("communicationStepSize = -0.001 is invalid" in m for m in log2.messages)
@@ -310,9 +309,7 @@ def test_step_at_a_wrong_time_or_size_is_refused(fmu2):
 
 def test_fmu_state_can_be_saved_and_restored(fmu2):
     slave, vr = open_slave(fmu2)
-    slave.setupExperiment(startTime=0.0)
-    slave.enterInitializationMode()
-    slave.exitInitializationMode()
+    start(slave)
     slave.setReal([vr["tau"]], [0.1])
     slave.doStep(0.0, 0.1)
     state = slave.getFMUState()
