@@ -53,29 +53,30 @@ def _closed_loop(scn: Scenario, steps: int, repeats: int, tmp: Path) -> tuple[di
     slaves = {name: make_slave(cfg) for name, cfg in scn.slaves.items()}
     values = start_values(scn)
 
-    def prepare(record_csv: bool) -> Master:
+    def prepare(record_csv: bool) -> tuple[Master, Recorder | None]:
         master = build_master(scn, slaves)
         master.initialize(values)
+        rec = None
         if record_csv:
             rec = Recorder(tmp / "bench.csv", scn.record, [master.index[n] for n in scn.record], steps)
             master.after_tick.append(rec)
-            master._bench_recorder = rec  # closed after the run
-        return master
+        return master, rec
 
-    def orchestrated(master: Master) -> None:
+    def orchestrated(prepared: tuple[Master, Recorder]) -> None:
+        master, rec = prepared
         master.run(steps)
-        master._bench_recorder.close()  # the run is over when the CSV is complete
+        rec.close()  # the run is over when the CSV is complete
 
     closed = _median_us(orchestrated, steps, repeats, lambda: prepare(True))
-    master = prepare(True)
+    master, rec = prepare(True)
     ticks: list[int] = []
     master.before_tick.append(lambda k, t: ticks.append(time.perf_counter_ns()))
     master.run(steps)
-    master._bench_recorder.close()
+    rec.close()
     closed_p99 = _p99_us(ticks)
 
     # The same slaves, bound by the master exactly as above, driven by a loop written for this scenario.
-    master = prepare(False)
+    master, _ = prepare(False)
     stages = [master._stages[n] for n in master.order]
     slots = [master.index[n] for n in scn.record]
 
@@ -99,7 +100,7 @@ def _closed_loop(scn: Scenario, steps: int, repeats: int, tmp: Path) -> tuple[di
                 for st in stages:
                     st.slave.do_step(t, h)
 
-    hand_us = _median_us(hand, steps, repeats, lambda: prepare(False))
+    hand_us = _median_us(hand, steps, repeats, lambda: prepare(False)[0])
 
     # Own cost of the controller and the observer: replay their recorded inputs.
     own = {}

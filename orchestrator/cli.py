@@ -133,12 +133,6 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-def cmd_hil_emulator(args: argparse.Namespace) -> int:
-    from orchestrator.hil.emulator import main as emulator_main
-
-    return emulator_main(args.emulator_args)
-
-
 def cmd_build_fmu(args: argparse.Namespace) -> int:
     from fmus.build import main as build_main
 
@@ -206,14 +200,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
     p.set_defaults(func=cmd_sweep)
 
-    p = sub.add_parser(
-        "hil-emulator",
-        help="run the plant FMU in real time behind the HIL protocol",
-        description="Run the plant FMU in real time as a HIL rig (see slfm hil-emulator --help).",
-        add_help=False,
-    )
-    p.add_argument("emulator_args", nargs=argparse.REMAINDER)
-    p.set_defaults(func=cmd_hil_emulator)
+    # Listed for --help only: main() hands every argument after 'hil-emulator' to the emulator itself.
+    sub.add_parser("hil-emulator", help="run the plant FMU in real time behind the HIL protocol", add_help=False)
 
     from orchestrator.bench import register as register_bench
 

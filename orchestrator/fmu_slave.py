@@ -102,7 +102,6 @@ class FMUSlave(Slave):
         self._logging = logging
         self._log: deque[str] = deque(maxlen=40)
         self._fmu: FMU2Slave | None = None
-        self._instantiated = False
         self._t = 0.0
         self._callbacks = self._make_callbacks()
 
@@ -141,15 +140,15 @@ class FMUSlave(Slave):
         self._t = t0
         try:
             if self._fmu is None:
-                self._fmu = FMU2Slave(
+                fmu = FMU2Slave(
                     guid=self._md.guid,
                     unzipDirectory=self._unzipdir,
                     modelIdentifier=self._md.coSimulation.modelIdentifier,
                     instanceName=self.name,
                 )
-                self._fmu.instantiate(callbacks=self._callbacks, loggingOn=self._logging)
-                self._instantiated = True
-                dll = self._fmu.dll
+                fmu.instantiate(callbacks=self._callbacks, loggingOn=self._logging)
+                self._fmu = fmu  # only an instantiated FMU is kept: a later setup resets it
+                dll = fmu.dll
                 self._set_real = dll.fmi2SetReal
                 self._get_real = dll.fmi2GetReal
                 self._do_step = dll.fmi2DoStep
@@ -225,7 +224,7 @@ class FMUSlave(Slave):
         self._set_one(name, value)
 
     def terminate(self) -> None:
-        if self._fmu is not None and self._instantiated:
+        if self._fmu is not None:
             try:
                 self._fmu.terminate()
             except Exception:  # a failed FMU may refuse; the run's own error is what matters

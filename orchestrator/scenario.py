@@ -15,7 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from fmus.beam import Beam, PlantParameters, preset
-from orchestrator.errors import ScenarioError
+from orchestrator.errors import Problem, ScenarioError
 from orchestrator.graph import AlgebraicLoopError, Connection, evaluation_order
 from orchestrator.python_slave import PythonSlave, SlaveClassError, load_slave_class
 from orchestrator.scenario_schema import BUILTIN_PLANT, SCHEMA, name_problem
@@ -89,9 +89,7 @@ def parse_set(text: str) -> tuple[str, Any]:
     return key.strip(), value
 
 
-def _cli_problem(key: str, message: str):
-    from orchestrator.errors import Problem
-
+def _cli_problem(key: str, message: str) -> Problem:
     return Problem("--set", None, key, message)
 
 
