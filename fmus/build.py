@@ -14,7 +14,7 @@ import subprocess
 import sys
 import tempfile
 import zipfile
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -25,7 +25,7 @@ from fmus import model_description as md
 from fmus.beam import PlantParameters, preset
 
 PACKAGE_DIR = Path(__file__).parent
-CFLAGS = ["-std=c99", "-O2", "-fPIC", "-shared", "-Wall", "-Wextra", "-Wpedantic", "-Werror"]
+CFLAGS = ["-std=c99", "-O2", "-Wall", "-Wextra", "-Wpedantic", "-Werror"]
 FMI_HEADERS = ("fmi2Functions.h", "fmi2FunctionTypes.h", "fmi2TypesPlatform.h")
 
 
@@ -109,6 +109,39 @@ def _build_description(spec: ModelSpec) -> str:
 """
 
 
+def compile_c(sources: Sequence[Path], out: Path, include: Sequence[Path] = (), shared: bool = True) -> Path:
+    """Compile C sources into a shared library (or a program) with the project's flags; warnings are errors.
+
+    Raises
+    ------
+    BuildError
+        No compiler (``$CC``, default ``cc``), or it failed; the message carries its output.
+    """
+    cc = os.environ.get("CC", "cc")
+    if shutil.which(cc) is None:
+        raise BuildError(f"C compiler {cc!r} not found; install gcc (apt-get install gcc) or set CC")
+    flags = [arg for d in include for arg in ("-I", str(d))]
+    kind = ["-fPIC", "-shared"] if shared else []
+    cmd = [cc, *CFLAGS, *kind, *flags, *(str(f) for f in sources), "-o", str(out), "-lm"]
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise BuildError(f"compiling {out.name} failed ({' '.join(cmd)}):\n{proc.stderr}")
+    return out
+
+
+def build_once(target: Path, stale: Callable[[], bool], build: Callable[[], object]) -> Path:
+    """``build()`` unless ``target`` is up to date; concurrent callers (parallel tests, sweep workers)
+    serialise on a lock file beside it, so it is built once."""
+    if not stale():
+        return target
+    target.parent.mkdir(parents=True, exist_ok=True)
+    with open(target.with_name(f".{target.name}.lock"), "w") as fh:
+        fcntl.flock(fh, fcntl.LOCK_EX)
+        if stale():
+            build()
+    return target
+
+
 def build_model(spec: ModelSpec, out: Path) -> Path:
     """Compile a model with the generic FMI wrapper and package it as an FMI 2.0 FMU (CS and ME).
 
@@ -122,9 +155,6 @@ def build_model(spec: ModelSpec, out: Path) -> Path:
     -------
     Path
     """
-    cc = os.environ.get("CC", "cc")
-    if shutil.which(cc) is None:
-        raise BuildError(f"C compiler {cc!r} not found; install gcc (apt-get install gcc) or set CC")
     files = (*spec.source_files, *spec.header_files)
     guid = spec.guid(b"".join((fmi_xml.SOURCE_DIR / f).read_bytes() for f in files))
     fmi_include = Path(fmpy.__file__).parent / "c-code"
@@ -142,10 +172,7 @@ def build_model(spec: ModelSpec, out: Path) -> Path:
         bindir = root / "binaries" / fmpy.platform
         bindir.mkdir(parents=True)
         library = bindir / f"{spec.identifier}{fmpy.sharedLibraryExtension}"
-        cmd = [cc, *CFLAGS, "-I", str(src), *(str(src / f) for f in spec.source_files), "-o", str(library), "-lm"]
-        proc = subprocess.run(cmd, capture_output=True, text=True)
-        if proc.returncode != 0:
-            raise BuildError(f"compiling {spec.identifier} failed ({' '.join(cmd)}):\n{proc.stderr}")
+        compile_c([src / f for f in spec.source_files], library, include=[src])
         out.parent.mkdir(parents=True, exist_ok=True)
         partial = out.with_name(f".{out.name}.{os.getpid()}.tmp")
         with zipfile.ZipFile(partial, "w", zipfile.ZIP_DEFLATED) as zf:
@@ -171,21 +198,12 @@ def is_stale(fmu: Path) -> bool:
 
 
 def ensure_builtin(model: str = "SLFMPlant", n_modes: int = 2) -> Path:
-    """A built-in FMU at its default path, built first if it is missing or stale.
-
-    Concurrent callers (parallel tests, sweep workers) serialise on a lock file, so it is built once.
-    """
+    """A built-in FMU at its default path, built first (once, see :func:`build_once`) if missing or stale."""
     if model not in BUILTINS:
         raise ValueError(f"unknown built-in model {model!r}: expected one of {', '.join(BUILTINS)}")
     fmu = default_path(n_modes, model)
-    if not is_stale(fmu):
-        return fmu
-    lock = fmu.with_name(f".{fmu.name}.lock")
-    with open(lock, "w") as fh:
-        fcntl.flock(fh, fcntl.LOCK_EX)
-        if is_stale(fmu):
-            build_model(quanser_spec() if model == "QuanserRFL" else slfm_spec(n_modes), fmu)
-    return fmu
+    spec = quanser_spec if model == "QuanserRFL" else lambda: slfm_spec(n_modes)
+    return build_once(fmu, lambda: is_stale(fmu), lambda: build_model(spec(), fmu))
 
 
 def ensure_fmu(n_modes: int = 2) -> Path:

@@ -1,9 +1,8 @@
-"""The process that turns recorded rows into CSV text, off the simulation loop.
+"""The process that turns recorded rows into CSV text, off the simulation loop: the Python
+fallback of the C sink (orchestrator/csv_sink.c, see orchestrator.csv_sink_build), same text.
 
-Formatting doubles to the shortest exact text costs about 0.8 us per value, more than a whole
-co-simulation step of the paper's loop; on a second core it costs the loop nothing. The recorder
-writes raw little-endian float64 rows to this process's standard input; each chunk is formatted
-and appended to the CSV with one write of whole lines.
+The recorder writes raw little-endian float64 rows to this process's standard input; each chunk
+is formatted and appended to the CSV with one write of whole lines.
 
 It ignores SIGINT and SIGTERM (a Ctrl-C reaches the whole process group) and ends when its
 input closes, so whatever the simulation sent is on disk even if the simulation was killed.
@@ -55,4 +54,8 @@ def main(argv: list[str]) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    # The file is complete and closed: skip the interpreter's clean-up, the recorder waits for it
+    # (measured: the wait at the end of a run went from ~9 ms to ~2 ms).
+    code = main(sys.argv[1:])
+    sys.stderr.flush()
+    os._exit(code)

@@ -148,16 +148,7 @@ class FMUSlave(Slave):
                 )
                 fmu.instantiate(callbacks=self._callbacks, loggingOn=self._logging)
                 self._fmu = fmu  # only an instantiated FMU is kept: a later setup resets it
-                dll = fmu.dll
-                self._set_real = dll.fmi2SetReal
-                self._get_real = dll.fmi2GetReal
-                self._do_step = dll.fmi2DoStep
-                self._do_step.argtypes = [ctypes.c_void_p, ctypes.c_double, ctypes.c_double, ctypes.c_int]
-                self._do_step.restype = ctypes.c_int
-                for f in (self._set_real, self._get_real):
-                    f.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_size_t, ctypes.c_void_p]
-                    f.restype = ctypes.c_int
-                self._component = self._fmu.component
+                self._bind_hot_path(fmu)
             else:
                 self._fmu.reset()
             self._fmu.setupExperiment(startTime=t0)
@@ -183,6 +174,20 @@ class FMUSlave(Slave):
         except Exception:
             raise SimulationError(self.name, self._t, f"{what} failed", variable, self.log_tail()) from None
 
+    def _bind_hot_path(self, fmu: FMU2Slave) -> None:
+        """Untyped ctypes pointers to the functions called every step, and their constant arguments.
+
+        A second CDLL object on the same handle gives function pointers of our own: FMPy's keep the
+        argument types FMPy set. Without argument types ctypes passes ctypes objects as they are,
+        half the cost of converting through typed arguments (measured: fmi2GetReal 0.61 -> 0.31 us).
+        """
+        dll = ctypes.CDLL(fmu.dll._name, handle=fmu.dll._handle)
+        self._set_real, self._get_real, self._do_step = dll.fmi2SetReal, dll.fmi2GetReal, dll.fmi2DoStep
+        for f in (self._set_real, self._get_real, self._do_step):
+            f.restype = ctypes.c_int
+        self._component = ctypes.c_void_p(fmu.component)
+        self._t_arg, self._h_arg = ctypes.c_double(), ctypes.c_double()
+
     def enter_initialization(self) -> None:
         self._guard("fmi2EnterInitializationMode", self._fmu.enterInitializationMode)
 
@@ -195,26 +200,32 @@ class FMUSlave(Slave):
                 raise ValueError(f"{self.name}.{name}: only Real variables can be connected or recorded")
         self._in_names = list(inputs)
         self._out_names = list(outputs)
-        self._in_vr = (fmi2ValueReference * len(inputs))(*(self._vr[n] for n in inputs))
-        self._in_buf = (fmi2Real * len(inputs))()
         self._n_in = len(inputs)
+        self._in_vr = (fmi2ValueReference * self._n_in)(*(self._vr[n] for n in inputs))
+        self._in_buf = (fmi2Real * self._n_in)()
+        self._in_count = ctypes.c_size_t(self._n_in)
         self._out_vr = (fmi2ValueReference * len(outputs))(*(self._vr[n] for n in outputs))
         self._out_buf = (fmi2Real * len(outputs))()
-        self._n_out = len(outputs)
+        self._out_count = ctypes.c_size_t(len(outputs))
+        # A list is what the master stores and checks: from a ctypes array that costs ~1 us per 9
+        # values element by element, from a memoryview's tolist() 0.1 us.
+        self._out_view = memoryview(self._out_buf).cast("B").cast("d")
 
     def set_inputs(self, values: Sequence[float]) -> None:
         if self._n_in:
             self._in_buf[:] = values
-            if self._set_real(self._component, self._in_vr, self._n_in, self._in_buf) > 1:
+            if self._set_real(self._component, self._in_vr, self._in_count, self._in_buf) > 1:
                 self._check(3, "fmi2SetReal of the inputs", ", ".join(self._in_names))
 
     def get_outputs(self) -> Sequence[float]:
-        if self._get_real(self._component, self._out_vr, self._n_out, self._out_buf) > 1:
+        if self._get_real(self._component, self._out_vr, self._out_count, self._out_buf) > 1:
             self._check(3, "fmi2GetReal of the outputs")
-        return self._out_buf
+        return self._out_view.tolist()
 
     def do_step(self, t: float, h: float) -> None:
-        status = self._do_step(self._component, t, h, 1)
+        self._t_arg.value = t
+        self._h_arg.value = h
+        status = self._do_step(self._component, self._t_arg, self._h_arg, 1)
         if status > 1:
             self._t = t
             self._check(status, f"fmi2DoStep(t = {t!r}, h = {h!r})")

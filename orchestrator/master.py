@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 from orchestrator.errors import SimulationError
 from orchestrator.graph import Connection, evaluation_order
 from orchestrator.slave import Slave
+from orchestrator.slots import slot_getter
 
 ALGORITHMS = ("gauss-seidel", "jacobi")
 
@@ -49,6 +50,9 @@ class _Stage:
     out_names: list[str]
     pre_read: bool  # has outputs without feedthrough: read at the start of the tick
     post_read: bool  # has feedthrough outputs: read again after its inputs are set
+    gather: Callable[[list], Sequence[float]]  # the values list -> this slave's inputs
+    set_inputs: Callable[[Sequence[float]], None]  # the slave's own bound methods, looked up once
+    get_outputs: Callable[[], Sequence[float]]
     output_hooks: list[OutputHook] = field(default_factory=list)
 
 
@@ -121,10 +125,21 @@ class Master:
                 recorded_inputs[slave].append(var)
                 if var not in inputs[slave]:
                     inputs[slave].append(var)
+        # Slots follow the record list where they can (slaves by first recorded variable, a slave's
+        # variables in record order, unrecorded ones after), so the recorder copies one slice.
+        rank = {name: i for i, name in enumerate(record)}
+
+        def first(n: str, v: str) -> int:
+            return rank.get(f"{n}.{v}", len(rank))
+
+        for n in self.slaves:
+            recorded_inputs[n].sort(key=lambda v, n=n: first(n, v))
+            outputs[n].sort(key=lambda v, n=n: first(n, v))
+        blocks = sorted(self.order, key=lambda n: min((first(n, v) for v in outputs[n]), default=len(rank)))
         # Only recorded inputs get a slot: an input is otherwise just a copy of its source.
         self.index: dict[str, int] = {}
         slot = 0
-        for n in self.order:
+        for n in blocks:
             for v in (*recorded_inputs[n], *outputs[n]):
                 self.index[f"{n}.{v}"] = slot
                 slot += 1
@@ -154,21 +169,28 @@ class Master:
             declared = self.slaves[n].variables()
             feedthrough = [declared[v].feedthrough for v in outs]
             start = self.index[f"{n}.{outs[0]}"] if outs else slot
-            self._stages[n] = _Stage(
+            slave = self.slaves[n]
+            plain_sources = [src[0] for src in sources]
+            self._stages[n] = st = _Stage(
                 name=n,
-                slave=self.slaves[n],
+                slave=slave,
                 multiple=self.multiples[n],
                 in_slots=in_slots,
                 sources=sources,
                 plain=plain,
-                plain_sources=[s[0] for s in sources],
+                plain_sources=plain_sources,
                 out_start=start,
                 out_end=start + len(outs),
                 out_names=outs,
                 pre_read=not all(feedthrough),
                 post_read=any(feedthrough),
+                gather=slot_getter(plain_sources),
+                set_inputs=slave.set_inputs,
+                get_outputs=slave.get_outputs,
             )
-            self.slaves[n].bind(connected, outs)
+            if not (plain and not in_slots):
+                st.gather = lambda values, st=st: self._inputs(st, values)
+            slave.bind(connected, outs)
         self._sequence = [self._stages[n] for n in self.order]
         self._pre_read = [st for st in self._sequence if st.pre_read]
         self._decimated = any(st.multiple != 1 for st in self._sequence)
@@ -219,8 +241,8 @@ class Master:
         """t_k = t0 + k h."""
         return self.t0 + k * self.h
 
-    def _inputs(self, st: _Stage) -> list[float]:
-        values = self.values
+    def _inputs(self, st: _Stage, values: list) -> list[float]:
+        """A stage's inputs with gains, offsets and delays applied; recorded inputs get their slot."""
         if st.plain:
             vals = [values[i] for i in st.plain_sources]
         else:
@@ -231,7 +253,7 @@ class Master:
         return vals
 
     def _read(self, st: _Stage, t: float) -> None:
-        outs = st.slave.get_outputs()
+        outs = st.get_outputs()
         self.values[st.out_start : st.out_end] = outs
         if not _isfinite(sum(outs)):  # one sum catches any NaN or inf among the outputs
             raise self._not_finite(st, t, outs)
@@ -249,11 +271,12 @@ class Master:
         t = self.t0 + k * self.h
         for hook in self.before_tick:
             hook(k, t)
+        values = self.values
         if self.algorithm == "gauss-seidel" and not self._decimated:
             for st in self._pre_read:
                 self._read(st, t)
             for st in self._sequence:
-                st.slave.set_inputs(self._inputs(st))
+                st.set_inputs(st.gather(values))
                 if st.post_read:
                     self._read(st, t)
         elif self.algorithm == "gauss-seidel":
@@ -262,7 +285,7 @@ class Master:
                     self._read(st, t)
             for st in self._sequence:
                 if k % st.multiple == 0:
-                    st.slave.set_inputs(self._inputs(st))
+                    st.set_inputs(st.gather(values))
                     if st.post_read:
                         self._read(st, t)
         else:
@@ -270,9 +293,9 @@ class Master:
             for st in active:
                 self._read(st, t)
             for st in active:
-                st.slave.set_inputs(self._inputs(st))
+                st.set_inputs(st.gather(values))
         for observer in self.after_tick:
-            observer(k, t, self.values)
+            observer(k, t, values)
 
     def advance(self, k: int) -> None:
         """Step every active slave from t_k (step 4 of the tick)."""

@@ -1,22 +1,21 @@
 """Recording: every sampled row is kept in memory and streamed to results.csv as the run goes.
 
-Rows go into a flat array of doubles (one C-level append per tick). Every ``flush_rows`` rows the
-new ones are sent, as raw bytes, to a separate process (orchestrator.csv_sink) that formats them
-and appends whole lines to the CSV. The text formatting, the dearest part of recording, thus runs
-on another core; a crash, a slave error, Ctrl-C or even SIGKILL of the simulation leaves every row
-sent so far on disk, because the sink finishes its input before it exits. Values are written with
-``repr``, the shortest text that reads back to the same double. If the sink cannot be started or
-dies, the recorder formats in-process instead, with the same function.
+Each tick packs one row of doubles into a preallocated byte buffer (one C call, ~0.4 us for 27
+values; appending to an ``array`` took 1.2 us). Every ``flush_rows`` rows the new bytes are sent to
+a separate process (orchestrator/csv_sink.c, or its Python twin orchestrator.csv_sink) that
+formats them and appends whole lines to the CSV, on another core; a crash, a slave error, Ctrl-C
+or even SIGKILL of the simulation leaves every row sent so far on disk, because the sink finishes
+its input before it exits. Values are written as Python's ``repr`` writes them, the shortest text
+that reads back to the same double. If the sink cannot be started or dies, the recorder formats
+in-process instead, with ``repr``.
 """
 
 from __future__ import annotations
 
 import fcntl
-import operator
 import os
+import struct
 import subprocess
-import sys
-from array import array
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -24,6 +23,8 @@ import numpy as np
 import scipy.io
 
 from orchestrator.csv_sink import format_rows
+from orchestrator.csv_sink_build import sink_command
+from orchestrator.slots import slot_getter
 
 _F_SETPIPE_SZ = 1031  # Linux: enlarge the pipe so the loop does not wait for the sink
 
@@ -41,7 +42,7 @@ class Recorder:
     slots : sequence of int
         Index of each column in the master's value list.
     n_steps : int
-        Number of ticks of the run (a hint; the recorder grows as needed).
+        Number of ticks of the run (sizes the buffer; it grows if more come).
     decimation : int
         Record every ``decimation``-th tick.
     flush_rows : int
@@ -63,27 +64,25 @@ class Recorder:
         self.path = Path(path) if path is not None else None
         self.names = list(names)
         self.decimation = int(decimation)
-        self.flush_rows = int(flush_rows)
         self.width = 1 + len(self.names)
-        self._buf = array("d")
-        self.rows = 0
-        self.written = 0
+        self._row_bytes = 8 * self.width
+        self._pack = struct.Struct(f"<{self.width}d").pack_into
+        self._get = slot_getter(slots)
+        self._data = bytearray(self._row_bytes * (max(int(n_steps), 0) // self.decimation + 2))
+        self._end = 0  # bytes of whole rows recorded
+        self._sent = 0  # bytes of them on their way to the CSV
+        self._flush_bytes = self._row_bytes * int(flush_rows) if self.path is not None else 1 << 62
         self._table: np.ndarray | None = None
-        if len(slots) > 1:
-            self._get = operator.itemgetter(*slots)
-        else:
-            self._get = (lambda v, i=slots[0]: (v[i],)) if slots else (lambda v: ())
         self._proc: subprocess.Popen | None = None
         self._fd = -1
         if self.path is None:
-            self.flush_rows = 1 << 62  # nothing to stream
             return
         with open(self.path, "w") as fh:
             fh.write(",".join(["time", *self.names]) + "\n")
         if sink:
             try:
                 self._proc = subprocess.Popen(
-                    [sys.executable, "-m", "orchestrator.csv_sink", str(self.path.resolve()), str(self.width)],
+                    sink_command(self.path.resolve(), self.width),
                     stdin=subprocess.PIPE,
                     cwd=str(Path(__file__).resolve().parents[1]),
                 )
@@ -95,22 +94,28 @@ class Recorder:
             except OSError:
                 self._proc = None
 
+    @property
+    def rows(self) -> int:
+        """Rows recorded so far."""
+        return self._end // self._row_bytes
+
     def __call__(self, k: int, t: float, values: list) -> None:
         if k % self.decimation:
             return
-        buf = self._buf
-        buf.append(t)
-        buf.extend(self._get(values))
-        self.rows += 1
-        if self.rows - self.written >= self.flush_rows:
+        end = self._end
+        if end == len(self._data):
+            self._data.extend(bytes(end))  # more ticks than announced: double the buffer
+        self._pack(self._data, end, t, *self._get(values))
+        self._end = end = end + self._row_bytes
+        if end - self._sent >= self._flush_bytes:
             self.flush()
 
     def flush(self) -> None:
         """Send every row not yet on its way to the CSV."""
-        if self.rows == self.written or self.path is None:
+        if self._end == self._sent or self.path is None:
             return
-        data = self._buf[self.written * self.width : self.rows * self.width].tobytes()
-        self.written = self.rows
+        data = self._data[self._sent : self._end]  # a copy: the buffer stays free to grow
+        self._sent = self._end
         if self._proc is not None:
             try:
                 view = memoryview(data)
@@ -134,7 +139,8 @@ class Recorder:
     def table(self) -> np.ndarray:
         """The recorded rows: column 0 is time."""
         if self._table is None or len(self._table) != self.rows:
-            self._table = np.frombuffer(self._buf.tobytes(), dtype=float).reshape(-1, self.width)
+            # A copy: a view would pin the buffer, which must stay free to grow.
+            self._table = np.frombuffer(self._data[: self._end], dtype=float).reshape(-1, self.width)
         return self._table
 
     def column(self, name: str) -> np.ndarray:
