@@ -31,18 +31,23 @@ from orchestrator.master import Master
 from orchestrator.recorder import Recorder
 from orchestrator.scenario import Scenario, load_scenario
 
+Timed = tuple[Callable[[Any], None], Callable[[], Any]]  # (run, untimed setup returning run's argument)
 
-def _median_us(fn: Callable[[Any], None], steps: int, repeats: int, setup: Callable[[], Any] = lambda: None) -> float:
-    """Median over repetitions of the time of ``fn(setup())`` per step; ``setup`` is not timed."""
-    fn(setup())  # warm-up
-    samples = []
+
+def _medians_us(cases: dict[str, Timed], steps: int, repeats: int) -> dict[str, float]:
+    """Median over repetitions of each case's time per step; the cases take turns, repetition by
+    repetition, so that a drift of the machine's speed (these are shared VMs) hits them alike."""
+    for run, setup in cases.values():
+        run(setup())  # warm-up
+    samples: dict[str, list[float]] = {name: [] for name in cases}
     for _ in range(repeats):
-        state = setup()
-        gc.collect()
-        start = time.perf_counter()
-        fn(state)
-        samples.append((time.perf_counter() - start) / steps * 1e6)
-    return statistics.median(samples)
+        for name, (run, setup) in cases.items():
+            state = setup()
+            gc.collect()
+            start = time.perf_counter()
+            run(state)
+            samples[name].append((time.perf_counter() - start) / steps * 1e6)
+    return {name: statistics.median(values) for name, values in samples.items()}
 
 
 def _p99_us(durations_ns: list[int]) -> float:
@@ -67,20 +72,11 @@ def _closed_loop(scn: Scenario, steps: int, repeats: int, tmp: Path) -> tuple[di
         master.run(steps)
         rec.close()  # the run is over when the CSV is complete
 
-    closed = _median_us(orchestrated, steps, repeats, lambda: prepare(True))
-    master, rec = prepare(True)
-    ticks: list[int] = []
-    master.before_tick.append(lambda k, t: ticks.append(time.perf_counter_ns()))
-    master.run(steps)
-    rec.close()
-    closed_p99 = _p99_us(ticks)
-
     # The same slaves, bound by the master exactly as above, driven by a loop written for this scenario.
-    master, _ = prepare(False)
-    stages = [master._stages[n] for n in master.order]
-    slots = [master.index[n] for n in scn.record]
+    slots = [build_master(scn, slaves).index[n] for n in scn.record]
 
     def hand(m: Master) -> None:
+        stages = [m._stages[n] for n in m.order]
         values = m.values
         table = np.empty((steps + 1, 1 + len(slots)))
         h = scn.h
@@ -100,7 +96,16 @@ def _closed_loop(scn: Scenario, steps: int, repeats: int, tmp: Path) -> tuple[di
                 for st in stages:
                     st.slave.do_step(t, h)
 
-    hand_us = _median_us(hand, steps, repeats, lambda: prepare(False)[0])
+    loops = _medians_us(
+        {"closed": (orchestrated, lambda: prepare(True)), "hand": (hand, lambda: prepare(False)[0])}, steps, repeats
+    )
+    closed, hand_us = loops["closed"], loops["hand"]
+    master, rec = prepare(True)
+    ticks: list[int] = []
+    master.before_tick.append(lambda k, t: ticks.append(time.perf_counter_ns()))
+    master.run(steps)
+    rec.close()
+    closed_p99 = _p99_us(ticks)
 
     # Own cost of the controller and the observer: replay their recorded inputs.
     own = {}
@@ -117,7 +122,7 @@ def _closed_loop(scn: Scenario, steps: int, repeats: int, tmp: Path) -> tuple[di
                 slave.get_outputs()
                 slave.do_step(k * scn.h, scn.h)
 
-        own[f"{name}_us_per_step"] = _median_us(replay, steps, repeats)
+        own[f"{name}_us_per_step"] = _medians_us({name: (replay, lambda: None)}, steps, repeats)[name]
     result = {
         "closed_loop_us_per_step": closed,
         "closed_loop_p99_us": closed_p99,
@@ -143,8 +148,6 @@ def _single_fmu(steps: int, repeats: int) -> dict[str, float]:
         m.initialize({"u": {"value": 0.01}})
         return m
 
-    single = _median_us(lambda m: m.run(steps), steps, repeats, single_setup)
-
     from fmpy import extract, read_model_description
     from fmpy.fmi2 import FMU2Slave
 
@@ -167,7 +170,10 @@ def _single_fmu(steps: int, repeats: int) -> dict[str, float]:
             slave.doStep(k * 1e-3, 1e-3)
             slave.getReal(out)
 
-    hand = _median_us(fmpy_hand, steps, repeats, fmpy_setup)
+    single_and_hand = _medians_us(
+        {"single": (lambda m: m.run(steps), single_setup), "hand": (fmpy_hand, fmpy_setup)}, steps, repeats
+    )
+    single, hand = single_and_hand["single"], single_and_hand["hand"]
     slave.freeInstance()
     plant.close()
     return {

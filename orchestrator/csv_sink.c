@@ -20,7 +20,12 @@
  * (millions of doubles were, before it was committed); reading each value back with strtod here
  * would triple the cost (47 -> 134 ns per value).
  */
+#ifdef __linux__
+#define _GNU_SOURCE /* SCHED_IDLE */
+#include <sched.h>
+#else
 #define _XOPEN_SOURCE 700 /* nice() */
+#endif
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
@@ -167,6 +172,18 @@ static int write_all(int fd, const char *p, size_t n) {
     return 0;
 }
 
+/* A woken pipe reader is first placed on its writer's CPU, where it would preempt the simulation:
+ * as SCHED_IDLE it runs only where nothing else wants to. Measured on the 2-core machine: the
+ * paper loop's cost of streaming CSV went from 1.1-1.3 to 0.5-0.65 us per step (nice 10 before). */
+static void yield_to_the_simulation(void) {
+#ifdef __linux__
+    struct sched_param none = {0};
+    if (sched_setscheduler(0, SCHED_IDLE, &none) == 0) return;
+#endif
+    errno = 0;
+    if (nice(10) == -1 && errno) perror("slfm csv sink: nice");
+}
+
 int main(int argc, char **argv) {
     char *end = NULL;
     unsigned long columns = argc == 3 ? strtoul(argv[2], &end, 10) : 0;
@@ -176,10 +193,7 @@ int main(int argc, char **argv) {
     }
     signal(SIGINT, SIG_IGN);
     signal(SIGTERM, SIG_IGN);
-    /* Yield the CPU to the simulation whenever the scheduler puts both on one core (a woken pipe
-     * reader is placed on its writer's CPU first). */
-    errno = 0;
-    if (nice(10) == -1 && errno) perror("slfm csv sink: nice");
+    yield_to_the_simulation();
     int fd = open(argv[1], O_WRONLY | O_APPEND);
     if (fd < 0) {
         fprintf(stderr, "slfm csv sink: cannot open %s: %s\n", argv[1], strerror(errno));

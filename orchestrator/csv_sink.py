@@ -29,9 +29,11 @@ def main(argv: list[str]) -> int:
     path, columns = argv[0], int(argv[1])
     for sig in (signal.SIGINT, signal.SIGTERM):
         signal.signal(sig, signal.SIG_IGN)
-    # Yield the CPU to the simulation whenever the scheduler puts both on one core: measured on the
-    # 2-core machine, the paper loop with CSV went from 32.1-33.1 to 27.4-29.8 us per step.
-    os.nice(10)
+    # Never preempt the simulation (see yield_to_the_simulation in csv_sink.c).
+    try:
+        os.sched_setscheduler(0, os.SCHED_IDLE, os.sched_param(0))
+    except (AttributeError, OSError):  # not Linux
+        os.nice(10)
     row_bytes = 8 * columns
     try:
         fd = os.open(path, os.O_WRONLY | os.O_APPEND)
