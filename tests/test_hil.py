@@ -246,10 +246,13 @@ def _start_emulator(tmp_path: Path, *extra: str) -> tuple[subprocess.Popen, str,
 
 
 def _external(tmp_path: Path, address: str) -> Path:
+    # 100 misses (0.1 s at 1 kHz), not the rig's usual 20: a CI machine busy with something else
+    # once starved the emulator for over 20 ms and tripped it at t = 0.02 s; the trip still comes
+    # well inside the tests' limits.
     path = tmp_path / "external.yaml"
     path.write_text(
         f"extends: {ROOT / 'scenarios' / 'paper_regulation.yaml'}\nplots: []\nslaves:\n  plant:\n    type: hil\n"
-        f"    hil: {{address: '{address}', watchdog: {{misses: 20, timeout: 0.1}}}}\n"
+        f"    hil: {{address: '{address}', watchdog: {{misses: 100, timeout: 0.2}}}}\n"
     )
     return path
 
