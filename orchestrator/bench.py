@@ -201,7 +201,7 @@ def run_bench(steps: int = 10000, repeats: int = 5, scenario: Path | None = None
 
 def cmd_bench(args: argparse.Namespace) -> int:
     """``slfm bench``."""
-    result = run_bench(args.steps, args.repeats)
+    result = run_bench(args.steps, args.repeats, args.scenario)
     if args.json:
         print(json.dumps(result))
         return 0
@@ -217,4 +217,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--steps", type=int, default=10000, help="communication steps per repetition (default 10000)")
     p.add_argument("--repeats", type=int, default=5, help="repetitions after the warm-up (default 5)")
+    p.add_argument(
+        "--scenario", type=Path, default=None, help="scenario of the closed loop (default: the paper scenario)"
+    )
     p.set_defaults(func=cmd_bench)

@@ -374,3 +374,31 @@ def test_second_importer_ecos_matches_fmpy():
     assert proc.returncode == 0, proc.stdout + proc.stderr
     diff = float(re.search(r"max\|theta_fmpy - theta_ecos\|=(\S+) rad", proc.stdout).group(1))
     assert diff <= 1e-9
+
+
+def test_the_orchestrators_fmu_slave_reports_errors_of_its_hot_path_calls(fmu2):
+    """The FMU slave calls fmi2SetReal/GetReal/DoStep through its own untyped ctypes pointers:
+    their status still turns into a SimulationError naming the call, the variable and the FMU's log."""
+    from orchestrator.errors import SimulationError
+    from orchestrator.fmu_slave import FMUSlave
+
+    slave = FMUSlave("plant", fmu2)
+    slave.bind(["tau"], ["theta_t", "tau_applied"])
+    slave.setup(0.0, {})
+    slave.enter_initialization()
+    slave.exit_initialization()
+    slave.set_inputs([0.25])
+    assert slave.get_outputs() == [0.0, 0.25]
+    slave.do_step(0.0, 1e-3)
+    with pytest.raises(
+        SimulationError, match=r"slave plant\.tau failed at t = 0\.001 s: fmi2SetReal of the inputs"
+    ) as exc:
+        slave.set_inputs([float("nan")])
+    assert any("input tau = nan is invalid" in line for line in exc.value.log)
+    slave.setup(0.0, {})  # reset: a failed FMU is usable again
+    slave.enter_initialization()
+    slave.exit_initialization()
+    with pytest.raises(SimulationError, match=r"fmi2DoStep\(t = 0\.5, h = 0\.001\) returned Error") as exc:
+        slave.do_step(0.5, 1e-3)
+    assert any("currentCommunicationPoint = 0.5 but the FMU is at t = 0" in line for line in exc.value.log)
+    slave.close()

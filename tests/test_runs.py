@@ -110,6 +110,33 @@ def test_help_of_every_command():
     assert slfm("frobnicate").returncode == 2
 
 
+def test_bench_prints_every_figure_as_json():
+    """Structure and consistency only: timings belong in the benchmark, not in a test."""
+    proc = slfm("bench", "--json", "--steps", "300", "--repeats", "1")
+    assert proc.returncode == 0, proc.stderr
+    result = json.loads(proc.stdout)
+    figures = ("closed_loop_us_per_step", "hand_loop_us_per_step", "single_fmu_us_per_step")
+    figures += ("fmpy_hand_fmu_us_per_step", "controller_us_per_step", "observer_us_per_step")
+    for key in figures:
+        assert 0.0 < result[key] < 1e5, key
+    assert result["overhead_ratio"] == result["closed_loop_us_per_step"] / result["hand_loop_us_per_step"]
+    assert result["single_fmu_ratio"] == result["single_fmu_us_per_step"] / result["fmpy_hand_fmu_us_per_step"]
+    assert result["steps"] == 300 and result["recorded_signals"] == 26
+    assert result["slaves"] == ["controller", "plant", "observer", "theta_d"]
+
+
+def test_bench_of_another_scenario_and_of_a_missing_one(tmp_path):
+    scenario = write(tmp_path, OPEN_LOOP.format(stop=1.0))
+    proc = slfm("bench", "--json", "--steps", "200", "--repeats", "1", "--scenario", str(scenario))
+    assert proc.returncode == 0, proc.stderr
+    result = json.loads(proc.stdout)
+    assert result["slaves"] == ["plant", "torque"] and result["recorded_signals"] == 11
+    assert "controller_us_per_step" not in result  # this scenario has none
+    proc = slfm("bench", "--scenario", str(tmp_path / "missing.yaml"))
+    assert proc.returncode == 2
+    assert "missing.yaml" in proc.stderr and "Traceback" not in proc.stderr
+
+
 def test_info_prints_order_and_delays():
     proc = slfm("info", str(ROOT / "scenarios" / "paper_regulation.yaml"))
     assert proc.returncode == 0, proc.stderr
