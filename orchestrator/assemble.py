@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from orchestrator.fmu_slave import FMUSlave
+from orchestrator.fmu_slave import open_fmu
 from orchestrator.master import Master
 from orchestrator.scenario import Scenario, SlaveConfig
 from orchestrator.slave import Slave
@@ -11,7 +11,7 @@ from orchestrator.slave import Slave
 def make_slave(cfg: SlaveConfig) -> Slave:
     """The slave object for one configuration (not yet set up)."""
     if cfg.type == "fmu":
-        return FMUSlave(cfg.name, cfg.fmu, logging=cfg.logging)
+        return open_fmu(cfg.name, cfg.fmu, logging=cfg.logging)
     if cfg.type == "hil":
         from orchestrator.hil.bridge import HILSlave
 

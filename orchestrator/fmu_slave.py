@@ -1,8 +1,9 @@
-"""An FMI 2.0 Co-Simulation FMU as a slave, through FMPy.
+"""An FMI 2.0 Co-Simulation FMU as a slave, through FMPy (FMI 3.0: orchestrator.fmu3_slave).
 
 The FMU is extracted and instantiated once; a second run of the same slave resets it instead of
 re-instantiating (repeated instantiation is what leaks in long sweeps). The hot-path calls go to
-the shared library's functions directly, with value references and buffers prepared in ``bind``.
+the shared library's functions directly, with value references, buffers and argument tuples
+prepared in ``bind``.
 """
 
 from __future__ import annotations
@@ -22,7 +23,10 @@ from orchestrator.errors import SimulationError
 from orchestrator.slave import Slave, Variable
 
 _STATUS = {0: "OK", 1: "Warning", 2: "Discard", 3: "Error", 4: "Fatal", 5: "Pending"}
-_TYPES = {"Real": "Real", "Integer": "Integer", "Enumeration": "Integer", "Boolean": "Boolean"}
+# FMI type -> the slave interface's; FMI 3.0's Float64 is what FMI 2.0 calls Real.
+_INTEGERS = ("Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64", "UInt64")
+_TYPES = {"Real": "Real", "Float64": "Real", "Integer": "Integer", "Enumeration": "Integer", "Boolean": "Boolean"}
+_TYPES.update(dict.fromkeys(_INTEGERS, "Integer"))
 
 
 class FMUDescriptionError(ValueError):
@@ -49,10 +53,10 @@ def describe_fmu(path: str | Path) -> dict[str, Variable]:
         md = read_model_description(str(path), validate=False)
     except Exception as exc:  # FMPy raises several types for a broken archive or XML
         raise FMUDescriptionError(f"{path} is not a readable FMU: {exc}") from None
-    if md.fmiVersion != "2.0" or md.coSimulation is None:
+    if md.fmiVersion not in ("2.0", "3.0") or md.coSimulation is None:
         raise FMUDescriptionError(
             f"{path} is FMI {md.fmiVersion} {'with' if md.coSimulation else 'without'} Co-Simulation; "
-            "expected FMI 2.0 Co-Simulation"
+            "expected FMI 2.0 or 3.0 Co-Simulation"
         )
     inputs = {v.name for v in md.modelVariables if v.causality == "input"}
     feedthrough: dict[str, bool] = {}
@@ -62,8 +66,8 @@ def describe_fmu(path: str | Path) -> dict[str, Variable]:
         feedthrough[unknown.variable.name] = True if deps is None else any(d.name in inputs for d in deps)
     out: dict[str, Variable] = {}
     for v in md.modelVariables:
-        if v.causality not in ("input", "output", "parameter") or v.type not in _TYPES:
-            continue
+        if v.causality not in ("input", "output", "parameter") or v.type not in _TYPES or v.dimensions:
+            continue  # arrays (FMI 3.0 dimensions) and strings, binaries, clocks cannot be exchanged
         unit = v.unit or (v.declaredType.unit if v.declaredType is not None else None)
         start = float(v.start) if v.start not in (None, "") and v.type != "Boolean" else None
         out[v.name] = Variable(
@@ -76,6 +80,22 @@ def describe_fmu(path: str | Path) -> dict[str, Variable]:
             description=v.description or "",
         )
     return out
+
+
+def open_fmu(name: str, path: str | Path, logging: bool = False) -> FMUSlave:
+    """The slave for an FMU file: :class:`FMUSlave` for FMI 2.0, ``FMU3Slave`` for FMI 3.0.
+
+    Raises
+    ------
+    FMUDescriptionError
+        The file is missing, not an FMU, or has no FMI 2.0 / 3.0 Co-Simulation.
+    """
+    describe_fmu(path)  # the clear error for a file that cannot be used
+    if read_model_description(str(path), validate=False).fmiVersion == "3.0":
+        from orchestrator.fmu3_slave import FMU3Slave
+
+        return FMU3Slave(name, path, logging)
+    return FMUSlave(name, path, logging)
 
 
 class FMUSlave(Slave):
@@ -101,9 +121,13 @@ class FMUSlave(Slave):
         atexit.register(shutil.rmtree, self._unzipdir, ignore_errors=True)
         self._logging = logging
         self._log: deque[str] = deque(maxlen=40)
-        self._fmu: FMU2Slave | None = None
+        self._fmu: Any = None
         self._t = 0.0
         self._callbacks = self._make_callbacks()
+        # Arguments of the hot-path calls, filled in place: the tuples below never change.
+        self._component = ctypes.c_void_p()
+        self._t_arg, self._h_arg = ctypes.c_double(), ctypes.c_double()
+        self._step_args: tuple = (self._component, self._t_arg, self._h_arg, 1)
 
     def _make_callbacks(self) -> fmi2CallbackFunctions:
         """Callbacks of this instance, kept alive as long as it is.
@@ -140,24 +164,34 @@ class FMUSlave(Slave):
         self._t = t0
         try:
             if self._fmu is None:
-                fmu = FMU2Slave(
-                    guid=self._md.guid,
-                    unzipDirectory=self._unzipdir,
-                    modelIdentifier=self._md.coSimulation.modelIdentifier,
-                    instanceName=self.name,
-                )
-                fmu.instantiate(callbacks=self._callbacks, loggingOn=self._logging)
+                fmu = self._instantiate()
                 self._fmu = fmu  # only an instantiated FMU is kept: a later setup resets it
                 self._bind_hot_path(fmu)
             else:
                 self._fmu.reset()
-            self._fmu.setupExperiment(startTime=t0)
+            self._start(t0)
         except SimulationError:
             raise
         except Exception as exc:
             raise SimulationError(self.name, t0, f"instantiation failed: {exc}", log=self.log_tail()) from None
         for name, value in values.items():
             self._set_one(name, value)
+
+    FMPY_CLASS: Any = FMU2Slave
+    CALLBACKS_KEYWORD = "callbacks"  # how FMPY_CLASS.instantiate takes what _make_callbacks returns
+
+    def _instantiate(self) -> Any:
+        fmu = self.FMPY_CLASS(
+            guid=self._md.guid,
+            unzipDirectory=self._unzipdir,
+            modelIdentifier=self._md.coSimulation.modelIdentifier,
+            instanceName=self.name,
+        )
+        fmu.instantiate(loggingOn=self._logging, **{self.CALLBACKS_KEYWORD: self._callbacks})
+        return fmu
+
+    def _start(self, t0: float) -> None:
+        self._fmu.setupExperiment(startTime=t0)
 
     def _set_one(self, name: str, value: Any) -> None:
         setter, cast = {
@@ -174,19 +208,24 @@ class FMUSlave(Slave):
         except Exception:
             raise SimulationError(self.name, self._t, f"{what} failed", variable, self.log_tail()) from None
 
-    def _bind_hot_path(self, fmu: FMU2Slave) -> None:
-        """Untyped ctypes pointers to the functions called every step, and their constant arguments.
+    HOT_FUNCTIONS = ("fmi2SetReal", "fmi2GetReal", "fmi2DoStep")
+
+    def _bind_hot_path(self, fmu: Any) -> None:
+        """Untyped ctypes pointers to the functions called every step.
 
         A second CDLL object on the same handle gives function pointers of our own: FMPy's keep the
         argument types FMPy set. Without argument types ctypes passes ctypes objects as they are,
         half the cost of converting through typed arguments (measured: fmi2GetReal 0.61 -> 0.31 us).
         """
         dll = ctypes.CDLL(fmu.dll._name, handle=fmu.dll._handle)
-        self._set_real, self._get_real, self._do_step = dll.fmi2SetReal, dll.fmi2GetReal, dll.fmi2DoStep
+        self._set_real, self._get_real, self._do_step = (getattr(dll, f) for f in self.HOT_FUNCTIONS)
         for f in (self._set_real, self._get_real, self._do_step):
             f.restype = ctypes.c_int
-        self._component = ctypes.c_void_p(fmu.component)
-        self._t_arg, self._h_arg = ctypes.c_double(), ctypes.c_double()
+        self._component.value = fmu.component
+
+    def _value_args(self, vrs: Any, count: ctypes.c_size_t, buf: Any) -> tuple:
+        """Arguments of fmi2SetReal/GetReal after the instance; FMI 3.0 adds the number of values."""
+        return (self._component, vrs, count, buf)
 
     def enter_initialization(self) -> None:
         self._guard("fmi2EnterInitializationMode", self._fmu.enterInitializationMode)
@@ -197,7 +236,9 @@ class FMUSlave(Slave):
     def bind(self, inputs: Sequence[str], outputs: Sequence[str]) -> None:
         for name in (*inputs, *outputs):
             if self._variables[name].type != "Real":
-                raise ValueError(f"{self.name}.{name}: only Real variables can be connected or recorded")
+                raise ValueError(
+                    f"{self.name}.{name}: only Real (FMI 3.0: Float64) variables can be connected or recorded"
+                )
         self._in_names = list(inputs)
         self._out_names = list(outputs)
         self._n_in = len(inputs)
@@ -210,25 +251,28 @@ class FMUSlave(Slave):
         # A list is what the master stores and checks: from a ctypes array that costs ~1 us per 9
         # values element by element, from a memoryview's tolist() 0.1 us.
         self._out_view = memoryview(self._out_buf).cast("B").cast("d")
+        # One prepared tuple per call: f(*args) is cheaper than loading four attributes.
+        self._set_args = self._value_args(self._in_vr, self._in_count, self._in_buf)
+        self._get_args = self._value_args(self._out_vr, self._out_count, self._out_buf)
 
     def set_inputs(self, values: Sequence[float]) -> None:
         if self._n_in:
             self._in_buf[:] = values
-            if self._set_real(self._component, self._in_vr, self._in_count, self._in_buf) > 1:
-                self._check(3, "fmi2SetReal of the inputs", ", ".join(self._in_names))
+            if self._set_real(*self._set_args) > 1:
+                self._check(3, f"{self.HOT_FUNCTIONS[0]} of the inputs", ", ".join(self._in_names))
 
     def get_outputs(self) -> Sequence[float]:
-        if self._get_real(self._component, self._out_vr, self._out_count, self._out_buf) > 1:
-            self._check(3, "fmi2GetReal of the outputs")
+        if self._get_real(*self._get_args) > 1:
+            self._check(3, f"{self.HOT_FUNCTIONS[1]} of the outputs")
         return self._out_view.tolist()
 
     def do_step(self, t: float, h: float) -> None:
         self._t_arg.value = t
         self._h_arg.value = h
-        status = self._do_step(self._component, self._t_arg, self._h_arg, 1)
+        status = self._do_step(*self._step_args)
         if status > 1:
             self._t = t
-            self._check(status, f"fmi2DoStep(t = {t!r}, h = {h!r})")
+            self._check(status, f"{self.HOT_FUNCTIONS[2]}(t = {t!r}, h = {h!r})")
         self._t = t + h  # the current communication point, for errors raised before the next step
 
     def set_parameter(self, name: str, value: float) -> None:
