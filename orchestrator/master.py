@@ -188,7 +188,7 @@ class Master:
                 set_inputs=slave.set_inputs,
                 get_outputs=slave.get_outputs,
             )
-            if not (plain and not in_slots):
+            if in_slots or not plain:  # gains, offsets, delays or recorded inputs: the general path
                 st.gather = lambda values, st=st: self._inputs(st, values)
             slave.bind(connected, outs)
         self._sequence = [self._stages[n] for n in self.order]
