@@ -71,19 +71,21 @@ class NestedTerminalSMC(PythonSlave):
         prepare_model(self, params)
         self.gains = _gains(params)
         self._h = params["sample_time"]
+        # The reaching law's constants as one tuple: no dictionary lookups in output().
+        self._law = tuple(params[k] for k in ("c1", "p", "c2", "q", "switching", "width", "eta", "tau_max"))
 
     def output(self, t: float, u: Sequence[float]) -> Sequence[float]:
-        p = self.params
+        c1, p, c2, q, switching, width, eta, tau_max = self._law
         e = canonical_error(self, u)
         s, Phi = surfaces(e, self.gains)
         s3 = s[3]
         f = self._f
         # zbar4' = -f . zbar + v and e = zbar - zbar_d with f0 = f1 = 0, so -f . zbar = -f . e here.
         fbar = -(f[0] * (e[0] + self._zd_col[0] * u[4]) + f[1] * e[1] + f[2] * e[2] + f[3] * e[3])
-        reach = p["c1"] * signed_pow(s3, p["p"]) + p["c2"] * signed_pow(s3, p["q"])
-        sw = switch(p["switching"], s3, p["width"], s3 - self._h * reach, self._h * p["eta"])
-        v = -fbar - Phi - reach - p["eta"] * sw
-        return (limit(self._scale * v, p["tau_max"]), s[0], s[1], s[2], s3, Phi)
+        reach = c1 * signed_pow(s3, p) + c2 * signed_pow(s3, q)
+        sw = switch(switching, s3, width, s3 - self._h * reach, self._h * eta)
+        v = -fbar - Phi - reach - eta * sw
+        return (limit(self._scale * v, tau_max), s[0], s[1], s[2], s3, Phi)
 
     def update(self, t: float, h: float, u: Sequence[float]) -> None:
         self._h = h

@@ -119,6 +119,8 @@ class FixedTimeObserver(PythonSlave):
         self._C = [tuple(map(float, row)) for row in dm.C_bar]
         self._Ti = [tuple(map(float, row)) for row in np.linalg.inv(dm.T_bar)]
         self._h_sub = None
+        # The injection's constants as one tuple: no dictionary lookups in update().
+        self._injection = tuple(params[k] for k in ("substeps", "mu1", "mu2", "e_clip", "k1", "k2"))
 
     def _discretize(self, h_sub: float) -> None:
         """Exact sub-step of the linear part with v, y and the injection held (one matrix exponential)."""
@@ -157,13 +159,11 @@ class FixedTimeObserver(PythonSlave):
         return (*psi, *z, ey0, ey1)
 
     def update(self, t: float, h: float, u: Sequence[float]) -> None:
-        p = self.params
-        n = p["substeps"]
+        n, mu1, mu2, clip, k1, k2 = self._injection
         if self._h_sub is None or abs(self._h_sub - h / n) > 1e-15:
             self._discretize(h / n)
         y0, y1 = u[0], u[1]
         v = u[2] / self.dm.scale
-        mu1, mu2, clip, k1, k2 = p["mu1"], p["mu2"], p["e_clip"], p["k1"], p["k2"]
         drive = [gv * v + gy[0] * y0 + gy[1] * y1 for gv, gy in zip(self._Gv, self._Gy)]
         for _ in range(n):
             ey0, ey1 = self._errors(y0, y1)

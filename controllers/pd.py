@@ -9,7 +9,8 @@ acting on the clamped-joint angle theta_c, the angle measured at the hub. The ra
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 from controllers.common import limit
 from orchestrator.python_slave import Param, PythonSlave
@@ -34,16 +35,19 @@ class JointPD(PythonSlave):
         "tau_max": Param(0.0, "torque limit (N m); 0: none", ge=0.0),
     }
 
+    def configure(self, params: Mapping[str, Any]) -> None:
+        self._law = tuple(params[k] for k in ("kp", "kd", "tau_f", "tau_max"))  # no lookups per step
+
     def initialize(self, t0: float) -> None:
         self._x = None  # filter state, set from the first measurement so the rate starts at zero
 
     def output(self, t: float, u: Sequence[float]) -> Sequence[float]:
+        kp, kd, tau_f, tau_max = self._law
         theta_c, theta_d = u[0], u[1]
         x = theta_c if self._x is None else self._x
-        rate = (theta_c - x) / self.params["tau_f"]
-        tau = self.params["kp"] * (theta_d - theta_c) - self.params["kd"] * rate
-        return (limit(tau, self.params["tau_max"]), rate)
+        rate = (theta_c - x) / tau_f
+        return (limit(kp * (theta_d - theta_c) - kd * rate, tau_max), rate)
 
     def update(self, t: float, h: float, u: Sequence[float]) -> None:
         x = u[0] if self._x is None else self._x
-        self._x = x + (1.0 - math.exp(-h / self.params["tau_f"])) * (u[0] - x)
+        self._x = x + (1.0 - math.exp(-h / self._law[2])) * (u[0] - x)

@@ -53,11 +53,12 @@ class TorqueToVoltage(PythonSlave):
         self._k_tau = rig.k_tau
         self._d = rig.damping
         self._dphi0 = params["model"].modes[0].dphi0
+        self._v_max = params["V_max"]
 
     def output(self, t: float, u: Sequence[float]) -> Sequence[float]:
         rate = u[1] + self._dphi0 * u[2]
         v = (u[0] + self._d * rate) / self._k_tau
-        v_max = self.params["V_max"]
+        v_max = self._v_max
         if v_max > 0.0:
             v = max(-v_max, min(v_max, v))
         return (v, self._k_tau * v - self._d * rate)

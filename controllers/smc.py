@@ -91,18 +91,18 @@ class LinearSMC(PythonSlave):
         self._cA = tuple(map(float, c @ A))
         self._cB = float(c @ B)
         self._h = params["sample_time"]
+        self._law = tuple(params[k] for k in ("lam", "k", "switching", "width", "tau_max"))  # no lookups per step
 
     def output(self, t: float, u: Sequence[float]) -> Sequence[float]:
-        p = self.params
+        lam, k, switching, width, tau_max = self._law
         c, cA = self._c, self._cA
         err = (u[0] - u[4], u[1], u[2], u[3])  # psi - psi_d with psi_d = [theta_d, 0, 0, 0]
         s = c[0] * err[0] + c[1] * err[1] + c[2] * err[2] + c[3] * err[3]
         drift = cA[0] * u[0] + cA[1] * u[1] + cA[2] * u[2] + cA[3] * u[3]  # c A psi (A psi_d = 0)
-        linear = p["lam"] * s
-        k = p["k"]
-        sw = switch(p["switching"], s, p["width"], s - self._h * linear, self._h * k)
+        linear = lam * s
+        sw = switch(switching, s, width, s - self._h * linear, self._h * k)
         tau = -(drift + linear + k * sw) / self._cB
-        return (limit(tau, p["tau_max"]), s, canonical_error(self, u)[0])
+        return (limit(tau, tau_max), s, canonical_error(self, u)[0])
 
     def update(self, t: float, h: float, u: Sequence[float]) -> None:
         self._h = h

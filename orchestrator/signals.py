@@ -22,8 +22,11 @@ class Constant(PythonSlave):
     OUTPUTS = _Y
     PARAMETERS = {"value": Param(REQUIRED, "the constant value")}
 
+    def configure(self, params: Mapping[str, Any]) -> None:
+        self._y = (params["value"],)  # built once: no lookups per step
+
     def output(self, t: float, u: Sequence[float]) -> Sequence[float]:
-        return (self.params["value"],)
+        return self._y
 
 
 class Step(PythonSlave):
@@ -36,10 +39,13 @@ class Step(PythonSlave):
         "after": Param(REQUIRED, "value from the step on"),
     }
 
+    def configure(self, params: Mapping[str, Any]) -> None:
+        self._law = (params["before"], params["after"], params["time"])
+
     def output(self, t: float, u: Sequence[float]) -> Sequence[float]:
-        p = self.params
+        before, after, time = self._law
         # Compare with a tolerance so a step at a communication point is seen at that point.
-        return (p["after"] if t >= p["time"] - 1e-12 else p["before"],)
+        return (after if t >= time - 1e-12 else before,)
 
 
 class Ramp(PythonSlave):
@@ -53,10 +59,12 @@ class Ramp(PythonSlave):
         "offset": Param(0.0, "value before start"),
     }
 
+    def configure(self, params: Mapping[str, Any]) -> None:
+        self._law = tuple(params[k] for k in ("start", "stop", "offset", "slope"))
+
     def output(self, t: float, u: Sequence[float]) -> Sequence[float]:
-        p = self.params
-        tau = min(max(t - p["start"], 0.0), max(p["stop"] - p["start"], 0.0))
-        return (p["offset"] + p["slope"] * tau,)
+        start, stop, offset, slope = self._law
+        return (offset + slope * min(max(t - start, 0.0), max(stop - start, 0.0)),)
 
 
 class Sine(PythonSlave):
@@ -71,13 +79,14 @@ class Sine(PythonSlave):
         "start": Param(0.0, "start time (s)"),
     }
 
+    def configure(self, params: Mapping[str, Any]) -> None:
+        self._law = tuple(params[k] for k in ("start", "offset", "amplitude", "frequency", "phase"))
+
     def output(self, t: float, u: Sequence[float]) -> Sequence[float]:
-        p = self.params
-        if t < p["start"]:
-            return (p["offset"],)
-        return (
-            p["offset"] + p["amplitude"] * math.sin(2.0 * math.pi * p["frequency"] * (t - p["start"]) + p["phase"]),
-        )
+        start, offset, amplitude, frequency, phase = self._law
+        if t < start:
+            return (offset,)
+        return (offset + amplitude * math.sin(2.0 * math.pi * frequency * (t - start) + phase),)
 
 
 class TableError(ValueError):
@@ -124,9 +133,10 @@ class Table(PythonSlave):
     def configure(self, params: Mapping[str, Any]) -> None:
         path = Path(params["base_dir"]) / params["file"]
         self._t, self._v = read_table(path, params["column"] or None)
+        self._hold = params["interpolation"] == "hold"
 
     def output(self, t: float, u: Sequence[float]) -> Sequence[float]:
-        if self.params["interpolation"] == "hold":
+        if self._hold:
             i = int(np.searchsorted(self._t, t + 1e-12, side="right")) - 1
             return (float(self._v[max(i, 0)]),)
         return (float(np.interp(t, self._t, self._v)),)

@@ -370,3 +370,40 @@ def test_unrolled_surfaces_equal_the_generic_jet_arithmetic():
         s_ref, phi_ref = reference(e, GAINS)
         np.testing.assert_allclose(s, s_ref, rtol=1e-12, atol=1e-12)
         assert phi == pytest.approx(phi_ref, rel=1e-11, abs=1e-11)
+
+
+# ---------------------------------------------------------------- parameters changed during a run
+def _fresh_output(cls, params, u, t=0.5):
+    """Output of a slave set up from scratch with ``params``: the reference for a changed one."""
+    slave = cls("ref")
+    slave.setup(0.0, params)
+    return tuple(slave.output(t, u))
+
+
+@pytest.mark.parametrize(
+    ("cls", "params", "name", "value"),
+    [
+        (NestedTerminalSMC, {"model": PAPER}, "c1", 6.0),
+        (NestedTerminalSMC, {"model": PAPER}, "eta", 0.2),
+        (NestedTerminalSMC, {"model": PAPER, "tau_max": 0.5}, "tau_max", 0.01),
+        (LinearSMC, {"model": PAPER, "surface": "canonical"}, "k", 2.0),
+        ("controllers.pd:JointPD", {}, "kp", 1.5),
+        ("orchestrator.signals:Constant", {"value": 1.0}, "value", 2.0),
+        ("orchestrator.signals:Step", {"time": 0.1, "after": 1.0}, "after", 3.0),
+        ("orchestrator.signals:Sine", {"amplitude": 1.0, "frequency": 1.0}, "phase", 1.0),
+        ("orchestrator.signals:Ramp", {"slope": 1.0, "start": 0.0, "stop": 2.0}, "slope", -1.0),
+    ],
+)
+def test_a_parameter_set_during_a_run_takes_effect_at_once(cls, params, name, value):
+    """Slaves cache their constants in configure(); set_parameter (scenario events) must refresh them."""
+    from orchestrator.python_slave import load_slave_class
+
+    cls = load_slave_class(cls) if isinstance(cls, str) else cls
+    u = [0.3, -0.2, 0.01, 0.05, math.pi / 4][: len(cls.INPUTS)]
+    slave = cls("s")
+    slave.setup(0.0, params)
+    before = tuple(slave.output(0.5, u))
+    slave.set_parameter(name, value)
+    after = tuple(slave.output(0.5, u))
+    assert after != before
+    assert after == _fresh_output(cls, {**params, name: value}, u)
