@@ -174,7 +174,7 @@ static int write_all(int fd, const char *p, size_t n) {
 
 /* A woken pipe reader is first placed on its writer's CPU, where it would preempt the simulation:
  * as SCHED_IDLE it runs only where nothing else wants to. Measured on the 2-core machine: the
- * paper loop's cost of streaming CSV went from 1.1-1.3 to 0.5-0.65 us per step (nice 10 before). */
+ * paper loop's cost of streaming CSV went from 1.1-1.3 to 0-0.65 us per step (nice 10 before). */
 static void yield_to_the_simulation(void) {
 #ifdef __linux__
     struct sched_param none = {0};
