@@ -31,7 +31,6 @@ from typing import Any
 
 import numpy as np
 from scipy.linalg import expm, solve_continuous_are
-from scipy.signal import place_poles
 
 from controllers.bounds import observer_bound
 from controllers.design_model import DesignModel, design_model
@@ -43,6 +42,8 @@ from orchestrator.slave import Variable
 def linear_gain(dm: DesignModel, params: Mapping[str, Any]) -> np.ndarray:
     """The observer's linear injection gain L (4x2) by the chosen design."""
     if params["gain_design"] == "poles":
+        from scipy.signal import place_poles  # 0.33 s to import: only for this design, not for every run
+
         return place_poles(dm.A_c.T, dm.C_bar.T, np.array(params["poles"], dtype=float)).gain_matrix.T
     Q = np.diag(np.array(params["process_noise"], dtype=float))
     R = np.diag(np.array(params["measurement_noise"], dtype=float))
