@@ -42,7 +42,7 @@ __extension__ typedef unsigned __int128 u128; /* gcc and clang on 64-bit targets
 typedef unsigned long long u64;
 
 #define MAX_TEXT 32 /* longest value text (24) with room to spare */
-#define ROWS_PER_READ 4096
+#define READ_BYTES (1 << 20) /* per read: the recorder's pipe holds as much */
 
 /* Lay out digits[0..n) (first digit nonzero unless the value is zero) times 10^exp10 like repr. */
 static size_t render(char *out, int negative, const char *digits, int n, int exp10) {
@@ -199,9 +199,10 @@ int main(int argc, char **argv) {
         fprintf(stderr, "slfm csv sink: cannot open %s: %s\n", argv[1], strerror(errno));
         return 1;
     }
-    size_t row = 8 * columns, cap = row * ROWS_PER_READ, have = 0;
+    size_t row = 8 * columns, rows = READ_BYTES / row > 0 ? READ_BYTES / row : 1;
+    size_t cap = row * rows, have = 0;
     double *in = malloc(cap);
-    char *out = malloc(columns * ROWS_PER_READ * MAX_TEXT);
+    char *out = malloc(columns * rows * MAX_TEXT);
     if (!in || !out) {
         fprintf(stderr, "slfm csv sink: out of memory\n");
         return 1;

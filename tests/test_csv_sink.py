@@ -88,6 +88,12 @@ def test_a_partial_last_row_is_not_written(sink, tmp_path):
     assert run_sink(sink, tmp_path, data, 2) == b"1.5,2.5\n3.5,4.5\n"
 
 
+def test_a_row_wider_than_one_read(sink, tmp_path):
+    columns = 200_000  # 1.6 MB per row, more than the sink reads at once
+    data = np.arange(2 * columns, dtype="<f8").tobytes()
+    assert run_sink(sink, tmp_path, data, columns, pieces=5) == format_rows(data, columns)
+
+
 @pytest.mark.parametrize("python", [False, True], ids=["c", "python"])
 def test_bad_arguments_and_files_are_refused(sink, tmp_path, python):
     command = [sys.executable, "-m", "orchestrator.csv_sink"] if python else [str(sink)]
