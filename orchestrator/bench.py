@@ -130,6 +130,7 @@ def _closed_loop(scn: Scenario, steps: int, repeats: int, tmp: Path) -> tuple[di
         "overhead_ratio": closed / hand_us,
         **own,
     }
+    master.close()
     return result, {"slaves": list(master.order), "recorded_signals": len(scn.record)}
 
 

@@ -353,3 +353,11 @@ class Master:
                 s.terminate()
             except Exception:  # one slave's failure to terminate must not hide the others
                 pass
+
+    def close(self) -> None:
+        """Release every slave (after :meth:`terminate`, when no run follows with the same slaves)."""
+        for s in self.slaves.values():
+            try:
+                s.close()
+            except Exception:  # the same: every slave gets released
+                pass

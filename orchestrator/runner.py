@@ -204,6 +204,7 @@ def run_variant(scn: Scenario, out_dir: Path, log: logging.Logger, progress: boo
         if pacer:
             pacer.stop()
         master.terminate()
+        master.close()  # this run's own slaves: free FMU instances now, not at interpreter exit
         rec.close()
         if bar:
             bar.close()

@@ -94,6 +94,10 @@ class Slave(ABC):
     def terminate(self) -> None:
         """End the run; called once, also after a failure. Must not raise for a slave that failed."""
 
+    def close(self) -> None:
+        """Release what the slave holds (an FMU instance and its library, a socket) once no run will
+        follow; after :meth:`terminate`. Must not raise."""
+
     def report(self) -> dict[str, dict[str, float]]:
         """Numbers the slave computed for the run's metrics, grouped (for example ``{"bounds": {...}}``)."""
         return {}

@@ -144,3 +144,21 @@ def test_a_recorded_input_without_a_connection_shows_its_start_value():
 
     m = Master({"d": StartedDelay("d")}, [], h=1.0, record=["d.u"])
     assert m.values[m.index["d.u"]] == 2.5
+
+
+def test_close_releases_every_slave_even_if_one_fails():
+    """The runner closes a run's own slaves (FMU instances freed before interpreter exit: a
+    pythonfmu3 FMU left to the exit aborted the process about one run in six)."""
+    closed = []
+
+    class Closing(Gain):
+        def close(self):
+            closed.append(self.name)
+            if self.name == "a":
+                raise RuntimeError("a cannot close")
+
+    slaves = {"a": Closing("a"), "b": Closing("b")}
+    master, _ = simulate(slaves, [conn("a.y -> b.u")], 2)
+    master.terminate()
+    master.close()
+    assert closed == ["a", "b"]

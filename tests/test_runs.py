@@ -45,6 +45,13 @@ def write(tmp_path: Path, text: str, name: str = "scenario.yaml") -> Path:
     return path
 
 
+def run_failing(scenario: Path, capsys) -> tuple[str, np.ndarray]:
+    """Run a scenario that must fail (exit 1): its standard error and the rows it kept."""
+    out = scenario.parent / "failed"
+    assert main(["run", str(scenario), "--out", str(out), "--no-plots"]) == 1
+    return capsys.readouterr().err, read_csv(out / "results.csv")[1]
+
+
 def slfm(*args: str, **kw) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-m", "orchestrator", *args], capture_output=True, text=True, env=ENV, **kw)
 
@@ -187,12 +194,9 @@ def test_fmu_error_carries_the_fmus_own_log(tmp_path, capsys):
         tmp_path,
         OPEN_LOOP.format(stop=1.0) + "events:\n  - {time: 0.5, set: {plant.J_t: -1.0}}\n",
     )
-    out = tmp_path / "o"
-    assert main(["run", str(scenario), "--out", str(out), "--no-plots"]) == 1
-    err = capsys.readouterr().err
+    err, data = run_failing(scenario, capsys)
     assert "slave plant.J_t failed at t = 0.5 s: setting J_t = -1.0 failed" in err
     assert "parameter J_t = -1 is invalid: expected a finite value > 0" in err  # the FMU's log line
-    _, data = read_csv(out / "results.csv")
     assert data[-1, 0] == pytest.approx(0.499)
 
 
@@ -296,12 +300,9 @@ class Stop3(Fmi3Slave):
 def test_an_fmi3_fmu_asking_to_terminate_ends_the_run_with_its_reason(tmp_path, capsys):
     build_python_fmu(tmp_path, "pythonfmu3", STOP_FMI3, "Stop3")
     scenario = write(tmp_path, "time: {stop: 1.0, step: 0.01}\nslaves:\n  stop: {type: fmu, fmu: Stop3.fmu}\n")
-    out = tmp_path / "out"
-    assert main(["run", str(scenario), "--out", str(out), "--no-plots"]) == 1
-    err = capsys.readouterr().err
+    err, data = run_failing(scenario, capsys)
     assert "slave stop failed at t = 0.21 s: the FMU asked to terminate the simulation" in err
     assert "[OK] giving up at 0.2" in err  # the FMU's own log
-    _, data = read_csv(out / "results.csv")
     np.testing.assert_allclose(data[:, 0], np.arange(21) * 0.01, rtol=0, atol=1e-12)  # every tick up to the stop
 
 
