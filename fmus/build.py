@@ -112,6 +112,16 @@ def _build_description(spec: ModelSpec) -> str:
 def compile_c(sources: Sequence[Path], out: Path, include: Sequence[Path] = (), shared: bool = True) -> Path:
     """Compile C sources into a shared library (or a program) with the project's flags; warnings are errors.
 
+    Parameters
+    ----------
+    sources : sequence of Path
+    out : Path
+        The library or program to write.
+    include : sequence of Path
+        Extra header folders.
+    shared : bool
+        A shared library (``-fPIC -shared``), else a program.
+
     Raises
     ------
     BuildError
@@ -131,7 +141,17 @@ def compile_c(sources: Sequence[Path], out: Path, include: Sequence[Path] = (), 
 
 def build_once(target: Path, stale: Callable[[], bool], build: Callable[[], object]) -> Path:
     """``build()`` unless ``target`` is up to date; concurrent callers (parallel tests, sweep workers)
-    serialise on a lock file beside it, so it is built once."""
+    serialise on a lock file beside it, so it is built once.
+
+    Parameters
+    ----------
+    target : Path
+        What ``build`` writes.
+    stale : callable
+        True while ``target`` is missing or older than its sources (checked again under the lock).
+    build : callable
+        Writes ``target`` (atomically, so a reader never sees half of it).
+    """
     if not stale():
         return target
     target.parent.mkdir(parents=True, exist_ok=True)

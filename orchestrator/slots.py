@@ -11,6 +11,16 @@ def slot_getter(slots: Sequence[int]) -> Callable[[list], Sequence[float]]:
 
     A run of consecutive slots becomes one slice (a list copy); otherwise an ``itemgetter`` (a
     tuple). Measured for 26 slots: slice 0.07 us, itemgetter 0.25 us, list comprehension 0.46 us.
+
+    Parameters
+    ----------
+    slots : sequence of int
+        Indices into the value list, in the order wanted.
+
+    Returns
+    -------
+    callable
+        ``values -> sequence of float``.
     """
     slots = list(slots)
     if slots and slots == list(range(slots[0], slots[0] + len(slots))):
