@@ -73,10 +73,9 @@ def _closed_loop(scn: Scenario, steps: int, repeats: int, tmp: Path) -> tuple[di
         rec.close()  # the run is over when the CSV is complete
 
     # The same slaves, bound by the master exactly as above, driven by a loop written for this scenario.
-    slots = [build_master(scn, slaves).index[n] for n in scn.record]
-
     def hand(m: Master) -> None:
         stages = [m._stages[n] for n in m.order]
+        slots = [m.index[n] for n in scn.record]
         values = m.values
         table = np.empty((steps + 1, 1 + len(slots)))
         h = scn.h

@@ -46,6 +46,11 @@ def describe_fmu(path: str | Path) -> dict[str, Variable]:
     dict of str to Variable
         Inputs, outputs and parameters; outputs carry whether they depend directly on an input.
     """
+    return _variables(_read_description(path))
+
+
+def _read_description(path: str | Path) -> Any:
+    """The FMU's model description, or an FMUDescriptionError saying why it cannot be used."""
     path = Path(path)
     if not path.is_file():
         raise FMUDescriptionError(f"FMU file {path} does not exist")
@@ -58,6 +63,10 @@ def describe_fmu(path: str | Path) -> dict[str, Variable]:
             f"{path} is FMI {md.fmiVersion} {'with' if md.coSimulation else 'without'} Co-Simulation; "
             "expected FMI 2.0 or 3.0 Co-Simulation"
         )
+    return md
+
+
+def _variables(md: Any) -> dict[str, Variable]:
     inputs = {v.name for v in md.modelVariables if v.causality == "input"}
     feedthrough: dict[str, bool] = {}
     for unknown in md.outputs:
@@ -90,8 +99,7 @@ def open_fmu(name: str, path: str | Path, logging: bool = False) -> FMUSlave:
     FMUDescriptionError
         The file is missing, not an FMU, or has no FMI 2.0 / 3.0 Co-Simulation.
     """
-    describe_fmu(path)  # the clear error for a file that cannot be used
-    if read_model_description(str(path), validate=False).fmiVersion == "3.0":
+    if _read_description(path).fmiVersion == "3.0":
         from orchestrator.fmu3_slave import FMU3Slave
 
         return FMU3Slave(name, path, logging)
@@ -114,8 +122,8 @@ class FMUSlave(Slave):
     def __init__(self, name: str, path: str | Path, logging: bool = False) -> None:
         super().__init__(name)
         self.path = Path(path)
-        self._variables = describe_fmu(self.path)
-        self._md = read_model_description(str(self.path), validate=False)
+        self._md = _read_description(self.path)
+        self._variables = _variables(self._md)
         self._vr = {v.name: v.valueReference for v in self._md.modelVariables}
         self._unzipdir = extract(str(self.path))
         atexit.register(shutil.rmtree, self._unzipdir, ignore_errors=True)
