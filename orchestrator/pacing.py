@@ -4,7 +4,11 @@ Deadlines are absolute (start + k h / speed), so lateness never accumulates; the
 short margin before the deadline and busy-waits the rest, which holds 1 ms periods to a few
 microseconds on a stock kernel. During the loop the garbage collector is frozen (it can pause for
 milliseconds); SCHED_FIFO and CPU pinning are requested and the outcome is reported, not assumed.
-Every tick's lateness is kept in a preallocated array.
+BLAS is held to one thread: its worker threads were started before the switch to SCHED_FIFO and
+stay ordinary, so a real-time caller waiting on them inherits every other process's load (measured
+on this 2-core VM with one busy process beside the run: the observer's first matrix exponential
+stalled the loop 60 to 190 ms in 2 of 6 runs; 0 of 6 with one thread). Every tick's lateness is
+kept in a preallocated array.
 """
 
 from __future__ import annotations
@@ -14,10 +18,39 @@ import os
 import time
 
 import numpy as np
+from threadpoolctl import threadpool_limits
 
 from orchestrator.errors import SimulationError
 
 OVERRUN_POLICIES = ("skip", "strict")
+
+
+def request_fifo(priority: int) -> str:
+    """Ask for SCHED_FIFO at ``priority`` for this process.
+
+    Parameters
+    ----------
+    priority : int
+        Real-time priority, 1 (lowest) to 99.
+
+    Returns
+    -------
+    str
+        What happened, for the run's report: granted, or refused and why.
+    """
+    try:
+        os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(priority))
+    except (OSError, AttributeError) as exc:
+        return f"SCHED_FIFO not permitted ({exc}); running with the default scheduler"
+    return f"SCHED_FIFO priority {priority}"
+
+
+def restore_scheduler() -> None:
+    """Put this process back on SCHED_OTHER (a no-op where that cannot be done)."""
+    try:
+        os.sched_setscheduler(0, os.SCHED_OTHER, os.sched_param(0))
+    except (OSError, AttributeError):
+        pass
 
 
 class RealTimePacer:
@@ -64,12 +97,15 @@ class RealTimePacer:
         self.notes: list[str] = []
         self._fifo, self._cpu = fifo, cpu
         self._start = self._last = 0.0
+        self._blas: threadpool_limits | None = None
 
     def start(self) -> None:
-        """Prepare the process: GC frozen, scheduling and pinning requested."""
+        """Prepare the process: GC frozen, BLAS on one thread, scheduling and pinning requested."""
         gc.collect()
         gc.freeze()
         gc.disable()
+        self._blas = threadpool_limits(limits=1, user_api="blas")
+        self.notes.append("BLAS held to 1 thread")
         if self._cpu is not None:
             try:
                 os.sched_setaffinity(0, {self._cpu})
@@ -77,21 +113,17 @@ class RealTimePacer:
             except (OSError, AttributeError) as exc:
                 self.notes.append(f"CPU pinning refused: {exc}")
         if self._fifo:
-            try:
-                os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(10))
-                self.notes.append("SCHED_FIFO priority 10")
-            except (OSError, AttributeError) as exc:
-                self.notes.append(f"SCHED_FIFO not permitted ({exc}); running with the default scheduler")
+            self.notes.append(request_fifo(10))
 
     def stop(self) -> None:
         """Undo :meth:`start` (the scheduler is put back to SCHED_OTHER)."""
         gc.enable()
         gc.unfreeze()
+        if self._blas is not None:
+            self._blas.restore_original_limits()
+            self._blas = None
         if self._fifo:
-            try:
-                os.sched_setscheduler(0, os.SCHED_OTHER, os.sched_param(0))
-            except (OSError, AttributeError):
-                pass
+            restore_scheduler()
 
     def __call__(self, k: int, t: float) -> None:
         if k == 0:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import signal
 import socket
 import struct
@@ -20,6 +21,7 @@ from orchestrator.cli import main
 from orchestrator.errors import SimulationError
 from orchestrator.hil import protocol as pr
 from orchestrator.hil.bridge import HILSlave
+from orchestrator.pacing import RealTimePacer
 from orchestrator.recorder import read_csv
 from orchestrator.slave import Variable
 
@@ -204,8 +206,7 @@ def test_loopback_follows_the_pure_simulation(tmp_path):
     a, b = hil[:, h_names.index("plant.theta_t")], sim[:, s_names.index("plant.theta_t")]
     rms = float(np.sqrt(np.mean((a - b) ** 2)))
     assert rms <= 1e-3, rms
-    rt = m["realtime"]
-    assert rt["realtime_factor"] == pytest.approx(1.0, abs=0.05)
+    assert m["realtime"]["realtime_factor"] <= 1.0 + 1e-9  # paced: never ahead of the wall clock
     assert m["hil"]["received"] > 9900 and m["hil"]["watchdog_tripped"] == 0.0
     assert 0.0 < m["hil"]["rtt_ms_p50"] < 5.0
 
@@ -230,6 +231,21 @@ def test_loss_and_jitter_are_survived_and_counted(tmp_path):
     assert m["hil"]["received"] + m["hil"]["late"] + m["hil"]["lost"] > 3900
     assert m["tip"]["final_error"] is not None and abs(m["tip"]["final_error"]) < 0.02  # still regulates
     assert m["tip"]["overshoot_pct"] < 20.0
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--loss", "1.5"], r"--loss must be a probability in \[0, 1\]"),
+        (["--rate", "0"], r"--rate must be > 0"),
+        (["--fifo-priority", "120"], r"--fifo-priority must be 0 to 99, not 120"),
+    ],
+)
+def test_bad_emulator_options_are_refused(args, message, capsys):
+    from orchestrator.hil.emulator import main as emulator_main
+
+    assert emulator_main(args) == 2
+    assert re.search(message, capsys.readouterr().err)
 
 
 def _start_emulator(tmp_path: Path, *extra: str) -> tuple[subprocess.Popen, str, Path]:
@@ -308,21 +324,94 @@ def test_a_killed_emulator_trips_the_watchdog_and_keeps_the_results(tmp_path, ca
     assert time.monotonic() - killed_at < 30
 
 
-def test_realtime_pacing_report(tmp_path):
+# Pacing tests assert what holds on any machine: a paced run never finishes ahead of the wall clock,
+# and a loop that cannot keep up is counted (skip) or stopped (strict). How closely a machine keeps
+# to its deadlines is a benchmark's figure (`slfm run scenarios/hil_loopback.yaml` prints it), not a
+# test's: a loaded CI machine once missed 51 deadlines of 1 ms in a 1 s run.
+@pytest.mark.parametrize("speed", [1.0, 2.0])
+def test_a_paced_run_takes_at_least_its_simulated_time(tmp_path, speed):
+    started = time.perf_counter()
     code, m, _out = _run(
         tmp_path,
         "rt",
         ROOT / "scenarios" / "paper_regulation.yaml",
+        "time.stop=0.5",
+        "realtime.enabled=true",
+        f"realtime.speed={speed}",
+    )
+    wall = time.perf_counter() - started
+    assert code == 0, m["run"]
+    assert wall >= 0.5 / speed  # unpaced, this run takes about 0.02 s
+    rt = m["realtime"]
+    assert 0.0 < rt["realtime_factor"] <= speed * (1.0 + 1e-9)
+    assert 0.0 <= rt["lateness_us_p50"] <= rt["lateness_us_p99"] <= rt["lateness_us_max"]
+    assert rt["overruns"] == int(rt["overruns"]) >= 0.0
+    assert "SCHED_FIFO" in rt["notes"]  # granted or refused, the report says which
+
+
+def test_strict_pacing_stops_a_run_that_cannot_keep_up(tmp_path, capsys):
+    # a 1 us period at h = 1 ms: no Python loop keeps that, so every tick after the first is late
+    code, m, out = _run(
+        tmp_path,
+        "strict",
+        ROOT / "scenarios" / "paper_regulation.yaml",
         "time.stop=1.0",
         "realtime.enabled=true",
+        "realtime.speed=1000",
         "realtime.overrun=strict",
-        "realtime.max_overruns=50",
+        "realtime.max_overruns=5",
     )
-    assert code == 0
-    rt = m["realtime"]
-    assert rt["realtime_factor"] == pytest.approx(1.0, abs=0.05)
-    assert rt["lateness_us_p99"] < 1000.0
-    assert {"lateness_us_p50", "lateness_us_max", "overruns", "notes"} <= set(rt)
+    assert code == 1
+    assert "6 deadlines missed by more than a period (limit 5)" in capsys.readouterr().err
+    assert m["run"]["status"] == "failed" and m["realtime"]["overruns"] == 6.0
+    _, data = read_csv(out / "results.csv")
+    # every tick completed before the stop is kept (the first tick may or may not count as late)
+    assert 5 <= data.shape[0] <= 7
+    assert np.allclose(np.diff(data[:, 0]), 1e-3)
+
+
+def _late_ticks(pacer: RealTimePacer, n: int, work_s: float) -> None:
+    for k in range(n):
+        pacer(k, k * pacer.h)
+        time.sleep(work_s)
+
+
+def test_skip_pacing_counts_every_late_tick_and_goes_on():
+    pacer = RealTimePacer(1e-3, 10, fifo=False)
+    _late_ticks(pacer, 10, 3e-3)  # 3 ms of work per 1 ms tick: tick k is at least 2k ms late
+    assert pacer.overruns == 9
+    assert np.all(pacer.lateness[1:10] >= 2e-3 * np.arange(1, 10) - 1e-6)
+    assert pacer.report()["lateness_us_max"] >= 18000.0
+
+
+def test_strict_pacing_raises_after_the_allowed_overruns():
+    pacer = RealTimePacer(1e-3, 10, overrun="strict", max_overruns=3, fifo=False)
+    with pytest.raises(SimulationError, match=r"4 deadlines missed by more than a period \(limit 3\)"):
+        _late_ticks(pacer, 10, 3e-3)
+    assert pacer.ticks == 5
+
+
+def _blas_threads() -> list[int]:
+    from threadpoolctl import threadpool_info
+
+    return [pool["num_threads"] for pool in threadpool_info() if pool["user_api"] == "blas"]
+
+
+def test_a_paced_run_holds_blas_to_one_thread_and_gives_it_back():
+    before = _blas_threads()
+    assert before  # numpy's and scipy's OpenBLAS
+    pacer = RealTimePacer(1e-3, 10, fifo=False)
+    pacer.start()
+    try:
+        during = _blas_threads()
+    finally:
+        pacer.stop()
+    assert during == [1] * len(before)
+    assert _blas_threads() == before
+    assert "BLAS held to 1 thread" in pacer.report()["notes"]
+
+
+def test_the_lateness_plot_is_drawn_for_a_paced_run(tmp_path):
     main(
         [
             "run",

@@ -24,6 +24,7 @@ import numpy as np
 
 from orchestrator.errors import SimulationError
 from orchestrator.hil import protocol as pr
+from orchestrator.pacing import request_fifo
 
 
 class Emulator:
@@ -140,6 +141,12 @@ class Emulator:
         signal.signal(signal.SIGTERM, lambda *_: setattr(self, "running", False))
         print(f"listening on {self.sock.getsockname()[0]}:{self.sock.getsockname()[1]}", flush=True)
         self.sock.setblocking(False)
+        if a.fifo_priority:
+            # a rig's target runs real-time; without it a loaded machine delays the emulator's wake-ups
+            # by milliseconds, which the controller sees as a slower, lagging plant
+            note = request_fifo(a.fifo_priority)
+            if not note.startswith("SCHED_FIFO priority"):
+                print(f"slfm hil-emulator: {note}", file=sys.stderr, flush=True)
         self.start = time.perf_counter()
         self._order, self.seq, k = 0, 0, 0
         while self.running:
@@ -209,6 +216,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--duration", type=float, default=0.0, help="exit after this many seconds (0: until BYE)")
     p.add_argument("--log", help="append every received command to this CSV (time, flags, values)")
     p.add_argument("--seed", type=int, default=0, help="seed of the fault knobs")
+    p.add_argument(
+        "--fifo-priority",
+        type=int,
+        default=10,
+        help="SCHED_FIFO priority to ask for, 1 to 99 (default 10, the bridge pacer's; 0: do not ask)",
+    )
     return p
 
 
@@ -219,6 +232,9 @@ def main(argv: list[str] | None = None) -> int:
         if not 0.0 <= getattr(args, name) <= 1.0:
             print(f"slfm hil-emulator: --{name} must be a probability in [0, 1]", file=sys.stderr)
             return 2
+    if not 0 <= args.fifo_priority <= 99:
+        print(f"slfm hil-emulator: --fifo-priority must be 0 to 99, not {args.fifo_priority}", file=sys.stderr)
+        return 2
     if args.rate <= 0:
         print("slfm hil-emulator: --rate must be > 0", file=sys.stderr)
         return 2
