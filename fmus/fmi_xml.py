@@ -1,4 +1,5 @@
-"""Generic parts of an FMI 2.0 model description and of the generated C configuration header.
+"""Generic parts of an FMU: its model description (FMI 2.0 or 3.0), the C configuration header,
+and which generic C files go with a model's physics.
 
 Each model (fmus/model_description.py for SLFMPlant, fmus/quanser.py for QuanserRFL) lists its
 variables, with the knowns each output and derivative depends on; this module turns the list
@@ -16,6 +17,22 @@ from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
 SOURCE_DIR = Path(__file__).with_name("src")
+FMI_VERSIONS = (2, 3)
+# The instance logic shared by both standards, and each standard's entry points.
+GENERIC_HEADERS = ("model_api.h", "fmu_instance.h")
+WRAPPER_SOURCES = {2: ("fmu_instance.c", "fmi2_wrapper.c"), 3: ("fmu_instance.c", "fmi3_wrapper.c")}
+FMI_HEADERS = {
+    2: ("fmi2Functions.h", "fmi2FunctionTypes.h", "fmi2TypesPlatform.h"),
+    3: ("fmi3Functions.h", "fmi3FunctionTypes.h", "fmi3PlatformTypes.h"),
+}
+# FMI 3.0 wants the independent variable declared; no model uses value reference 0.
+TIME_VR = 0
+
+
+def sources(model_sources: Sequence[str], fmi_version: int) -> tuple[str, ...]:
+    """The C files compiled into an FMU: the model's physics, then the generic wrapper."""
+    return (*model_sources, *WRAPPER_SOURCES[fmi_version])
+
 
 UNITS = {
     # unit: SI base-unit exponents
@@ -32,6 +49,7 @@ UNITS = {
     "Ohm": {"kg": 1, "m": 2, "s": -3, "A": -2},
     "N.m/A": {"kg": 1, "m": 2, "s": -2, "A": -1},
     "V.s/rad": {"kg": 1, "m": 2, "s": -2, "A": -1, "rad": -1},
+    "s": {"s": 1},
 }
 
 
@@ -60,7 +78,8 @@ class Variable:
     depends: tuple[str, ...] = ()
 
 
-def _scalar_variable(v: Variable, index: Mapping[str, int]) -> str:
+def _variable_attrs(v: Variable) -> list[str]:
+    """The attributes FMI 2.0's ScalarVariable and FMI 3.0's Float64 share."""
     attrs = [
         f"name={quoteattr(v.name)}",
         f'valueReference="{v.vr}"',
@@ -70,13 +89,27 @@ def _scalar_variable(v: Variable, index: Mapping[str, int]) -> str:
     ]
     if v.initial and v.causality != "input":
         attrs.append(f'initial="{v.initial}"')
-    real = []
+    return attrs
+
+
+def _value_attrs(v: Variable, ref: Mapping[str, int]) -> list[str]:
+    """Unit, start and derivative: on FMI 2.0's Real child, on FMI 3.0's Float64 itself.
+
+    ``ref`` maps a state's name to how the standard refers to it: its index (2.0) or value
+    reference (3.0).
+    """
+    attrs = []
     if v.unit:
-        real.append(f'unit="{v.unit}"')
+        attrs.append(f'unit="{v.unit}"')
     if v.start is not None:
-        real.append(f'start="{v.start!r}"')
+        attrs.append(f'start="{v.start!r}"')
     if v.derivative_of:
-        real.append(f'derivative="{index[v.derivative_of]}"')
+        attrs.append(f'derivative="{ref[v.derivative_of]}"')
+    return attrs
+
+
+def _scalar_variable(v: Variable, index: Mapping[str, int]) -> str:
+    attrs, real = _variable_attrs(v), _value_attrs(v, index)
     return f"    <ScalarVariable {' '.join(attrs)}>\n      <Real {' '.join(real)}/>\n    </ScalarVariable>"
 
 
@@ -97,16 +130,58 @@ def _model_structure(variables: Sequence[Variable]) -> list[str]:
     return lines
 
 
-def render(
-    identifier: str, description: str, variables: Sequence[Variable], source_files: Sequence[str], guid: str
-) -> str:
-    """modelDescription.xml: Model Exchange and Co-Simulation, one shared library, sources listed."""
-    index = {v.name: i for i, v in enumerate(variables, start=1)}
-    files = "\n".join(f'      <File name="{f}"/>' for f in source_files)
+def _units() -> list[str]:
     units = []
     for name, exps in UNITS.items():
         base = " ".join(f'{k}="{e}"' for k, e in exps.items())
         units.append(f'    <Unit name="{name}">\n      <BaseUnit {base}/>\n    </Unit>')
+    return ["  <UnitDefinitions>", *units, "  </UnitDefinitions>"]
+
+
+_EXPERIMENT = '  <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>'
+
+
+def render(
+    identifier: str,
+    description: str,
+    variables: Sequence[Variable],
+    model_sources: Sequence[str],
+    guid: str,
+    fmi_version: int = 2,
+) -> str:
+    """modelDescription.xml for Model Exchange and Co-Simulation from one shared library.
+
+    Parameters
+    ----------
+    identifier : str
+        Model identifier (the shared library's name).
+    description : str
+    variables : sequence of Variable
+        In modelDescription order.
+    model_sources : sequence of str
+        The model's own C files (the generic wrapper's are added).
+    guid : str
+        FMI 2.0 guid, FMI 3.0 instantiationToken.
+    fmi_version : {2, 3}
+
+    Returns
+    -------
+    str
+    """
+    if fmi_version not in FMI_VERSIONS:
+        raise ValueError(f"FMI version must be one of {FMI_VERSIONS}, got {fmi_version!r}")
+    if any(v.vr == TIME_VR for v in variables):
+        raise ValueError(f"value reference {TIME_VR} is reserved for the time variable")
+    if fmi_version == 3:
+        return _render3(identifier, description, variables, guid)
+    return _render2(identifier, description, variables, sources(model_sources, 2), guid)
+
+
+def _render2(
+    identifier: str, description: str, variables: Sequence[Variable], source_files: Sequence[str], guid: str
+) -> str:
+    index = {v.name: i for i, v in enumerate(variables, start=1)}
+    files = "\n".join(f'      <File name="{f}"/>' for f in source_files)
     lines = [
         '<?xml version="1.0" encoding="UTF-8"?>',
         "<fmiModelDescription",
@@ -125,14 +200,57 @@ def render(
         'canGetAndSetFMUstate="true" canSerializeFMUstate="true">',
         f"    <SourceFiles>\n{files}\n    </SourceFiles>",
         "  </CoSimulation>",
-        "  <UnitDefinitions>",
-        *units,
-        "  </UnitDefinitions>",
-        '  <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>',
+        *_units(),
+        _EXPERIMENT,
         "  <ModelVariables>",
         *(_scalar_variable(v, index) for v in variables),
         "  </ModelVariables>",
         *_model_structure(variables),
+        "</fmiModelDescription>",
+        "",
+    ]
+    return "\n".join(lines)
+
+
+def _float64(v: Variable, vr: Mapping[str, int]) -> str:
+    return f"    <Float64 {' '.join(_variable_attrs(v) + _value_attrs(v, vr))}/>"
+
+
+def _render3(identifier: str, description: str, variables: Sequence[Variable], token: str) -> str:
+    # FMI 3.0 refers to variables by value reference, not by index, and lists sources only in
+    # buildDescription.xml.
+    vr = {v.name: v.vr for v in variables}
+
+    def unknown(tag: str, v: Variable) -> str:
+        deps = " ".join(str(vr[n]) for n in v.depends)
+        return f'    <{tag} valueReference="{v.vr}" dependencies="{deps}"/>'
+
+    lines = [
+        '<?xml version="1.0" encoding="UTF-8"?>',
+        "<fmiModelDescription",
+        '  fmiVersion="3.0"',
+        f'  modelName="{identifier}"',
+        f'  instantiationToken="{token}"',
+        f"  description={quoteattr(description)}",
+        '  generationTool="slfm-cosim"',
+        '  variableNamingConvention="structured">',
+        f'  <ModelExchange modelIdentifier="{identifier}" canGetAndSetFMUState="true" '
+        'canSerializeFMUState="true" completedIntegratorStepNotNeeded="true"/>',
+        f'  <CoSimulation modelIdentifier="{identifier}" canHandleVariableCommunicationStepSize="true" '
+        'canGetAndSetFMUState="true" canSerializeFMUState="true" providesIntermediateUpdate="false" '
+        'hasEventMode="false"/>',
+        *_units(),
+        _EXPERIMENT,
+        "  <ModelVariables>",
+        f'    <Float64 name="time" valueReference="{TIME_VR}" causality="independent" variability="continuous" '
+        'unit="s" description="simulation time"/>',
+        *(_float64(v, vr) for v in variables),
+        "  </ModelVariables>",
+        "  <ModelStructure>",
+        *(unknown("Output", v) for v in variables if v.causality == "output"),
+        *(unknown("ContinuousStateDerivative", v) for v in variables if v.derivative_of),
+        *(f'    <InitialUnknown valueReference="{v.vr}"/>' for v in variables if v.initial == "calculated"),
+        "  </ModelStructure>",
         "</fmiModelDescription>",
         "",
     ]
@@ -154,6 +272,7 @@ def config_header(guid: str, defines: Mapping[str, object]) -> str:
     """model_config.h: the GUID (MODEL_GUID, checked by the wrapper) and the model's own defines."""
     lines = ["/* Generated by fmus/build.py; do not edit. */", "#ifndef MODEL_CONFIG_H", "#define MODEL_CONFIG_H"]
     lines.append(f'#define MODEL_GUID "{guid}"')
+    lines.append(f"#define MODEL_VR_TIME {TIME_VR}")
     lines += [f"#define {k} {v}" for k, v in defines.items()]
     lines += ["#endif", ""]
     return "\n".join(lines)

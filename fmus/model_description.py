@@ -13,8 +13,8 @@ from fmus.beam import PlantParameters
 from fmus.fmi_xml import SOURCE_DIR, Variable
 
 MODEL_IDENTIFIER = "SLFMPlant"
-SOURCE_FILES = ("slfm_plant.c", "fmi2_wrapper.c")
-HEADER_FILES = ("model_api.h", "slfm_vr.h")
+SOURCE_FILES = ("slfm_plant.c",)  # the physics; fmi_xml adds the generic wrapper
+HEADER_FILES = ("slfm_vr.h",)
 
 
 def plant_variables(params: PlantParameters) -> list[Variable]:
@@ -222,14 +222,10 @@ def _description(params: PlantParameters) -> str:
     )
 
 
-def render(params: PlantParameters, guid: str = "{GUID}") -> str:
-    """modelDescription.xml for ``params`` (number of modes and default values)."""
-    return fmi_xml.render(MODEL_IDENTIFIER, _description(params), plant_variables(params), SOURCE_FILES, guid)
-
-
-def guid_for(params: PlantParameters, sources: bytes) -> str:
-    """Deterministic GUID from the description and the C sources."""
-    return fmi_xml.guid_for(render(params), sources)
+def render(params: PlantParameters, guid: str = "{GUID}", fmi_version: int = 2) -> str:
+    """modelDescription.xml (FMI 2.0 or 3.0) for ``params`` (number of modes and default values)."""
+    variables = plant_variables(params)
+    return fmi_xml.render(MODEL_IDENTIFIER, _description(params), variables, SOURCE_FILES, guid, fmi_version)
 
 
 def config_header(params: PlantParameters, guid: str) -> str:

@@ -17,8 +17,8 @@ from fmus.beam import ModalData, PlantParameters
 from fmus.fmi_xml import SOURCE_DIR, Variable
 
 MODEL_IDENTIFIER = "QuanserRFL"
-SOURCE_FILES = ("quanser_rfl.c", "fmi2_wrapper.c")
-HEADER_FILES = ("model_api.h", "quanser_vr.h")
+SOURCE_FILES = ("quanser_rfl.c",)  # the physics; fmi_xml adds the generic wrapper
+HEADER_FILES = ("quanser_vr.h",)
 
 
 @dataclass(frozen=True)
@@ -146,15 +146,10 @@ def variables(params: QuanserParameters) -> list[Variable]:
     return out
 
 
-def render(params: QuanserParameters, guid: str = "{GUID}") -> str:
-    """modelDescription.xml of QuanserRFL."""
+def render(params: QuanserParameters, guid: str = "{GUID}", fmi_version: int = 2) -> str:
+    """modelDescription.xml (FMI 2.0 or 3.0) of QuanserRFL."""
     text = "Quanser Rotary Flexible Link on the SRV02 servo, voltage input, exact zero-order-hold stepping"
-    return fmi_xml.render(MODEL_IDENTIFIER, text, variables(params), SOURCE_FILES, guid)
-
-
-def guid_for(params: QuanserParameters, sources: bytes) -> str:
-    """Deterministic GUID from the description and the C sources."""
-    return fmi_xml.guid_for(render(params), sources)
+    return fmi_xml.render(MODEL_IDENTIFIER, text, variables(params), SOURCE_FILES, guid, fmi_version)
 
 
 def config_header(params: QuanserParameters, guid: str) -> str:

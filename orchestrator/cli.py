@@ -71,6 +71,15 @@ def cmd_validate(args: argparse.Namespace) -> int:
 def cmd_info(args: argparse.Namespace) -> int:
     from orchestrator.assemble import build_master
 
+    if args.scenario and Path(args.scenario).suffix.lower() == ".fmu":
+        from orchestrator.fmu_info import FMUDescriptionError, fmu_summary
+
+        try:
+            print(fmu_summary(args.scenario))
+        except FMUDescriptionError as exc:
+            print(f"slfm info: {exc}", file=sys.stderr)
+            return EXIT_BAD_INPUT
+        return EXIT_OK
     for scn in _load(args):
         master = build_master(scn)
         plan = master.describe()
@@ -136,8 +145,8 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 def cmd_build_fmu(args: argparse.Namespace) -> int:
     from fmus.build import main as build_main
 
-    argv = ["--model", args.model, "--modes", str(args.modes)] + (["--out", str(args.out)] if args.out else [])
-    return build_main(argv)
+    argv = ["--model", args.model, "--modes", str(args.modes), "--fmi", str(args.fmi)]
+    return build_main(argv + (["--out", str(args.out)] if args.out else []))
 
 
 def _scenario_args(p: argparse.ArgumentParser, optional: bool = False) -> None:
@@ -175,7 +184,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_validate)
 
     p = sub.add_parser(
-        "info", help="print the evaluation order and delayed signals", description="Show how a scenario is stepped."
+        "info",
+        help="print the evaluation order and delayed signals (or an FMU's interface)",
+        description="Show how a scenario is stepped, or, given a .fmu file, its FMI version and variables.",
     )
     _scenario_args(p)
     p.set_defaults(func=cmd_info)
@@ -183,7 +194,8 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("build-fmu", help="compile the plant FMU", description="Compile SLFMPlant.fmu from C.")
     p.add_argument("--model", choices=("SLFMPlant", "QuanserRFL"), default="SLFMPlant", help="which plant")
     p.add_argument("--modes", type=int, default=2, help="SLFMPlant: number of flexible modes (default 2)")
-    p.add_argument("--out", type=Path, help="output path (default fmus/<model>.fmu)")
+    p.add_argument("--fmi", type=int, choices=(2, 3), default=2, help="FMI version (default 2)")
+    p.add_argument("--out", type=Path, help="output path (default fmus/<model>.fmu, fmus/<model>_fmi3.fmu)")
     p.set_defaults(func=cmd_build_fmu)
 
     p = sub.add_parser(

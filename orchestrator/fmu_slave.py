@@ -46,11 +46,21 @@ def describe_fmu(path: str | Path) -> dict[str, Variable]:
     dict of str to Variable
         Inputs, outputs and parameters; outputs carry whether they depend directly on an input.
     """
-    return _variables(_read_description(path))
+    return _variables(read_description(path))
 
 
-def _read_description(path: str | Path) -> Any:
-    """The FMU's model description, or an FMUDescriptionError saying why it cannot be used."""
+def read_description(path: str | Path) -> Any:
+    """The FMU's model description (FMPy's), or an FMUDescriptionError saying why it cannot be used.
+
+    Parameters
+    ----------
+    path : str or Path
+        The .fmu file.
+
+    Returns
+    -------
+    fmpy.model_description.ModelDescription
+    """
     path = Path(path)
     if not path.is_file():
         raise FMUDescriptionError(f"FMU file {path} does not exist")
@@ -99,7 +109,7 @@ def open_fmu(name: str, path: str | Path, logging: bool = False) -> FMUSlave:
     FMUDescriptionError
         The file is missing, not an FMU, or has no FMI 2.0 / 3.0 Co-Simulation.
     """
-    if _read_description(path).fmiVersion == "3.0":
+    if read_description(path).fmiVersion == "3.0":
         from orchestrator.fmu3_slave import FMU3Slave
 
         return FMU3Slave(name, path, logging)
@@ -122,7 +132,7 @@ class FMUSlave(Slave):
     def __init__(self, name: str, path: str | Path, logging: bool = False) -> None:
         super().__init__(name)
         self.path = Path(path)
-        self._md = _read_description(self.path)
+        self._md = read_description(self.path)
         self._variables = _variables(self._md)
         self._vr = {v.name: v.valueReference for v in self._md.modelVariables}
         self._unzipdir = extract(str(self.path))

@@ -617,11 +617,20 @@ def _read_tree(path: Path, ctx: Ctx, chain: tuple[Path, ...] = (), cited: Origin
 
     ``cited`` is where the file was named (the ``extends`` line of the file that extends it).
     """
+    where, key = (cited, "extends") if cited else ((str(path), None), "")
     try:
-        text = path.read_text()
+        text = path.read_text(encoding="utf-8")
     except OSError as exc:
-        where, key = (cited, "extends") if cited else ((str(path), None), "")
         ctx.add(where, key, f"cannot read scenario file {path}: {exc.strerror}")
+        return None
+    except UnicodeDecodeError as exc:
+        hint = " (an FMU: `slfm info` shows its variables; a scenario names it in slaves.<name>.fmu)"
+        ctx.add(
+            where,
+            key,
+            f"not a text file (byte {exc.start} is not UTF-8): expected a YAML scenario"
+            + (hint if path.suffix.lower() == ".fmu" else ""),
+        )
         return None
     try:
         tree = load(text, str(path))

@@ -17,6 +17,7 @@ from fmpy.fmi2 import FMU2Model, FMU2Slave, fmi2CallbackFunctions, fmi2CallbackL
 from fmpy.validation import validate_fmu, validate_model_description
 from scipy.linalg import expm
 
+from fmus import fmi_xml
 from fmus import model_description as md
 from fmus.beam import preset
 from fmus.build import build_fmu, ensure_fmu
@@ -112,7 +113,15 @@ def test_fmpy_validate_passes(tmp_path, modes):
 
 def test_fmu_carries_sources_and_build_description(fmu2):
     names = zipfile.ZipFile(fmu2).namelist()
-    for f in (*md.SOURCE_FILES, *md.HEADER_FILES, "model_config.h", "buildDescription.xml", "fmi2Functions.h"):
+    generic = (*fmi_xml.WRAPPER_SOURCES[2], *fmi_xml.GENERIC_HEADERS)
+    for f in (
+        *md.SOURCE_FILES,
+        *md.HEADER_FILES,
+        *generic,
+        "model_config.h",
+        "buildDescription.xml",
+        "fmi2Functions.h",
+    ):
         assert f"sources/{f}" in names
     assert not any(n.endswith(".o") for n in names)
 
@@ -324,12 +333,16 @@ def test_fmu_state_can_be_saved_and_restored(fmu2):
     slave.freeInstance()
 
 
-def test_embedded_sources_rebuild_with_fmpy_and_cmake(tmp_path, fmu2):
+@pytest.mark.parametrize("version", [2, 3])
+def test_embedded_sources_rebuild_with_fmpy_and_cmake(tmp_path, version):
     """Another tool rebuilds the binary from the FMU's own sources and buildDescription.xml."""
     from fmpy.build import build_platform_binary
 
+    from fmus.build import ensure_builtin
+
+    fmu = str(ensure_builtin("SLFMPlant", 2, fmi_version=version))
     unzipped = tmp_path / "unzipped"
-    with zipfile.ZipFile(fmu2) as zf:
+    with zipfile.ZipFile(fmu) as zf:
         zf.extractall(unzipped)
     library = next((unzipped / "binaries").rglob("SLFMPlant.*"))
     library.unlink()
@@ -341,7 +354,7 @@ def test_embedded_sources_rebuild_with_fmpy_and_cmake(tmp_path, fmu2):
         for p in unzipped.rglob("*"):
             if p.is_file():
                 zf.write(p, p.relative_to(unzipped).as_posix())
-    a = simulate_fmu(fmu2, stop_time=0.5, output=["theta_t"], start_values={"tau": 0.1})
+    a = simulate_fmu(fmu, stop_time=0.5, output=["theta_t"], start_values={"tau": 0.1})
     b = simulate_fmu(str(rebuilt), stop_time=0.5, output=["theta_t"], start_values={"tau": 0.1})
     np.testing.assert_array_equal(a["theta_t"], b["theta_t"])
 
@@ -352,7 +365,7 @@ def test_stale_fmu_is_rebuilt(tmp_path, monkeypatch):
     target = tmp_path / "SLFMPlant.fmu"
     source = tmp_path / "model.c"
     source.write_text("/* stands for a source file */")
-    monkeypatch.setattr(build, "default_path", lambda n=2, model="SLFMPlant": target)
+    monkeypatch.setattr(build, "default_path", lambda n=2, model="SLFMPlant", fmi_version=2: target)
     monkeypatch.setattr(build, "_inputs", lambda: [source])
     build.ensure_fmu(2)
     assert not build.is_stale(target)

@@ -32,7 +32,7 @@ class Emulator:
 
     def __init__(self, args: argparse.Namespace) -> None:
         from fmus.build import ensure_builtin
-        from orchestrator.fmu_slave import FMUSlave, describe_fmu
+        from orchestrator.fmu_slave import describe_fmu, open_fmu
 
         self.args = args
         if args.plant.startswith("builtin"):
@@ -42,7 +42,7 @@ class Emulator:
         variables = describe_fmu(path)
         self.offered_in = [n for n, v in variables.items() if v.causality == "input" and v.type == "Real"]
         self.offered_out = [n for n, v in variables.items() if v.causality == "output" and v.type == "Real"]
-        self.plant = FMUSlave("rig", path)
+        self.plant = open_fmu("rig", path)
         self.rng = np.random.default_rng(args.seed)
         self.h = 1.0 / args.rate
         self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
