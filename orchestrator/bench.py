@@ -213,10 +213,14 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add ``bench`` to the ``slfm`` command."""
+    from orchestrator.cli import positive_int
+
     p = sub.add_parser("bench", help="measure the cost per step", description=__doc__.splitlines()[0])
     p.add_argument("--json", action="store_true", help="print one JSON object")
-    p.add_argument("--steps", type=int, default=10000, help="communication steps per repetition (default 10000)")
-    p.add_argument("--repeats", type=int, default=5, help="repetitions after the warm-up (default 5)")
+    p.add_argument(
+        "--steps", type=positive_int, default=10000, help="communication steps per repetition (default 10000)"
+    )
+    p.add_argument("--repeats", type=positive_int, default=5, help="repetitions after the warm-up (default 5)")
     p.add_argument(
         "--scenario", type=Path, default=None, help="scenario of the closed loop (default: the paper scenario)"
     )

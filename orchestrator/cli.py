@@ -19,6 +19,27 @@ from orchestrator.errors import ScenarioError
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_INTERRUPTED = 0, 1, 2, 130
 
 
+def positive_int(text: str) -> int:
+    """An argparse type: an integer >= 1 (argparse reports anything else with the option's name).
+
+    Parameters
+    ----------
+    text : str
+        The option's value as given.
+
+    Returns
+    -------
+    int
+    """
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected an integer >= 1, found {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected an integer >= 1, found {value}")
+    return value
+
+
 def default_scenario() -> Path:
     """The paper regulation scenario shipped with the package."""
     return Path(str(resources.files("scenarios") / "paper_regulation.yaml"))
@@ -29,6 +50,19 @@ def _load(args: argparse.Namespace):
 
     path = Path(args.scenario) if args.scenario else default_scenario()
     return load_scenario(path, args.set or [], getattr(args, "variant", None))
+
+
+def _make_out(out: Path, command: str) -> bool:
+    """Create the results folder; False after saying why it cannot be (a file there, no permission)."""
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except FileExistsError:
+        print(f"slfm {command}: --out {out}: exists and is not a folder", file=sys.stderr)
+        return False
+    except OSError as exc:
+        print(f"slfm {command}: --out {out}: cannot create the folder: {exc.strerror}", file=sys.stderr)
+        return False
+    return True
 
 
 def _fmt(value: object) -> str:
@@ -43,6 +77,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     scenarios = _load(args)
     stamp = datetime.now().strftime("%Y%m%d-%H%M%S")
     out = Path(args.out) if args.out else Path(scenarios[0].output or "runs") / f"{scenarios[0].name}-{stamp}"
+    if not _make_out(out, "run"):
+        return EXIT_BAD_INPUT
     results = run_scenarios(scenarios, out, progress=not args.quiet, plots=not args.no_plots)
     print(f"results in {out}")
     for r in results:
@@ -118,8 +154,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
     path = Path(args.scenario)
     out = Path(args.out) if args.out else Path("runs") / f"{path.stem}-sweep"
-    if args.workers is not None and args.workers < 1:
-        print(f"slfm sweep: --workers must be >= 1, found {args.workers}", file=sys.stderr)
+    if not _make_out(out, "sweep"):
         return EXIT_BAD_INPUT
     try:
         summary = run_sweep(
@@ -206,9 +241,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("scenario", help="scenario YAML file with a sweep: section")
     p.add_argument("--out", help="output folder (default runs/<scenario>-sweep)")
     p.add_argument("--set", action="append", metavar="KEY=VALUE", help="override a value in every run (repeatable)")
-    p.add_argument("--workers", type=int, help="local worker processes (default: every core)")
+    p.add_argument("--workers", type=positive_int, help="local worker processes (default: every core)")
     p.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="run on this Dask scheduler")
-    p.add_argument("--dask-local", type=int, metavar="N", help="start a local Dask cluster of N workers")
+    p.add_argument("--dask-local", type=positive_int, metavar="N", help="start a local Dask cluster of N workers")
     p.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
     p.set_defaults(func=cmd_sweep)
 

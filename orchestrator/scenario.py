@@ -271,8 +271,10 @@ class _Validator:
                 if not fmu_ref:
                     self.add((*path, "type"), "a slave of type fmu needs a key 'fmu' (a file or builtin:SLFMPlant)")
                     continue
-                if kind == "hil" and not self._hil(path, spec.get("hil")):
-                    continue
+                if kind == "hil":
+                    # a bad hil section is reported, but the slave keeps its interface (from its fmu
+                    # reference) so that connections and records are still checked against it
+                    self._hil(path, spec.get("hil"))
                 if fmu_ref.startswith("builtin:"):
                     model = fmu_ref.split(":", 1)[1]
                     if model not in BUILTINS:

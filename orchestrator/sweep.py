@@ -236,7 +236,10 @@ def _dask(tasks: list[dict[str, Any]], scheduler: str | None, n_local: int | Non
         raise SweepError("the Dask executor needs the 'distributed' package: pip install 'dask[distributed]'") from None
     cluster = None
     if scheduler:
-        client = Client(scheduler)
+        try:
+            client = Client(scheduler, timeout="10s")
+        except OSError as exc:  # unreachable or not a scheduler; the runs done so far stay in the table
+            raise SweepError(f"cannot reach the Dask scheduler at {scheduler}: {exc}") from None
     else:
         with _worker_environment():
             cluster = LocalCluster(

@@ -90,3 +90,12 @@ def test_broken_scenarios_through_the_command_line(name):
     assert "Traceback" not in proc.stderr
     assert re.search(expect, proc.stderr) and f":{line}:" in proc.stderr
     assert f" {key}: " in proc.stderr if key else True
+
+
+def test_a_bad_hil_section_is_the_only_problem_reported(capsys):
+    # the plant keeps its interface, so the connections and records that name it are not
+    # reported as well (they were: 17 follow-on problems for one misspelt emulator option)
+    code = main(["validate", "scenarios/hil_loopback.yaml", "--set", "slaves.plant.hil.emulator.bogus=1"])
+    err = capsys.readouterr().err
+    assert code == 2
+    assert "1 problem in scenario" in err and "unknown emulator option 'bogus'" in err, err

@@ -239,6 +239,9 @@ def test_loss_and_jitter_are_survived_and_counted(tmp_path):
         (["--loss", "1.5"], r"--loss must be a probability in \[0, 1\]"),
         (["--rate", "0"], r"--rate must be > 0"),
         (["--fifo-priority", "120"], r"--fifo-priority must be 0 to 99, not 120"),
+        (["--plant", "/no/such.fmu"], r"--plant /no/such.fmu: FMU file /no/such.fmu does not exist"),
+        (["--plant", "builtin:Nope"], r"unknown built-in model 'Nope': expected one of SLFMPlant, QuanserRFL"),
+        (["--plant", str(HIL)], r"hil_loopback.yaml is not a readable FMU"),
     ],
 )
 def test_bad_emulator_options_are_refused(args, message, capsys):

@@ -144,6 +144,28 @@ def test_bench_of_another_scenario_and_of_a_missing_one(tmp_path):
     assert "missing.yaml" in proc.stderr and "Traceback" not in proc.stderr
 
 
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (("bench", "--steps", "-1"), "argument --steps: expected an integer >= 1, found -1"),
+        (("bench", "--steps", "0"), "argument --steps: expected an integer >= 1, found 0"),
+        (("bench", "--repeats", "two"), "argument --repeats: expected an integer >= 1, found 'two'"),
+        (
+            ("sweep", str(ROOT / "scenarios" / "fixed_time_sweep.yaml"), "--workers", "0"),
+            "argument --workers: expected an integer",
+        ),
+        (
+            ("sweep", str(ROOT / "scenarios" / "fixed_time_sweep.yaml"), "--dask-local", "-2"),
+            "argument --dask-local: expected an",
+        ),
+    ],
+)
+def test_counts_below_one_are_refused_by_name(args, message):
+    proc = slfm(*args)
+    assert proc.returncode == 2
+    assert message in proc.stderr and "Traceback" not in proc.stderr
+
+
 def test_info_prints_order_and_delays():
     proc = slfm("info", str(ROOT / "scenarios" / "paper_regulation.yaml"))
     assert proc.returncode == 0, proc.stderr

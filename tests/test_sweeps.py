@@ -145,6 +145,29 @@ def test_sweep_without_a_sweep_section(tmp_path, capsys):
     assert "this scenario has no sweep section" in capsys.readouterr().err
 
 
+def test_an_unreachable_scheduler_is_a_clear_error(tmp_path, monkeypatch, capsys):
+    import distributed
+
+    def refuse(address, timeout=None):  # what Client raises after its connection timeout
+        raise OSError(f"Timed out trying to connect to {address} after {timeout}")
+
+    monkeypatch.setattr(distributed, "Client", refuse)
+    args = ["sweep", str(MONTE_CARLO), "--out", str(tmp_path / "s"), "--set", "sweep.samples=2"]
+    assert main([*args, "--scheduler", "tcp://127.0.0.1:9"]) == 2
+    err = capsys.readouterr().err
+    assert "cannot reach the Dask scheduler at tcp://127.0.0.1:9: Timed out trying to connect" in err
+
+
+@pytest.mark.parametrize("command", ["run", "sweep"])
+def test_an_out_path_that_is_a_file_is_refused(tmp_path, command, capsys):
+    taken = tmp_path / "taken"
+    taken.write_text("not a folder")
+    scenario = MONTE_CARLO if command == "sweep" else ROOT / "scenarios" / "paper_regulation.yaml"
+    assert main([command, str(scenario), "--out", str(taken)]) == 2
+    assert f"slfm {command}: --out {taken}: exists and is not a folder" in capsys.readouterr().err
+    assert taken.read_text() == "not a folder"
+
+
 def _rss_mb() -> float:
     import os
 

@@ -238,11 +238,17 @@ def main(argv: list[str] | None = None) -> int:
     if args.rate <= 0:
         print("slfm hil-emulator: --rate must be > 0", file=sys.stderr)
         return 2
+    from orchestrator.fmu_slave import FMUDescriptionError
+
     try:
-        return Emulator(args).run()
+        emulator = Emulator(args)
+    except (FMUDescriptionError, SimulationError, ValueError) as exc:  # the plant: missing, not an FMU, refused
+        print(f"slfm hil-emulator: --plant {args.plant}: {exc}", file=sys.stderr)
+        return 2
     except OSError as exc:
         print(f"slfm hil-emulator: cannot listen on {args.listen}: {exc.strerror}", file=sys.stderr)
         return 2
+    return emulator.run()
 
 
 if __name__ == "__main__":
