@@ -2,7 +2,9 @@
 
 Everything is measured in one process and one run, after a warm-up, over several repetitions;
 per-step figures are the median over repetitions of (wall time / steps), and p99 comes from the
-per-tick durations of one more, instrumented, repetition. The hand-written loop uses the very same
+per-tick durations of one more, instrumented, repetition. The ratios are quotients of those
+medians, as specified; the ``_paired`` ratios are the median of the per-repetition quotients,
+steadier on a noisy machine. The hand-written loop uses the very same
 slave objects, bound to the same variables, and keeps the same rows in memory: what it does not
 have is the orchestrator (ordering, connection transfer, checks, hooks) and the CSV stream.
 """
@@ -34,8 +36,8 @@ from orchestrator.scenario import Scenario, load_scenario
 Timed = tuple[Callable[[Any], None], Callable[[], Any]]  # (run, untimed setup returning run's argument)
 
 
-def _medians_us(cases: dict[str, Timed], steps: int, repeats: int) -> dict[str, float]:
-    """Median over repetitions of each case's time per step; the cases take turns, repetition by
+def _samples_us(cases: dict[str, Timed], steps: int, repeats: int) -> dict[str, list[float]]:
+    """Each case's time per step in every repetition; the cases take turns, repetition by
     repetition, so that a drift of the machine's speed (these are shared VMs) hits them alike."""
     for run, setup in cases.values():
         run(setup())  # warm-up
@@ -47,7 +49,18 @@ def _medians_us(cases: dict[str, Timed], steps: int, repeats: int) -> dict[str, 
             start = time.perf_counter()
             run(state)
             samples[name].append((time.perf_counter() - start) / steps * 1e6)
-    return {name: statistics.median(values) for name, values in samples.items()}
+    return samples
+
+
+def _medians_us(cases: dict[str, Timed], steps: int, repeats: int) -> dict[str, float]:
+    """Median over repetitions of each case's time per step (see :func:`_samples_us`)."""
+    return {name: statistics.median(values) for name, values in _samples_us(cases, steps, repeats).items()}
+
+
+def _paired_ratio(a: list[float], b: list[float]) -> float:
+    """Median of a_i / b_i over repetitions: each pair ran back to back, so a slow spell of the
+    machine cancels within the pair instead of moving one median and not the other."""
+    return statistics.median(x / y for x, y in zip(a, b))
 
 
 def _p99_us(durations_ns: list[int]) -> float:
@@ -95,10 +108,10 @@ def _closed_loop(scn: Scenario, steps: int, repeats: int, tmp: Path) -> tuple[di
                 for st in stages:
                     st.slave.do_step(t, h)
 
-    loops = _medians_us(
+    loops = _samples_us(
         {"closed": (orchestrated, lambda: prepare(True)), "hand": (hand, lambda: prepare(False)[0])}, steps, repeats
     )
-    closed, hand_us = loops["closed"], loops["hand"]
+    closed, hand_us = statistics.median(loops["closed"]), statistics.median(loops["hand"])
     master, rec = prepare(True)
     ticks: list[int] = []
     master.before_tick.append(lambda k, t: ticks.append(time.perf_counter_ns()))
@@ -127,6 +140,7 @@ def _closed_loop(scn: Scenario, steps: int, repeats: int, tmp: Path) -> tuple[di
         "closed_loop_p99_us": closed_p99,
         "hand_loop_us_per_step": hand_us,
         "overhead_ratio": closed / hand_us,
+        "overhead_ratio_paired": _paired_ratio(loops["closed"], loops["hand"]),
         **own,
     }
     master.close()
@@ -170,16 +184,17 @@ def _single_fmu(steps: int, repeats: int) -> dict[str, float]:
             slave.doStep(k * 1e-3, 1e-3)
             slave.getReal(out)
 
-    single_and_hand = _medians_us(
+    samples = _samples_us(
         {"single": (lambda m: m.run(steps), single_setup), "hand": (fmpy_hand, fmpy_setup)}, steps, repeats
     )
-    single, hand = single_and_hand["single"], single_and_hand["hand"]
+    single, hand = statistics.median(samples["single"]), statistics.median(samples["hand"])
     slave.freeInstance()
     plant.close()
     return {
         "single_fmu_us_per_step": single,
         "fmpy_hand_fmu_us_per_step": hand,
         "single_fmu_ratio": single / hand,
+        "single_fmu_ratio_paired": _paired_ratio(samples["single"], samples["hand"]),
     }
 
 

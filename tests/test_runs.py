@@ -128,8 +128,20 @@ def test_bench_prints_every_figure_as_json():
         assert 0.0 < result[key] < 1e5, key
     assert result["overhead_ratio"] == result["closed_loop_us_per_step"] / result["hand_loop_us_per_step"]
     assert result["single_fmu_ratio"] == result["single_fmu_us_per_step"] / result["fmpy_hand_fmu_us_per_step"]
+    # one repetition: the median of the paired quotients is that one quotient
+    assert result["overhead_ratio_paired"] == result["overhead_ratio"]
+    assert result["single_fmu_ratio_paired"] == result["single_fmu_ratio"]
     assert result["steps"] == 300 and result["recorded_signals"] == 26
     assert result["slaves"] == ["controller", "plant", "observer", "theta_d"]
+
+
+def test_the_paired_ratio_cancels_a_slow_spell_that_the_ratio_of_medians_does_not():
+    from orchestrator.bench import _paired_ratio
+
+    # the third repetition ran in a slow spell for both cases: 2x each time, paired
+    closed, hand = [2.2, 2.2, 10.0], [2.0, 2.0, 9.0]
+    assert _paired_ratio(closed, hand) == pytest.approx(1.1)
+    assert _paired_ratio([2.0, 3.0, 10.0], [1.0, 3.0, 4.0]) == 2.0  # quotients 2, 1, 2.5
 
 
 def test_bench_of_another_scenario_and_of_a_missing_one(tmp_path):
