@@ -177,6 +177,19 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def cmd_export_ssp(args: argparse.Namespace) -> int:
+    from orchestrator.ssp_export import export_ssp
+
+    scenarios = _load(args)
+    out = Path(args.out) if args.out else Path(f"{scenarios[0].name}.ssp")
+    if out.is_dir():
+        print(f"slfm export-ssp: --out {out}: is a folder, expected an .ssp file name", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    path = export_ssp(scenarios[0], out)
+    print(f"{path} (variant {scenarios[0].variant}; parameter set {scenarios[0].name}.{scenarios[0].variant})")
+    return EXIT_OK
+
+
 def cmd_build_fmu(args: argparse.Namespace) -> int:
     from fmus.build import main as build_main
 
@@ -225,6 +238,15 @@ def build_parser() -> argparse.ArgumentParser:
     )
     _scenario_args(p)
     p.set_defaults(func=cmd_info)
+
+    p = sub.add_parser(
+        "export-ssp",
+        help="write the scenario's FMUs, parameters and FMU-to-FMU connections as an SSP 1.0 package",
+        description="Export a scenario's FMU slaves as SSP 1.0 (SystemStructure.ssd, resources/*.fmu, *.ssv).",
+    )
+    _scenario_args(p)
+    p.add_argument("--out", help="the .ssp file (default <scenario name>.ssp)")
+    p.set_defaults(func=cmd_export_ssp)
 
     p = sub.add_parser("build-fmu", help="compile the plant FMU", description="Compile SLFMPlant.fmu from C.")
     p.add_argument("--model", choices=("SLFMPlant", "QuanserRFL"), default="SLFMPlant", help="which plant")

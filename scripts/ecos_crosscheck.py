@@ -3,14 +3,20 @@
 Usage (ecospy needs the tbb package's libraries on the loader path)::
 
     LD_LIBRARY_PATH="$(python -c 'import sys; print(sys.prefix)')/lib" python scripts/ecos_crosscheck.py
+    ... python scripts/ecos_crosscheck.py --ssp PACKAGE.ssp    # from `slfm export-ssp`
 
 Prints the largest difference of theta_t and theta_c over a random piecewise-constant torque
-sequence and exits 0 when it is at most 1e-9 rad.
+sequence and exits 0 when it is at most 1e-9 rad. With ``--ssp``, Ecos loads the package and its
+parameter set for the component ``plant``, FMPy runs the package's FMU with the values it reads
+from the package's .ssv, and a third line gives the difference from the FMU's own defaults (to
+show that the parameter set was applied).
 """
 
 from __future__ import annotations
 
+import argparse
 import sys
+import zipfile
 
 import numpy as np
 from fmpy import extract, read_model_description
@@ -35,12 +41,14 @@ def torque_sequence(seed: int = 7) -> np.ndarray:
     return u
 
 
-def run_fmpy(fmu: str, u: np.ndarray) -> np.ndarray:
+def run_fmpy(fmu: str, u: np.ndarray, values: dict[str, float] | None = None) -> np.ndarray:
     md = read_model_description(fmu)
     vr = {v.name: v.valueReference for v in md.modelVariables}
     slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier="SLFMPlant", instanceName="plant")
     slave.instantiate()
     slave.setupExperiment(startTime=0.0)
+    for name, value in (values or {}).items():
+        slave.setReal([vr[name]], [value])
     slave.enterInitializationMode()
     slave.exitInitializationMode()
     out = np.empty((STEPS, 2))
@@ -53,14 +61,18 @@ def run_fmpy(fmu: str, u: np.ndarray) -> np.ndarray:
     return out
 
 
-def run_ecos(fmu: str, u: np.ndarray) -> np.ndarray:
+def run_ecos(fmu: str | None, u: np.ndarray, ssp: str | None = None, parameter_set: str | None = None) -> np.ndarray:
     from ecospy import EcosSimulation, EcosSimulationStructure
 
-    structure = EcosSimulationStructure()
-    structure.add_model("plant", fmu)
+    if ssp is None:
+        structure = EcosSimulationStructure()
+        structure.add_model("plant", fmu)
+        source = {"structure": structure}
+    else:
+        source = {"ssp_path": ssp}
     out = np.empty((STEPS, 2))
-    with EcosSimulation(structure=structure, step_size=H) as sim:
-        sim.init()
+    with EcosSimulation(step_size=H, **source) as sim:
+        sim.init(parameter_set=parameter_set)
         for k in range(STEPS):
             sim.set_real("plant::tau", float(u[k]))
             sim.step()
@@ -69,14 +81,47 @@ def run_ecos(fmu: str, u: np.ndarray) -> np.ndarray:
     return out
 
 
-def main() -> int:
+def ssp_plant(ssp: str, tmp: str) -> tuple[str, str, dict[str, float]]:
+    """The package's plant FMU (extracted into tmp), its parameter set's name and values, read by FMPy."""
+    from fmpy.ssp.ssd import read_ssd
+
+    ssd = read_ssd(ssp)
+    plant = next(e for e in ssd.system.elements if e.name == "plant")
+    values = {}
+    name = None
+    for binding in plant.parameterBindings:
+        for pset in binding.parameterValues:
+            name = pset.name
+            values.update({p.name: float(p.value) for p in pset.parameters})
+    with zipfile.ZipFile(ssp) as zf:
+        fmu = zf.extract(plant.source, tmp)
+    return fmu, name, values
+
+
+def main(argv: list[str] | None = None) -> int:
     """Compare the two importers; return the exit code."""
-    fmu = str(ensure_fmu(2))
+    import tempfile
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--ssp", help="an SSP package from `slfm export-ssp` (its component 'plant')")
+    args = parser.parse_args(argv)
     u = torque_sequence()
-    a, b = run_fmpy(fmu, u), run_ecos(fmu, u)
-    diff = float(np.max(np.abs(a - b)))
-    print(f"steps={STEPS} h={H} max|theta_fmpy - theta_ecos|={diff:.3e} rad (tolerance {TOLERANCE:g})")
-    print(f"final theta_t: fmpy={a[-1, 0]!r} ecos={b[-1, 0]!r}")
+    with tempfile.TemporaryDirectory() as tmp:
+        if args.ssp:
+            fmu, parameter_set, values = ssp_plant(args.ssp, tmp)
+            a, b = run_fmpy(fmu, u, values), run_ecos(None, u, args.ssp, parameter_set)
+        else:
+            fmu = str(ensure_fmu(2))
+            a, b = run_fmpy(fmu, u), run_ecos(fmu, u)
+        diff = float(np.max(np.abs(a - b)))
+        print(f"steps={STEPS} h={H} max|theta_fmpy - theta_ecos|={diff:.3e} rad (tolerance {TOLERANCE:g})")
+        print(f"final theta_t: fmpy={a[-1, 0]!r} ecos={b[-1, 0]!r}")
+        if args.ssp:
+            defaults = run_fmpy(fmu, u)
+            print(
+                f"parameter set {parameter_set}: max|theta_ssp - theta_fmu_defaults|="
+                f"{float(np.max(np.abs(b - defaults))):.3e} rad"
+            )
     return 0 if diff <= TOLERANCE else 1
 
 

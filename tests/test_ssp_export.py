@@ -1,0 +1,118 @@
+"""slfm export-ssp: SSP 1.0 packages that FMPy's schema accepts and Ecos runs with their parameters."""
+
+from __future__ import annotations
+
+import os
+import re
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+from xml.etree import ElementTree
+
+import pytest
+from fmpy.ssp.ssd import read_ssd, read_ssv
+
+from orchestrator.cli import main
+from orchestrator.scenario import load_scenario
+
+ROOT = Path(__file__).resolve().parents[1]
+PHYSICAL = ROOT / "scenarios" / "physical_regulation.yaml"
+
+
+def _description(package: Path) -> str:
+    with zipfile.ZipFile(package) as zf:
+        return ElementTree.fromstring(zf.read("SystemStructure.ssd")).get("description")
+
+
+@pytest.mark.parametrize("name", ["paper_regulation", "physical_regulation"])
+def test_the_package_validates_against_the_ssp_schemas_and_carries_the_scenarios_values(tmp_path, name, capsys):
+    scenario = ROOT / "scenarios" / f"{name}.yaml"
+    out = tmp_path / f"{name}.ssp"
+    assert main(["export-ssp", str(scenario), "--out", str(out)]) == 0
+    assert f"parameter set {name}.main" in capsys.readouterr().out
+    ssd = read_ssd(str(out), validate=True)  # SystemStructureDescription.xsd, as FMPy ships it
+    (plant,) = [e for e in ssd.system.elements if e.name == "plant"]
+    with zipfile.ZipFile(out) as zf:
+        assert "resources/plant.fmu" in zf.namelist()
+        ssv = tmp_path / "plant.ssv"
+        ssv.write_bytes(zf.read("resources/plant.ssv"))
+    values = {p.name: float(p.value) for p in read_ssv(str(ssv), validate=True).parameters}
+    expected = load_scenario(scenario)[0].slaves["plant"].values
+    assert len(values) >= 10 and values == {k: float(v) for k, v in expected.items()}  # bit for bit
+    kinds = {c.name: c.kind for c in plant.connectors}
+    assert kinds["theta_t"] == "output" and kinds["J_t"] == "parameter" and kinds["tau"] == "input"
+    assert "exported by slfm-cosim without its Python slaves: observer, controller, theta_d" in _description(out)
+
+
+def test_an_fmu_the_scenario_gives_no_values_gets_no_parameter_binding(tmp_path):
+    out = tmp_path / "quanser.ssp"
+    assert main(["export-ssp", str(ROOT / "scenarios" / "quanser_regulation.yaml"), "--out", str(out)]) == 0
+    (plant,) = [e for e in read_ssd(str(out), validate=True).system.elements if e.name == "plant"]
+    assert plant.parameterBindings == []
+    assert "resources/plant.ssv" not in zipfile.ZipFile(out).namelist()
+
+
+def test_ecos_runs_the_package_with_its_parameter_set_exactly_like_fmpy(tmp_path):
+    out = tmp_path / "physical.ssp"
+    assert main(["export-ssp", str(PHYSICAL), "--out", str(out)]) == 0
+    env = {**os.environ, "LD_LIBRARY_PATH": f"{sys.prefix}/lib:{os.environ.get('LD_LIBRARY_PATH', '')}"}
+    proc = subprocess.run(
+        [sys.executable, str(ROOT / "scripts" / "ecos_crosscheck.py"), "--ssp", str(out)],
+        capture_output=True,
+        text=True,
+        env=env,
+    )
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    diff = float(re.search(r"max\|theta_fmpy - theta_ecos\|=(\S+) rad", proc.stdout)[1])
+    assert diff <= 1e-12
+    # the physical beam is not the FMU's default (paper) plant: the parameter set was applied
+    applied = float(re.search(r"max\|theta_ssp - theta_fmu_defaults\|=(\S+) rad", proc.stdout)[1])
+    assert applied > 0.1
+
+
+def test_connections_between_fmus_keep_their_gain_and_offset(tmp_path):
+    scenario = tmp_path / "two.yaml"
+    scenario.write_text(
+        "name: two_fmus\n"
+        "time: {start: 0.0, stop: 1.0, step: 0.001}\n"
+        "slaves:\n"
+        "  plant: {type: fmu, fmu: 'builtin:SLFMPlant'}\n"
+        "  twin: {type: fmu, fmu: 'builtin:SLFMPlant', parameters: {tau_max: 0.5}}\n"
+        "connections:\n"
+        "  - {from: plant.tau_applied, to: twin.tau, gain: 2.5, offset: 0.1}\n"
+        "  - plant.tau_applied -> twin.tau_d\n"
+    )
+    out = tmp_path / "two.ssp"
+    assert main(["export-ssp", str(scenario), "--out", str(out)]) == 0
+    ssd = read_ssd(str(out), validate=True)
+    ends = {(c.startElement, c.startConnector, c.endElement, c.endConnector) for c in ssd.system.connections}
+    assert ends == {("plant", "tau_applied", "twin", "tau"), ("plant", "tau_applied", "twin", "tau_d")}
+    # FMPy's reader drops the transformation: read it from the XML
+    with zipfile.ZipFile(out) as zf:
+        root = ElementTree.fromstring(zf.read("SystemStructure.ssd"))
+    ns = {
+        "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+        "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
+    }
+    transforms = {
+        c.get("endConnector"): c.find("ssc:LinearTransformation", ns) for c in root.iterfind(".//ssd:Connection", ns)
+    }
+    assert (transforms["tau"].get("factor"), transforms["tau"].get("offset")) == ("2.5", "0.1")
+    assert transforms["tau_d"] is None
+    assert "without its Python slaves" not in _description(out)
+    with zipfile.ZipFile(out) as zf:
+        twin_ssv = zf.read("resources/twin.ssv").decode()
+    assert '<ssv:Parameter name="tau_max"><ssv:Real value="0.5"/>' in twin_ssv
+
+
+def test_a_scenario_without_fmus_or_an_out_folder_is_refused(tmp_path, capsys):
+    scenario = tmp_path / "python_only.yaml"
+    scenario.write_text(
+        "time: {start: 0.0, stop: 1.0, step: 0.001}\nslaves:\n  pd: {type: python, class: 'controllers.pd:JointPD'}\n"
+    )
+    assert main(["export-ssp", str(scenario), "--out", str(tmp_path / "x.ssp")]) == 2
+    assert "slaves: no FMU slave to export" in capsys.readouterr().err
+    assert not (tmp_path / "x.ssp").exists()
+    assert main(["export-ssp", str(PHYSICAL), "--out", str(tmp_path)]) == 2
+    assert "is a folder, expected an .ssp file name" in capsys.readouterr().err
