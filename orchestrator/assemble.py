@@ -10,6 +10,10 @@ from orchestrator.slave import Slave
 
 def make_slave(cfg: SlaveConfig) -> Slave:
     """The slave object for one configuration (not yet set up)."""
+    if cfg.type == "fmu" and cfg.sandbox_timeout is not None:
+        from orchestrator.sandbox import SandboxedFMU
+
+        return SandboxedFMU(cfg.name, cfg.fmu, logging=cfg.logging, timeout=cfg.sandbox_timeout)
     if cfg.type == "fmu":
         return open_fmu(cfg.name, cfg.fmu, logging=cfg.logging)
     if cfg.type == "hil":

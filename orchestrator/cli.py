@@ -7,6 +7,7 @@ Exit codes: 0 success, 1 the simulation failed, 2 bad input (scenario, options, 
 from __future__ import annotations
 
 import argparse
+import faulthandler
 import sys
 import traceback
 from collections.abc import Sequence
@@ -281,6 +282,12 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``slfm`` console script."""
     argv = list(sys.argv[1:] if argv is None else argv)
+    # An FMU that crashes in-process takes the interpreter with it; this at least prints where
+    # (the Python stack names the slave's call). `sandbox: true` turns such a crash into an error.
+    try:
+        faulthandler.enable()
+    except (OSError, ValueError):  # a stderr without a file descriptor (captured): nowhere to write
+        pass
     if argv[:1] == ["hil-emulator"]:  # its own options, --help included, go to the emulator untouched
         from orchestrator.hil.emulator import main as emulator_main
 

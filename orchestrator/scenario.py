@@ -43,6 +43,7 @@ class SlaveConfig:
     cls: type[PythonSlave] | None = None
     logging: bool = False
     hil: dict[str, Any] | None = None
+    sandbox_timeout: float | None = None  # set: the FMU runs in a child process (orchestrator.sandbox)
 
 
 @dataclass
@@ -266,6 +267,8 @@ class _Validator:
                 continue
             kind = spec["type"]
             path = ("slaves", name)
+            if spec["sandbox"] and kind != "fmu":
+                self.add((*path, "sandbox"), f"only FMU slaves run in a sandbox; this slave is of type {kind}")
             if kind in ("fmu", "hil"):
                 fmu_ref = spec.get("fmu") or (BUILTIN_PLANT if kind == "hil" else None)
                 if not fmu_ref:
@@ -302,6 +305,7 @@ class _Validator:
                     fmu=fmu_path,
                     logging=spec["logging"],
                     hil=spec.get("hil") if kind == "hil" else None,
+                    sandbox_timeout=spec["sandbox_timeout"] if spec["sandbox"] and kind == "fmu" else None,
                 )
             else:
                 if not spec.get("class"):

@@ -85,6 +85,8 @@ SCHEMA = Obj(
                         "initial": Field(MapOf(Num()), default={}),
                         "step_multiple": Field(Num(integer=True, ge=1), default=1),
                         "logging": Field(Bool(), default=False),
+                        "sandbox": Field(Bool(), default=False, doc="run the FMU in a child process"),
+                        "sandbox_timeout": Field(Num(gt=0.0), default=30.0, doc="seconds before a sandbox is hung"),
                         "hil": Field(
                             Obj(
                                 {

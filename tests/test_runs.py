@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import scipy.io
+from third_party_fmus import build_python_fmu
 
 from orchestrator.cli import main
 from orchestrator.recorder import read_csv
@@ -359,18 +360,6 @@ class Gain{v}(Fmi{v}Slave):
         self.y = self.k * self.u
         return True
 """
-
-
-def build_python_fmu(tmp_path: Path, tool: str, source: str, name: str) -> Path:
-    """An FMU made by pythonfmu (FMI 2.0) or pythonfmu3 (FMI 3.0): not written by this project."""
-    (tmp_path / f"{name}.py").write_text(source)
-    build = subprocess.run(
-        [sys.executable, "-m", tool, "build", "-f", str(tmp_path / f"{name}.py"), "-d", str(tmp_path)],
-        capture_output=True,
-        text=True,
-    )
-    assert build.returncode == 0, build.stderr
-    return tmp_path / f"{name}.fmu"
 
 
 @pytest.mark.parametrize(("tool", "version", "real"), [("pythonfmu", 2, "Real"), ("pythonfmu3", 3, "Float64")])
