@@ -131,6 +131,10 @@ class SandboxedFMU(Slave):
         return json.loads(self._reply(method)[1])
 
     # ------------------------------------------------------------------ Slave interface
+    @property
+    def broken(self) -> bool:
+        return self._proc is None
+
     def variables(self) -> Mapping[str, Variable]:
         return self._variables
 

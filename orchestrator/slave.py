@@ -94,6 +94,12 @@ class Slave(ABC):
     def terminate(self) -> None:
         """End the run; called once, also after a failure. Must not raise for a slave that failed."""
 
+    @property
+    def broken(self) -> bool:
+        """True once the slave cannot run again (a sandboxed FMU whose process died): sweeps that
+        reuse slaves between runs make a new one instead."""
+        return False
+
     def close(self) -> None:
         """Release what the slave holds (an FMU instance and its library, a socket) once no run will
         follow; after :meth:`terminate`. Must not raise."""

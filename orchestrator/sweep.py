@@ -157,8 +157,9 @@ def overrides(sample: dict[str, Any], spec: dict[str, Any]) -> list[str]:
 
 
 # ---------------------------------------------------------------------------------------- one run
-_CACHE: dict[tuple[str, str], Any] = {}
-"""Per worker process: FMU slaves by (name, file), instantiated once and reset between runs."""
+_CACHE: dict[tuple[str, str, float | None], Any] = {}
+"""Per worker process: FMU slaves by (name, file, sandbox timeout), instantiated once and reset
+between runs; replaced when broken (a sandbox whose FMU crashed)."""
 
 
 def _flatten(metrics: dict[str, Any]) -> dict[str, Any]:
@@ -175,9 +176,9 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
         scn = load_scenario(task["path"], task["sets"], task["variant"])[0]
         slaves = {}
         for name, cfg in scn.slaves.items():
-            key = (name, str(cfg.fmu))
+            key = (name, str(cfg.fmu), cfg.sandbox_timeout)
             if cfg.type == "fmu":
-                if key not in _CACHE:
+                if key not in _CACHE or _CACHE[key].broken:
                     _CACHE[key] = make_slave(cfg)
                 slaves[name] = _CACHE[key]
             else:

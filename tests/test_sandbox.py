@@ -128,3 +128,46 @@ def test_only_fmu_slaves_can_be_sandboxed(tmp_path, capsys):
     assert f"{path}:3: slaves.pd.sandbox: only FMU slaves run in a sandbox; this slave is of type python" in (
         capsys.readouterr().err
     )
+
+
+CRASH_AT = """
+import ctypes
+
+from pythonfmu import Fmi2Causality, Fmi2Slave, Fmi2Variability, Real
+
+
+class CrashAt(Fmi2Slave):
+    def __init__(self, **kwargs):
+        super().__init__(**kwargs)
+        self.u = 0.0
+        self.y = 0.0
+        self.fail_at = 1.0
+        self.register_variable(Real("u", causality=Fmi2Causality.input))
+        self.register_variable(Real("y", causality=Fmi2Causality.output))
+        self.register_variable(
+            Real("fail_at", causality=Fmi2Causality.parameter, variability=Fmi2Variability.tunable)
+        )
+
+    def do_step(self, current_time, step_size):
+        if current_time >= self.fail_at:
+            ctypes.string_at(0)
+        self.y = self.u
+        return True
+"""
+
+
+def test_a_sweep_replaces_a_sandbox_whose_fmu_crashed(tmp_path):
+    from orchestrator.sweep import read_table, run_sweep
+
+    build_python_fmu(tmp_path, "pythonfmu", CRASH_AT, "CrashAt")
+    path = scenario(tmp_path, "CrashAt.fmu", True)
+    path.write_text(
+        path.read_text() + "sweep:\n  mode: grid\n  parameters:\n"
+        "    slaves.faulty.parameters.fail_at: {values: [0.2, 0.4, 0.6]}\n"
+    )
+    run_sweep(path, tmp_path / "sw", [], workers=1, progress=False, plots=False)
+    rows = read_table(tmp_path / "sw" / "sweep.csv")
+    assert [r["status"] for r in rows] == ["failed"] * 3
+    # each run met its own crash: a dead sandbox reused would repeat the first run's error
+    for row, t in zip(rows, ("0.2", "0.4", "0.6")):
+        assert f"failed at t = {t} s: the FMU's process died (SIGSEGV)" in row["error"], row["error"]
