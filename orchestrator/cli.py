@@ -125,6 +125,9 @@ def cmd_info(args: argparse.Namespace) -> int:
             print(f"  plant parameters ({scn.plant.source}):")
             print("    " + ", ".join(f"{k} = {v:.6g}" for k, v in scn.plant.fmu_parameters().items()))
         print(f"  algorithm: {plan['algorithm']}")
+        boxed = [f"{n} (timeout {c.sandbox_timeout:g} s)" for n, c in scn.slaves.items() if c.sandbox_timeout]
+        if boxed:
+            print(f"  in a sandbox (a child process each): {', '.join(boxed)}")
         if plan["read_first"]:
             print(f"  read first at each step (outputs without direct feedthrough): {', '.join(plan['read_first'])}")
         print(f"  evaluation order: {' -> '.join(plan['evaluation_order'])}")
@@ -147,6 +150,7 @@ def cmd_info(args: argparse.Namespace) -> int:
             print(f"    {c}   [{'; '.join(extra)}]")
         print(f"  delayed signals: {', '.join(plan['delayed']) or 'none'}")
         print(f"  recorded: {len(scn.record)} signals every {scn.decimation} step(s)")
+        master.close()  # FMU instances and sandbox processes, now rather than at exit
     return EXIT_OK
 
 

@@ -117,6 +117,14 @@ def test_a_sandboxed_plant_gives_the_same_bits_and_the_same_fmu_errors(tmp_path)
     assert "J_t" in errors["sandbox"] and "t = 0.5" in errors["sandbox"]
 
 
+def test_info_names_the_sandboxed_slaves(capsys):
+    paper = str(ROOT / "scenarios" / "paper_regulation.yaml")
+    assert main(["info", paper, "--set", "slaves.plant.sandbox=true", "--set", "slaves.plant.sandbox_timeout=5"]) == 0
+    assert "in a sandbox (a child process each): plant (timeout 5 s)" in capsys.readouterr().out
+    assert main(["info", paper]) == 0
+    assert "sandbox" not in capsys.readouterr().out
+
+
 def test_only_fmu_slaves_can_be_sandboxed(tmp_path, capsys):
     path = tmp_path / "bad.yaml"
     path.write_text(
