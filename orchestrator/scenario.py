@@ -188,6 +188,12 @@ class _Validator:
         events = self._events(data.get("events") or [], slaves, t0, stop)
         if len(self.ctx.problems) > n_before:
             return None
+        realtime = self._realtime(data.get("realtime"), slaves)
+        decimation = (data.get("record") or {}).get("decimation") or 1
+        # A paced run has time to spare: stream every 50 ms, so a crash or SIGKILL loses at most that
+        # much (500 rows would be half a second at 1 kHz). Unpaced runs keep the cheaper 500.
+        paced_rows = max(1, round(0.05 / (h * decimation)))
+        flush_rows = (data.get("record") or {}).get("flush_rows") or (paced_rows if realtime else 500)
         return Scenario(
             file=self.file,
             name=data.get("name") or self.file.stem,
@@ -203,13 +209,13 @@ class _Validator:
             connections=connections,
             events=events,
             record=record,
-            decimation=(data.get("record") or {}).get("decimation") or 1,
-            flush_rows=(data.get("record") or {}).get("flush_rows") or 500,
+            decimation=decimation,
+            flush_rows=flush_rows,
             metrics=metrics,
             plots=plots,
             output=data.get("output"),
             tree=plain(self.tree),
-            realtime=self._realtime(data.get("realtime"), slaves),
+            realtime=realtime,
         )
 
     @staticmethod

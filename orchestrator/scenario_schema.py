@@ -155,7 +155,7 @@ SCHEMA = Obj(
                         default="all",
                     ),
                     "decimation": Field(Num(integer=True, ge=1), default=1),
-                    "flush_rows": Field(Num(integer=True, ge=1), default=500),
+                    "flush_rows": Field(Num(integer=True, ge=1), doc="default 500, or 50 ms of rows when paced"),
                 }
             )
         ),

@@ -429,3 +429,36 @@ def test_the_lateness_plot_is_drawn_for_a_paced_run(tmp_path):
         ]
     )
     assert (tmp_path / "p" / "lateness.png").exists()
+
+
+def test_a_paced_run_streams_its_rows_every_50_ms():
+    from orchestrator.scenario import load_scenario
+
+    paper = ROOT / "scenarios" / "paper_regulation.yaml"
+    assert load_scenario(paper)[0].flush_rows == 500
+    assert load_scenario(paper, ["realtime.enabled=true"])[0].flush_rows == 50  # 50 ms at h = 1 ms
+    assert load_scenario(paper, ["realtime.enabled=true", "record.decimation=5"])[0].flush_rows == 10
+    assert load_scenario(paper, ["realtime.enabled=true", "record.flush_rows=7"])[0].flush_rows == 7
+    assert load_scenario(HIL)[0].flush_rows == 50
+
+
+def test_a_killed_paced_run_loses_at_most_its_last_50_ms(tmp_path):
+    out = tmp_path / "k"
+    args = ["run", str(ROOT / "scenarios" / "paper_regulation.yaml"), "--out", str(out), "--no-plots", "--quiet"]
+    args += ["--set", "time.stop=5.0", "--set", "realtime.enabled=true"]
+    proc = subprocess.Popen([sys.executable, "-m", "orchestrator", *args], stderr=subprocess.PIPE, text=True)
+    csv_file = out / "results.csv"
+    deadline = time.monotonic() + 60
+    seen: list[int] = []  # data rows on disk, polled every 10 ms while the run goes
+    while not seen or seen[-1] <= 300:
+        assert proc.poll() is None and time.monotonic() < deadline, proc.communicate()
+        rows = len(csv_file.read_text().splitlines()) - 1 if csv_file.exists() else 0
+        if rows > 0:
+            seen.append(rows)
+        time.sleep(0.01)
+    proc.send_signal(signal.SIGKILL)  # no handler, no cleanup: only what was streamed survives
+    proc.wait(timeout=30)
+    # the rows arrive 50 at a time (they came 500 at a time before: half a second at 1 kHz)
+    assert seen[0] < 500 and all(n % 50 == 0 for n in seen), seen
+    _, data = read_csv(csv_file)
+    assert data.shape[0] % 50 == 0 and data.shape[0] >= seen[-1]
