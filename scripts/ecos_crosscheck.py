@@ -4,12 +4,14 @@ Usage (ecospy needs the tbb package's libraries on the loader path)::
 
     LD_LIBRARY_PATH="$(python -c 'import sys; print(sys.prefix)')/lib" python scripts/ecos_crosscheck.py
     ... python scripts/ecos_crosscheck.py --ssp PACKAGE.ssp    # from `slfm export-ssp`
+    ... python scripts/ecos_crosscheck.py --fmi 3              # Ecos runs the FMI 3.0 build
 
 Prints the largest difference of theta_t and theta_c over a random piecewise-constant torque
 sequence and exits 0 when it is at most 1e-9 rad. With ``--ssp``, Ecos loads the package and its
 parameter set for the component ``plant``, FMPy runs the package's FMU with the values it reads
 from the package's .ssv, and a third line gives the difference from the FMU's own defaults (to
-show that the parameter set was applied).
+show that the parameter set was applied). With ``--fmi 3``, Ecos runs the FMI 3.0 build of the
+plant and FMPy the FMI 2.0 build: the same physics behind two standards and two importers.
 """
 
 from __future__ import annotations
@@ -22,7 +24,7 @@ import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-from fmus.build import ensure_fmu
+from fmus.build import ensure_builtin, ensure_fmu
 
 TOLERANCE = 1e-9
 H = 1e-3
@@ -104,6 +106,7 @@ def main(argv: list[str] | None = None) -> int:
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--ssp", help="an SSP package from `slfm export-ssp` (its component 'plant')")
+    parser.add_argument("--fmi", type=int, choices=(2, 3), default=2, help="FMI version of the build Ecos runs")
     args = parser.parse_args(argv)
     u = torque_sequence()
     with tempfile.TemporaryDirectory() as tmp:
@@ -112,7 +115,7 @@ def main(argv: list[str] | None = None) -> int:
             a, b = run_fmpy(fmu, u, values), run_ecos(None, u, args.ssp, parameter_set)
         else:
             fmu = str(ensure_fmu(2))
-            a, b = run_fmpy(fmu, u), run_ecos(fmu, u)
+            a, b = run_fmpy(fmu, u), run_ecos(str(ensure_builtin("SLFMPlant", 2, fmi_version=args.fmi)), u)
         diff = float(np.max(np.abs(a - b)))
         print(f"steps={STEPS} h={H} max|theta_fmpy - theta_ecos|={diff:.3e} rad (tolerance {TOLERANCE:g})")
         print(f"final theta_t: fmpy={a[-1, 0]!r} ecos={b[-1, 0]!r}")

@@ -378,11 +378,16 @@ def test_stale_fmu_is_rebuilt(tmp_path, monkeypatch):
     assert build.is_stale(target)
 
 
-def test_second_importer_ecos_matches_fmpy():
-    """scripts/ecos_crosscheck.py: Ecos (ecospy from PyPI) and FMPy agree to 1e-9 rad."""
+@pytest.mark.parametrize("version", [2, 3])
+def test_second_importer_ecos_matches_fmpy(version):
+    """scripts/ecos_crosscheck.py: Ecos (ecospy from PyPI) running the FMI 2.0 or the FMI 3.0 build
+    and FMPy running the FMI 2.0 build agree (measured: bit for bit, both versions)."""
     env = {**os.environ, "LD_LIBRARY_PATH": f"{sys.prefix}/lib:{os.environ.get('LD_LIBRARY_PATH', '')}"}
     proc = subprocess.run(
-        [sys.executable, str(ROOT / "scripts" / "ecos_crosscheck.py")], capture_output=True, text=True, env=env
+        [sys.executable, str(ROOT / "scripts" / "ecos_crosscheck.py"), "--fmi", str(version)],
+        capture_output=True,
+        text=True,
+        env=env,
     )
     assert proc.returncode == 0, proc.stdout + proc.stderr
     diff = float(re.search(r"max\|theta_fmpy - theta_ecos\|=(\S+) rad", proc.stdout).group(1))
