@@ -15,7 +15,7 @@ from datetime import datetime
 from importlib import resources
 from pathlib import Path
 
-from orchestrator.errors import ScenarioError
+from orchestrator.errors import ScenarioError, SimulationError
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_INTERRUPTED = 0, 1, 2, 130
 
@@ -303,6 +303,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except ScenarioError as exc:
         print(f"slfm {args.command}: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    except SimulationError as exc:  # a slave failing while it is being set up, before any run
+        print(f"slfm {args.command}: {exc}", file=sys.stderr)
+        return EXIT_FAILED
     except KeyboardInterrupt:
         print(f"slfm {args.command}: interrupted", file=sys.stderr)
         return EXIT_INTERRUPTED

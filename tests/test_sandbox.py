@@ -179,3 +179,15 @@ def test_a_sweep_replaces_a_sandbox_whose_fmu_crashed(tmp_path):
     # each run met its own crash: a dead sandbox reused would repeat the first run's error
     for row, t in zip(rows, ("0.2", "0.4", "0.6")):
         assert f"failed at t = {t} s: the FMU's process died (SIGSEGV)" in row["error"], row["error"]
+
+
+def test_a_sandbox_whose_process_cannot_start_is_a_named_failure(tmp_path, monkeypatch, capsys):
+    import orchestrator.sandbox as sandbox
+
+    monkeypatch.setattr(sandbox.sys, "executable", "/bin/false")  # the child exits at once, code 1
+    paper = str(ROOT / "scenarios" / "paper_regulation.yaml")
+    args = ["run", paper, "--out", str(tmp_path / "o"), "--no-plots", "--quiet", "--set", "slaves.plant.sandbox=true"]
+    assert main(args) == 1
+    err = capsys.readouterr().err
+    assert "slfm run: slave plant failed at t = 0 s: the FMU's process exited with code 1 during bind" in err
+    assert "Traceback" not in err
