@@ -301,6 +301,8 @@ class _Validator:
                 values: dict[str, Any] = {}
                 if fmu_ref == BUILTIN_PLANT and plant is not None:
                     values.update(plant.fmu_parameters())
+                if spec.get("parameters_from"):  # over the model preset, under explicit parameters
+                    values.update(self._ssv_values(path, variables, spec["parameters_from"]))
                 values.update(self._fmu_values(path, variables, spec))
                 out[name] = SlaveConfig(
                     name=name,
@@ -367,6 +369,35 @@ class _Validator:
                 )
                 ok = False
         return ok
+
+    def _ssv_values(self, path: tuple, variables: dict[str, Variable], ref: str) -> dict[str, float]:
+        """Parameter values of an SSP parameter set (.ssv), checked against the FMU's variables."""
+        from fmpy.ssp.ssd import read_ssv
+
+        key = (*path, "parameters_from")
+        file = (self.base / ref).resolve()
+        if not file.is_file():
+            self.add(key, f"parameter set file {file} does not exist")
+            return {}
+        try:
+            pset = read_ssv(str(file), validate=True)
+        except Exception as exc:  # lxml syntax errors, schema violations: FMPy raises both
+            lines = [line.strip() for line in str(exc).splitlines() if line.strip()]
+            if len(lines) > 1 and lines[0].startswith("Failed to validate"):  # FMPy's heading names the .ssd
+                lines = lines[1:]
+            self.add(key, f"{file} is not a valid SSP parameter set: {lines[0] if lines else type(exc).__name__}")
+            return {}
+        values: dict[str, float] = {}
+        settable = [n for n, v in variables.items() if v.causality in ("parameter", "input", "output")]
+        for p in pset.parameters:
+            v = variables.get(p.name)
+            if v is None or p.name not in settable:
+                self.add(key, f"{file.name}: the FMU has no variable {p.name!r}{did_you_mean(p.name, settable)}")
+            elif p.type != "Real":
+                self.add(key, f"{file.name}: {p.name} is {p.type}; only Real values are read")
+            else:
+                values[p.name] = float(p.value)
+        return values
 
     def _fmu_values(self, path: tuple, variables: dict[str, Variable], spec: dict[str, Any]) -> dict[str, Any]:
         values: dict[str, Any] = {}

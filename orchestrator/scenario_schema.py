@@ -83,6 +83,7 @@ SCHEMA = Obj(
                         "class": Field(Str()),
                         "parameters": Field(MapOf(Spec()), default={}),
                         "initial": Field(MapOf(Num()), default={}),
+                        "parameters_from": Field(Str(), doc="an SSP parameter set (.ssv) for an FMU slave"),
                         "step_multiple": Field(Num(integer=True, ge=1), default=1),
                         "logging": Field(Bool(), default=False),
                         "sandbox": Field(Bool(), default=False, doc="run the FMU in a child process"),

@@ -116,3 +116,69 @@ def test_a_scenario_without_fmus_or_an_out_folder_is_refused(tmp_path, capsys):
     assert not (tmp_path / "x.ssp").exists()
     assert main(["export-ssp", str(PHYSICAL), "--out", str(tmp_path)]) == 2
     assert "is a folder, expected an .ssp file name" in capsys.readouterr().err
+
+
+OPEN_LOOP = """
+time: {{stop: 2.0, step: 0.001}}
+{model}
+slaves:
+  plant: {{type: fmu, fmu: "builtin:SLFMPlant"{extra}}}
+signals:
+  torque: {{type: step, time: 0.1, after: 0.05}}
+connections:
+  - torque -> plant.tau
+"""
+
+
+def _open_loop(tmp_path: Path, name: str, model: str = "", extra: str = "") -> Path:
+    path = tmp_path / f"{name}.yaml"
+    path.write_text(OPEN_LOOP.format(model=model, extra=extra))
+    out = tmp_path / name
+    assert main(["run", str(path), "--out", str(out), "--no-plots", "--quiet"]) == 0
+    return out / "results.csv"
+
+
+def test_a_parameter_set_read_back_gives_the_exported_plant(tmp_path):
+    package = tmp_path / "physical.ssp"
+    assert main(["export-ssp", str(PHYSICAL), "--out", str(package)]) == 0
+    with zipfile.ZipFile(package) as zf:
+        (tmp_path / "beam.ssv").write_bytes(zf.read("resources/plant.ssv"))
+    physical = "model: {preset: physical}"
+    reference = _open_loop(tmp_path, "preset", model=physical)
+    # the paper preset, overridden by the parameter set: the physical beam again, bit for bit
+    imported = _open_loop(tmp_path, "imported", extra=", parameters_from: beam.ssv")
+    assert imported.read_bytes() == reference.read_bytes()
+    # explicit parameters still win over the parameter set
+    heavier = ", parameters: {J_t: 0.3}"
+    overridden = _open_loop(tmp_path, "overridden", extra=", parameters_from: beam.ssv" + heavier)
+    assert overridden.read_bytes() != reference.read_bytes()
+    assert overridden.read_bytes() == _open_loop(tmp_path, "heavier", model=physical, extra=heavier).read_bytes()
+
+
+@pytest.mark.parametrize(
+    ("content", "message"),
+    [
+        (None, r"parameter set file .*absent\.ssv does not exist"),
+        ("not xml", r"is not a valid SSP parameter set: .*Start tag expected"),
+        (
+            '<ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0">'
+            "<ssv:Parameters/></ssv:ParameterSet>",
+            r"is not a valid SSP parameter set: ERROR \(line 1, column 0\).*'name' is required",
+        ),
+        (
+            '<ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0"'
+            ' name="p"><ssv:Parameters><ssv:Parameter name="omega_1"><ssv:Real value="3"/></ssv:Parameter>'
+            "</ssv:Parameters></ssv:ParameterSet>",
+            r"absent\.ssv: the FMU has no variable 'omega_1'; did you mean 'omega1'\?",
+        ),
+    ],
+)
+def test_a_bad_parameter_set_is_a_located_problem(tmp_path, content, message, capsys):
+    if content is not None:
+        (tmp_path / "absent.ssv").write_text(content)
+    path = tmp_path / "s.yaml"
+    path.write_text(OPEN_LOOP.format(model="", extra=", parameters_from: absent.ssv"))
+    assert main(["validate", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert f"{path}:5: slaves.plant.parameters_from: " in err, err
+    assert re.search(message, err), err
