@@ -7,7 +7,7 @@ milliseconds); SCHED_FIFO and CPU pinning are requested and the outcome is repor
 BLAS is held to one thread: its worker threads were started before the switch to SCHED_FIFO and
 stay ordinary, so a real-time caller waiting on them inherits every other process's load (measured
 on this 2-core VM with one busy process beside the run: the observer's first matrix exponential
-stalled the loop 60 to 190 ms in 2 of 6 runs; 0 of 6 with one thread). Every tick's lateness is
+stalled the loop 60 to 190 ms in 2 of 6 runs; 0 of 8 with BLAS held to one). Every tick's lateness is
 kept in a preallocated array.
 """
 

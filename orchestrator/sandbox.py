@@ -59,7 +59,6 @@ class SandboxedFMU(Slave):
         self._rx = FrameReader(self._proc.stdout.fileno())
         self._out = bytearray()  # frames not yet written: inputs and steps wait for the next request
         self._t = 0.0
-        self._last = "start"
         self._in = self._outs = struct.Struct("<")
         self._in_head = self._step_head = b""
         self._get_frame = FRAME_HEAD.pack(b"G", 0)
@@ -68,8 +67,13 @@ class SandboxedFMU(Slave):
 
     # ------------------------------------------------------------------ the pipe
     def _died(self, what: str) -> SimulationError:
-        proc = self._proc
-        code = proc.wait() if proc is not None else None
+        proc, code = self._proc, None
+        if proc is not None:
+            try:
+                code = proc.wait(timeout=self.timeout)
+            except subprocess.TimeoutExpired:  # its pipe closed but it lives on: end it
+                proc.kill()
+                code = proc.wait()
         if code is not None and code < 0:
             how = f"died ({signal.Signals(-code).name})"
         else:
@@ -124,7 +128,6 @@ class SandboxedFMU(Slave):
         return SimulationError(self.name, self._t, f"{e['type']}: {e['message']}")
 
     def _call(self, method: str, *args: Any) -> Any:
-        self._last = method
         payload = json.dumps([method, list(args)]).encode()
         self._out += FRAME_HEAD.pack(b"C", len(payload)) + payload
         self._flush(method)
