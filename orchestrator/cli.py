@@ -190,7 +190,11 @@ def cmd_export_ssp(args: argparse.Namespace) -> int:
     if out.is_dir():
         print(f"slfm export-ssp: --out {out}: is a folder, expected an .ssp file name", file=sys.stderr)
         return EXIT_BAD_INPUT
-    path = export_ssp(scenarios[0], out)
+    try:
+        path = export_ssp(scenarios[0], out)
+    except OSError as exc:  # a file where a folder should be, no permission, disk full
+        print(f"slfm export-ssp: --out {out}: cannot write the package: {exc.strerror or exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
     print(f"{path} (variant {scenarios[0].variant}; parameter set {scenarios[0].name}.{scenarios[0].variant})")
     return EXIT_OK
 

@@ -377,7 +377,7 @@ class _Validator:
         key = (*path, "parameters_from")
         file = (self.base / ref).resolve()
         if not file.is_file():
-            self.add(key, f"parameter set file {file} does not exist")
+            self.add(key, f"parameter set file {file} {'is not a file' if file.exists() else 'does not exist'}")
             return {}
         try:
             pset = read_ssv(str(file), validate=True)

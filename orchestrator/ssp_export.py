@@ -166,12 +166,15 @@ def export_ssp(scn: Scenario, out: Path) -> Path:
     set_name = f"{scn.name}.{scn.variant}"
     out.parent.mkdir(parents=True, exist_ok=True)
     partial = out.with_name(f".{out.name}.{os.getpid()}.tmp")
-    with zipfile.ZipFile(partial, "w", zipfile.ZIP_DEFLATED) as zf:
-        zf.writestr("SystemStructure.ssd", system_structure(scn, set_name))
-        for name, cfg in fmus.items():
-            zf.write(cfg.fmu, f"resources/{name}.fmu")
-            values = _values(cfg)
-            if values:
-                zf.writestr(f"resources/{name}.ssv", parameter_set(set_name, values))
-    os.replace(partial, out)  # atomic: a reader never sees half a package
+    try:
+        with zipfile.ZipFile(partial, "w", zipfile.ZIP_DEFLATED) as zf:
+            zf.writestr("SystemStructure.ssd", system_structure(scn, set_name))
+            for name, cfg in fmus.items():
+                zf.write(cfg.fmu, f"resources/{name}.fmu")
+                values = _values(cfg)
+                if values:
+                    zf.writestr(f"resources/{name}.ssv", parameter_set(set_name, values))
+        os.replace(partial, out)  # atomic: a reader never sees half a package
+    finally:
+        partial.unlink(missing_ok=True)
     return out
