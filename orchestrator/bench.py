@@ -151,14 +151,15 @@ def _single_fmu(steps: int, repeats: int) -> dict[str, float]:
     fmu = ensure_fmu(2)
     plant = FMUSlave("plant", fmu)
 
+    from orchestrator.sandbox import SandboxedFMU
     from orchestrator.signals import Constant
 
     src = Constant("u")
-    master_slaves = {"u": src, "plant": plant}
+    boxed = SandboxedFMU("plant", fmu)
     conn = [Connection("u", "y", "plant", "tau")]
 
-    def single_setup() -> Master:
-        m = Master(master_slaves, conn, h=1e-3, record=["plant.theta_t", "plant.theta_c"])
+    def setup(plant_slave: Any) -> Master:
+        m = Master({"u": src, "plant": plant_slave}, conn, h=1e-3, record=["plant.theta_t", "plant.theta_c"])
         m.initialize({"u": {"value": 0.01}})
         return m
 
@@ -184,17 +185,27 @@ def _single_fmu(steps: int, repeats: int) -> dict[str, float]:
             slave.doStep(k * 1e-3, 1e-3)
             slave.getReal(out)
 
-    samples = _samples_us(
-        {"single": (lambda m: m.run(steps), single_setup), "hand": (fmpy_hand, fmpy_setup)}, steps, repeats
-    )
+    def run(m: Master) -> None:
+        m.run(steps)
+
+    cases = {
+        "single": (run, lambda: setup(plant)),
+        "hand": (fmpy_hand, fmpy_setup),
+        "sandboxed": (run, lambda: setup(boxed)),
+    }
+    samples = _samples_us(cases, steps, repeats)
     single, hand = statistics.median(samples["single"]), statistics.median(samples["hand"])
     slave.freeInstance()
     plant.close()
+    boxed.terminate()
+    boxed.close()
     return {
         "single_fmu_us_per_step": single,
         "fmpy_hand_fmu_us_per_step": hand,
         "single_fmu_ratio": single / hand,
         "single_fmu_ratio_paired": _paired_ratio(samples["single"], samples["hand"]),
+        # the same FMU behind `sandbox: true` (a child process, one pipe round trip per step)
+        "sandboxed_fmu_us_per_step": statistics.median(samples["sandboxed"]),
     }
 
 

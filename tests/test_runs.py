@@ -125,6 +125,7 @@ def test_bench_prints_every_figure_as_json():
     result = json.loads(proc.stdout)
     figures = ("closed_loop_us_per_step", "hand_loop_us_per_step", "single_fmu_us_per_step")
     figures += ("fmpy_hand_fmu_us_per_step", "controller_us_per_step", "observer_us_per_step")
+    figures += ("sandboxed_fmu_us_per_step",)
     for key in figures:
         assert 0.0 < result[key] < 1e5, key
     assert result["overhead_ratio"] == result["closed_loop_us_per_step"] / result["hand_loop_us_per_step"]
