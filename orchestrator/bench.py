@@ -3,10 +3,10 @@
 Everything is measured in one process and one run, after a warm-up, over several repetitions;
 per-step figures are the median over repetitions of (wall time / steps), and p99 comes from the
 per-tick durations of one more, instrumented, repetition. The ratios are quotients of those
-medians, as specified; the ``_paired`` ratios are the median of the per-repetition quotients,
-steadier on a noisy machine. The hand-written loop uses the very same
-slave objects, bound to the same variables, and keeps the same rows in memory: what it does not
-have is the orchestrator (ordering, connection transfer, checks, hooks) and the CSV stream.
+medians, as specified; the ``_paired`` ratios are the median of the per-repetition quotients, a
+second estimate (over six runs on a noisy VM it spread more than the quotient of medians). The
+hand-written loop uses the very same slave objects, bound to the same variables, and keeps the
+same rows in memory: what it does not have is the orchestrator (ordering, connection transfer, checks, hooks) and the CSV stream.
 """
 
 from __future__ import annotations
@@ -58,8 +58,8 @@ def _medians_us(cases: dict[str, Timed], steps: int, repeats: int) -> dict[str, 
 
 
 def _paired_ratio(a: list[float], b: list[float]) -> float:
-    """Median of a_i / b_i over repetitions: each pair ran back to back, so a slow spell of the
-    machine cancels within the pair instead of moving one median and not the other."""
+    """Median of a_i / b_i over repetitions; each pair ran back to back, so a slow spell that lasts
+    a whole pair cancels in its quotient."""
     return statistics.median(x / y for x, y in zip(a, b))
 
 
