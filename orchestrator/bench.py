@@ -6,7 +6,8 @@ per-tick durations of one more, instrumented, repetition. The ratios are quotien
 medians, as specified; the ``_paired`` ratios are the median of the per-repetition quotients, a
 second estimate (over six runs on a noisy VM it spread more than the quotient of medians). The
 hand-written loop uses the very same slave objects, bound to the same variables, and keeps the
-same rows in memory: what it does not have is the orchestrator (ordering, connection transfer, checks, hooks) and the CSV stream.
+same rows in memory: what it does not have is the orchestrator (ordering, connection transfer,
+checks, hooks) and the CSV stream.
 """
 
 from __future__ import annotations
