@@ -117,6 +117,17 @@ def test_a_sandboxed_plant_gives_the_same_bits_and_the_same_fmu_errors(tmp_path)
     assert "J_t" in errors["sandbox"] and "t = 0.5" in errors["sandbox"]
 
 
+def test_an_fmi3_fmu_runs_in_a_sandbox_too(tmp_path):
+    from fmus.build import ensure_builtin
+
+    fmu3 = ensure_builtin("SLFMPlant", 2, fmi_version=3)
+    paper = ROOT / "scenarios" / "paper_regulation.yaml"
+    for label, sets in (("fmi2", []), ("fmi3_boxed", [f"slaves.plant.fmu={fmu3}", "slaves.plant.sandbox=true"])):
+        args = ["run", str(paper), "--out", str(tmp_path / label), "--no-plots", "--quiet", "--set", "time.stop=1.0"]
+        assert main(args + [a for s in sets for a in ("--set", s)]) == 0
+    assert filecmp.cmp(tmp_path / "fmi2" / "results.csv", tmp_path / "fmi3_boxed" / "results.csv", shallow=False)
+
+
 def test_info_names_the_sandboxed_slaves(capsys):
     paper = str(ROOT / "scenarios" / "paper_regulation.yaml")
     assert main(["info", paper, "--set", "slaves.plant.sandbox=true", "--set", "slaves.plant.sandbox_timeout=5"]) == 0
