@@ -25,7 +25,7 @@ from orchestrator.errors import SimulationError
 OVERRUN_POLICIES = ("skip", "strict")
 
 
-def request_fifo(priority: int) -> str:
+def request_fifo(priority: int) -> tuple[bool, str]:
     """Ask for SCHED_FIFO at ``priority`` for this process.
 
     Parameters
@@ -35,14 +35,15 @@ def request_fifo(priority: int) -> str:
 
     Returns
     -------
-    str
+    granted : bool
+    note : str
         What happened, for the run's report: granted, or refused and why.
     """
     try:
         os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(priority))
     except (OSError, AttributeError) as exc:
-        return f"SCHED_FIFO not permitted ({exc}); running with the default scheduler"
-    return f"SCHED_FIFO priority {priority}"
+        return False, f"SCHED_FIFO not permitted ({exc}); running with the default scheduler"
+    return True, f"SCHED_FIFO priority {priority}"
 
 
 def restore_scheduler() -> None:
@@ -113,7 +114,7 @@ class RealTimePacer:
             except (OSError, AttributeError) as exc:
                 self.notes.append(f"CPU pinning refused: {exc}")
         if self._fifo:
-            self.notes.append(request_fifo(10))
+            self.notes.append(request_fifo(10)[1])
 
     def stop(self) -> None:
         """Undo :meth:`start` (the scheduler is put back to SCHED_OTHER)."""

@@ -6,7 +6,8 @@ yet streamed to the CSV are lost. Here the FMU runs in ``orchestrator.sandbox_wo
 child or one that does not answer within ``timeout`` seconds becomes a :class:`SimulationError`
 naming the slave, the time and the call, with the child's last stderr lines, and the runner keeps
 everything recorded up to the previous tick. Inputs and steps are sent without waiting, so a
-step costs one pipe round trip (about 20 µs on a 2-core VM) on top of the FMU's own work.
+step costs one pipe round trip on top of the FMU's own work (``slfm bench``:
+``sandboxed_fmu_us_per_step`` 15.5 µs against 3.2 to 3.7 in-process on a 2-core VM).
 """
 
 from __future__ import annotations
@@ -60,7 +61,8 @@ class SandboxedFMU(Slave):
         self._out = bytearray()  # frames not yet written: inputs and steps wait for the next request
         self._t = 0.0
         self._in = self._outs = struct.Struct("<")
-        self._in_head = self._step_head = b""
+        self._in_head = b""
+        self._step_head = FRAME_HEAD.pack(b"S", 16)  # t and h
         self._get_frame = FRAME_HEAD.pack(b"G", 0)
         self._stepped = False  # a step was sent since the last answer
         self._failed: SimulationError | None = None
@@ -155,7 +157,6 @@ class SandboxedFMU(Slave):
         self._call("bind", list(inputs), list(outputs))
         self._in, self._outs = struct.Struct(f"<{len(inputs)}d"), struct.Struct(f"<{len(outputs)}d")
         self._in_head = FRAME_HEAD.pack(b"I", self._in.size)
-        self._step_head = FRAME_HEAD.pack(b"S", 16)
 
     def set_inputs(self, values: Sequence[float]) -> None:
         self._out += self._in_head + self._in.pack(*values)

@@ -21,7 +21,8 @@ from typing import Any, BinaryIO
 
 FRAME_HEAD = struct.Struct("<cI")
 # Poll this long before blocking: a vCPU that halts while its process waits takes 100 µs or more
-# to wake on these VMs (measured: 235 µs per sandboxed step blocking at once, about 30 with this).
+# to wake on these VMs (measured, paper scenario with a sandboxed plant: 235 µs per step blocking at
+# once, 62 to 77 with this poll, 24 to 28 in-process).
 SPIN_S = 0.0005
 
 

@@ -69,19 +69,20 @@ def _units(used: Iterable[str]) -> list[str]:
     return ["  <ssd:Units>", *lines, "  </ssd:Units>"] if lines else []
 
 
-def system_structure(scn: Scenario, set_name: str) -> str:
-    """SystemStructure.ssd for the FMU slaves of ``scn``; their parameter sets are named ``set_name``.
+def system_structure(scn: Scenario, bound: Iterable[str] = ()) -> str:
+    """SystemStructure.ssd for the FMU slaves of ``scn``.
 
     Parameters
     ----------
     scn : Scenario
-    set_name : str
+    bound : iterable of str
+        The components that get a parameter binding to ``resources/<component>.ssv``.
 
     Returns
     -------
     str
     """
-    fmus = _fmu_slaves(scn)
+    fmus, bound = _fmu_slaves(scn), set(bound)
     others = [n for n in scn.slaves if n not in fmus]
     description = scn.description or scn.name
     if others:
@@ -104,7 +105,7 @@ def system_structure(scn: Scenario, set_name: str) -> str:
             "        <ssd:Connectors>",
             *connectors,
             "        </ssd:Connectors>",
-            *([binding] if _values(cfg) else []),
+            *([binding] if name in bound else []),
             "      </ssd:Component>",
         ]
     connections = []
@@ -164,16 +165,16 @@ def export_ssp(scn: Scenario, out: Path) -> Path:
         why = "no FMU slave to export (an SSP package holds FMUs; Python slaves have no SSP form)"
         raise ScenarioError([Problem(str(scn.file), None, "slaves", why)])
     set_name = f"{scn.name}.{scn.variant}"
+    values = {name: v for name, cfg in fmus.items() if (v := _values(cfg))}
     out.parent.mkdir(parents=True, exist_ok=True)
     partial = out.with_name(f".{out.name}.{os.getpid()}.tmp")
     try:
         with zipfile.ZipFile(partial, "w", zipfile.ZIP_DEFLATED) as zf:
-            zf.writestr("SystemStructure.ssd", system_structure(scn, set_name))
+            zf.writestr("SystemStructure.ssd", system_structure(scn, values))
             for name, cfg in fmus.items():
                 zf.write(cfg.fmu, f"resources/{name}.fmu")
-                values = _values(cfg)
-                if values:
-                    zf.writestr(f"resources/{name}.ssv", parameter_set(set_name, values))
+                if name in values:
+                    zf.writestr(f"resources/{name}.ssv", parameter_set(set_name, values[name]))
         os.replace(partial, out)  # atomic: a reader never sees half a package
     finally:
         partial.unlink(missing_ok=True)

@@ -16,6 +16,7 @@ from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi2 import FMU2Model, FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 from fmpy.validation import validate_fmu, validate_model_description
 from scipy.linalg import expm
+from third_party_fmus import ecos_crosscheck
 
 from fmus import fmi_xml
 from fmus import model_description as md
@@ -382,13 +383,7 @@ def test_stale_fmu_is_rebuilt(tmp_path, monkeypatch):
 def test_second_importer_ecos_matches_fmpy(version):
     """scripts/ecos_crosscheck.py: Ecos (ecospy from PyPI) running the FMI 2.0 or the FMI 3.0 build
     and FMPy running the FMI 2.0 build agree (measured: bit for bit, both versions)."""
-    env = {**os.environ, "LD_LIBRARY_PATH": f"{sys.prefix}/lib:{os.environ.get('LD_LIBRARY_PATH', '')}"}
-    proc = subprocess.run(
-        [sys.executable, str(ROOT / "scripts" / "ecos_crosscheck.py"), "--fmi", str(version)],
-        capture_output=True,
-        text=True,
-        env=env,
-    )
+    proc = ecos_crosscheck("--fmi", str(version))
     assert proc.returncode == 0, proc.stdout + proc.stderr
     diff = float(re.search(r"max\|theta_fmpy - theta_ecos\|=(\S+) rad", proc.stdout).group(1))
     assert diff <= 1e-9

@@ -2,16 +2,14 @@
 
 from __future__ import annotations
 
-import os
 import re
-import subprocess
-import sys
 import zipfile
 from pathlib import Path
 from xml.etree import ElementTree
 
 import pytest
 from fmpy.ssp.ssd import read_ssd, read_ssv
+from third_party_fmus import ecos_crosscheck
 
 from orchestrator.cli import main
 from orchestrator.scenario import load_scenario
@@ -56,13 +54,7 @@ def test_an_fmu_the_scenario_gives_no_values_gets_no_parameter_binding(tmp_path)
 def test_ecos_runs_the_package_with_its_parameter_set_exactly_like_fmpy(tmp_path):
     out = tmp_path / "physical.ssp"
     assert main(["export-ssp", str(PHYSICAL), "--out", str(out)]) == 0
-    env = {**os.environ, "LD_LIBRARY_PATH": f"{sys.prefix}/lib:{os.environ.get('LD_LIBRARY_PATH', '')}"}
-    proc = subprocess.run(
-        [sys.executable, str(ROOT / "scripts" / "ecos_crosscheck.py"), "--ssp", str(out)],
-        capture_output=True,
-        text=True,
-        env=env,
-    )
+    proc = ecos_crosscheck("--ssp", str(out))
     assert proc.returncode == 0, proc.stdout + proc.stderr
     diff = float(re.search(r"max\|theta_fmpy - theta_ecos\|=(\S+) rad", proc.stdout)[1])
     assert diff <= 1e-12

@@ -1,10 +1,13 @@
-"""FMUs made by other tools (pythonfmu, pythonfmu3) for the tests: not written by this project."""
+"""Other tools for the tests: FMUs made by pythonfmu and pythonfmu3, and Ecos as a second importer."""
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
 
 
 def build_python_fmu(tmp_path: Path, tool: str, source: str, name: str) -> Path:
@@ -17,3 +20,10 @@ def build_python_fmu(tmp_path: Path, tool: str, source: str, name: str) -> Path:
     )
     assert build.returncode == 0, build.stderr
     return tmp_path / f"{name}.fmu"
+
+
+def ecos_crosscheck(*args: str) -> subprocess.CompletedProcess:
+    """Run scripts/ecos_crosscheck.py (ecospy needs the tbb package's libraries on the loader path)."""
+    env = {**os.environ, "LD_LIBRARY_PATH": f"{sys.prefix}/lib:{os.environ.get('LD_LIBRARY_PATH', '')}"}
+    script = ROOT / "scripts" / "ecos_crosscheck.py"
+    return subprocess.run([sys.executable, str(script), *args], capture_output=True, text=True, env=env)

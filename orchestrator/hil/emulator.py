@@ -144,8 +144,8 @@ class Emulator:
         if a.fifo_priority:
             # a rig's target runs real-time; without it a loaded machine delays the emulator's wake-ups
             # by milliseconds, which the controller sees as a slower, lagging plant
-            note = request_fifo(a.fifo_priority)
-            if not note.startswith("SCHED_FIFO priority"):
+            granted, note = request_fifo(a.fifo_priority)
+            if not granted:
                 print(f"slfm hil-emulator: {note}", file=sys.stderr, flush=True)
         self.start = time.perf_counter()
         self._order, self.seq, k = 0, 0, 0
