@@ -7,8 +7,8 @@ from typing import Any
 
 from controllers.design_model import design_model
 from controllers.switching import SWITCHING
-from orchestrator.python_slave import REQUIRED, Param, PythonSlave
-from orchestrator.slave import Variable
+from orchestrator.engine.slave import Variable
+from orchestrator.slaves.python import REQUIRED, Param, PythonSlave
 
 STATE_INPUTS = (
     Variable("theta", "input", unit="rad", description="rigid-body angle (estimate)"),

@@ -18,8 +18,8 @@ from controllers.bounds import controller_bound
 from controllers.common import STATE_INPUTS, canonical_error, limit, prepare_model, shared_parameters
 from controllers.surfaces import HIGH_POWER, SurfaceGains, surfaces
 from controllers.switching import signed_pow, switch
-from orchestrator.python_slave import Param, PythonSlave
-from orchestrator.slave import Variable
+from orchestrator.engine.slave import Variable
+from orchestrator.slaves.python import Param, PythonSlave
 
 
 class NestedTerminalSMC(PythonSlave):

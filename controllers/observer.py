@@ -35,8 +35,8 @@ from scipy.linalg import expm, solve_continuous_are
 from controllers.bounds import observer_bound
 from controllers.design_model import DesignModel, design_model
 from controllers.switching import signed_pow
-from orchestrator.python_slave import REQUIRED, Param, PythonSlave
-from orchestrator.slave import Variable
+from orchestrator.engine.slave import Variable
+from orchestrator.slaves.python import REQUIRED, Param, PythonSlave
 
 
 def linear_gain(dm: DesignModel, params: Mapping[str, Any]) -> np.ndarray:

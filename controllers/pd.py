@@ -13,8 +13,8 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from controllers.common import limit
-from orchestrator.python_slave import Param, PythonSlave
-from orchestrator.slave import Variable
+from orchestrator.engine.slave import Variable
+from orchestrator.slaves.python import Param, PythonSlave
 
 
 class JointPD(PythonSlave):

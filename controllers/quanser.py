@@ -20,8 +20,8 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from fmus.quanser import QuanserParameters
-from orchestrator.python_slave import REQUIRED, Param, PythonSlave
-from orchestrator.slave import Variable
+from orchestrator.engine.slave import Variable
+from orchestrator.slaves.python import REQUIRED, Param, PythonSlave
 
 _RIG = QuanserParameters()
 

@@ -27,8 +27,8 @@ import numpy as np
 from controllers.common import STATE_INPUTS, canonical_error, limit, prepare_model, shared_parameters
 from controllers.design_model import design_model, one_mode_matrices
 from controllers.switching import switch
-from orchestrator.python_slave import Param, PythonSlave
-from orchestrator.slave import Variable
+from orchestrator.engine.slave import Variable
+from orchestrator.slaves.python import Param, PythonSlave
 
 SURFACES = ("joint", "tip", "canonical", "custom")
 

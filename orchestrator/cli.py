@@ -47,7 +47,7 @@ def default_scenario() -> Path:
 
 
 def _load(args: argparse.Namespace):
-    from orchestrator.scenario import load_scenario
+    from orchestrator.scenario.files import load_scenario
 
     path = Path(args.scenario) if args.scenario else default_scenario()
     return load_scenario(path, args.set or [], getattr(args, "variant", None))
@@ -73,7 +73,7 @@ def _fmt(value: object) -> str:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    from orchestrator.runner import run_scenarios
+    from orchestrator.run.runner import run_scenarios
 
     scenarios = _load(args)
     stamp = datetime.now().strftime("%Y%m%d-%H%M%S")
@@ -106,10 +106,10 @@ def cmd_validate(args: argparse.Namespace) -> int:
 
 
 def cmd_info(args: argparse.Namespace) -> int:
-    from orchestrator.assemble import build_master
+    from orchestrator.scenario.assemble import build_master
 
     if args.scenario and Path(args.scenario).suffix.lower() == ".fmu":
-        from orchestrator.fmu_info import FMUDescriptionError, fmu_summary
+        from orchestrator.slaves.fmu.info import FMUDescriptionError, fmu_summary
 
         try:
             print(fmu_summary(args.scenario))
@@ -155,7 +155,7 @@ def cmd_info(args: argparse.Namespace) -> int:
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
-    from orchestrator.sweep import SweepError, run_sweep
+    from orchestrator.studies.sweep import SweepError, run_sweep
 
     path = Path(args.scenario)
     out = Path(args.out) if args.out else Path("runs") / f"{path.stem}-sweep"
@@ -183,7 +183,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
 
 def cmd_export_ssp(args: argparse.Namespace) -> int:
-    from orchestrator.ssp_export import export_ssp
+    from orchestrator.interop.ssp_export import export_ssp
 
     scenarios = _load(args)
     out = Path(args.out) if args.out else Path(f"{scenarios[0].name}.ssp")
@@ -281,7 +281,7 @@ def build_parser() -> argparse.ArgumentParser:
     # Listed for --help only: main() hands every argument after 'hil-emulator' to the emulator itself.
     sub.add_parser("hil-emulator", help="run the plant FMU in real time behind the HIL protocol", add_help=False)
 
-    from orchestrator.bench import register as register_bench
+    from orchestrator.studies.bench import register as register_bench
 
     register_bench(sub)
     return parser
@@ -297,7 +297,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (OSError, ValueError):  # a stderr without a file descriptor (captured): nowhere to write
         pass
     if argv[:1] == ["hil-emulator"]:  # its own options, --help included, go to the emulator untouched
-        from orchestrator.hil.emulator import main as emulator_main
+        from orchestrator.slaves.hil.emulator import main as emulator_main
 
         return emulator_main(argv[1:])
     parser = build_parser()

@@ -9,7 +9,7 @@ import argparse
 import tempfile
 from pathlib import Path
 
-from orchestrator.sweep import run_sweep
+from orchestrator.studies.sweep import run_sweep
 
 SCENARIO = Path(__file__).resolve().parents[1] / "scenarios" / "robustness_montecarlo.yaml"
 

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from orchestrator.python_slave import Param, PythonSlave
-from orchestrator.slave import Variable
+from orchestrator.engine.slave import Variable
+from orchestrator.slaves.python import Param, PythonSlave
 
 CALLS: list[tuple[str, str, float]] = []
 """(slave, call, t) in the order the master made them, for the tests that pin the call order."""

@@ -289,8 +289,8 @@ def test_observer_converges_within_its_bound_from_any_initial_error(tmp_path, in
 def test_observer_initial_error_decays_on_the_two_mode_plant(tmp_path):
     """With the unmodelled second mode the estimate keeps a bias; the part due to a 100x initial error
     (difference to a run started without error) still dies out within T_FTSMO."""
-    from orchestrator.metrics import first_time_inside
-    from orchestrator.recorder import read_csv
+    from orchestrator.results.metrics import first_time_inside
+    from orchestrator.results.recorder import read_csv
 
     m_bad, out_bad = _observer_run(tmp_path, "bad", 2, "[78.5, 0, 0, 0]")
     _, out_good = _observer_run(tmp_path, "good", 2, "[0, 0, 0, 0]")
@@ -388,15 +388,15 @@ def _fresh_output(cls, params, u, t=0.5):
         (NestedTerminalSMC, {"model": PAPER, "tau_max": 0.5}, "tau_max", 0.01),
         (LinearSMC, {"model": PAPER, "surface": "canonical"}, "k", 2.0),
         ("controllers.pd:JointPD", {}, "kp", 1.5),
-        ("orchestrator.signals:Constant", {"value": 1.0}, "value", 2.0),
-        ("orchestrator.signals:Step", {"time": 0.1, "after": 1.0}, "after", 3.0),
-        ("orchestrator.signals:Sine", {"amplitude": 1.0, "frequency": 1.0}, "phase", 1.0),
-        ("orchestrator.signals:Ramp", {"slope": 1.0, "start": 0.0, "stop": 2.0}, "slope", -1.0),
+        ("orchestrator.slaves.signals:Constant", {"value": 1.0}, "value", 2.0),
+        ("orchestrator.slaves.signals:Step", {"time": 0.1, "after": 1.0}, "after", 3.0),
+        ("orchestrator.slaves.signals:Sine", {"amplitude": 1.0, "frequency": 1.0}, "phase", 1.0),
+        ("orchestrator.slaves.signals:Ramp", {"slope": 1.0, "start": 0.0, "stop": 2.0}, "slope", -1.0),
     ],
 )
 def test_a_parameter_set_during_a_run_takes_effect_at_once(cls, params, name, value):
     """Slaves cache their constants in configure(); set_parameter (scenario events) must refresh them."""
-    from orchestrator.python_slave import load_slave_class
+    from orchestrator.slaves.python import load_slave_class
 
     cls = load_slave_class(cls) if isinstance(cls, str) else cls
     u = [0.3, -0.2, 0.01, 0.05, math.pi / 4][: len(cls.INPUTS)]

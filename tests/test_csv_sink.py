@@ -12,10 +12,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from orchestrator import csv_sink_build
-from orchestrator.csv_sink import format_rows
-from orchestrator.csv_sink_build import _floor_log10, _power, native_sink
-from orchestrator.recorder import Recorder, read_csv
+from orchestrator.results import csv_sink_build
+from orchestrator.results.csv_sink import format_rows
+from orchestrator.results.csv_sink_build import _floor_log10, _power, native_sink
+from orchestrator.results.recorder import Recorder, read_csv
 
 
 @pytest.fixture(scope="module")
@@ -96,7 +96,7 @@ def test_a_row_wider_than_one_read(sink, tmp_path):
 
 @pytest.mark.parametrize("python", [False, True], ids=["c", "python"])
 def test_bad_arguments_and_files_are_refused(sink, tmp_path, python):
-    command = [sys.executable, "-m", "orchestrator.csv_sink"] if python else [str(sink)]
+    command = [sys.executable, "-m", "orchestrator.results.csv_sink"] if python else [str(sink)]
     missing = tmp_path / "no" / "such" / "dir.csv"
     proc = subprocess.run([*command, str(missing), "3"], input=b"", capture_output=True)
     assert proc.returncode == 1

@@ -6,9 +6,9 @@ import mock_slaves
 import pytest
 from mock_slaves import Clock, Gain, Integrator, UnitDelay
 
-from orchestrator.graph import AlgebraicLoopError, Connection
-from orchestrator.master import Master
-from orchestrator.slave import Variable
+from orchestrator.engine.graph import AlgebraicLoopError, Connection
+from orchestrator.engine.master import Master
+from orchestrator.engine.slave import Variable
 
 
 def conn(text: str, **kw) -> Connection:

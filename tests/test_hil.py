@@ -18,12 +18,12 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from orchestrator.cli import main
+from orchestrator.engine.pacing import RealTimePacer
+from orchestrator.engine.slave import Variable
 from orchestrator.errors import SimulationError
-from orchestrator.hil import protocol as pr
-from orchestrator.hil.bridge import HILSlave
-from orchestrator.pacing import RealTimePacer
-from orchestrator.recorder import read_csv
-from orchestrator.slave import Variable
+from orchestrator.results.recorder import read_csv
+from orchestrator.slaves.hil import protocol as pr
+from orchestrator.slaves.hil.bridge import HILSlave
 
 ROOT = Path(__file__).resolve().parents[1]
 HIL = ROOT / "scenarios" / "hil_loopback.yaml"
@@ -245,7 +245,7 @@ def test_loss_and_jitter_are_survived_and_counted(tmp_path):
     ],
 )
 def test_bad_emulator_options_are_refused(args, message, capsys):
-    from orchestrator.hil.emulator import main as emulator_main
+    from orchestrator.slaves.hil.emulator import main as emulator_main
 
     assert emulator_main(args) == 2
     assert re.search(message, capsys.readouterr().err)
@@ -254,7 +254,7 @@ def test_bad_emulator_options_are_refused(args, message, capsys):
 def _start_emulator(tmp_path: Path, *extra: str) -> tuple[subprocess.Popen, str, Path]:
     log = tmp_path / "commands.csv"
     proc = subprocess.Popen(
-        [sys.executable, "-m", "orchestrator.hil.emulator", "--listen", "127.0.0.1:0", "--log", str(log), *extra],
+        [sys.executable, "-m", "orchestrator.slaves.hil.emulator", "--listen", "127.0.0.1:0", "--log", str(log), *extra],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
@@ -432,7 +432,7 @@ def test_the_lateness_plot_is_drawn_for_a_paced_run(tmp_path):
 
 
 def test_a_paced_run_streams_its_rows_every_50_ms():
-    from orchestrator.scenario import load_scenario
+    from orchestrator.scenario.files import load_scenario
 
     paper = ROOT / "scenarios" / "paper_regulation.yaml"
     assert load_scenario(paper)[0].flush_rows == 500

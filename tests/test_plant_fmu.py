@@ -393,7 +393,7 @@ def test_the_orchestrators_fmu_slave_reports_errors_of_its_hot_path_calls(fmu2):
     """The FMU slave calls fmi2SetReal/GetReal/DoStep through its own untyped ctypes pointers:
     their status still turns into a SimulationError naming the call, the variable and the FMU's log."""
     from orchestrator.errors import SimulationError
-    from orchestrator.fmu_slave import FMUSlave
+    from orchestrator.slaves.fmu.fmi2 import FMUSlave
 
     slave = FMUSlave("plant", fmu2)
     slave.bind(["tau"], ["theta_t", "tau_applied"])

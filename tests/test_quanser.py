@@ -18,7 +18,7 @@ from fmus.beam import preset
 from fmus.build import ensure_builtin
 from fmus.quanser import QuanserParameters, design_parameters
 from orchestrator.cli import main
-from orchestrator.recorder import read_csv
+from orchestrator.results.recorder import read_csv
 
 ROOT = Path(__file__).resolve().parents[1]
 RIG = QuanserParameters()

@@ -17,7 +17,7 @@ import scipy.io
 from third_party_fmus import build_python_fmu
 
 from orchestrator.cli import main
-from orchestrator.recorder import read_csv
+from orchestrator.results.recorder import read_csv
 
 ROOT = Path(__file__).resolve().parents[1]
 TESTS = Path(__file__).parent
@@ -138,7 +138,7 @@ def test_bench_prints_every_figure_as_json():
 
 
 def test_the_paired_ratio_cancels_a_slow_spell_that_the_ratio_of_medians_does_not():
-    from orchestrator.bench import _paired_ratio
+    from orchestrator.studies.bench import _paired_ratio
 
     # the third repetition ran in a slow spell for both cases: 2x each time, paired
     closed, hand = [2.2, 2.2, 10.0], [2.0, 2.0, 9.0]

@@ -13,7 +13,7 @@ import pytest
 from third_party_fmus import build_python_fmu
 
 from orchestrator.cli import main
-from orchestrator.recorder import read_csv
+from orchestrator.results.recorder import read_csv
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -176,7 +176,7 @@ class CrashAt(Fmi2Slave):
 
 
 def test_a_sweep_replaces_a_sandbox_whose_fmu_crashed(tmp_path):
-    from orchestrator.sweep import read_table, run_sweep
+    from orchestrator.studies.sweep import read_table, run_sweep
 
     build_python_fmu(tmp_path, "pythonfmu", CRASH_AT, "CrashAt")
     path = scenario(tmp_path, "CrashAt.fmu", True)
@@ -193,7 +193,7 @@ def test_a_sweep_replaces_a_sandbox_whose_fmu_crashed(tmp_path):
 
 
 def test_a_sandbox_whose_process_cannot_start_is_a_named_failure(tmp_path, monkeypatch, capsys):
-    import orchestrator.sandbox as sandbox
+    import orchestrator.slaves.fmu.sandbox as sandbox
 
     monkeypatch.setattr(sandbox.sys, "executable", "/bin/false")  # the child exits at once, code 1
     paper = str(ROOT / "scenarios" / "paper_regulation.yaml")

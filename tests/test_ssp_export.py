@@ -12,7 +12,7 @@ from fmpy.ssp.ssd import read_ssd, read_ssv
 from third_party_fmus import ecos_crosscheck
 
 from orchestrator.cli import main
-from orchestrator.scenario import load_scenario
+from orchestrator.scenario.files import load_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
 PHYSICAL = ROOT / "scenarios" / "physical_regulation.yaml"

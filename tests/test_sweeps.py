@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 from orchestrator.cli import main
-from orchestrator.sweep import SweepError, read_table, run_sweep
+from orchestrator.studies.sweep import SweepError, read_table, run_sweep
 
 ROOT = Path(__file__).resolve().parents[1]
 MONTE_CARLO = ROOT / "scenarios" / "robustness_montecarlo.yaml"
@@ -179,9 +179,9 @@ def test_hundreds_of_runs_with_the_same_slaves_do_not_grow_memory():
     Measured: 0.49 MB of growth over 1 550 runs (scipy's Riccati solver keeps ~0.2 kB per call)."""
     import gc
 
-    from orchestrator.assemble import make_slave
-    from orchestrator.runner import simulate
-    from orchestrator.scenario import load_scenario
+    from orchestrator.run.runner import simulate
+    from orchestrator.scenario.assemble import make_slave
+    from orchestrator.scenario.files import load_scenario
 
     scn = load_scenario(ROOT / "scenarios" / "paper_regulation.yaml", ["time.stop=0.2"])[0]
     slaves = {name: make_slave(cfg) for name, cfg in scn.slaves.items()}

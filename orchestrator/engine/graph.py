@@ -1,0 +1,118 @@
+"""Connections between slaves, the evaluation order they imply, and algebraic-loop detection.
+
+Within one communication point, slave B must be evaluated after slave A when a connection
+A.y -> B.u is not delayed and A.y depends directly on an input of A (feedthrough): otherwise B
+would see A's output from before A's inputs were updated. Outputs without feedthrough are
+already valid at t (they come from A's previous step), so they impose no order. A cycle of such
+constraints is an algebraic loop: it has no consistent evaluation order unless one connection in
+it is declared delayed (it then carries its source's value from the previous communication point).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+
+from orchestrator.engine.slave import Variable
+
+
+@dataclass(frozen=True)
+class Connection:
+    """``src.out -> dst.in``, value = gain * source + offset."""
+
+    src: str
+    src_var: str
+    dst: str
+    dst_var: str
+    gain: float = 1.0
+    offset: float = 0.0
+    delayed: bool = False
+    initial: float = 0.0
+
+    def __str__(self) -> str:
+        return f"{self.src}.{self.src_var} -> {self.dst}.{self.dst_var}"
+
+
+class AlgebraicLoopError(ValueError):
+    """The connections contain a cycle of direct-feedthrough dependencies."""
+
+    def __init__(self, cycle: list[Connection]) -> None:
+        self.cycle = cycle
+        path = ", ".join(str(c) for c in cycle)
+        super().__init__(
+            f"algebraic loop: {path}; every output in it depends directly on its slave's inputs. "
+            "Declare one of these connections delayed (with an initial value) to break it"
+        )
+
+
+def ordering_edges(
+    variables: Mapping[str, Mapping[str, Variable]], connections: Iterable[Connection]
+) -> list[Connection]:
+    """The connections that constrain the order: not delayed, and the source output has feedthrough."""
+    return [c for c in connections if not c.delayed and variables[c.src][c.src_var].feedthrough]
+
+
+def evaluation_order(
+    names: list[str], variables: Mapping[str, Mapping[str, Variable]], connections: Iterable[Connection]
+) -> list[str]:
+    """Order in which slaves are evaluated at a communication point (Gauss-Seidel).
+
+    Parameters
+    ----------
+    names : list of str
+        Slave names; ties are broken by this order, so the result is deterministic.
+    variables : mapping
+        Each slave's declared variables.
+    connections : iterable of Connection
+
+    Returns
+    -------
+    list of str
+
+    Raises
+    ------
+    AlgebraicLoopError
+        Naming the connections of one cycle.
+    """
+    edges = ordering_edges(variables, connections)
+    for c in edges:
+        if c.src == c.dst:
+            raise AlgebraicLoopError([c])
+    succ: dict[str, list[Connection]] = {n: [] for n in names}
+    indeg = dict.fromkeys(names, 0)
+    for c in edges:
+        succ[c.src].append(c)
+        indeg[c.dst] += 1
+    order: list[str] = []
+    ready = [n for n in names if indeg[n] == 0]
+    while ready:
+        n = ready.pop(0)
+        order.append(n)
+        for c in succ[n]:
+            indeg[c.dst] -= 1
+            if indeg[c.dst] == 0:
+                ready.append(c.dst)
+                ready.sort(key=names.index)
+    if len(order) < len(names):
+        raise AlgebraicLoopError(_find_cycle([n for n in names if n not in order], succ))
+    return order
+
+
+def _find_cycle(remaining: list[str], succ: Mapping[str, list[Connection]]) -> list[Connection]:
+    """One cycle among the slaves that could not be ordered, as its connections in flow order.
+
+    Every slave left over still has a constraining predecessor that is left over too, so walking
+    predecessors must revisit a slave; the walk between the two visits is a cycle.
+    """
+    left = set(remaining)
+    pred = {n: [c for cs in succ.values() for c in cs if c.dst == n and c.src in left] for n in remaining}
+    walk: list[Connection] = []
+    seen = {remaining[0]: 0}
+    node = remaining[0]
+    while True:
+        edge = pred[node][0]
+        walk.append(edge)
+        node = edge.src
+        if node in seen:
+            return list(reversed(walk[seen[node] :]))
+        seen[node] = len(walk)

@@ -1,0 +1,363 @@
+"""The fixed-step co-simulation master.
+
+Time is ``t_k = t0 + k h`` from the integer tick k, never accumulated. At each tick:
+
+1. ``before_tick`` hooks run (scenario events, real-time pacing);
+2. the active slaves are evaluated at t_k. Gauss-Seidel (default): first every output without
+   direct feedthrough is read (it is already valid at t_k: it comes from the slave's last step);
+   then, in dependency order, each slave gets its inputs from the values known at t_k, and its
+   feedthrough outputs are read. Jacobi: every active slave's outputs are read first, then every
+   input is set from them, so feedthrough outputs reach their consumers one tick late;
+3. ``after_tick`` observers see every value at t_k (recording, progress);
+4. every active slave steps from t_k to t_k + m h (m is its step multiple).
+
+A slave with step multiple m is active at ticks that are multiples of m and holds its outputs in
+between. A delayed connection carries its source's value from tick k - 1 (its initial value at k = 0).
+docs/exchange-semantics.md has the timing diagram.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+
+from orchestrator.engine.graph import Connection, evaluation_order
+from orchestrator.engine.slave import Slave
+from orchestrator.engine.slots import slot_getter
+from orchestrator.errors import SimulationError
+
+ALGORITHMS = ("gauss-seidel", "jacobi")
+
+OutputHook = Callable[[float, list], None]
+_isfinite = math.isfinite
+
+
+@dataclass
+class _Stage:
+    """One slave's precomputed part of the tick."""
+
+    name: str
+    slave: Slave
+    multiple: int
+    in_slots: list[tuple[int, int]]  # (position among the inputs, slot) of the recorded inputs
+    # Per input: (index into values or delayed, gain, offset, from_delayed)
+    sources: list[tuple[int, float, float, bool]]
+    plain: bool  # every input is an undelayed copy with gain 1 and offset 0
+    plain_sources: list[int]
+    out_start: int
+    out_end: int
+    out_names: list[str]
+    pre_read: bool  # has outputs without feedthrough: read at the start of the tick
+    post_read: bool  # has feedthrough outputs: read again after its inputs are set
+    gather: Callable[[list], Sequence[float]]  # the values list -> this slave's inputs
+    set_inputs: Callable[[Sequence[float]], None]  # the slave's own bound methods, looked up once
+    get_outputs: Callable[[], Sequence[float]]
+    output_hooks: list[OutputHook] = field(default_factory=list)
+
+
+class Master:
+    """Steps a set of slaves at a fixed communication interval.
+
+    Parameters
+    ----------
+    slaves : mapping of str to Slave
+        The slaves, in scenario order (ties in the evaluation order follow it).
+    connections : sequence of Connection
+    h : float
+        Base communication interval (s).
+    t0 : float
+        Start time (s).
+    multiples : mapping of str to int, optional
+        Step multiple per slave (default 1).
+    algorithm : {"gauss-seidel", "jacobi"}
+    record : sequence of str, optional
+        Extra ``slave.variable`` names to keep in the value table although nothing is connected to them.
+    """
+
+    def __init__(
+        self,
+        slaves: Mapping[str, Slave],
+        connections: Sequence[Connection],
+        h: float,
+        t0: float = 0.0,
+        multiples: Mapping[str, int] | None = None,
+        algorithm: str = "gauss-seidel",
+        record: Sequence[str] = (),
+    ) -> None:
+        if algorithm not in ALGORITHMS:
+            raise ValueError(f"algorithm must be one of {', '.join(ALGORITHMS)}, found {algorithm!r}")
+        if not (h > 0.0 and math.isfinite(h)):
+            raise ValueError(f"step size must be a finite value > 0, found {h!r}")
+        self.slaves = dict(slaves)
+        self.connections = list(connections)
+        self.h = float(h)
+        self.t0 = float(t0)
+        self.algorithm = algorithm
+        self.multiples = {n: int((multiples or {}).get(n, 1)) for n in self.slaves}
+        variables = {n: s.variables() for n, s in self.slaves.items()}
+        names = list(self.slaves)
+        self.order = evaluation_order(names, variables, self.connections) if algorithm == "gauss-seidel" else names
+        self.delayed = [c for c in self.connections if c.delayed]
+        self.before_tick: list[Callable[[int, float], None]] = []
+        self.after_tick: list[Callable[[int, float, list], None]] = []
+        self._layout(record)
+        self.k = 0
+        self.set_up: list[str] = []  # slaves whose setup succeeded, in order
+
+    # ------------------------------------------------------------------ set-up
+    def _layout(self, record: Sequence[str]) -> None:
+        """Assign every bound input and output a slot in one flat value list."""
+        inputs: dict[str, list[str]] = {n: [] for n in self.slaves}
+        outputs: dict[str, list[str]] = {n: [] for n in self.slaves}
+        for c in self.connections:
+            if c.dst_var not in inputs[c.dst]:
+                inputs[c.dst].append(c.dst_var)
+            if c.src_var not in outputs[c.src]:
+                outputs[c.src].append(c.src_var)
+        recorded_inputs: dict[str, list[str]] = {n: [] for n in self.slaves}
+        for name in record:
+            slave, var = name.split(".", 1)
+            causality = self.slaves[slave].variables()[var].causality
+            if causality == "output" and var not in outputs[slave]:
+                outputs[slave].append(var)
+            elif causality == "input" and var not in recorded_inputs[slave]:
+                recorded_inputs[slave].append(var)
+                if var not in inputs[slave]:
+                    inputs[slave].append(var)
+        # Slots follow the record list where they can (slaves by first recorded variable, a slave's
+        # variables in record order, unrecorded ones after), so the recorder copies one slice.
+        rank = {name: i for i, name in enumerate(record)}
+
+        def first(n: str, v: str) -> int:
+            return rank.get(f"{n}.{v}", len(rank))
+
+        for n in self.slaves:
+            recorded_inputs[n].sort(key=lambda v, n=n: first(n, v))
+            outputs[n].sort(key=lambda v, n=n: first(n, v))
+        blocks = sorted(self.order, key=lambda n: min((first(n, v) for v in outputs[n]), default=len(rank)))
+        # Only recorded inputs get a slot: an input is otherwise just a copy of its source.
+        self.index: dict[str, int] = {}
+        slot = 0
+        for n in blocks:
+            for v in (*recorded_inputs[n], *outputs[n]):
+                self.index[f"{n}.{v}"] = slot
+                slot += 1
+        self.values: list[float] = [0.0] * slot
+        for n, names in recorded_inputs.items():  # an unconnected input shows its start value
+            declared = self.slaves[n].variables()
+            for v in names:
+                self.values[self.index[f"{n}.{v}"]] = declared[v].start or 0.0
+        self.delayed_values = [c.initial for c in self.delayed]
+        self._delayed_src = [self.index[f"{c.src}.{c.src_var}"] for c in self.delayed]
+        by_dst = {(c.dst, c.dst_var): c for c in self.connections}
+        self._stages: dict[str, _Stage] = {}
+        for n in self.order:
+            sources = []
+            for v in inputs[n]:
+                c = by_dst.get((n, v))
+                if c is None:  # recorded but unconnected input: keeps its start value
+                    continue
+                if c.delayed:
+                    sources.append((self.delayed.index(c), c.gain, c.offset, True))
+                else:
+                    sources.append((self.index[f"{c.src}.{c.src_var}"], c.gain, c.offset, False))
+            connected = [v for v in inputs[n] if (n, v) in by_dst]
+            in_slots = [(i, self.index[f"{n}.{v}"]) for i, v in enumerate(connected) if v in recorded_inputs[n]]
+            plain = all(g == 1.0 and o == 0.0 and not d for _, g, o, d in sources)
+            outs = outputs[n]
+            declared = self.slaves[n].variables()
+            feedthrough = [declared[v].feedthrough for v in outs]
+            start = self.index[f"{n}.{outs[0]}"] if outs else slot
+            slave = self.slaves[n]
+            plain_sources = [src[0] for src in sources]
+            self._stages[n] = st = _Stage(
+                name=n,
+                slave=slave,
+                multiple=self.multiples[n],
+                in_slots=in_slots,
+                sources=sources,
+                plain=plain,
+                plain_sources=plain_sources,
+                out_start=start,
+                out_end=start + len(outs),
+                out_names=outs,
+                pre_read=not all(feedthrough),
+                post_read=any(feedthrough),
+                gather=slot_getter(plain_sources),
+                set_inputs=slave.set_inputs,
+                get_outputs=slave.get_outputs,
+            )
+            if in_slots or not plain:  # gains, offsets, delays or recorded inputs: the general path
+                st.gather = lambda values, st=st: self._inputs(st, values)
+            slave.bind(connected, outs)
+        self._sequence = [self._stages[n] for n in self.order]
+        self._pre_read = [st for st in self._sequence if st.pre_read]
+        self._decimated = any(st.multiple != 1 for st in self._sequence)
+
+    def reports(self) -> dict[str, dict[str, float]]:
+        """Every set-up slave's report, merged by group (a slave that failed to set up has none)."""
+        out: dict[str, dict[str, float]] = {}
+        for name in self.set_up:
+            for group, values in self.slaves[name].report().items():
+                out.setdefault(group, {}).update(values)
+        return out
+
+    def describe(self) -> dict[str, object]:
+        """The derived exchange plan: what is read first, the evaluation order, multiples, delays."""
+        gauss_seidel = self.algorithm == "gauss-seidel"
+        return {
+            "algorithm": self.algorithm,
+            "step": self.h,
+            "read_first": [st.name for st in self._sequence if st.pre_read] if gauss_seidel else [],
+            "evaluation_order": list(self.order),
+            "step_multiples": {n: m for n, m in self.multiples.items() if m != 1},
+            "delayed": [f"{c} (initial {c.initial!r})" for c in self.delayed],
+        }
+
+    def add_output_hook(self, slave: str, hook: OutputHook) -> None:
+        """Call ``hook(t, values)`` right after ``slave``'s outputs are read (fault injection)."""
+        self._stages[slave].output_hooks.append(hook)
+
+    def remove_output_hook(self, slave: str, hook: OutputHook) -> None:
+        """Undo :meth:`add_output_hook`."""
+        self._stages[slave].output_hooks.remove(hook)
+
+    def initialize(self, values: Mapping[str, Mapping[str, object]]) -> None:
+        """Set up every slave with its parameter and start values and run FMI initialization."""
+        self.k = 0
+        self.delayed_values = [c.initial for c in self.delayed]
+        self.set_up = []
+        for n, s in self.slaves.items():
+            s.setup(self.t0, values.get(n, {}))
+            self.set_up.append(n)
+        for s in self.slaves.values():
+            s.enter_initialization()
+        for s in self.slaves.values():
+            s.exit_initialization()
+
+    # ------------------------------------------------------------------ the tick
+    def time(self, k: int) -> float:
+        """t_k = t0 + k h."""
+        return self.t0 + k * self.h
+
+    def _inputs(self, st: _Stage, values: list) -> list[float]:
+        """A stage's inputs with gains, offsets and delays applied; recorded inputs get their slot."""
+        if st.plain:
+            vals = [values[i] for i in st.plain_sources]
+        else:
+            delayed = self.delayed_values
+            vals = [g * (delayed[i] if d else values[i]) + o for i, g, o, d in st.sources]
+        for pos, slot in st.in_slots:
+            values[slot] = vals[pos]
+        return vals
+
+    def _read(self, st: _Stage, t: float) -> None:
+        outs = st.get_outputs()
+        self.values[st.out_start : st.out_end] = outs
+        if not _isfinite(sum(outs)):  # one sum catches any NaN or inf among the outputs
+            raise self._not_finite(st, t, outs)
+        if st.output_hooks:
+            for hook in st.output_hooks:
+                hook(t, self.values)
+
+    @staticmethod
+    def _not_finite(st: _Stage, t: float, outs: Sequence[float]) -> SimulationError:
+        name, value = next((n, v) for n, v in zip(st.out_names, outs) if not _isfinite(v))
+        return SimulationError(st.name, t, f"output is {value!r}", name, st.slave.log_tail())
+
+    def evaluate(self, k: int) -> None:
+        """Bring every active slave's inputs and outputs to t_k (steps 1 to 3 of the tick)."""
+        t = self.t0 + k * self.h
+        for hook in self.before_tick:
+            hook(k, t)
+        values = self.values
+        if self.algorithm == "gauss-seidel" and not self._decimated:
+            for st in self._pre_read:
+                self._read(st, t)
+            for st in self._sequence:
+                st.set_inputs(st.gather(values))
+                if st.post_read:
+                    self._read(st, t)
+        elif self.algorithm == "gauss-seidel":
+            for st in self._pre_read:
+                if k % st.multiple == 0:
+                    self._read(st, t)
+            for st in self._sequence:
+                if k % st.multiple == 0:
+                    st.set_inputs(st.gather(values))
+                    if st.post_read:
+                        self._read(st, t)
+        else:
+            active = [st for st in self._sequence if k % st.multiple == 0]
+            for st in active:
+                self._read(st, t)
+            for st in active:
+                st.set_inputs(st.gather(values))
+        for observer in self.after_tick:
+            observer(k, t, values)
+
+    def advance(self, k: int) -> None:
+        """Step every active slave from t_k (step 4 of the tick)."""
+        t = self.t0 + k * self.h
+        h = self.h
+        if self._decimated:
+            for st in self._sequence:
+                if k % st.multiple == 0:
+                    st.slave.do_step(t, st.multiple * h)
+        else:
+            for st in self._sequence:
+                st.slave.do_step(t, h)
+        values, delayed = self.values, self.delayed_values
+        for j, src in enumerate(self._delayed_src):
+            delayed[j] = values[src]
+        self.k = k + 1
+
+    def run(self, n_steps: int) -> None:
+        """Ticks 0 .. n_steps - 1 with steps, then tick n_steps evaluated (the final point).
+
+        Raises
+        ------
+        SimulationError
+            Naming the slave that failed; an error inside a Python slave is reported the same way.
+        """
+        k = self.k
+        try:
+            while k < n_steps:
+                self.evaluate(k)
+                self.advance(k)
+                k += 1
+            self.evaluate(n_steps)
+        except SimulationError:
+            raise
+        except Exception as exc:
+            raise self._blame(exc, k) from exc
+
+    def _blame(self, exc: Exception, k: int) -> SimulationError:
+        """Turn an exception raised by a slave's own code into a SimulationError naming that slave."""
+        tb = exc.__traceback__
+        culprit = None
+        while tb is not None:
+            owner = tb.tb_frame.f_locals.get("self")
+            for name, slave in self.slaves.items():
+                if owner is slave:
+                    culprit = name
+            tb = tb.tb_next
+        reason = f"{type(exc).__name__}: {exc}"
+        return SimulationError(culprit or "orchestrator", self.time(k), reason)
+
+    def terminate(self) -> None:
+        """Terminate every slave; safe to call after a failure."""
+        for s in self.slaves.values():
+            try:
+                s.terminate()
+            except Exception:  # one slave's failure to terminate must not hide the others
+                pass
+
+    def close(self) -> None:
+        """Release every slave (after :meth:`terminate`, when no run follows with the same slaves)."""
+        for s in self.slaves.values():
+            try:
+                s.close()
+            except Exception:  # the same: every slave gets released
+                pass

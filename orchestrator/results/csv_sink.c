@@ -1,0 +1,225 @@
+/* The CSV sink: reads rows of little-endian doubles on standard input, appends them as CSV lines
+ * to a file. Usage: _csv_sink FILE COLUMNS (built and started by orchestrator/results/recorder.py; the
+ * header is already in FILE; orchestrator/results/csv_sink.py is the same program in Python).
+ *
+ * It ignores SIGINT and SIGTERM (a Ctrl-C reaches the whole process group) and ends when its input
+ * closes, so whatever the simulation sent is on disk even if the simulation was killed.
+ *
+ * Python's repr costs ~0.6 us per value, as much as a whole co-simulation step per 27-column row,
+ * more than a Python sink can keep up with. This file gives the same text in ~0.05 us: the
+ * shortest decimal that reads back to the same double, the closest one if there are several
+ * (ties to even), laid out like repr (positional for decimal exponents -4..15, else d.ddde+XX;
+ * "inf", "-inf", "nan").
+ *
+ * The shortest decimal is found by the interval method of R. Giulietti's Schubfach: with
+ * 10^k <= ulp < 10^(k+1), the interval of reals that round to the double holds one or more
+ * integers times 10^k, and at most one integer times 10^(k+1); that one, if any, is the shortest,
+ * else the integer times 10^k nearest the double. The scaled values come from a 126-bit power of
+ * ten (tables csv_powers.h, computed exactly in Python) with round-to-odd, which keeps every
+ * comparison with a multiple of 4 exact. tests/test_csv_sink.py checks the text against repr
+ * (millions of doubles were, before it was committed); reading each value back with strtod here
+ * would triple the cost (47 -> 134 ns per value).
+ */
+#ifdef __linux__
+#define _GNU_SOURCE /* SCHED_IDLE */
+#include <sched.h>
+#else
+#define _XOPEN_SOURCE 700 /* nice() */
+#endif
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <signal.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "csv_powers.h"
+
+__extension__ typedef unsigned __int128 u128; /* gcc and clang on 64-bit targets */
+typedef unsigned long long u64;
+
+#define MAX_TEXT 32 /* longest value text (24) with room to spare */
+#define READ_BYTES (1 << 20) /* per read: the recorder's pipe holds as much */
+
+/* Lay out digits[0..n) (first digit nonzero unless the value is zero) times 10^exp10 like repr. */
+static size_t render(char *out, int negative, const char *digits, int n, int exp10) {
+    char *p = out;
+    if (negative) *p++ = '-';
+    if (exp10 >= -4 && exp10 < 16) {
+        if (exp10 < 0) {
+            *p++ = '0';
+            *p++ = '.';
+            for (int i = 0; i < -exp10 - 1; i++) *p++ = '0';
+            memcpy(p, digits, (size_t)n);
+            p += n;
+        } else {
+            for (int i = 0; i <= exp10; i++) *p++ = i < n ? digits[i] : '0';
+            *p++ = '.';
+            if (n > exp10 + 1) {
+                memcpy(p, digits + exp10 + 1, (size_t)(n - exp10 - 1));
+                p += n - exp10 - 1;
+            } else {
+                *p++ = '0';
+            }
+        }
+    } else {
+        *p++ = digits[0];
+        if (n > 1) {
+            *p++ = '.';
+            memcpy(p, digits + 1, (size_t)(n - 1));
+            p += n - 1;
+        }
+        *p++ = 'e';
+        *p++ = exp10 < 0 ? '-' : '+';
+        int e = exp10 < 0 ? -exp10 : exp10; /* at least two digits, like repr: 1e-05, 1e+16 */
+        if (e >= 100) *p++ = (char)('0' + e / 100);
+        *p++ = (char)('0' + e / 10 % 10);
+        *p++ = (char)('0' + e % 10);
+    }
+    return (size_t)(p - out);
+}
+
+static size_t copy_text(char *out, const char *text) {
+    size_t n = strlen(text);
+    memcpy(out, text, n);
+    return n;
+}
+
+/* floor(cp * 10^-k * 2^q), with its lowest bit set if that is not an integer (round to odd).
+ * The product with G is 192 bits wide; its lowest 64 are left out of the inexact test because
+ * they hold G's rounding-up error (cp * 1 < 2^57), which never carries out of them when the
+ * exact product is an integer, and a non-integer's fraction always shows above them (Schubfach). */
+static u64 round_to_odd(u64 cp, int index, int shift) {
+    u128 low = (u128)cp * G_LO[index];
+    u128 mid = (u128)cp * G_HI[index] + (low >> 64);
+    int s = shift - 64;
+    u64 floor = (u64)(mid >> s);
+    int inexact = (mid & (((u128)1 << s) - 1)) != 0;
+    return floor | (u64)inexact;
+}
+
+static size_t format_value(char *out, double x) {
+    if (isnan(x)) return copy_text(out, "nan");
+    if (isinf(x)) return copy_text(out, x < 0 ? "-inf" : "inf");
+    u64 bits;
+    memcpy(&bits, &x, sizeof bits);
+    int negative = (int)(bits >> 63);
+    int biased = (int)((bits >> 52) & 0x7ff);
+    u64 fraction = bits & ((1ULL << 52) - 1);
+    if (biased == 0 && fraction == 0) return copy_text(out, negative ? "-0.0" : "0.0");
+    u64 c = biased ? fraction | 1ULL << 52 : fraction;
+    int q = biased ? biased - 1075 : -1074;
+    int irregular = fraction == 0 && biased > 1; /* the double below is half as far as the one above */
+    u64 cb = c << 2, cbr = cb + 2, cbl = irregular ? cb - 1 : cb - 2;
+    int k = irregular ? K_IRREGULAR[q - Q_MIN] : K_REGULAR[q - Q_MIN];
+    int index = k - K_MIN;
+    int shift = 125 - BETA[index] - q;
+    u64 vb = round_to_odd(cb, index, shift), vbl = round_to_odd(cbl, index, shift);
+    u64 vbr = round_to_odd(cbr, index, shift);
+    u64 out_bit = c & 1; /* an odd significand does not own its interval's ends (ties go to even) */
+    u64 s = vb >> 2, digits;
+    int exp10 = k;
+    u64 sp10 = s / 10 * 10, tp10 = sp10 + 10;
+    int upin = vbl + out_bit <= sp10 << 2, wpin = (tp10 << 2) + out_bit <= vbr;
+    if (upin != wpin) { /* the one integer times 10^(k+1) in the interval */
+        digits = (upin ? sp10 : tp10) / 10;
+        exp10 = k + 1;
+    } else {
+        u64 t = s + 1;
+        int uin = vbl + out_bit <= s << 2, win = (t << 2) + out_bit <= vbr;
+        if (uin != win) {
+            digits = uin ? s : t;
+        } else { /* both: the nearer, ties to even */
+            long long cmp = (long long)(vb - ((s + t) << 1));
+            digits = cmp < 0 || (cmp == 0 && (s & 1) == 0) ? s : t;
+        }
+    }
+    while (digits % 10 == 0) {
+        digits /= 10;
+        exp10++;
+    }
+    char text[20];
+    int n = 0;
+    for (u64 d = digits; d; d /= 10) n++;
+    for (int i = n - 1; i >= 0; i--, digits /= 10) text[i] = (char)('0' + digits % 10);
+    return render(out, negative, text, n, exp10 + n - 1);
+}
+
+/* n values as rows of `columns` comma-separated fields, each row ending in '\n'; `out` holds
+ * MAX_TEXT bytes per value. Returns the number of bytes written. */
+static size_t format_rows(const double *values, size_t n, size_t columns, char *out) {
+    char *p = out;
+    for (size_t i = 0; i < n; i++) {
+        p += format_value(p, values[i]);
+        *p++ = (i + 1) % columns ? ',' : '\n';
+    }
+    return (size_t)(p - out);
+}
+
+static int write_all(int fd, const char *p, size_t n) {
+    while (n) {
+        ssize_t w = write(fd, p, n);
+        if (w < 0) {
+            if (errno == EINTR) continue;
+            return -1;
+        }
+        p += w;
+        n -= (size_t)w;
+    }
+    return 0;
+}
+
+/* A woken pipe reader is first placed on its writer's CPU, where it would preempt the simulation:
+ * as SCHED_IDLE it runs only where nothing else wants to. Measured on the 2-core machine: the
+ * paper loop's cost of streaming CSV went from 1.1-1.3 to 0-0.65 us per step (nice 10 before). */
+static void yield_to_the_simulation(void) {
+#ifdef __linux__
+    struct sched_param none = {0};
+    if (sched_setscheduler(0, SCHED_IDLE, &none) == 0) return;
+#endif
+    errno = 0;
+    if (nice(10) == -1 && errno) perror("slfm csv sink: nice");
+}
+
+int main(int argc, char **argv) {
+    char *end = NULL;
+    unsigned long columns = argc == 3 ? strtoul(argv[2], &end, 10) : 0;
+    if (argc != 3 || *end != '\0' || columns == 0 || columns > 1000000) {
+        fprintf(stderr, "usage: %s FILE COLUMNS (COLUMNS a positive integer)\n", argv[0]);
+        return 2;
+    }
+    signal(SIGINT, SIG_IGN);
+    signal(SIGTERM, SIG_IGN);
+    yield_to_the_simulation();
+    int fd = open(argv[1], O_WRONLY | O_APPEND);
+    if (fd < 0) {
+        fprintf(stderr, "slfm csv sink: cannot open %s: %s\n", argv[1], strerror(errno));
+        return 1;
+    }
+    size_t row = 8 * columns, rows = READ_BYTES / row > 0 ? READ_BYTES / row : 1;
+    size_t cap = row * rows, have = 0;
+    double *in = malloc(cap);
+    char *out = malloc(columns * rows * MAX_TEXT);
+    if (!in || !out) {
+        fprintf(stderr, "slfm csv sink: out of memory\n");
+        return 1;
+    }
+    for (;;) {
+        ssize_t r = read(0, (char *)in + have, cap - have);
+        if (r < 0 && errno == EINTR) continue;
+        if (r <= 0) break; /* end of input (or a broken pipe): every whole row is written */
+        have += (size_t)r;
+        size_t whole = have - have % row;
+        if (whole == 0) continue;
+        if (write_all(fd, out, format_rows(in, whole / 8, columns, out))) {
+            fprintf(stderr, "slfm csv sink: writing %s: %s\n", argv[1], strerror(errno));
+            return 1;
+        }
+        memmove(in, (char *)in + whole, have - whole);
+        have -= whole;
+    }
+    return close(fd) == 0 ? 0 : 1;
+}

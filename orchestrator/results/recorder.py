@@ -1,0 +1,179 @@
+"""Recording: every sampled row is kept in memory and streamed to results.csv as the run goes.
+
+Each tick packs one row of doubles into a preallocated byte buffer (one C call, ~0.4 us for 27
+values; appending to an ``array`` took 1.2 us). Every ``flush_rows`` rows the new bytes are sent to
+a separate process (orchestrator/results/csv_sink.c, or its Python twin orchestrator.results.csv_sink) that
+formats them and appends whole lines to the CSV, on another core; a crash, a slave error, Ctrl-C
+or even SIGKILL of the simulation leaves every row sent so far on disk, because the sink finishes
+its input before it exits. Values are written as Python's ``repr`` writes them, the shortest text
+that reads back to the same double. If the sink cannot be started or dies, the recorder formats
+in-process instead, with ``repr``.
+"""
+
+from __future__ import annotations
+
+import fcntl
+import os
+import struct
+import subprocess
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+import scipy.io
+
+from orchestrator.engine.slots import slot_getter
+from orchestrator.results.csv_sink import format_rows
+from orchestrator.results.csv_sink_build import sink_command
+
+_F_SETPIPE_SZ = 1031  # Linux: enlarge the pipe so the loop does not wait for the sink
+
+
+class Recorder:
+    """An ``after_tick`` observer writing ``results.csv``.
+
+    Parameters
+    ----------
+    path : Path or None
+        The CSV file (created or truncated; the header is written at once); None keeps the rows
+        in memory only (sweeps).
+    names : sequence of str
+        Column names (``slave.variable``), after ``time``.
+    slots : sequence of int
+        Index of each column in the master's value list.
+    n_steps : int
+        Number of ticks of the run (sizes the buffer; it grows if more come).
+    decimation : int
+        Record every ``decimation``-th tick.
+    flush_rows : int
+        Rows per chunk sent to the CSV.
+    sink : bool
+        Format in a separate process (default); False formats in-process.
+    """
+
+    def __init__(
+        self,
+        path: Path | None,
+        names: Sequence[str],
+        slots: Sequence[int],
+        n_steps: int,
+        decimation: int = 1,
+        flush_rows: int = 500,
+        sink: bool = True,
+    ) -> None:
+        self.path = Path(path) if path is not None else None
+        self.names = list(names)
+        self.decimation = int(decimation)
+        self.width = 1 + len(self.names)
+        self._row_bytes = 8 * self.width
+        self._pack = struct.Struct(f"<{self.width}d").pack_into
+        self._get = slot_getter(slots)
+        self._data = bytearray(self._row_bytes * (max(int(n_steps), 0) // self.decimation + 2))
+        self._end = 0  # bytes of whole rows recorded
+        self._sent = 0  # bytes of them on their way to the CSV
+        self._flush_bytes = self._row_bytes * int(flush_rows) if self.path is not None else 1 << 62
+        self._table: np.ndarray | None = None
+        self._proc: subprocess.Popen | None = None
+        self._fd = -1
+        if self.path is None:
+            return
+        with open(self.path, "w") as fh:
+            fh.write(",".join(["time", *self.names]) + "\n")
+        if sink:
+            try:
+                self._proc = subprocess.Popen(
+                    sink_command(self.path.resolve(), self.width),
+                    stdin=subprocess.PIPE,
+                    cwd=str(Path(__file__).resolve().parents[2]),
+                )
+                self._fd = self._proc.stdin.fileno()
+                try:
+                    fcntl.fcntl(self._fd, _F_SETPIPE_SZ, 1 << 20)
+                except OSError:  # a smaller pipe only means the loop may wait for the sink
+                    pass
+            except OSError:
+                self._proc = None
+
+    @property
+    def rows(self) -> int:
+        """Rows recorded so far."""
+        return self._end // self._row_bytes
+
+    def __call__(self, k: int, t: float, values: list) -> None:
+        if k % self.decimation:
+            return
+        end = self._end
+        if end == len(self._data):
+            self._data.extend(bytes(end))  # more ticks than announced: double the buffer
+        self._pack(self._data, end, t, *self._get(values))
+        self._end = end = end + self._row_bytes
+        if end - self._sent >= self._flush_bytes:
+            self.flush()
+
+    def flush(self) -> None:
+        """Send every row not yet on its way to the CSV."""
+        if self._end == self._sent or self.path is None:
+            return
+        data = self._data[self._sent : self._end]  # a copy: the buffer stays free to grow
+        self._sent = self._end
+        if self._proc is not None:
+            try:
+                view = memoryview(data)
+                while view:
+                    view = view[os.write(self._fd, view) :]
+                return
+            except OSError:  # the sink died: keep recording, format here
+                self._proc = None
+        with open(self.path, "ab") as fh:
+            fh.write(format_rows(data, self.width))
+
+    def close(self) -> None:
+        """Flush, then wait until the CSV is complete; safe to call twice."""
+        self.flush()
+        if self._proc is not None:
+            self._proc.stdin.close()
+            self._proc.wait()
+            self._proc = None
+
+    @property
+    def table(self) -> np.ndarray:
+        """The recorded rows: column 0 is time."""
+        if self._table is None or len(self._table) != self.rows:
+            # A copy: a view would pin the buffer, which must stay free to grow.
+            self._table = np.frombuffer(self._data[: self._end], dtype=float).reshape(-1, self.width)
+        return self._table
+
+    def column(self, name: str) -> np.ndarray:
+        """One recorded signal by ``slave.variable`` name (or ``time``)."""
+        if name == "time":
+            return self.table[:, 0]
+        return self.table[:, 1 + self.names.index(name)]
+
+    def write_mat(self, path: Path) -> None:
+        """Write the recorded rows as a MATLAB file: ``time``, one variable per signal, ``signal_names``."""
+        write_mat(path, self.names, self.table)
+
+
+def write_mat(path: Path, names: Sequence[str], table: np.ndarray) -> None:
+    """MATLAB v5 file with ``time``, one vector per signal (dots become ``_``) and ``signal_names``."""
+    out: dict[str, object] = {"time": table[:, 0]}
+    for i, name in enumerate(names):
+        key = name.replace(".", "_").replace("(", "_").replace(")", "")[:63]
+        out[key] = table[:, 1 + i]
+    out["signal_names"] = np.array(list(names), dtype=object)
+    scipy.io.savemat(path, out, do_compression=True, oned_as="column")
+
+
+def read_csv(path: Path) -> tuple[list[str], np.ndarray]:
+    """Read a results.csv back: column names (``time`` first) and the numbers.
+
+    A last line cut short (a run killed while writing) is ignored, so the file is always readable.
+    """
+    with open(path) as fh:
+        header = fh.readline().rstrip("\n").split(",")
+        rows = []
+        for line in fh:
+            if not line.endswith("\n"):
+                break
+            rows.append([float(x) for x in line.split(",")])
+    return header, np.array(rows).reshape(-1, len(header))

@@ -1,0 +1,318 @@
+"""Run scenarios end to end: output folder, recording, events, metrics, plots, log.
+
+Layout of an output folder::
+
+    OUT/scenario.resolved.yaml   every variant as it ran, with the derived order and plant parameters
+    OUT/run.log                  what happened, including every slave error with the slave's log
+    OUT/metrics.json             {"scenario": ..., "variants": {NAME: {...}}}
+    OUT/results.csv, results.mat, *.png           (one variant)
+    OUT/NAME/results.csv, results.mat, *.png      (several variants) and OUT/compare_*.png
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import math
+import signal
+import threading
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from orchestrator.engine.events import EventSchedule
+from orchestrator.engine.pacing import RealTimePacer
+from orchestrator.errors import SimulationError
+from orchestrator.results.metrics import control_metrics, observer_metrics, step_metrics
+from orchestrator.results.plots import default_plots, plot_lateness, plot_runs
+from orchestrator.results.recorder import Recorder
+from orchestrator.run.progress import ProgressBar
+from orchestrator.scenario.assemble import build_master, start_values
+from orchestrator.scenario.files import Scenario
+
+
+class StopRequest:
+    """Turns SIGINT / SIGTERM into a clean stop at the next tick boundary.
+
+    The handler only sets a flag; the ``before_tick`` hook raises KeyboardInterrupt between two
+    ticks, so no recording or slave call is ever cut in half.
+    """
+
+    def __init__(self) -> None:
+        self.signal: int | None = None
+        self._previous: dict[int, Any] = {}
+
+    def __enter__(self) -> StopRequest:
+        if threading.current_thread() is threading.main_thread():
+            for sig in (signal.SIGINT, signal.SIGTERM):
+                self._previous[sig] = signal.signal(sig, self._handle)
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        for sig, handler in self._previous.items():
+            signal.signal(sig, handler)
+
+    def _handle(self, signum: int, frame: object) -> None:
+        self.signal = signum
+
+    def __call__(self, k: int, t: float) -> None:
+        if self.signal is not None:
+            raise KeyboardInterrupt(signal.Signals(self.signal).name)
+
+
+@dataclass
+class RunResult:
+    """What one variant's run produced."""
+
+    variant: str
+    status: str  # completed, failed, interrupted
+    error: str | None
+    ticks: int
+    wall_time: float
+    names: list[str]
+    table: np.ndarray
+    metrics: dict[str, Any] = field(default_factory=dict)
+    out_dir: Path | None = None
+    plan: dict[str, Any] = field(default_factory=dict)
+
+
+def _finite(obj: Any) -> Any:
+    """JSON cannot hold NaN or inf: write them as null."""
+    if isinstance(obj, dict):
+        return {k: _finite(v) for k, v in obj.items()}
+    if isinstance(obj, list | tuple):
+        return [_finite(v) for v in obj]
+    if isinstance(obj, float) and not math.isfinite(obj):
+        return None
+    return obj
+
+
+def compute_metrics(scn: Scenario, rec: Recorder) -> dict[str, Any]:
+    """The metrics groups the scenario asks for, from the recorded signals."""
+    spec = scn.metrics or {}
+    out: dict[str, Any] = {}
+    if rec.rows < 2:
+        return out
+    t = rec.column("time")
+    for group in ("tip", "joint"):
+        g = spec.get(group)
+        if g:
+            target = g["target"]
+            ref = rec.column(target) if isinstance(target, str) else (target if target is not None else 0.0)
+            out[group] = step_metrics(
+                t, rec.column(g["signal"]), ref, spec["band"], spec["abs_band"], spec["steady_window"]
+            )
+    if spec.get("control"):
+        out["control"] = control_metrics(t, rec.column(spec["control"]["signal"]), spec["control"].get("limit"))
+    obs = spec.get("observer")
+    if obs:
+        out["observer"] = observer_metrics(
+            t, [rec.column(s) for s in obs["estimate"]], [rec.column(s) for s in obs["truth"]], obs["band"]
+        )
+    return out
+
+
+def simulate(scn: Scenario, slaves: dict | None = None) -> dict[str, Any]:
+    """Run one variant in memory and return its metrics (sweeps): no files, no plots.
+
+    Parameters
+    ----------
+    scn : Scenario
+    slaves : dict, optional
+        Slave objects to reuse (an FMU slave is then reset instead of instantiated again).
+
+    Returns
+    -------
+    dict
+        The metrics groups as in metrics.json, with ``run.status`` ``completed`` or ``failed``.
+    """
+    master = build_master(scn, slaves)
+    rec = Recorder(None, scn.record, [master.index[n] for n in scn.record], scn.n_steps, scn.decimation)
+    master.after_tick.append(rec)
+    status, error = "completed", None
+    start = time.perf_counter()
+    try:
+        master.initialize(start_values(scn))
+        master.run(scn.n_steps)
+    except SimulationError as exc:
+        status, error = "failed", str(exc)
+    finally:
+        master.terminate()
+    metrics = compute_metrics(scn, rec)
+    for group, values in master.reports().items():
+        metrics.setdefault(group, {}).update(values)
+    metrics["run"] = {"status": status, "error": error, "ticks": master.k, "wall_time_s": time.perf_counter() - start}
+    return metrics
+
+
+def run_variant(scn: Scenario, out_dir: Path, log: logging.Logger, progress: bool = True) -> RunResult:
+    """Run one variant into ``out_dir``; never raises for a failing simulation."""
+    out_dir.mkdir(parents=True, exist_ok=True)
+    master = build_master(scn)
+    plan = {**master.describe(), "steps": scn.n_steps}
+    log.info("[%s] evaluation plan: %s", scn.variant, json.dumps(plan))
+    rec = Recorder(
+        out_dir / "results.csv",
+        scn.record,
+        [master.index[n] for n in scn.record],
+        scn.n_steps,
+        scn.decimation,
+        scn.flush_rows,
+    )
+    master.after_tick.append(rec)
+    if scn.events:
+        master.before_tick.append(EventSchedule(master, scn.events, lambda m: log.info("[%s] %s", scn.variant, m)))
+    bar = ProgressBar(scn.n_steps, scn.variant) if progress else None
+    if bar:
+        master.after_tick.append(bar)
+    status, error = "completed", None
+    stop = StopRequest()
+    master.before_tick.append(stop)
+    pacer = None
+    if scn.realtime is not None:
+        rt = scn.realtime
+        pacer = RealTimePacer(
+            scn.h,
+            scn.n_steps,
+            rt.get("speed", 1.0),
+            rt.get("busy_wait_us", 200.0),
+            rt.get("overrun", "skip"),
+            rt.get("max_overruns", 10),
+            rt.get("fifo", True),
+            rt.get("cpu"),
+        )
+        master.before_tick.append(pacer)  # last: evaluation starts right at the deadline
+    start = time.perf_counter()
+    try:
+        with stop:
+            master.initialize(start_values(scn))
+            if pacer:
+                pacer.start()
+            master.run(scn.n_steps)
+    except SimulationError as exc:
+        status, error = "failed", str(exc)
+    except KeyboardInterrupt:
+        why = signal.Signals(stop.signal).name if stop.signal else "SIGINT"
+        status, error = "interrupted", f"interrupted ({why}) at t = {master.time(master.k):.6g} s"
+    finally:
+        wall = time.perf_counter() - start
+        if pacer:
+            pacer.stop()
+        master.terminate()
+        master.close()  # this run's own slaves: free FMU instances now, not at interpreter exit
+        rec.close()
+        if bar:
+            bar.close()
+    if error:
+        log.error("[%s] %s", scn.variant, error)
+        log.error("[%s] %d recorded rows kept in %s", scn.variant, rec.rows, rec.path)
+    rec.write_mat(out_dir / "results.mat")
+    metrics = compute_metrics(scn, rec)
+    for group, values in master.reports().items():
+        metrics.setdefault(group, {}).update(values)
+    if pacer:
+        metrics["realtime"] = pacer.report()
+        log.info("[%s] real time: %s", scn.variant, json.dumps(metrics["realtime"]))
+        plot_lateness(out_dir, pacer.lateness[: pacer.ticks], scn.h)
+    sim_time = master.time(master.k) - scn.t0
+    metrics["run"] = {
+        "status": status,
+        "error": error,
+        "ticks": master.k,
+        "simulated_time_s": sim_time,
+        "wall_time_s": wall,
+        "realtime_factor": sim_time / wall if wall > 0 else math.inf,
+        "us_per_step": 1e6 * wall / max(master.k, 1),
+    }
+    log.info("[%s] %s: %d ticks in %.3f s wall", scn.variant, status, master.k, wall)
+    return RunResult(
+        scn.variant, status, error, master.k, wall, list(scn.record), rec.table.copy(), metrics, out_dir, plan
+    )
+
+
+def _references(scn: Scenario) -> dict[str, float]:
+    refs = {}
+    for group in ("tip", "joint"):
+        g = (scn.metrics or {}).get(group)
+        if g and isinstance(g.get("target"), int | float):
+            refs[g["signal"]] = float(g["target"])
+    return refs
+
+
+def run_scenarios(
+    scenarios: Sequence[Scenario], out_dir: Path, progress: bool = True, plots: bool = True
+) -> list[RunResult]:
+    """Run every variant, then write metrics.json, the resolved scenario and the plots.
+
+    Parameters
+    ----------
+    scenarios : sequence of Scenario
+        The variants of one file (from :func:`~orchestrator.scenario.files.load_scenario`).
+    out_dir : Path
+        Output folder (created).
+    progress : bool
+        Show a progress bar on a terminal.
+    plots : bool
+        Write PNG plots.
+
+    Returns
+    -------
+    list of RunResult
+    """
+    out_dir.mkdir(parents=True, exist_ok=True)
+    log = logging.getLogger(f"slfm.run.{out_dir}")
+    log.setLevel(logging.INFO)
+    log.propagate = False
+    handler = logging.FileHandler(out_dir / "run.log", mode="w")
+    handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(message)s"))
+    log.addHandler(handler)
+    first = scenarios[0]
+    log.info("scenario %s (%s), variants: %s", first.name, first.file, ", ".join(s.variant for s in scenarios))
+    if first.plant is not None:
+        log.info("plant parameters: %s", first.plant.fmu_parameters())
+        log.info("plant parameter source: %s", first.plant.source)
+
+    several = len(scenarios) > 1
+    results = []
+    resolved: dict[str, Any] = {}
+    try:
+        for scn in scenarios:
+            vdir = out_dir / scn.variant if several else out_dir
+            result = run_variant(scn, vdir, log, progress)
+            results.append(result)
+            resolved[scn.variant] = {**scn.tree, "resolved": _resolved_extra(scn, result.plan)}
+            if plots:
+                specs = scn.plots or default_plots(result.names)
+                plot_runs(vdir, {scn.variant: (result.names, result.table)}, specs, _references(scn))
+            if result.status == "interrupted":
+                break
+        if plots and several:
+            specs = first.plots or default_plots(results[0].names)
+            runs = {r.variant: (r.names, r.table) for r in results}
+            plot_runs(out_dir, runs, [{**s, "name": f"compare_{s['name']}"} for s in specs], _references(first))
+    finally:
+        doc = {
+            "scenario": first.name,
+            "file": str(first.file),
+            "variants": {r.variant: r.metrics for r in results},
+        }
+        (out_dir / "metrics.json").write_text(json.dumps(_finite(doc), indent=2) + "\n")
+        (out_dir / "scenario.resolved.yaml").write_text(
+            yaml.safe_dump(resolved if several else resolved.get(first.variant, {}), sort_keys=False)
+        )
+        log.removeHandler(handler)
+        handler.close()
+    return results
+
+
+def _resolved_extra(scn: Scenario, plan: dict[str, Any]) -> dict[str, Any]:
+    extra: dict[str, Any] = {"variant": scn.variant, "plan": plan}
+    if scn.plant is not None:
+        extra["plant_parameters"] = scn.plant.fmu_parameters()
+        extra["plant_parameter_source"] = scn.plant.source
+    return extra

@@ -1,0 +1,255 @@
+"""A small declarative schema for scenario files.
+
+Each spec checks one value, records every problem it finds (file, line, key path, expected, found)
+and returns the normalised value, so one pass reports everything wrong with a file.
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+from orchestrator.errors import Problem
+from orchestrator.scenario.yaml_lines import Origin
+
+INVALID = object()
+"""Returned by a spec for a value that failed (its problem is already recorded)."""
+
+
+class Ctx:
+    """Collects problems while a scenario is checked."""
+
+    def __init__(self) -> None:
+        self.problems: list[Problem] = []
+
+    def add(self, origin: Origin, path: str, message: str) -> None:
+        """Record a problem at ``origin`` for key path ``path``."""
+        problem = Problem(origin[0], origin[1], path, message)
+        if problem not in self.problems:
+            self.problems.append(problem)
+
+
+def found(value: Any) -> str:
+    """How a found value is shown in messages."""
+    if value is None:
+        return "nothing (null)"
+    if isinstance(value, dict):
+        return "a mapping"
+    if isinstance(value, list):
+        return "a list"
+    return f"{type(value).__name__} {value!r}"
+
+
+def _abbreviates(word: str, option: str) -> bool:
+    """True if the letters of ``word`` appear in ``option`` in order, starting with its first (ctrl, controller)."""
+    if len(word) < 3 or not option.startswith(word[0]):
+        return False
+    rest = iter(option)
+    return all(ch in rest for ch in word)
+
+
+def did_you_mean(word: str, options: list[str]) -> str:
+    """A ``; did you mean 'x'?`` suffix, or an empty string."""
+    close = difflib.get_close_matches(str(word), options, n=1, cutoff=0.6)
+    if not close:
+        close = [o for o in options if _abbreviates(str(word).lower(), o.lower())][:1]
+    return f"; did you mean {close[0]!r}?" if close else ""
+
+
+class Spec:
+    """Base: accept anything."""
+
+    expected = "any value"
+
+    def check(self, value: Any, path: str, origin: Origin, ctx: Ctx) -> Any:
+        """Normalised ``value``, or :data:`INVALID` after recording why."""
+        return value
+
+    def fail(self, value: Any, path: str, origin: Origin, ctx: Ctx, expected: str | None = None) -> Any:
+        ctx.add(origin, path, f"expected {expected or self.expected}, found {found(value)}")
+        return INVALID
+
+
+@dataclass
+class Num(Spec):
+    """A finite number with optional bounds."""
+
+    gt: float | None = None
+    ge: float | None = None
+    lt: float | None = None
+    integer: bool = False
+
+    @property
+    def expected(self) -> str:  # type: ignore[override]
+        what = "an integer" if self.integer else "a number"
+        bounds = [f"> {self.gt:g}" if self.gt is not None else "", f">= {self.ge:g}" if self.ge is not None else ""]
+        bounds.append(f"< {self.lt:g}" if self.lt is not None else "")
+        text = " and ".join(b for b in bounds if b)
+        return f"{what} {text}".strip()
+
+    def check(self, value: Any, path: str, origin: Origin, ctx: Ctx) -> Any:
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            return self.fail(value, path, origin, ctx)
+        if self.integer and not isinstance(value, int):
+            return self.fail(value, path, origin, ctx)
+        if not math.isfinite(value):
+            return self.fail(value, path, origin, ctx, f"{self.expected} (finite)")
+        if (
+            (self.gt is not None and not value > self.gt)
+            or (self.ge is not None and not value >= self.ge)
+            or (self.lt is not None and not value < self.lt)
+        ):
+            return self.fail(value, path, origin, ctx)
+        return int(value) if self.integer else float(value)
+
+
+class Str(Spec):
+    """A string."""
+
+    expected = "a string"
+
+    def check(self, value: Any, path: str, origin: Origin, ctx: Ctx) -> Any:
+        return value if isinstance(value, str) else self.fail(value, path, origin, ctx)
+
+
+class Bool(Spec):
+    """true or false."""
+
+    expected = "true or false"
+
+    def check(self, value: Any, path: str, origin: Origin, ctx: Ctx) -> Any:
+        return value if isinstance(value, bool) else self.fail(value, path, origin, ctx)
+
+
+@dataclass
+class Enum(Spec):
+    """One of a fixed set of strings."""
+
+    choices: tuple[str, ...]
+
+    @property
+    def expected(self) -> str:  # type: ignore[override]
+        return "one of " + ", ".join(self.choices)
+
+    def check(self, value: Any, path: str, origin: Origin, ctx: Ctx) -> Any:
+        if value in self.choices:
+            return value
+        hint = did_you_mean(value, list(self.choices)) if isinstance(value, str) else ""
+        ctx.add(origin, path, f"expected {self.expected}, found {found(value)}{hint}")
+        return INVALID
+
+
+@dataclass
+class ListOf(Spec):
+    """A list whose items all match ``item``."""
+
+    item: Spec
+    min_len: int = 0
+
+    @property
+    def expected(self) -> str:  # type: ignore[override]
+        return "a list" + (f" of at least {self.min_len} items" if self.min_len else "")
+
+    def check(self, value: Any, path: str, origin: Origin, ctx: Ctx) -> Any:
+        if not isinstance(value, list) or len(value) < self.min_len:
+            return self.fail(value, path, origin, ctx)
+        where = getattr(value, "where", lambda i: origin)
+        out = [self.item.check(v, f"{path}[{i}]", where(i), ctx) for i, v in enumerate(value)]
+        return INVALID if any(v is INVALID for v in out) else out
+
+
+@dataclass
+class MapOf(Spec):
+    """A mapping with free keys (names) and values matching ``value``."""
+
+    value: Spec
+    key_check: Callable[[str], str | None] | None = None
+    expected = "a mapping"
+
+    def check(self, value: Any, path: str, origin: Origin, ctx: Ctx) -> Any:
+        if value is None:
+            return {}
+        if not isinstance(value, dict):
+            return self.fail(value, path, origin, ctx)
+        where = getattr(value, "where", lambda k: origin)
+        out = {}
+        for k, v in value.items():
+            sub = f"{path}.{k}" if path else str(k)
+            problem = self.key_check(k) if self.key_check else None
+            if problem:
+                ctx.add(where(k), sub, problem)
+                continue
+            out[k] = self.value.check(v, sub, where(k), ctx)
+        return out
+
+
+@dataclass
+class Field:
+    """A key of an :class:`Obj`."""
+
+    spec: Spec
+    required: bool = False
+    default: Any = None
+    doc: str = ""
+
+
+@dataclass
+class Obj(Spec):
+    """A mapping with known keys; unknown keys are problems with a suggestion."""
+
+    fields: dict[str, Field] = field(default_factory=dict)
+    expected = "a mapping"
+
+    def check(self, value: Any, path: str, origin: Origin, ctx: Ctx) -> Any:
+        if value is None:
+            value = {}
+        if not isinstance(value, dict):
+            return self.fail(value, path, origin, ctx)
+        where = getattr(value, "where", lambda k: origin)
+        out: dict[str, Any] = {}
+        bad = False
+        for k in value:
+            if k not in self.fields:
+                sub = f"{path}.{k}" if path else str(k)
+                ctx.add(
+                    where(k),
+                    sub,
+                    f"unknown key {k!r}{did_you_mean(str(k), list(self.fields))} "
+                    f"(expected one of: {', '.join(self.fields)})",
+                )
+                bad = True
+        for name, f in self.fields.items():
+            sub = f"{path}.{name}" if path else name
+            if name not in value:
+                if f.required:
+                    ctx.add(getattr(value, "origin", origin), sub, f"is required ({f.doc or f.spec.expected})")
+                    bad = True
+                out[name] = f.default
+                continue
+            if value[name] is None and f.default is None and not f.required:
+                out[name] = None  # an explicit null means "not given" (it can remove what a base file set)
+                continue
+            out[name] = f.spec.check(value[name], sub, where(name), ctx)
+            bad = bad or out[name] is INVALID
+        return INVALID if bad else out
+
+
+@dataclass
+class Either(Spec):
+    """The first of several specs whose shape fits (decided by ``pick``)."""
+
+    pick: Callable[[Any], Spec | None]
+    expected_text: str = ""
+
+    @property
+    def expected(self) -> str:  # type: ignore[override]
+        return self.expected_text
+
+    def check(self, value: Any, path: str, origin: Origin, ctx: Ctx) -> Any:
+        spec = self.pick(value)
+        if spec is None:
+            return self.fail(value, path, origin, ctx)
+        return spec.check(value, path, origin, ctx)

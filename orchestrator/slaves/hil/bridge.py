@@ -1,0 +1,276 @@
+"""The hardware I/O bridge: a slave with the plant's interface whose values travel to a rig over UDP.
+
+Lifecycle (ros2_control style, mapped onto the slave interface):
+
+- configure (``setup``): open a loopback socket (another address only when one is given), start
+  the emulator if the scenario asks for one, handshake: HELLO with the signals the scenario
+  uses, WELCOME with the signals the rig offers; a rig offering other signals is refused with
+  both lists, a rig that does not answer within ``configure_timeout`` is an error;
+- active (``set_inputs`` / ``do_step`` / ``get_outputs``): each step sends one COMMAND; the
+  newest valid MEASUREMENT is used, stale, reordered, wrong-sized or corrupt packets are counted
+  and dropped, the last value is held on a loss, round-trip time is measured from the echo;
+- watchdog: ``misses`` consecutive steps without a new measurement (counted once measurements
+  flow), or ``timeout`` seconds without one (from the first step), trip the bridge: it sends the
+  safe command (zero) and latches it, and the run stops with a WatchdogError naming what tripped
+  and when;
+- deactivate (``terminate``): safe command, BYE, socket closed, emulator stopped.
+"""
+
+from __future__ import annotations
+
+import socket
+import subprocess
+import sys
+import time
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import numpy as np
+
+from orchestrator.engine.slave import Slave, Variable
+from orchestrator.errors import SimulationError, WatchdogError
+from orchestrator.slaves.hil import protocol as pr
+
+
+def parse_address(text: str) -> tuple[str, int]:
+    """``host:port`` to a tuple; raises ValueError."""
+    host, _, port = str(text).rpartition(":")
+    if not host or not port.isdigit() or not 0 <= int(port) < 65536:
+        raise ValueError(f"expected HOST:PORT, found {text!r}")
+    return host, int(port)
+
+
+class HILSlave(Slave):
+    """A rig (or its emulator) behind the UDP protocol, standing in for a plant slave.
+
+    Parameters
+    ----------
+    name : str
+    variables : mapping
+        The interface it stands in for (the plant FMU's variables).
+    config : mapping
+        The scenario's ``hil`` section: ``address``, ``bind``, ``configure_timeout``,
+        ``watchdog: {misses, timeout}``, ``emulator: {...}`` (see docs/hil-protocol.md).
+    """
+
+    def __init__(self, name: str, variables: Mapping[str, Variable], config: Mapping[str, Any]) -> None:
+        super().__init__(name)
+        self._variables = dict(variables)
+        self.config = dict(config)
+        wd = self.config.get("watchdog") or {}
+        self.misses_limit = int(wd.get("misses", 20))
+        self.timeout = float(wd.get("timeout", 0.1))
+        self.configure_timeout = float(self.config.get("configure_timeout", 2.0))
+        self._sock: socket.socket | None = None
+        self._emulator: subprocess.Popen | None = None
+        self._inputs: list[str] = []
+        self._outputs: list[str] = []
+        self._log: list[str] = []
+        self._t = 0.0
+
+    # ------------------------------------------------------------------ interface
+    def variables(self) -> Mapping[str, Variable]:
+        return self._variables
+
+    def log_tail(self) -> list[str]:
+        return self._log[-20:]
+
+    def bind(self, inputs: Sequence[str], outputs: Sequence[str]) -> None:
+        self._inputs, self._outputs = list(inputs), list(outputs)
+
+    def setup(self, t0: float, values: Mapping[str, Any]) -> None:
+        self.close()
+        self._t = t0
+        self._seq = 0
+        self._last_rx_seq = 0
+        self._last_rx_sent = 0.0
+        self._have_rx = False
+        self._command = [0.0] * len(self._inputs)
+        self._y = [self._variables[n].start or 0.0 for n in self._outputs]
+        self._fresh = False
+        self._misses = 0
+        self._tripped = False
+        # gaps: sequence numbers skipped when a newer packet was accepted; late: packets that came after a
+        # newer one (dropped as stale); lost = gaps - late is what never arrived.
+        self.stats = {"received": 0, "gaps": 0, "late": 0, "invalid": 0, "sent": 0, "max_missed_in_a_row": 0}
+        self._rtt: list[float] = []
+        if values:
+            self._log.append(f"{len(values)} parameter/start values are not sent to a rig: {', '.join(values)}")
+        address = self.config.get("address", "auto")
+        if self.config.get("emulator") is not None:
+            address = self._start_emulator()
+        self.rig = parse_address(address)
+        self._sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        self._sock.bind(parse_address(self.config.get("bind", "127.0.0.1:0")))
+        self._sock.connect(self.rig)
+        self._handshake()
+        self._sock.setblocking(False)
+        self._last_rx_wall: float | None = None  # the silence timer starts with the first step
+
+    def _start_emulator(self) -> str:
+        emu = self.config["emulator"] or {}
+        args = [sys.executable, "-m", "orchestrator.slaves.hil.emulator", "--listen", "127.0.0.1:0"]
+        for key, value in emu.items():
+            args += [f"--{key.replace('_', '-')}", str(value)]
+        self._emulator = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        line = self._emulator.stdout.readline()
+        if not line.startswith("listening on "):
+            err = self._emulator.stderr.read() if self._emulator.poll() is not None else ""
+            raise SimulationError(self.name, self._t, f"the HIL emulator did not start: {line.strip()} {err.strip()}")
+        return line.split("listening on ", 1)[1].strip()
+
+    def _handshake(self) -> None:
+        hello = pr.encode(
+            pr.Packet(pr.HELLO, 0, time.perf_counter(), text=pr.signals_text(self._inputs, self._outputs))
+        )
+        deadline = time.perf_counter() + self.configure_timeout
+        self._sock.settimeout(0.05)
+        while time.perf_counter() < deadline:
+            try:
+                self._sock.send(hello)
+                data = self._sock.recv(pr.MAX_SIZE)
+            except (TimeoutError, ConnectionRefusedError):
+                continue
+            try:
+                packet = pr.decode(data)
+            except pr.ProtocolError:
+                self.stats["invalid"] += 1
+                continue
+            if packet.kind != pr.WELCOME:
+                continue
+            rig_in, rig_out = pr.parse_signals(packet.text)
+            missing_in = [n for n in self._inputs if n not in rig_in]
+            missing_out = [n for n in self._outputs if n not in rig_out]
+            if missing_in or missing_out or packet.flags & pr.FLAG_FAULT:
+                raise SimulationError(
+                    self.name,
+                    self._t,
+                    f"the rig at {self.rig[0]}:{self.rig[1]} declares inputs [{', '.join(rig_in)}] and outputs "
+                    f"[{', '.join(rig_out)}] but the scenario needs inputs [{', '.join(self._inputs)}] and outputs "
+                    f"[{', '.join(self._outputs)}] (missing: {', '.join(missing_in + missing_out)})",
+                )
+            self._log.append(f"handshake with {self.rig[0]}:{self.rig[1]}: in={rig_in} out={rig_out}")
+            return
+        raise SimulationError(
+            self.name,
+            self._t,
+            f"the rig at {self.rig[0]}:{self.rig[1]} did not answer the handshake within {self.configure_timeout:g} s",
+        )
+
+    def set_inputs(self, values: Sequence[float]) -> None:
+        if not self._tripped:
+            self._command = list(values)
+
+    def _drain(self) -> None:
+        """Read every waiting datagram; keep the newest valid measurement."""
+        sock = self._sock
+        while True:
+            try:
+                data = sock.recv(pr.MAX_SIZE)
+            except (BlockingIOError, InterruptedError):
+                return
+            except ConnectionRefusedError:  # the rig's port is closed (ICMP): a miss, not a crash
+                return
+            try:
+                packet = pr.decode(data)
+            except pr.ProtocolError as exc:
+                self.stats["invalid"] += 1
+                if self.stats["invalid"] <= 3:
+                    self._log.append(f"dropped an invalid packet: {exc}")
+                continue
+            if packet.kind != pr.MEASUREMENT or len(packet.values) != len(self._outputs):
+                self.stats["invalid"] += 1
+                continue
+            if self._have_rx and not pr.newer(packet.seq, self._last_rx_seq):
+                self.stats["late"] += 1
+                continue
+            if self._have_rx:
+                self.stats["gaps"] += (packet.seq - self._last_rx_seq - 1) & 0xFFFFFFFF
+            self._have_rx = True
+            self._last_rx_seq, self._last_rx_sent = packet.seq, packet.sent
+            self._y = list(packet.values)
+            self._fresh = True
+            self.stats["received"] += 1
+            now = time.perf_counter()
+            self._last_rx_wall = now
+            if packet.echo_sent > 0.0:
+                self._rtt.append(now - packet.echo_sent)
+
+    def get_outputs(self) -> Sequence[float]:
+        self._drain()
+        return self._y
+
+    def _send(self, values: Sequence[float], flags: int = 0, kind: int = pr.COMMAND) -> None:
+        self._seq += 1
+        packet = pr.Packet(
+            kind,
+            self._seq,
+            time.perf_counter(),
+            self._last_rx_seq,
+            self._last_rx_sent,
+            self._t,
+            tuple(values),
+            flags=flags,
+        )
+        try:
+            self._sock.send(pr.encode(packet))
+            self.stats["sent"] += 1
+        except (ConnectionRefusedError, OSError):  # nobody listens: the watchdog decides
+            pass
+
+    def do_step(self, t: float, h: float) -> None:
+        self._t = t
+        self._send(self._command)
+        # Consecutive misses count once measurements flow; before the first, the timeout alone applies.
+        self._misses = 0 if (self._fresh or not self._have_rx) else self._misses + 1
+        self.stats["max_missed_in_a_row"] = max(self.stats["max_missed_in_a_row"], self._misses)
+        self._fresh = False
+        now = time.perf_counter()
+        if self._last_rx_wall is None:
+            self._last_rx_wall = now
+        silent = now - self._last_rx_wall
+        if self._misses >= self.misses_limit or silent > self.timeout:
+            why = (
+                f"{self._misses} consecutive steps without a measurement (limit {self.misses_limit})"
+                if self._misses >= self.misses_limit
+                else f"no measurement for {silent * 1e3:.1f} ms (limit {self.timeout * 1e3:g} ms)"
+            )
+            self.trip()
+            raise WatchdogError(self.name, t, f"watchdog tripped: {why}; the safe command (zero) was sent")
+
+    def trip(self) -> None:
+        """Enter the safe state: zero command, latched until the next setup."""
+        self._tripped = True
+        self._command = [0.0] * len(self._inputs)
+        for _ in range(3):  # UDP: say it more than once
+            self._send(self._command, pr.FLAG_SAFE)
+
+    def terminate(self) -> None:
+        if self._sock is not None:
+            self._send([0.0] * len(self._inputs), pr.FLAG_SAFE)
+            self._send([], kind=pr.BYE)
+        self.close()
+
+    def close(self) -> None:
+        """Close the socket and stop an emulator this bridge started."""
+        if self._sock is not None:
+            self._sock.close()
+            self._sock = None
+        if self._emulator is not None:
+            self._emulator.terminate()
+            try:
+                self._emulator.wait(timeout=5)
+            except subprocess.TimeoutExpired:
+                self._emulator.kill()
+            self._emulator = None
+
+    def report(self) -> dict[str, dict[str, float]]:
+        rtt = np.array(self._rtt) * 1e3
+        out = {f"{k}": float(v) for k, v in self.stats.items()}
+        out["lost"] = float(max(self.stats["gaps"] - self.stats["late"], 0))
+        if len(rtt):
+            out.update(
+                rtt_ms_p50=float(np.median(rtt)), rtt_ms_p99=float(np.percentile(rtt, 99)), rtt_ms_max=float(rtt.max())
+            )
+        out["watchdog_tripped"] = float(self._tripped)
+        return {"hil": out}

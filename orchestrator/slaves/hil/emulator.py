@@ -1,0 +1,255 @@
+"""``slfm hil-emulator``: the plant FMU in real time behind the hardware-bridge protocol.
+
+It answers a HELLO with a WELCOME declaring the FMU's inputs and outputs, then, at its own rate,
+applies the newest command (holding the last one), steps the FMU by one period and sends a
+MEASUREMENT to the bridge. Fault knobs make it behave like a poor link or a failing rig: added
+latency and jitter, packet loss, reordering, corruption, sensor noise, quantization, and silence
+after a given time (it keeps reading and logging commands, so a test can see what it received).
+
+Usage: ``python -m orchestrator.slaves.hil.emulator --listen 127.0.0.1:PORT [options]`` (port 0: any
+free port; the first line printed is ``listening on HOST:PORT``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import heapq
+import signal
+import socket
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from orchestrator.engine.pacing import request_fifo
+from orchestrator.errors import SimulationError
+from orchestrator.slaves.hil import protocol as pr
+
+
+class Emulator:
+    """The real-time rig emulator; see the module docstring and ``--help`` for the knobs."""
+
+    def __init__(self, args: argparse.Namespace) -> None:
+        from fmus.build import ensure_builtin
+        from orchestrator.slaves.fmu.fmi2 import describe_fmu, open_fmu
+
+        self.args = args
+        if args.plant.startswith("builtin"):
+            path = ensure_builtin(args.plant.partition(":")[2] or "SLFMPlant")
+        else:
+            path = Path(args.plant)
+        variables = describe_fmu(path)
+        self.offered_in = [n for n, v in variables.items() if v.causality == "input" and v.type == "Real"]
+        self.offered_out = [n for n, v in variables.items() if v.causality == "output" and v.type == "Real"]
+        self.plant = open_fmu("rig", path)
+        self.rng = np.random.default_rng(args.seed)
+        self.h = 1.0 / args.rate
+        self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        host, port = args.listen.rsplit(":", 1)
+        self.sock.bind((host, int(port)))
+        self.peer: tuple[str, int] | None = None
+        self.queue: list[tuple[float, int, bytes]] = []  # (send at, order, datagram)
+        self.held: bytes | None = None  # a packet kept back to be sent after the next one (reordering)
+        self.log = open(args.log, "w") if args.log else None  # closed at the end of run()
+        self.running = True
+
+    def _welcome(self, packet: pr.Packet, addr: tuple[str, int]) -> None:
+        want_in, want_out = pr.parse_signals(packet.text)
+        ok = all(n in self.offered_in for n in want_in) and all(n in self.offered_out for n in want_out)
+        if ok:  # be ready before saying so: measurements start right after the WELCOME
+            self.inputs, self.outputs = want_in, want_out
+            self.plant.bind(want_in, want_out)
+            self.plant.setup(0.0, {})
+            self.plant.enter_initialization()
+            self.plant.exit_initialization()
+            self.command = [0.0] * len(want_in)
+            self.cmd_seq, self.cmd_sent, self.have_cmd = 0, 0.0, False
+            self.rig_k = 0  # the plant's own time starts at the handshake
+            self.connected = time.perf_counter()  # and so does --stop-after
+        text = pr.signals_text(self.offered_in, self.offered_out)
+        flags = 0 if ok else pr.FLAG_FAULT
+        welcome = pr.Packet(pr.WELCOME, 0, time.perf_counter(), packet.seq, packet.sent, text=text, flags=flags)
+        self.sock.sendto(pr.encode(welcome), addr)
+        if ok:
+            self.peer = addr
+
+    def _receive(self) -> None:
+        while True:
+            try:
+                data, addr = self.sock.recvfrom(pr.MAX_SIZE)
+            except BlockingIOError:
+                return
+            try:
+                packet = pr.decode(data)
+            except pr.ProtocolError:
+                continue
+            if packet.kind == pr.HELLO:
+                self._welcome(packet, addr)
+            elif packet.kind == pr.BYE:
+                self.running = False
+            elif packet.kind == pr.COMMAND and addr == self.peer and len(packet.values) == len(self.inputs):
+                if self.have_cmd and not pr.newer(packet.seq, self.cmd_seq):
+                    continue
+                self.command, self.cmd_seq, self.cmd_sent, self.have_cmd = (
+                    list(packet.values),
+                    packet.seq,
+                    packet.sent,
+                    True,
+                )
+                if self.log:
+                    self.log.write(
+                        f"{time.perf_counter() - self.start:.6f},{packet.flags},"
+                        + ",".join(repr(v) for v in packet.values)
+                        + "\n"
+                    )
+                    self.log.flush()
+
+    def _emit(self, data: bytes, now: float) -> None:
+        """Send a measurement through the fault knobs: loss, corruption, reordering, latency, jitter."""
+        a = self.args
+        if self.rng.random() < a.loss:
+            return
+        if self.rng.random() < a.corrupt:
+            b = bytearray(data)
+            b[int(self.rng.integers(len(b)))] ^= 0xFF
+            data = bytes(b)
+        if self.held is None and self.rng.random() < a.reorder:
+            self.held = data  # goes out after the next one
+            return
+        at = now + max((a.latency_ms + a.jitter_ms * self.rng.uniform(-1.0, 1.0)) / 1e3, 0.0)
+        self._schedule(at, data)
+        if self.held is not None:
+            self._schedule(at + 1e-6, self.held)
+            self.held = None
+
+    def _schedule(self, at: float, data: bytes) -> None:
+        heapq.heappush(self.queue, (at, self._order, data))
+        self._order += 1
+
+    def _flush_queue(self, now: float) -> None:
+        while self.queue and self.queue[0][0] <= now:
+            _, _, data = heapq.heappop(self.queue)
+            try:
+                self.sock.sendto(data, self.peer)
+            except OSError:
+                pass
+
+    def run(self) -> int:
+        """Serve until BYE, SIGTERM or ``--duration``."""
+        a = self.args
+        signal.signal(signal.SIGTERM, lambda *_: setattr(self, "running", False))
+        print(f"listening on {self.sock.getsockname()[0]}:{self.sock.getsockname()[1]}", flush=True)
+        self.sock.setblocking(False)
+        if a.fifo_priority:
+            # a rig's target runs real-time; without it a loaded machine delays the emulator's wake-ups
+            # by milliseconds, which the controller sees as a slower, lagging plant
+            granted, note = request_fifo(a.fifo_priority)
+            if not granted:
+                print(f"slfm hil-emulator: {note}", file=sys.stderr, flush=True)
+        self.start = time.perf_counter()
+        self._order, self.seq, k = 0, 0, 0
+        while self.running:
+            deadline = self.start + k * self.h
+            now = time.perf_counter()
+            if deadline > now:
+                time.sleep(deadline - now)
+            now = time.perf_counter()
+            self._receive()
+            self._flush_queue(now)
+            elapsed = now - self.start
+            if a.duration and elapsed > a.duration:
+                break
+            if self.peer is not None:
+                self._step(now, elapsed)
+                self._flush_queue(time.perf_counter())  # what is due now leaves now, not a period later
+            k += 1
+        if self.log:
+            self.log.close()
+        self.plant.terminate()
+        self.plant.close()
+        return 0
+
+    def _step(self, now: float, elapsed: float) -> None:
+        """One rig period: apply the newest command, step the plant, send the measurement."""
+        a = self.args
+        self.plant.set_inputs(self.command)
+        t = self.rig_k * self.h
+        try:
+            self.plant.do_step(t, self.h)
+        except SimulationError as exc:  # a failed rig falls silent; the bridge's watchdog sees it
+            print(f"slfm hil-emulator: {exc}", file=sys.stderr, flush=True)
+            self.peer = None
+            return
+        self.rig_k += 1
+        y = list(self.plant.get_outputs())
+        if a.noise:
+            y = [v + a.noise * float(self.rng.standard_normal()) for v in y]
+        if a.quantization:
+            q = a.quantization
+            y = [round(v / q) * q if self._angle(n) else v for v, n in zip(y, self.outputs)]
+        if not (a.stop_after and now - self.connected > a.stop_after):
+            self.seq += 1
+            packet = pr.Packet(pr.MEASUREMENT, self.seq, now, self.cmd_seq, self.cmd_sent, t + self.h, tuple(y))
+            self._emit(pr.encode(packet), now)
+
+    @staticmethod
+    def _angle(name: str) -> bool:
+        """Encoders quantize angles, not rates."""
+        return name in ("theta", "theta_t", "theta_c")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """Options of ``slfm hil-emulator``."""
+    p = argparse.ArgumentParser(prog="slfm hil-emulator", description="Run the plant FMU in real time as a HIL rig.")
+    p.add_argument("--listen", default="127.0.0.1:0", help="HOST:PORT to bind (default 127.0.0.1, any free port)")
+    p.add_argument("--plant", default="builtin", help="builtin (SLFMPlant), builtin:QuanserRFL, or an FMU file")
+    p.add_argument("--rate", type=float, default=1000.0, help="rig loop rate in Hz (default 1000)")
+    p.add_argument("--latency-ms", type=float, default=0.0, help="added latency of each measurement (ms)")
+    p.add_argument("--jitter-ms", type=float, default=0.0, help="uniform +- jitter on the latency (ms)")
+    p.add_argument("--loss", type=float, default=0.0, help="probability a measurement is dropped")
+    p.add_argument("--reorder", type=float, default=0.0, help="probability a measurement is sent after the next")
+    p.add_argument("--corrupt", type=float, default=0.0, help="probability a byte of a measurement is flipped")
+    p.add_argument("--noise", type=float, default=0.0, help="standard deviation of sensor noise (signal units)")
+    p.add_argument("--quantization", type=float, default=0.0, help="angle quantum, e.g. 0.00153 rad (4096/rev)")
+    p.add_argument("--stop-after", type=float, default=0.0, help="stop answering this many seconds after the handshake")
+    p.add_argument("--duration", type=float, default=0.0, help="exit after this many seconds (0: until BYE)")
+    p.add_argument("--log", help="append every received command to this CSV (time, flags, values)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the fault knobs")
+    p.add_argument(
+        "--fifo-priority",
+        type=int,
+        default=10,
+        help="SCHED_FIFO priority to ask for, 1 to 99 (default 10, the bridge pacer's; 0: do not ask)",
+    )
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point of ``slfm hil-emulator``."""
+    args = build_parser().parse_args(argv)
+    for name in ("loss", "reorder", "corrupt"):
+        if not 0.0 <= getattr(args, name) <= 1.0:
+            print(f"slfm hil-emulator: --{name} must be a probability in [0, 1]", file=sys.stderr)
+            return 2
+    if not 0 <= args.fifo_priority <= 99:
+        print(f"slfm hil-emulator: --fifo-priority must be 0 to 99, not {args.fifo_priority}", file=sys.stderr)
+        return 2
+    if args.rate <= 0:
+        print("slfm hil-emulator: --rate must be > 0", file=sys.stderr)
+        return 2
+    from orchestrator.slaves.fmu.fmi2 import FMUDescriptionError
+
+    try:
+        emulator = Emulator(args)
+    except (FMUDescriptionError, SimulationError, ValueError) as exc:  # the plant: missing, not an FMU, refused
+        print(f"slfm hil-emulator: --plant {args.plant}: {exc}", file=sys.stderr)
+        return 2
+    except OSError as exc:
+        print(f"slfm hil-emulator: cannot listen on {args.listen}: {exc.strerror}", file=sys.stderr)
+        return 2
+    return emulator.run()
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,151 @@
+"""Set-point and disturbance sources: Python slaves with one output ``y`` and no inputs."""
+
+from __future__ import annotations
+
+import csv
+import math
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from orchestrator.engine.slave import Variable
+from orchestrator.slaves.python import REQUIRED, Param, PythonSlave
+
+_Y = (Variable("y", "output", description="signal value"),)
+
+
+class Constant(PythonSlave):
+    """y = value."""
+
+    OUTPUTS = _Y
+    PARAMETERS = {"value": Param(REQUIRED, "the constant value")}
+
+    def configure(self, params: Mapping[str, Any]) -> None:
+        self._y = (params["value"],)  # built once: no lookups per step
+
+    def output(self, t: float, u: Sequence[float]) -> Sequence[float]:
+        return self._y
+
+
+class Step(PythonSlave):
+    """y = before for t < time, after from t >= time."""
+
+    OUTPUTS = _Y
+    PARAMETERS = {
+        "time": Param(0.0, "switching time (s)"),
+        "before": Param(0.0, "value before the step"),
+        "after": Param(REQUIRED, "value from the step on"),
+    }
+
+    def configure(self, params: Mapping[str, Any]) -> None:
+        self._law = (params["before"], params["after"], params["time"])
+
+    def output(self, t: float, u: Sequence[float]) -> Sequence[float]:
+        before, after, time = self._law
+        # Compare with a tolerance so a step at a communication point is seen at that point.
+        return (after if t >= time - 1e-12 else before,)
+
+
+class Ramp(PythonSlave):
+    """y = offset + slope * (t - start) between start and stop, held outside."""
+
+    OUTPUTS = _Y
+    PARAMETERS = {
+        "slope": Param(REQUIRED, "rate (unit/s)"),
+        "start": Param(0.0, "start time (s)"),
+        "stop": Param(math.inf, "time after which the value is held (s)", ge=0.0),
+        "offset": Param(0.0, "value before start"),
+    }
+
+    def configure(self, params: Mapping[str, Any]) -> None:
+        self._law = tuple(params[k] for k in ("start", "stop", "offset", "slope"))
+
+    def output(self, t: float, u: Sequence[float]) -> Sequence[float]:
+        start, stop, offset, slope = self._law
+        return (offset + slope * min(max(t - start, 0.0), max(stop - start, 0.0)),)
+
+
+class Sine(PythonSlave):
+    """y = offset + amplitude * sin(2 pi frequency (t - start) + phase) from start on, offset before."""
+
+    OUTPUTS = _Y
+    PARAMETERS = {
+        "amplitude": Param(REQUIRED, "amplitude"),
+        "frequency": Param(REQUIRED, "frequency (Hz)", ge=0.0),
+        "phase": Param(0.0, "phase (rad)"),
+        "offset": Param(0.0, "offset"),
+        "start": Param(0.0, "start time (s)"),
+    }
+
+    def configure(self, params: Mapping[str, Any]) -> None:
+        self._law = tuple(params[k] for k in ("start", "offset", "amplitude", "frequency", "phase"))
+
+    def output(self, t: float, u: Sequence[float]) -> Sequence[float]:
+        start, offset, amplitude, frequency, phase = self._law
+        if t < start:
+            return (offset,)
+        return (offset + amplitude * math.sin(2.0 * math.pi * frequency * (t - start) + phase),)
+
+
+class TableError(ValueError):
+    """A signal table file cannot be read."""
+
+
+def read_table(path: Path, column: str | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Read a CSV with a header: first column time (increasing), then values; pick ``column`` or the second."""
+    try:
+        with open(path, newline="") as fh:
+            rows = list(csv.reader(fh))
+    except OSError as exc:
+        raise TableError(f"cannot read table {path}: {exc.strerror}") from None
+    if len(rows) < 2:
+        raise TableError(f"table {path} needs a header line and at least one row")
+    header = [h.strip() for h in rows[0]]
+    col = 1 if column is None else (header.index(column) if column in header else -1)
+    if col < 0 or col >= len(header):
+        raise TableError(f"table {path} has no column {column!r} (columns: {', '.join(header)})")
+    times, values = [], []
+    for lineno, row in enumerate(rows[1:], start=2):
+        try:
+            times.append(float(row[0]))
+            values.append(float(row[col]))
+        except (ValueError, IndexError):
+            raise TableError(f"{path}:{lineno}: expected numbers in columns 1 and {col + 1}, found {row!r}") from None
+    t = np.array(times)
+    if np.any(np.diff(t) <= 0):
+        raise TableError(f"table {path}: the time column must be strictly increasing")
+    return t, np.array(values)
+
+
+class Table(PythonSlave):
+    """y from a CSV table (time in the first column), linear interpolation or zero-order hold, held at the ends."""
+
+    OUTPUTS = _Y
+    PARAMETERS = {
+        "file": Param(REQUIRED, "CSV file, relative to the scenario file", kind="str"),
+        "column": Param("", "column name (default: the second column)", kind="str"),
+        "interpolation": Param("linear", "linear or hold", kind="str", choices=("linear", "hold")),
+        "base_dir": Param(".", "folder that 'file' is relative to (set by the scenario loader)", kind="str"),
+    }
+
+    def configure(self, params: Mapping[str, Any]) -> None:
+        path = Path(params["base_dir"]) / params["file"]
+        self._t, self._v = read_table(path, params["column"] or None)
+        self._hold = params["interpolation"] == "hold"
+
+    def output(self, t: float, u: Sequence[float]) -> Sequence[float]:
+        if self._hold:
+            i = int(np.searchsorted(self._t, t + 1e-12, side="right")) - 1
+            return (float(self._v[max(i, 0)]),)
+        return (float(np.interp(t, self._t, self._v)),)
+
+
+SIGNAL_TYPES: dict[str, type[PythonSlave]] = {
+    "constant": Constant,
+    "step": Step,
+    "ramp": Ramp,
+    "sine": Sine,
+    "table": Table,
+}

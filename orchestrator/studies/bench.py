@@ -1,0 +1,254 @@
+"""``slfm bench``: cost per communication step of the closed loop, of the orchestrator, and of the FMU.
+
+Everything is measured in one process and one run, after a warm-up, over several repetitions;
+per-step figures are the median over repetitions of (wall time / steps), and p99 comes from the
+per-tick durations of one more, instrumented, repetition. The ratios are quotients of those
+medians, as specified; the ``_paired`` ratios are the median of the per-repetition quotients, a
+second estimate (over six runs on a noisy VM it spread more than the quotient of medians). The
+hand-written loop uses the very same slave objects, bound to the same variables, and keeps the
+same rows in memory: what it does not have is the orchestrator (ordering, connection transfer,
+checks, hooks) and the CSV stream.
+"""
+
+from __future__ import annotations
+
+import argparse
+import gc
+import json
+import math
+import os
+import statistics
+import tempfile
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from fmus.build import ensure_fmu
+from orchestrator.engine.graph import Connection
+from orchestrator.engine.master import Master
+from orchestrator.results.recorder import Recorder
+from orchestrator.scenario.assemble import build_master, make_slave, start_values
+from orchestrator.scenario.files import Scenario, load_scenario
+from orchestrator.slaves.fmu.fmi2 import FMUSlave
+
+Timed = tuple[Callable[[Any], None], Callable[[], Any]]  # (run, untimed setup returning run's argument)
+
+
+def _samples_us(cases: dict[str, Timed], steps: int, repeats: int) -> dict[str, list[float]]:
+    """Each case's time per step in every repetition; the cases take turns, repetition by
+    repetition, so that a drift of the machine's speed (these are shared VMs) hits them alike."""
+    for run, setup in cases.values():
+        run(setup())  # warm-up
+    samples: dict[str, list[float]] = {name: [] for name in cases}
+    for _ in range(repeats):
+        for name, (run, setup) in cases.items():
+            state = setup()
+            gc.collect()
+            start = time.perf_counter()
+            run(state)
+            samples[name].append((time.perf_counter() - start) / steps * 1e6)
+    return samples
+
+
+def _medians_us(cases: dict[str, Timed], steps: int, repeats: int) -> dict[str, float]:
+    """Median over repetitions of each case's time per step (see :func:`_samples_us`)."""
+    return {name: statistics.median(values) for name, values in _samples_us(cases, steps, repeats).items()}
+
+
+def _paired_ratio(a: list[float], b: list[float]) -> float:
+    """Median of a_i / b_i over repetitions; each pair ran back to back, so a slow spell that lasts
+    a whole pair cancels in its quotient."""
+    return statistics.median(x / y for x, y in zip(a, b))
+
+
+def _p99_us(durations_ns: list[int]) -> float:
+    return float(np.percentile(np.diff(np.array(durations_ns)), 99)) / 1e3
+
+
+def _closed_loop(scn: Scenario, steps: int, repeats: int, tmp: Path) -> tuple[dict[str, float], dict[str, Any]]:
+    slaves = {name: make_slave(cfg) for name, cfg in scn.slaves.items()}
+    values = start_values(scn)
+
+    def prepare(record_csv: bool) -> tuple[Master, Recorder | None]:
+        master = build_master(scn, slaves)
+        master.initialize(values)
+        rec = None
+        if record_csv:
+            rec = Recorder(tmp / "bench.csv", scn.record, [master.index[n] for n in scn.record], steps)
+            master.after_tick.append(rec)
+        return master, rec
+
+    def orchestrated(prepared: tuple[Master, Recorder]) -> None:
+        master, rec = prepared
+        master.run(steps)
+        rec.close()  # the run is over when the CSV is complete
+
+    # The same slaves, bound by the master exactly as above, driven by a loop written for this scenario.
+    def hand(m: Master) -> None:
+        stages = [m._stages[n] for n in m.order]
+        slots = [m.index[n] for n in scn.record]
+        values = m.values
+        table = np.empty((steps + 1, 1 + len(slots)))
+        h = scn.h
+        for k in range(steps + 1):
+            t = k * h
+            for st in stages:
+                if st.pre_read:
+                    values[st.out_start : st.out_end] = st.slave.get_outputs()
+            for st in stages:
+                st.slave.set_inputs([values[i] for i in st.plain_sources])
+                if st.post_read:
+                    values[st.out_start : st.out_end] = st.slave.get_outputs()
+            row = table[k]
+            row[0] = t
+            row[1:] = [values[i] for i in slots]
+            if k < steps:
+                for st in stages:
+                    st.slave.do_step(t, h)
+
+    loops = _samples_us(
+        {"closed": (orchestrated, lambda: prepare(True)), "hand": (hand, lambda: prepare(False)[0])}, steps, repeats
+    )
+    closed, hand_us = statistics.median(loops["closed"]), statistics.median(loops["hand"])
+    master, rec = prepare(True)
+    ticks: list[int] = []
+    master.before_tick.append(lambda k, t: ticks.append(time.perf_counter_ns()))
+    master.run(steps)
+    rec.close()
+    closed_p99 = _p99_us(ticks)
+
+    # Own cost of the controller and the observer: replay their recorded inputs.
+    own = {}
+    for name in ("controller", "observer"):
+        st = master._stages.get(name)
+        if st is None:
+            continue
+        slave = st.slave
+        inputs = [[0.1 * (i + 1)] * len(st.sources) for i in range(8)]
+
+        def replay(_: Any, slave=slave, inputs=inputs) -> None:
+            for k in range(steps):
+                slave.set_inputs(inputs[k & 7])
+                slave.get_outputs()
+                slave.do_step(k * scn.h, scn.h)
+
+        own[f"{name}_us_per_step"] = _medians_us({name: (replay, lambda: None)}, steps, repeats)[name]
+    result = {
+        "closed_loop_us_per_step": closed,
+        "closed_loop_p99_us": closed_p99,
+        "hand_loop_us_per_step": hand_us,
+        "overhead_ratio": closed / hand_us,
+        "overhead_ratio_paired": _paired_ratio(loops["closed"], loops["hand"]),
+        **own,
+    }
+    master.close()
+    return result, {"slaves": list(master.order), "recorded_signals": len(scn.record)}
+
+
+def _single_fmu(steps: int, repeats: int) -> dict[str, float]:
+    fmu = ensure_fmu(2)
+    plant = FMUSlave("plant", fmu)
+
+    from orchestrator.slaves.fmu.sandbox import SandboxedFMU
+    from orchestrator.slaves.signals import Constant
+
+    src = Constant("u")
+    boxed = SandboxedFMU("plant", fmu)
+    conn = [Connection("u", "y", "plant", "tau")]
+
+    def setup(plant_slave: Any) -> Master:
+        m = Master({"u": src, "plant": plant_slave}, conn, h=1e-3, record=["plant.theta_t", "plant.theta_c"])
+        m.initialize({"u": {"value": 0.01}})
+        return m
+
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    md = read_model_description(str(fmu))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    unzipped = extract(str(fmu))
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier="SLFMPlant", instanceName="hand")
+    slave.instantiate()
+
+    def fmpy_setup() -> None:
+        slave.reset()
+        slave.setupExperiment(startTime=0.0)
+        slave.enterInitializationMode()
+        slave.exitInitializationMode()
+
+    def fmpy_hand(_: Any) -> None:
+        tau, out = [vr["tau"]], [vr["theta_t"], vr["theta_c"]]
+        for k in range(steps):
+            slave.setReal(tau, [0.01])
+            slave.doStep(k * 1e-3, 1e-3)
+            slave.getReal(out)
+
+    def run(m: Master) -> None:
+        m.run(steps)
+
+    cases = {
+        "single": (run, lambda: setup(plant)),
+        "hand": (fmpy_hand, fmpy_setup),
+        "sandboxed": (run, lambda: setup(boxed)),
+    }
+    samples = _samples_us(cases, steps, repeats)
+    single, hand = statistics.median(samples["single"]), statistics.median(samples["hand"])
+    slave.freeInstance()
+    plant.close()
+    boxed.terminate()
+    boxed.close()
+    return {
+        "single_fmu_us_per_step": single,
+        "fmpy_hand_fmu_us_per_step": hand,
+        "single_fmu_ratio": single / hand,
+        "single_fmu_ratio_paired": _paired_ratio(samples["single"], samples["hand"]),
+        # the same FMU behind `sandbox: true` (a child process, one pipe round trip per step)
+        "sandboxed_fmu_us_per_step": statistics.median(samples["sandboxed"]),
+    }
+
+
+def run_bench(steps: int = 10000, repeats: int = 5, scenario: Path | None = None) -> dict[str, Any]:
+    """All benchmark figures as one dictionary (microseconds per step unless the key says otherwise)."""
+    from orchestrator.cli import default_scenario
+
+    scn = load_scenario(scenario or default_scenario())[0]
+    with tempfile.TemporaryDirectory(prefix="slfm-bench-") as tmp:
+        loop, info = _closed_loop(scn, steps, repeats, Path(tmp))
+    out: dict[str, Any] = {**loop, **_single_fmu(steps, repeats)}
+    out["steps"] = steps
+    out["repeats"] = repeats
+    out["cores"] = os.cpu_count()
+    out["realtime_factor_closed_loop"] = scn.h * 1e6 / loop["closed_loop_us_per_step"]
+    out.update(info)
+    return out
+
+
+def cmd_bench(args: argparse.Namespace) -> int:
+    """``slfm bench``."""
+    result = run_bench(args.steps, args.repeats, args.scenario)
+    if args.json:
+        print(json.dumps(result))
+        return 0
+    for key, value in result.items():
+        text = f"{value:.3f}" if isinstance(value, float) and math.isfinite(value) else str(value)
+        print(f"{key:32s} {text}")
+    return 0
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Add ``bench`` to the ``slfm`` command."""
+    from orchestrator.cli import positive_int
+
+    p = sub.add_parser("bench", help="measure the cost per step", description=__doc__.splitlines()[0])
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument(
+        "--steps", type=positive_int, default=10000, help="communication steps per repetition (default 10000)"
+    )
+    p.add_argument("--repeats", type=positive_int, default=5, help="repetitions after the warm-up (default 5)")
+    p.add_argument(
+        "--scenario", type=Path, default=None, help="scenario of the closed loop (default: the paper scenario)"
+    )
+    p.set_defaults(func=cmd_bench)

@@ -1,0 +1,419 @@
+"""Parameter sweeps: grid or seeded random sampling over any scenario value, on local processes or Dask.
+
+A sweep is the ``sweep:`` section of a scenario::
+
+    sweep:
+      mode: grid                 # or random (then ``samples`` and ``seed``)
+      variants: [proposed, smc]  # default: every variant of the file
+      parameters:
+        signals.theta_d.value: {logspace: [-2, 2, 9]}      # 10^-2 .. 10^2, 9 points
+        slaves.plant.parameters.tau_max: {values: [0.0, 0.5]}
+        slaves.plant.parameters.J_t: {percent: 20}         # +-20 % of the resolved nominal value
+        model.zeta: {uniform: [0.005, 0.05]}               # random mode
+        slaves.observer.parameters.initial.0: {values: [1, 10], also: [slaves.plant.initial.theta]}
+
+Every run is the scenario with the sample applied as ``--set`` overrides, so it is validated like
+any scenario; a run that fails or whose sample is invalid is a row with its error. Rows are appended
+to ``sweep.csv`` as runs finish; running the same sweep into the same folder skips the runs already
+there. Each worker process keeps its FMU instances and resets them between runs.
+"""
+
+from __future__ import annotations
+
+import csv
+import hashlib
+import json
+import math
+import multiprocessing
+import os
+import sys
+import time
+from collections.abc import Iterable, Iterator
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from orchestrator.errors import Problem, ScenarioError
+from orchestrator.scenario.files import Scenario, load_scenario
+
+METRIC_COLUMNS = [
+    *(
+        f"tip.{k}"
+        for k in (
+            "settling_time",
+            "abs_band_time",
+            "overshoot_pct",
+            "undershoot_pct",
+            "steady_state_rms",
+            "ise",
+            "iae",
+            "itse",
+            "itae",
+            "final_error",
+        )
+    ),
+    *(f"joint.{k}" for k in ("settling_time", "abs_band_time", "overshoot_pct", "ise", "iae", "itse", "itae")),
+    *(f"control.{k}" for k in ("peak_abs", "energy", "total_variation", "saturated_fraction")),
+    *(f"observer.{k}" for k in ("convergence_time", "rms_error")),
+    "bounds.T_ctrl",
+    "bounds.T_ftsmo",
+    "run.ticks",
+    "run.wall_time_s",
+]
+DISTRIBUTIONS = ("values", "logspace", "linspace", "uniform", "normal", "percent")
+
+
+class SweepError(ValueError):
+    """The sweep section or the output folder cannot be used."""
+
+
+# ---------------------------------------------------------------------------------------- sampling
+def _nominal(scn: Scenario, key: str) -> float:
+    """The resolved value of ``key`` in the nominal scenario (for percentages)."""
+    parts = key.split(".")
+    if len(parts) == 4 and parts[0] == "slaves" and parts[2] == "parameters" and parts[1] in scn.slaves:
+        value = scn.slaves[parts[1]].values.get(parts[3])
+        if isinstance(value, int | float):
+            return float(value)
+    node: Any = scn.tree
+    for part in parts:
+        if isinstance(node, dict) and part in node:
+            node = node[part]
+        elif isinstance(node, list) and part.isdigit() and int(part) < len(node):
+            node = node[int(part)]
+        else:
+            node = None
+            break
+    if isinstance(node, bool) or not isinstance(node, int | float):
+        raise SweepError(f"sweep.parameters.{key}: percent needs a numeric value in the scenario, found {node!r}")
+    return float(node)
+
+
+def _points(key: str, spec: dict[str, Any], nominal: Any) -> list[Any]:
+    """The discrete values of a grid parameter."""
+    if "values" in spec:
+        return list(spec["values"])
+    if "logspace" in spec or "linspace" in spec:
+        kind = "logspace" if "logspace" in spec else "linspace"
+        a, b, n = spec[kind]
+        if n != int(n) or n < 1:
+            raise SweepError(f"sweep.parameters.{key}.{kind}: expected [start, stop, count], found {spec[kind]}")
+        fn = np.logspace if kind == "logspace" else np.linspace
+        return [float(v) for v in fn(a, b, int(n))]
+    if "percent" in spec:
+        p = spec["percent"] / 100.0
+        return [nominal() * (1 - p), nominal(), nominal() * (1 + p)]
+    raise SweepError(f"sweep.parameters.{key}: a grid needs values, logspace, linspace or percent (mode: random?)")
+
+
+def _draw(key: str, spec: dict[str, Any], nominal: Any, rng: np.random.Generator) -> Any:
+    """One random value of a parameter."""
+    if "uniform" in spec:
+        a, b = spec["uniform"][:2]
+        return float(rng.uniform(a, b))
+    if "normal" in spec:
+        mu, sigma = spec["normal"][:2]
+        return float(rng.normal(mu, sigma))
+    if "percent" in spec:
+        p = spec["percent"] / 100.0
+        return float(nominal() * rng.uniform(1 - p, 1 + p))
+    points = _points(key, spec, nominal)
+    return points[int(rng.integers(len(points)))]
+
+
+def samples(spec: dict[str, Any], nominal_scenario: Scenario) -> list[dict[str, Any]]:
+    """Every sample of a sweep, in a fixed order (the same on every machine and executor)."""
+    params: dict[str, dict[str, Any]] = spec["parameters"]
+    for key, p in params.items():
+        given = [d for d in DISTRIBUTIONS if d in p]
+        if len(given) != 1:
+            raise SweepError(
+                f"sweep.parameters.{key}: expected exactly one of {', '.join(DISTRIBUTIONS)}, found {given}"
+            )
+
+    def nominal_of(key: str):
+        return lambda: _nominal(nominal_scenario, key)
+
+    if spec.get("mode", "grid") == "grid":
+        axes = [(k, _points(k, p, nominal_of(k))) for k, p in params.items()]
+        out: list[dict[str, Any]] = [{}]
+        for key, points in axes:
+            out = [{**s, key: v} for s in out for v in points]
+        return out
+    rng = np.random.default_rng(spec.get("seed", 0))
+    return [{k: _draw(k, p, nominal_of(k), rng) for k, p in params.items()} for _ in range(spec.get("samples", 100))]
+
+
+def overrides(sample: dict[str, Any], spec: dict[str, Any]) -> list[str]:
+    """``--set`` strings for a sample (a parameter's ``also`` keys get the same value)."""
+    out = []
+    for key, value in sample.items():
+        for target in (key, *spec["parameters"][key].get("also", [])):
+            out.append(f"{target}={json.dumps(value)}")
+    return out
+
+
+# ---------------------------------------------------------------------------------------- one run
+_CACHE: dict[tuple[str, str, float | None], Any] = {}
+"""Per worker process: FMU slaves by (name, file, sandbox timeout), instantiated once and reset
+between runs; replaced when broken (a sandbox whose FMU crashed)."""
+
+
+def _flatten(metrics: dict[str, Any]) -> dict[str, Any]:
+    return {f"{g}.{k}": v for g, d in metrics.items() if isinstance(d, dict) for k, v in d.items()}
+
+
+def run_task(task: dict[str, Any]) -> dict[str, Any]:
+    """Run one sample of one variant; never raises: problems become the row's error."""
+    from orchestrator.run.runner import simulate
+    from orchestrator.scenario.assemble import make_slave
+
+    row: dict[str, Any] = {"run": task["run"], "sample": task["sample"], "variant": task["variant"], **task["values"]}
+    try:
+        scn = load_scenario(task["path"], task["sets"], task["variant"])[0]
+        slaves = {}
+        for name, cfg in scn.slaves.items():
+            key = (name, str(cfg.fmu), cfg.sandbox_timeout)
+            if cfg.type == "fmu":
+                if key not in _CACHE or _CACHE[key].broken:
+                    _CACHE[key] = make_slave(cfg)
+                slaves[name] = _CACHE[key]
+            else:
+                slaves[name] = make_slave(cfg)
+        metrics = simulate(scn, slaves)
+        row.update(_flatten(metrics))
+        row["status"] = metrics["run"]["status"]
+        row["error"] = metrics["run"]["error"] or ""
+    except ScenarioError as exc:
+        row.update(status="invalid", error=" | ".join(str(p) for p in exc.problems))
+    except Exception as exc:  # a bug or a broken slave must cost one row, not the sweep
+        row.update(status="failed", error=f"{type(exc).__name__}: {exc}")
+    return row
+
+
+# ---------------------------------------------------------------------------------------- executors
+# Each run solves small matrix problems; a multi-threaded BLAS in every worker only oversubscribes
+# the cores (measured: 1.07x from a second worker with threads, 2.03x without) and may change the
+# summation order between executors. Workers are spawned (a fork would inherit the parent's pools)
+# with these in their environment.
+WORKER_ENV = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
+
+
+@contextmanager
+def _worker_environment() -> Iterator[None]:
+    saved = {k: os.environ.get(k) for k in WORKER_ENV}
+    os.environ.update(WORKER_ENV)
+    try:
+        yield
+    finally:
+        for key, value in saved.items():
+            if value is None:
+                os.environ.pop(key, None)
+            else:
+                os.environ[key] = value
+
+
+def _local(tasks: list[dict[str, Any]], workers: int) -> Iterator[dict[str, Any]]:
+    ctx = multiprocessing.get_context("spawn")
+    with _worker_environment(), ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
+        pending = {pool.submit(run_task, t) for t in tasks}
+        try:
+            while pending:
+                done, pending = wait(pending, return_when=FIRST_COMPLETED)
+                for future in done:
+                    yield future.result()
+        finally:
+            for future in pending:
+                future.cancel()
+
+
+def _dask(tasks: list[dict[str, Any]], scheduler: str | None, n_local: int | None) -> Iterator[dict[str, Any]]:
+    try:
+        from distributed import Client, LocalCluster, as_completed
+    except ImportError:
+        raise SweepError("the Dask executor needs the 'distributed' package: pip install 'dask[distributed]'") from None
+    cluster = None
+    if scheduler:
+        try:
+            client = Client(scheduler, timeout="10s")
+        except OSError as exc:  # unreachable or not a scheduler; the runs done so far stay in the table
+            raise SweepError(f"cannot reach the Dask scheduler at {scheduler}: {exc}") from None
+    else:
+        with _worker_environment():
+            cluster = LocalCluster(
+                n_workers=n_local, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None
+            )
+        client = Client(cluster)
+    try:
+        futures = client.map(run_task, tasks, pure=False)
+        for future in as_completed(futures):
+            yield future.result()
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
+# ---------------------------------------------------------------------------------------- the table
+def _signature(path: Path, sets: list[str], spec: dict[str, Any]) -> str:
+    text = Path(path).read_text() + json.dumps(sets) + json.dumps(spec, sort_keys=True, default=str)
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def _columns(keys: list[str]) -> list[str]:
+    return ["run", "sample", "variant", "status", "error", *keys, *METRIC_COLUMNS]
+
+
+def _cell(value: Any) -> str:
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return ""
+    if isinstance(value, list | dict):
+        return json.dumps(value)
+    return repr(value) if isinstance(value, float) else str(value)
+
+
+def read_table(path: Path) -> list[dict[str, str]]:
+    """The rows of a sweep.csv (cells as text; empty for a missing value)."""
+    if not path.exists():
+        return []
+    with open(path, newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+def run_sweep(
+    scenario: Path,
+    out: Path,
+    sets: Iterable[str] = (),
+    workers: int | None = None,
+    scheduler: str | None = None,
+    dask_local: int | None = None,
+    progress: bool = True,
+    plots: bool = True,
+) -> dict[str, Any]:
+    """Run (or finish) a sweep into ``out``.
+
+    Parameters
+    ----------
+    scenario : Path
+        Scenario file with a ``sweep:`` section.
+    out : Path
+        Output folder: sweep.csv (one row per run), sweep.json, plots. A folder holding the same
+        sweep is resumed; one holding another sweep is refused.
+    sets : iterable of str
+        ``--set`` overrides applied to every run.
+    workers : int, optional
+        Local worker processes (default: every core).
+    scheduler, dask_local : optional
+        Run on a Dask scheduler at this address, or on a local Dask cluster of this many workers.
+    progress, plots : bool
+
+    Returns
+    -------
+    dict
+        Counts and timing: runs, done now, skipped, failed, wall time, runs per second.
+    """
+    sets = list(sets)
+    nominal = load_scenario(scenario, sets)
+    spec = nominal[0].tree.get("sweep")
+    if not spec:
+        raise ScenarioError([Problem(str(scenario), None, "sweep", "this scenario has no sweep section")])
+    variants = spec.get("variants") or [s.variant for s in nominal]
+    unknown = [v for v in variants if v not in {s.variant for s in nominal}]
+    if unknown:
+        raise SweepError(f"sweep.variants: no variant {', '.join(unknown)} in {scenario}")
+    points = samples(spec, nominal[0])
+    keys = list(spec["parameters"])
+    tasks = [
+        {
+            "run": i * len(variants) + j,
+            "sample": i,
+            "variant": v,
+            "values": s,
+            "path": str(scenario),
+            "sets": [*sets, *overrides(s, spec)],
+        }
+        for i, s in enumerate(points)
+        for j, v in enumerate(variants)
+    ]
+    out.mkdir(parents=True, exist_ok=True)
+    meta_path, table_path = out / "sweep.json", out / "sweep.csv"
+    signature = _signature(scenario, sets, spec)
+    if meta_path.exists() and json.loads(meta_path.read_text()).get("signature") != signature:
+        raise SweepError(f"{out} holds a different sweep (another scenario, sweep or --set); choose another --out")
+    meta_path.write_text(
+        json.dumps(
+            {"signature": signature, "scenario": str(scenario), "sets": sets, "sweep": spec, "runs": len(tasks)},
+            indent=2,
+            default=str,
+        )
+    )
+    columns = _columns(keys)
+    done = {int(r["run"]) for r in read_table(table_path) if r.get("status")}
+    todo = [t for t in tasks if t["run"] not in done]
+    if not table_path.exists():
+        table_path.write_text(",".join(columns) + "\n")
+    start = time.perf_counter()
+    failed = 0
+    finished = 0
+    executor = (
+        _dask(todo, scheduler, dask_local or 2) if (scheduler or dask_local) else _local(todo, workers or _cores())
+    )
+    with open(table_path, "a", newline="") as fh:
+        writer = csv.writer(fh)
+        try:
+            for row in executor:
+                writer.writerow([_cell(row.get(c)) for c in columns])
+                fh.flush()
+                finished += 1
+                failed += row.get("status") != "completed"
+                if progress:
+                    _progress(finished, len(todo), failed, time.perf_counter() - start)
+        finally:
+            if progress and todo:
+                sys.stderr.write("\n")
+    _sort_table(table_path, columns)
+    if plots:
+        from orchestrator.studies.sweep_plots import plot_sweep
+
+        plot_sweep(out, read_table(table_path), keys, spec)
+    wall = time.perf_counter() - start
+    return {
+        "runs": len(tasks),
+        "done_now": finished,
+        "skipped": len(tasks) - len(todo),
+        "failed_now": failed,
+        "wall_time_s": wall,
+        "runs_per_s": finished / wall if wall > 0 else math.inf,
+    }
+
+
+def _cores() -> int:
+    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+
+
+def _progress(done: int, total: int, failed: int, elapsed: float) -> None:
+    if not sys.stderr.isatty():
+        return
+    eta = elapsed / done * (total - done) if done else 0.0
+    sys.stderr.write(f"\rruns {done}/{total}  failed {failed}  elapsed {elapsed:6.1f} s  ETA {eta:6.1f} s")
+    sys.stderr.flush()
+
+
+def _sort_table(path: Path, columns: list[str]) -> None:
+    """Rewrite the table in run order (rows arrive in completion order); atomic."""
+    rows = sorted(read_table(path), key=lambda r: int(r["run"]))
+    tmp = path.with_suffix(".csv.tmp")
+    with open(tmp, "w", newline="") as fh:
+        writer = csv.DictWriter(fh, fieldnames=columns)
+        writer.writeheader()
+        writer.writerows(rows)
+    tmp.replace(path)
+    try:
+        import pyarrow.csv as pacsv
+        import pyarrow.parquet as pq
+    except ImportError:  # Parquet is optional
+        return
+    pq.write_table(pacsv.read_csv(path), path.with_suffix(".parquet"))
