@@ -254,7 +254,16 @@ def test_bad_emulator_options_are_refused(args, message, capsys):
 def _start_emulator(tmp_path: Path, *extra: str) -> tuple[subprocess.Popen, str, Path]:
     log = tmp_path / "commands.csv"
     proc = subprocess.Popen(
-        [sys.executable, "-m", "orchestrator.slaves.hil.emulator", "--listen", "127.0.0.1:0", "--log", str(log), *extra],
+        [
+            sys.executable,
+            "-m",
+            "orchestrator.slaves.hil.emulator",
+            "--listen",
+            "127.0.0.1:0",
+            "--log",
+            str(log),
+            *extra,
+        ],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,

@@ -51,7 +51,14 @@ class SandboxedFMU(Slave):
         self._variables = describe_fmu(self.path)  # without loading the binary here
         self._stderr = tempfile.TemporaryFile()
         self._proc: subprocess.Popen | None = subprocess.Popen(
-            [sys.executable, "-m", "orchestrator.slaves.fmu.sandbox_worker", name, str(self.path), "1" if logging else "0"],
+            [
+                sys.executable,
+                "-m",
+                "orchestrator.slaves.fmu.sandbox_worker",
+                name,
+                str(self.path),
+                "1" if logging else "0",
+            ],
             stdin=subprocess.PIPE,
             stdout=subprocess.PIPE,
             stderr=self._stderr,
