@@ -1,16 +1,17 @@
-"""Compile SLFMPlant.fmu from the C sources with the system C compiler.
+"""Compile the plant FMUs (SLFMPlant, QuanserRFL) from their C sources.
 
-Usage: ``python -m fmus.build [--modes N] [--fmi 2|3] [--out PATH]`` or ``slfm build-fmu``.
-The FMU carries its sources and a buildDescription.xml, so other tools can rebuild it elsewhere.
+Usage: ``slfm build-fmu [--model M] [--modes N] [--fmi 2|3] [--out PATH]`` (default: ``<model>.fmu``
+in the current folder). Scenarios and the Python API get the same FMUs through
+:func:`ensure_builtin`, which builds each one once into the per-user cache
+(:mod:`orchestrator.native`) keyed by everything that goes into it. Each FMU carries its sources
+(FMI 2.0: listed in the model description; FMI 3.0: in sources/buildDescription.xml), so other
+tools can rebuild it elsewhere.
 """
 
 from __future__ import annotations
 
 import argparse
-import fcntl
 import os
-import shutil
-import subprocess
 import sys
 import tempfile
 import zipfile
@@ -22,14 +23,14 @@ import fmpy
 
 from fmus import fmi_xml, quanser
 from fmus import model_description as md
-from fmus.beam import PlantParameters, preset
+from fmus.beam import PlantParameters
+from fmus.presets import preset
+from orchestrator import native
+from orchestrator.errors import BuildError, CompilerNotFoundError
 
-PACKAGE_DIR = Path(__file__).parent
-CFLAGS = ["-std=c99", "-O2", "-Wall", "-Wextra", "-Wpedantic", "-Werror"]
-
-
-class BuildError(RuntimeError):
-    """The C compiler failed or is missing; the message carries its output."""
+# Only the FMI entry points leave the shared library: two of our FMUs in one host that loads with
+# RTLD_GLOBAL must not bind each other's internal functions.
+FMU_FLAGS = ("-fvisibility=hidden",)
 
 
 @dataclass(frozen=True)
@@ -42,11 +43,12 @@ class ModelSpec:
     render: Callable[[str, int], str]  # modelDescription.xml for a GUID and an FMI version
     config: Callable[[str], str]  # model_config.h for a GUID
     label: str
+    cache_name: str  # what the cached build is called (model, modes)
 
 
 def slfm_spec(n_modes: int = 2, params: PlantParameters | None = None) -> ModelSpec:
     """SLFMPlant with ``n_modes`` flexible modes (defaults: the paper preset)."""
-    if not isinstance(n_modes, int) or n_modes < 1:
+    if not isinstance(n_modes, int) or isinstance(n_modes, bool) or n_modes < 1:
         raise ValueError(f"--modes must be an integer >= 1, got {n_modes!r}")
     params = params or preset("paper", n_modes)
     if params.n_modes != n_modes:
@@ -58,6 +60,7 @@ def slfm_spec(n_modes: int = 2, params: PlantParameters | None = None) -> ModelS
         lambda g, v: md.render(params, g, v),
         lambda g: md.config_header(params, g),
         f"SLFMPlant with {n_modes} flexible modes",
+        f"SLFMPlant-{n_modes}m",
     )
 
 
@@ -71,24 +74,17 @@ def quanser_spec(params: quanser.QuanserParameters | None = None) -> ModelSpec:
         lambda g, v: quanser.render(params, g, v),
         lambda g: quanser.config_header(params, g),
         "Quanser Rotary Flexible Link, voltage input",
+        "QuanserRFL",
     )
 
 
 BUILTINS = ("SLFMPlant", "QuanserRFL")
 
 
-def default_path(n_modes: int = 2, model: str = "SLFMPlant", fmi_version: int = 2) -> Path:
-    """Where a built-in FMU is written unless told otherwise (``_fmi3`` marks an FMI 3.0 build)."""
-    name = model if model == "QuanserRFL" or n_modes == 2 else f"{model}_{n_modes}modes"
-    return PACKAGE_DIR / (f"{name}_fmi3.fmu" if fmi_version == 3 else f"{name}.fmu")
-
-
-def _inputs() -> list[Path]:
-    """Files whose change makes a built FMU stale."""
-    files = {*md.SOURCE_FILES, *md.HEADER_FILES, *quanser.SOURCE_FILES, *quanser.HEADER_FILES}
-    files |= {*fmi_xml.GENERIC_HEADERS, *(f for v in fmi_xml.FMI_VERSIONS for f in fmi_xml.WRAPPER_SOURCES[v])}
-    python = ("build.py", "model_description.py", "beam.py", "fmi_xml.py", "quanser.py")
-    return [*(fmi_xml.SOURCE_DIR / f for f in sorted(files)), *(PACKAGE_DIR / f for f in python)]
+def _spec(model: str, n_modes: int) -> ModelSpec:
+    if model not in BUILTINS:
+        raise ValueError(f"unknown built-in model {model!r}: expected one of {', '.join(BUILTINS)}")
+    return quanser_spec() if model == "QuanserRFL" else slfm_spec(n_modes)
 
 
 def _build_description(spec: ModelSpec, source_files: Sequence[str]) -> str:
@@ -104,57 +100,25 @@ def _build_description(spec: ModelSpec, source_files: Sequence[str]) -> str:
 """
 
 
-def compile_c(sources: Sequence[Path], out: Path, include: Sequence[Path] = (), shared: bool = True) -> Path:
-    """Compile C sources into a shared library (or a program) with the project's flags; warnings are errors.
-
-    Parameters
-    ----------
-    sources : sequence of Path
-    out : Path
-        The library or program to write.
-    include : sequence of Path
-        Extra header folders.
-    shared : bool
-        A shared library (``-fPIC -shared``), else a program.
-
-    Raises
-    ------
-    BuildError
-        No compiler (``$CC``, default ``cc``), or it failed; the message carries its output.
-    """
-    cc = os.environ.get("CC", "cc")
-    if shutil.which(cc) is None:
-        raise BuildError(f"C compiler {cc!r} not found; install gcc (apt-get install gcc) or set CC")
-    flags = [arg for d in include for arg in ("-I", str(d))]
-    kind = ["-fPIC", "-shared"] if shared else []
-    cmd = [cc, *CFLAGS, *kind, *flags, *(str(f) for f in sources), "-o", str(out), "-lm"]
-    proc = subprocess.run(cmd, capture_output=True, text=True)
-    if proc.returncode != 0:
-        raise BuildError(f"compiling {out.name} failed ({' '.join(cmd)}):\n{proc.stderr}")
-    return out
+def _fmi_headers() -> Path:
+    return Path(fmpy.__file__).parent / "c-code"
 
 
-def build_once(target: Path, stale: Callable[[], bool], build: Callable[[], object]) -> Path:
-    """``build()`` unless ``target`` is up to date; concurrent callers (parallel tests, sweep workers)
-    serialise on a lock file beside it, so it is built once.
-
-    Parameters
-    ----------
-    target : Path
-        What ``build`` writes.
-    stale : callable
-        True while ``target`` is missing or older than its sources (checked again under the lock).
-    build : callable
-        Writes ``target`` (atomically, so a reader never sees half of it).
-    """
-    if not stale():
-        return target
-    target.parent.mkdir(parents=True, exist_ok=True)
-    with open(target.with_name(f".{target.name}.lock"), "w") as fh:
-        fcntl.flock(fh, fcntl.LOCK_EX)
-        if stale():
-            build()
-    return target
+def _package(spec: ModelSpec, fmi_version: int) -> tuple[dict[str, bytes], str]:
+    """Every file of the FMU but its binary, and the model identifier; the GUID derives from them."""
+    if fmi_version not in fmi_xml.FMI_VERSIONS:
+        raise ValueError(f"--fmi must be one of {', '.join(map(str, fmi_xml.FMI_VERSIONS))}, got {fmi_version!r}")
+    source_files = fmi_xml.sources(spec.source_files, fmi_version)
+    files = (*source_files, *spec.header_files, *fmi_xml.GENERIC_HEADERS)
+    sources = {f"sources/{f}": (fmi_xml.SOURCE_DIR / f).read_bytes() for f in files}
+    for f in fmi_xml.FMI_HEADERS[fmi_version]:
+        sources[f"sources/{f}"] = (_fmi_headers() / f).read_bytes()
+    guid = fmi_xml.guid_for(spec.render("{GUID}", fmi_version), b"".join(sources.values()))
+    sources["sources/model_config.h"] = spec.config(guid).encode()
+    if fmi_version == 3:  # FMI 2.0 lists its sources in the model description itself
+        sources["sources/buildDescription.xml"] = _build_description(spec, source_files).encode()
+    sources["modelDescription.xml"] = spec.render(guid, fmi_version).encode()
+    return sources, ",".join(source_files)
 
 
 def build_model(spec: ModelSpec, out: Path, fmi_version: int = 2) -> Path:
@@ -164,7 +128,7 @@ def build_model(spec: ModelSpec, out: Path, fmi_version: int = 2) -> Path:
     ----------
     spec : ModelSpec
     out : Path
-        The FMU to write (atomically).
+        The FMU to write (atomically: a reader never sees half of it).
     fmi_version : {2, 3}
         FMI 2.0 or FMI 3.0: the same physics and instance logic behind either standard's API.
 
@@ -172,88 +136,104 @@ def build_model(spec: ModelSpec, out: Path, fmi_version: int = 2) -> Path:
     -------
     Path
     """
-    if fmi_version not in fmi_xml.FMI_VERSIONS:
-        raise ValueError(f"--fmi must be one of {', '.join(map(str, fmi_xml.FMI_VERSIONS))}, got {fmi_version!r}")
-    source_files = fmi_xml.sources(spec.source_files, fmi_version)
-    files = (*source_files, *spec.header_files, *fmi_xml.GENERIC_HEADERS)
-    description = spec.render("{GUID}", fmi_version)
-    guid = fmi_xml.guid_for(description, b"".join((fmi_xml.SOURCE_DIR / f).read_bytes() for f in files))
-    fmi_include = Path(fmpy.__file__).parent / "c-code"
+    files, source_list = _package(spec, fmi_version)
     with tempfile.TemporaryDirectory(prefix="slfm-fmu-") as tmp:
         root = Path(tmp)
-        src = root / "sources"
-        src.mkdir()
-        for f in files:
-            shutil.copy2(fmi_xml.SOURCE_DIR / f, src / f)
-        for f in fmi_xml.FMI_HEADERS[fmi_version]:
-            shutil.copy2(fmi_include / f, src / f)
-        (src / "model_config.h").write_text(spec.config(guid))
-        (src / "buildDescription.xml").write_text(_build_description(spec, source_files))
-        (root / "modelDescription.xml").write_text(spec.render(guid, fmi_version))
-        bindir = (
-            root / "binaries" / (fmpy.platform_tuple if fmi_version == 3 else fmpy.platform)
-        )  # x86_64-linux, linux64
+        for name, data in files.items():
+            (root / name).parent.mkdir(parents=True, exist_ok=True)
+            (root / name).write_bytes(data)
+        bindir = root / "binaries" / (fmpy.platform_tuple if fmi_version == 3 else fmpy.platform)
         bindir.mkdir(parents=True)
         library = bindir / f"{spec.identifier}{fmpy.sharedLibraryExtension}"
-        compile_c([src / f for f in source_files], library, include=[src])
+        sources = [root / "sources" / f for f in source_list.split(",")]
+        native.compile_c(sources, library, include=[root / "sources"], flags=FMU_FLAGS)
         out.parent.mkdir(parents=True, exist_ok=True)
         partial = out.with_name(f".{out.name}.{os.getpid()}.tmp")
-        with zipfile.ZipFile(partial, "w", zipfile.ZIP_DEFLATED) as zf:
-            for path in sorted(root.rglob("*")):
-                if path.is_file():
-                    zf.write(path, path.relative_to(root).as_posix())
-        os.replace(partial, out)  # atomic: a reader never sees half an FMU
+        try:
+            with zipfile.ZipFile(partial, "w", zipfile.ZIP_DEFLATED) as zf:
+                for path in sorted(root.rglob("*")):
+                    if path.is_file():
+                        zf.write(path, path.relative_to(root).as_posix())
+            os.replace(partial, out)
+        finally:
+            partial.unlink(missing_ok=True)
     return out
+
+
+def cache_key(spec: ModelSpec, fmi_version: int) -> tuple[str, str]:
+    """(name, digest) of a model's cached build: everything that goes into the FMU but the binary."""
+    files, _ = _package(spec, fmi_version)
+    parts = [name.encode() + b"\0" + data for name, data in sorted(files.items())]
+    return f"{spec.cache_name}-fmi{fmi_version}", native.digest(*parts, " ".join(FMU_FLAGS))
+
+
+def ensure_builtin(model: str = "SLFMPlant", n_modes: int = 2, fmi_version: int = 2) -> Path:
+    """A built-in FMU from the per-user cache, built there first if missing or damaged.
+
+    Parameters
+    ----------
+    model : {"SLFMPlant", "QuanserRFL"}
+    n_modes : int
+        SLFMPlant: number of flexible modes.
+    fmi_version : {2, 3}
+
+    Returns
+    -------
+    Path
+    """
+    spec = _spec(model, n_modes)
+    name, key = cache_key(spec, fmi_version)
+    return native.cached(name, key, ".fmu", lambda path: build_model(spec, path, fmi_version))
+
+
+def ensure_fmu(n_modes: int = 2) -> Path:
+    """The default SLFMPlant FMU (FMI 2.0) for ``n_modes`` modes, from the cache."""
+    return ensure_builtin("SLFMPlant", n_modes)
 
 
 def build_fmu(
     n_modes: int = 2, out: Path | None = None, params: PlantParameters | None = None, fmi_version: int = 2
 ) -> Path:
     """Compile SLFMPlant with ``n_modes`` flexible modes (defaults: the paper preset) into ``out``."""
-    spec = slfm_spec(n_modes, params)
-    return build_model(spec, Path(out) if out else default_path(n_modes, fmi_version=fmi_version), fmi_version)
+    suffix = "_fmi3" if fmi_version == 3 else ""
+    name = "SLFMPlant" if n_modes == 2 else f"SLFMPlant_{n_modes}modes"
+    return build_model(slfm_spec(n_modes, params), Path(out or f"{name}{suffix}.fmu"), fmi_version)
 
 
-def is_stale(fmu: Path) -> bool:
-    """True if ``fmu`` is missing or older than any of its sources."""
-    if not fmu.exists():
-        return True
-    built = fmu.stat().st_mtime
-    return any(p.stat().st_mtime > built for p in _inputs())
-
-
-def ensure_builtin(model: str = "SLFMPlant", n_modes: int = 2, fmi_version: int = 2) -> Path:
-    """A built-in FMU at its default path, built first (once, see :func:`build_once`) if missing or stale."""
-    if model not in BUILTINS:
-        raise ValueError(f"unknown built-in model {model!r}: expected one of {', '.join(BUILTINS)}")
-    fmu = default_path(n_modes, model, fmi_version)
-    spec = quanser_spec if model == "QuanserRFL" else lambda: slfm_spec(n_modes)
-    return build_once(fmu, lambda: is_stale(fmu), lambda: build_model(spec(), fmu, fmi_version))
-
-
-def ensure_fmu(n_modes: int = 2) -> Path:
-    """The default SLFMPlant FMU for ``n_modes`` modes, built first if it is missing or stale."""
-    return ensure_builtin("SLFMPlant", n_modes)
-
-
-def main(argv: list[str] | None = None) -> int:
-    """Command-line entry point; returns the exit code."""
-    parser = argparse.ArgumentParser(prog="slfm build-fmu", description=__doc__.splitlines()[0])
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    """The options of ``slfm build-fmu``."""
     parser.add_argument("--model", choices=BUILTINS, default="SLFMPlant", help="which plant (default SLFMPlant)")
     parser.add_argument("--modes", type=int, default=2, help="SLFMPlant: number of flexible modes (default 2)")
     parser.add_argument("--fmi", type=int, choices=fmi_xml.FMI_VERSIONS, default=2, help="FMI version (default 2)")
-    parser.add_argument("--out", type=Path, help="output FMU path (default fmus/<model>[_fmi3].fmu)")
-    args = parser.parse_args(argv)
+    parser.add_argument("--out", type=Path, help="output FMU path (default <model>[_fmi3].fmu in this folder)")
+
+
+def run(args: argparse.Namespace) -> int:
+    """``slfm build-fmu`` with parsed arguments; returns the exit code."""
     try:
         if args.model == "QuanserRFL":
-            path = build_model(quanser_spec(), args.out or default_path(2, "QuanserRFL", args.fmi), args.fmi)
+            out = args.out or Path(f"QuanserRFL{'_fmi3' if args.fmi == 3 else ''}.fmu")
+            path = build_model(quanser_spec(), out, args.fmi)
         else:
             path = build_fmu(args.modes, args.out, fmi_version=args.fmi)
-    except (BuildError, ValueError) as exc:
+    except (CompilerNotFoundError, ValueError) as exc:
         print(f"slfm build-fmu: error: {exc}", file=sys.stderr)
-        return 2 if isinstance(exc, ValueError) else 1
+        return 2
+    except BuildError as exc:
+        print(f"slfm build-fmu: error: {exc}", file=sys.stderr)
+        return 1
+    except OSError as exc:
+        print(f"slfm build-fmu: cannot write {args.out}: {exc.strerror or exc}", file=sys.stderr)
+        return 1
     print(path)
     return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m fmus.build``; returns the exit code."""
+    parser = argparse.ArgumentParser(prog="slfm build-fmu", description=__doc__.splitlines()[0])
+    add_arguments(parser)
+    return run(parser.parse_args(argv))
 
 
 if __name__ == "__main__":

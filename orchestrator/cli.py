@@ -1,23 +1,33 @@
 """The ``slfm`` command.
 
-Exit codes: 0 success, 1 the simulation failed, 2 bad input (scenario, options, files),
-130 interrupted by the user (results up to that point are kept).
+Exit codes: 0 success, 1 a run failed (or an output or cache could not be written), 2 bad input
+(scenario, options, files, a missing compiler), 130 interrupted (results up to that point are kept).
+Scenarios are named by a path or, when no such file exists, by the name of a bundled scenario.
 """
 
 from __future__ import annotations
 
 import argparse
 import faulthandler
+import os
 import sys
 import traceback
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from datetime import datetime
-from importlib import resources
+from importlib import metadata
 from pathlib import Path
 
-from orchestrator.errors import ScenarioError, SimulationError
+from orchestrator.errors import InputError, SlfmError, WriteError, shown
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_INTERRUPTED = 0, 1, 2, 130
+
+
+def version() -> str:
+    """The installed distribution's version (``unknown`` when run from a checkout without installing)."""
+    try:
+        return metadata.version("slfm-cosim")
+    except metadata.PackageNotFoundError:
+        return "unknown"
 
 
 def positive_int(text: str) -> int:
@@ -35,22 +45,29 @@ def positive_int(text: str) -> int:
     try:
         value = int(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"expected an integer >= 1, found {text!r}") from None
+        raise argparse.ArgumentTypeError(f"expected an integer >= 1, found {shown(text)}") from None
     if value < 1:
         raise argparse.ArgumentTypeError(f"expected an integer >= 1, found {value}")
     return value
 
 
-def default_scenario() -> Path:
-    """The paper regulation scenario shipped with the package."""
-    return Path(str(resources.files("scenarios") / "paper_regulation.yaml"))
+def scenario_path(text: str | None) -> Path:
+    """The file a scenario argument names: a path, a bundled scenario's name, or (None) the default."""
+    from orchestrator import plugins
+    from orchestrator.scenario.bundled import resolve
+
+    if text is None:
+        default = plugins.registry().default_scenario
+        if default is None:
+            raise InputError("no scenario given and no installed plugin names a default one")
+        text = default
+    return resolve(text)
 
 
 def _load(args: argparse.Namespace):
     from orchestrator.scenario.files import load_scenario
 
-    path = Path(args.scenario) if args.scenario else default_scenario()
-    return load_scenario(path, args.set or [], getattr(args, "variant", None))
+    return load_scenario(scenario_path(args.scenario), args.set or [], getattr(args, "variant", None))
 
 
 def _make_out(out: Path, command: str) -> bool:
@@ -105,25 +122,45 @@ def cmd_validate(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _connection_note(scn, c) -> str:
+    src = scn.slaves[c.src].variables[c.src_var]
+    extra = []
+    if c.gain != 1.0 or c.offset != 0.0:
+        extra.append(f"x {c.gain:g} + {c.offset:g}")
+    if c.delayed:
+        extra.append(f"delayed one step, initial {c.initial:g}")
+    elif scn.algorithm == "jacobi" and src.feedthrough:
+        extra.append("one step late (Jacobi, feedthrough source)")
+    elif src.feedthrough:
+        extra.append("same step (feedthrough)")
+    else:
+        extra.append("same step (source has no feedthrough)")
+    return "; ".join(extra)
+
+
 def cmd_info(args: argparse.Namespace) -> int:
-    from orchestrator.scenario.assemble import build_master
+    from orchestrator.engine.master import exchange_plan
 
     if args.scenario and Path(args.scenario).suffix.lower() == ".fmu":
-        from orchestrator.slaves.fmu.info import FMUDescriptionError, fmu_summary
+        from orchestrator.slaves.fmu.info import fmu_summary
 
-        try:
-            print(fmu_summary(args.scenario))
-        except FMUDescriptionError as exc:
-            print(f"slfm info: {exc}", file=sys.stderr)
-            return EXIT_BAD_INPUT
+        print(fmu_summary(args.scenario))
         return EXIT_OK
     for scn in _load(args):
-        master = build_master(scn)
-        plan = master.describe()
+        # From the declared variables alone: nothing is instantiated or compiled.
+        plan = exchange_plan(
+            {n: c.variables for n, c in scn.slaves.items()},
+            scn.connections,
+            scn.h,
+            {n: c.step_multiple for n, c in scn.slaves.items()},
+            scn.algorithm,
+            scn.record,
+        )
         print(f"{scn.name} [{scn.variant}]: t = {scn.t0:g} .. {scn.stop:g} s, h = {scn.h:g} s, {scn.n_steps} steps")
-        if scn.plant is not None:
-            print(f"  plant parameters ({scn.plant.source}):")
-            print("    " + ", ".join(f"{k} = {v:.6g}" for k, v in scn.plant.fmu_parameters().items()))
+        if scn.model_summary is not None:
+            source, parameters = scn.model_summary
+            print(f"  plant parameters ({source}):")
+            print("    " + ", ".join(f"{k} = {v:.6g}" for k, v in parameters.items()))
         print(f"  algorithm: {plan['algorithm']}")
         boxed = [f"{n} (timeout {c.sandbox_timeout:g} s)" for n, c in scn.slaves.items() if c.sandbox_timeout]
         if boxed:
@@ -135,46 +172,22 @@ def cmd_info(args: argparse.Namespace) -> int:
             print(f"  {name} steps every {m} communication steps ({m * scn.h:g} s)")
         print("  connections:")
         for c in scn.connections:
-            src = master.slaves[c.src].variables()[c.src_var]
-            extra = []
-            if c.gain != 1.0 or c.offset != 0.0:
-                extra.append(f"x {c.gain:g} + {c.offset:g}")
-            if c.delayed:
-                extra.append(f"delayed one step, initial {c.initial:g}")
-            elif scn.algorithm == "jacobi" and src.feedthrough:
-                extra.append("one step late (Jacobi, feedthrough source)")
-            elif src.feedthrough:
-                extra.append("same step (feedthrough)")
-            else:
-                extra.append("same step (source has no feedthrough)")
-            print(f"    {c}   [{'; '.join(extra)}]")
+            print(f"    {c}   [{_connection_note(scn, c)}]")
         print(f"  delayed signals: {', '.join(plan['delayed']) or 'none'}")
         print(f"  recorded: {len(scn.record)} signals every {scn.decimation} step(s)")
-        master.close()  # FMU instances and sandbox processes, now rather than at exit
     return EXIT_OK
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
-    from orchestrator.studies.sweep import SweepError, run_sweep
+    from orchestrator.studies.sweep import run_sweep
 
-    path = Path(args.scenario)
+    path = scenario_path(args.scenario)
     out = Path(args.out) if args.out else Path("runs") / f"{path.stem}-sweep"
     if not _make_out(out, "sweep"):
         return EXIT_BAD_INPUT
-    try:
-        summary = run_sweep(
-            path,
-            out,
-            args.set or [],
-            args.workers,
-            args.scheduler,
-            args.dask_local,
-            progress=True,
-            plots=not args.no_plots,
-        )
-    except SweepError as exc:
-        print(f"slfm sweep: {exc}", file=sys.stderr)
-        return EXIT_BAD_INPUT
+    summary = run_sweep(
+        path, out, args.set or [], args.workers, args.scheduler, args.dask_local, progress=True, plots=not args.no_plots
+    )
     print(
         f"sweep in {out}: {summary['runs']} runs, {summary['done_now']} run now, {summary['skipped']} already done, "
         f"{summary['failed_now']} failed, {summary['wall_time_s']:.1f} s ({summary['runs_per_s']:.2f} runs/s)"
@@ -193,24 +206,44 @@ def cmd_export_ssp(args: argparse.Namespace) -> int:
     try:
         path = export_ssp(scenarios[0], out)
     except OSError as exc:  # a file where a folder should be, no permission, disk full
+        if isinstance(exc, SlfmError):
+            raise
         print(f"slfm export-ssp: --out {out}: cannot write the package: {exc.strerror or exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
     print(f"{path} (variant {scenarios[0].variant}; parameter set {scenarios[0].name}.{scenarios[0].variant})")
     return EXIT_OK
 
 
-def cmd_build_fmu(args: argparse.Namespace) -> int:
-    from fmus.build import main as build_main
+def cmd_scenarios(args: argparse.Namespace) -> int:
+    from orchestrator.scenario.bundled import bundled, copy_to, description
 
-    argv = ["--model", args.model, "--modes", str(args.modes), "--fmi", str(args.fmi)]
-    return build_main(argv + (["--out", str(args.out)] if args.out else []))
+    if args.copy:
+        try:
+            written = copy_to(Path(args.copy))
+        except OSError as exc:
+            raise WriteError(args.copy, exc.strerror or str(exc)) from None
+        print(f"{len(written)} files written to {args.copy}")
+        return EXIT_OK
+    found = bundled()
+    width = max((len(n) for n in found), default=0)
+    for name, path in found.items():
+        print(f"{name:<{width}}  {description(path)}")
+    return EXIT_OK
+
+
+def cmd_bench(args: argparse.Namespace) -> int:
+    from orchestrator.studies.bench import print_bench, run_bench
+
+    result = run_bench(scenario_path(args.scenario), args.steps, args.repeats)
+    print_bench(result, args.json)
+    return EXIT_OK
 
 
 def _scenario_args(p: argparse.ArgumentParser, optional: bool = False) -> None:
     p.add_argument(
         "scenario",
         nargs="?" if optional else None,
-        help="scenario YAML file" + (" (default: the paper regulation scenario)" if optional else ""),
+        help="scenario YAML file or bundled scenario name" + (" (default: the paper regulation)" if optional else ""),
     )
     p.add_argument(
         "--set",
@@ -221,12 +254,22 @@ def _scenario_args(p: argparse.ArgumentParser, optional: bool = False) -> None:
     p.add_argument("--variant", help="only this variant")
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """The argument parser of ``slfm`` (also used to document the commands)."""
+CORE = ("run", "validate", "info", "export-ssp", "sweep", "scenarios", "bench", "hil-emulator")
+
+
+def build_parser(with_plugins: bool = True) -> argparse.ArgumentParser:
+    """The argument parser of ``slfm`` (also used to document the commands).
+
+    Parameters
+    ----------
+    with_plugins : bool
+        Add the commands installed plugins register (loads the plugins).
+    """
     parser = argparse.ArgumentParser(
         prog="slfm",
-        description="Co-simulation of a single-link flexible manipulator with fixed-time sliding-mode control.",
+        description="Co-simulation of FMUs, Python controllers and hardware rigs from YAML scenarios.",
     )
+    parser.add_argument("--version", action="version", version=f"slfm {version()}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     p = sub.add_parser("run", help="run a scenario", description="Run a scenario and write results to a folder.")
@@ -257,19 +300,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", help="the .ssp file (default <scenario name>.ssp)")
     p.set_defaults(func=cmd_export_ssp)
 
-    p = sub.add_parser("build-fmu", help="compile the plant FMU", description="Compile SLFMPlant.fmu from C.")
-    p.add_argument("--model", choices=("SLFMPlant", "QuanserRFL"), default="SLFMPlant", help="which plant")
-    p.add_argument("--modes", type=int, default=2, help="SLFMPlant: number of flexible modes (default 2)")
-    p.add_argument("--fmi", type=int, choices=(2, 3), default=2, help="FMI version (default 2)")
-    p.add_argument("--out", type=Path, help="output path (default fmus/<model>.fmu, fmus/<model>_fmi3.fmu)")
-    p.set_defaults(func=cmd_build_fmu)
-
     p = sub.add_parser(
         "sweep",
         help="run a parameter sweep (sweep: section of a scenario)",
         description="Run every sample of a scenario's sweep: section; resumes a partly done sweep in the same folder.",
     )
-    p.add_argument("scenario", help="scenario YAML file with a sweep: section")
+    p.add_argument("scenario", help="scenario YAML file (or bundled name) with a sweep: section")
     p.add_argument("--out", help="output folder (default runs/<scenario>-sweep)")
     p.add_argument("--set", action="append", metavar="KEY=VALUE", help="override a value in every run (repeatable)")
     p.add_argument("--workers", type=positive_int, help="local worker processes (default: every core)")
@@ -278,17 +314,65 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
     p.set_defaults(func=cmd_sweep)
 
+    p = sub.add_parser(
+        "scenarios",
+        help="list the bundled scenarios (or copy them out for editing)",
+        description="List the scenarios installed plugins bundle; each runs by name, e.g. slfm run paper_regulation.",
+    )
+    p.add_argument("--copy", metavar="DIR", help="write every bundled scenario (and its data files) into DIR")
+    p.set_defaults(func=cmd_scenarios)
+
+    p = sub.add_parser("bench", help="measure the cost per step", description="Measure the cost per step.")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument(
+        "--steps", type=positive_int, default=10000, help="communication steps per repetition (default 10000)"
+    )
+    p.add_argument("--repeats", type=positive_int, default=5, help="repetitions after the warm-up (default 5)")
+    p.add_argument("--scenario", default=None, help="scenario of the closed loop (default: the paper regulation)")
+    p.set_defaults(func=cmd_bench)
+
     # Listed for --help only: main() hands every argument after 'hil-emulator' to the emulator itself.
-    sub.add_parser("hil-emulator", help="run the plant FMU in real time behind the HIL protocol", add_help=False)
+    sub.add_parser("hil-emulator", help="run an FMU in real time behind the HIL protocol", add_help=False)
 
-    from orchestrator.studies.bench import register as register_bench
+    if with_plugins:
+        from orchestrator import plugins
 
-    register_bench(sub)
+        for name, command in plugins.registry().commands.items():
+            p = sub.add_parser(name, help=command.help, description=command.help)
+            command.configure(p)
+            p.set_defaults(func=command.run)
     return parser
+
+
+def _exit_code(exc: BaseException) -> int:
+    if isinstance(exc, InputError):
+        return EXIT_BAD_INPUT
+    return EXIT_FAILED
+
+
+def _guarded(command: str, run: Callable[[], int]) -> int:
+    try:
+        return run()
+    except SlfmError as exc:  # what slfm reports on purpose: one named message, no traceback
+        print(f"slfm {command}: {exc}", file=sys.stderr)
+        return _exit_code(exc)
+    except KeyboardInterrupt:
+        print(f"slfm {command}: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    except BrokenPipeError:  # `slfm info X | head`: the reader left; end quietly
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return EXIT_OK
+    except Exception as exc:  # a bug in slfm itself, not a user's mistake: keep the details
+        print(f"slfm {command}: internal error: {type(exc).__name__}: {exc}", file=sys.stderr)
+        traceback.print_exc()
+        return EXIT_FAILED
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``slfm`` console script."""
+    from orchestrator.logs import configure_cli
+
     argv = list(sys.argv[1:] if argv is None else argv)
     # An FMU that crashes in-process takes the interpreter with it; this at least prints where
     # (the Python stack names the slave's call). `sandbox: true` turns such a crash into an error.
@@ -296,27 +380,18 @@ def main(argv: Sequence[str] | None = None) -> int:
         faulthandler.enable()
     except (OSError, ValueError):  # a stderr without a file descriptor (captured): nowhere to write
         pass
+    configure_cli()
     if argv[:1] == ["hil-emulator"]:  # its own options, --help included, go to the emulator untouched
         from orchestrator.slaves.hil.emulator import main as emulator_main
 
-        return emulator_main(argv[1:])
-    parser = build_parser()
+        return _guarded("hil-emulator", lambda: emulator_main(argv[1:]))
+    # A core command does not need the plugins' commands, so it does not load them to parse.
+    with_plugins = not (argv[:1] and argv[0] in CORE)
+    parser = _guarded("", lambda: build_parser(with_plugins)) if with_plugins else build_parser(False)
+    if isinstance(parser, int):
+        return parser
     args = parser.parse_args(argv)
-    try:
-        return args.func(args)
-    except ScenarioError as exc:
-        print(f"slfm {args.command}: {exc}", file=sys.stderr)
-        return EXIT_BAD_INPUT
-    except SimulationError as exc:  # a slave failing while it is being set up, before any run
-        print(f"slfm {args.command}: {exc}", file=sys.stderr)
-        return EXIT_FAILED
-    except KeyboardInterrupt:
-        print(f"slfm {args.command}: interrupted", file=sys.stderr)
-        return EXIT_INTERRUPTED
-    except Exception as exc:  # a bug in slfm itself, not a user's mistake: keep the details
-        print(f"slfm {args.command}: internal error: {type(exc).__name__}: {exc}", file=sys.stderr)
-        traceback.print_exc()
-        return EXIT_FAILED
+    return _guarded(args.command, lambda: args.func(args))
 
 
 if __name__ == "__main__":

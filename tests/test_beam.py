@@ -7,7 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from fmus.beam import PAPER_BEAM, Beam, preset, solve_modes
+from fmus.beam import PAPER_BEAM, Beam, solve_modes
+from fmus.presets import preset
 
 
 def test_physical_preset_matches_the_reference_modal_data():

@@ -19,7 +19,7 @@ from controllers.observer import FixedTimeObserver
 from controllers.smc import LinearSMC
 from controllers.surfaces import SurfaceGains, surfaces
 from controllers.switching import signed_pow, switch
-from fmus.beam import preset
+from fmus.presets import preset
 from orchestrator.cli import main
 
 ROOT = Path(__file__).resolve().parents[1]

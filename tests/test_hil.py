@@ -152,6 +152,8 @@ def test_a_rig_with_other_signals_is_refused_with_both_lists(tmp_path, capsys):
             "record.signals=[plant.theta_t, plant.encoder]",
             "--set",
             "slaves.plant.fmu=" + str(_fmu_with_extra_output(tmp_path)),
+            "--set",  # the rig runs the plain plant (by default it would serve the slave's own FMU)
+            "slaves.plant.hil.emulator.plant=builtin:SLFMPlant",
         ]
     )
     err = capsys.readouterr().err
@@ -240,7 +242,10 @@ def test_loss_and_jitter_are_survived_and_counted(tmp_path):
         (["--rate", "0"], r"--rate must be > 0"),
         (["--fifo-priority", "120"], r"--fifo-priority must be 0 to 99, not 120"),
         (["--plant", "/no/such.fmu"], r"--plant /no/such.fmu: FMU file /no/such.fmu does not exist"),
-        (["--plant", "builtin:Nope"], r"unknown built-in model 'Nope': expected one of SLFMPlant, QuanserRFL"),
+        (
+            ["--plant", "builtin:Nope"],
+            r"unknown built-in FMU 'builtin:Nope'; expected one of builtin:SLFMPlant, builtin:QuanserRFL",
+        ),
         (["--plant", str(HIL)], r"hil_loopback.yaml is not a readable FMU"),
     ],
 )

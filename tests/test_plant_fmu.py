@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import ctypes
-import os
 import re
 import subprocess
 import sys
@@ -20,8 +19,8 @@ from third_party_fmus import ecos_crosscheck
 
 from fmus import fmi_xml
 from fmus import model_description as md
-from fmus.beam import preset
 from fmus.build import build_fmu, ensure_fmu
+from fmus.presets import preset
 
 ROOT = Path(__file__).resolve().parents[1]
 DOUBLE_P = ctypes.POINTER(ctypes.c_double)
@@ -112,19 +111,16 @@ def test_fmpy_validate_passes(tmp_path, modes):
     assert proc.returncode == 0 and "No problems found" in proc.stdout
 
 
-def test_fmu_carries_sources_and_build_description(fmu2):
+def test_fmu_carries_its_sources_listed_the_fmi2_way(fmu2):
     names = zipfile.ZipFile(fmu2).namelist()
     generic = (*fmi_xml.WRAPPER_SOURCES[2], *fmi_xml.GENERIC_HEADERS)
-    for f in (
-        *md.SOURCE_FILES,
-        *md.HEADER_FILES,
-        *generic,
-        "model_config.h",
-        "buildDescription.xml",
-        "fmi2Functions.h",
-    ):
+    for f in (*md.SOURCE_FILES, *md.HEADER_FILES, *generic, "model_config.h", "fmi2Functions.h"):
         assert f"sources/{f}" in names
     assert not any(n.endswith(".o") for n in names)
+    # FMI 2.0 lists the C files in the model description; buildDescription.xml is FMI 3.0's
+    assert "sources/buildDescription.xml" not in names
+    listed = read_model_description(fmu2).buildConfigurations[0].sourceFileSets[0].sourceFiles
+    assert listed == [*md.SOURCE_FILES, *fmi_xml.WRAPPER_SOURCES[2]]
 
 
 def test_value_references_in_xml_match_the_c_header(fmu2):
@@ -358,25 +354,6 @@ def test_embedded_sources_rebuild_with_fmpy_and_cmake(tmp_path, version):
     a = simulate_fmu(fmu, stop_time=0.5, output=["theta_t"], start_values={"tau": 0.1})
     b = simulate_fmu(str(rebuilt), stop_time=0.5, output=["theta_t"], start_values={"tau": 0.1})
     np.testing.assert_array_equal(a["theta_t"], b["theta_t"])
-
-
-def test_stale_fmu_is_rebuilt(tmp_path, monkeypatch):
-    import fmus.build as build
-
-    target = tmp_path / "SLFMPlant.fmu"
-    source = tmp_path / "model.c"
-    source.write_text("/* stands for a source file */")
-    monkeypatch.setattr(build, "default_path", lambda n=2, model="SLFMPlant", fmi_version=2: target)
-    monkeypatch.setattr(build, "_inputs", lambda: [source])
-    build.ensure_fmu(2)
-    assert not build.is_stale(target)
-    changed = source.stat().st_mtime
-    os.utime(target, (changed - 10, changed - 10))  # the FMU is older than the source now
-    assert build.is_stale(target)
-    build.ensure_fmu(2)
-    assert not build.is_stale(target)
-    target.unlink()
-    assert build.is_stale(target)
 
 
 @pytest.mark.parametrize("version", [2, 3])

@@ -14,8 +14,8 @@ from fmpy.validation import validate_fmu
 from scipy.linalg import expm
 
 from controllers.quanser import TorqueToVoltage
-from fmus.beam import preset
 from fmus.build import ensure_builtin
+from fmus.presets import preset
 from fmus.quanser import QuanserParameters, design_parameters
 from orchestrator.cli import main
 from orchestrator.results.recorder import read_csv

@@ -14,6 +14,7 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 
 from orchestrator.engine.slave import Variable
+from orchestrator.errors import AlgebraicLoopError
 
 
 @dataclass(frozen=True)
@@ -31,18 +32,6 @@ class Connection:
 
     def __str__(self) -> str:
         return f"{self.src}.{self.src_var} -> {self.dst}.{self.dst_var}"
-
-
-class AlgebraicLoopError(ValueError):
-    """The connections contain a cycle of direct-feedthrough dependencies."""
-
-    def __init__(self, cycle: list[Connection]) -> None:
-        self.cycle = cycle
-        path = ", ".join(str(c) for c in cycle)
-        super().__init__(
-            f"algebraic loop: {path}; every output in it depends directly on its slave's inputs. "
-            "Declare one of these connections delayed (with an initial value) to break it"
-        )
 
 
 def ordering_edges(

@@ -23,7 +23,7 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 from orchestrator.engine.graph import Connection, evaluation_order
-from orchestrator.engine.slave import Slave
+from orchestrator.engine.slave import Slave, Variable
 from orchestrator.engine.slots import slot_getter
 from orchestrator.errors import SimulationError
 
@@ -31,6 +31,53 @@ ALGORITHMS = ("gauss-seidel", "jacobi")
 
 OutputHook = Callable[[float, list], None]
 _isfinite = math.isfinite
+
+
+def bound_outputs(
+    variables: Mapping[str, Mapping[str, Variable]], connections: Sequence[Connection], record: Sequence[str]
+) -> dict[str, list[str]]:
+    """Per slave, the outputs the master reads: connected ones, then recorded ones."""
+    outputs: dict[str, list[str]] = {n: [] for n in variables}
+    for c in connections:
+        if c.src_var not in outputs[c.src]:
+            outputs[c.src].append(c.src_var)
+    for name in record:
+        slave, var = name.split(".", 1)
+        if variables[slave][var].causality == "output" and var not in outputs[slave]:
+            outputs[slave].append(var)
+    return outputs
+
+
+def exchange_plan(
+    variables: Mapping[str, Mapping[str, Variable]],
+    connections: Sequence[Connection],
+    h: float,
+    multiples: Mapping[str, int],
+    algorithm: str = "gauss-seidel",
+    record: Sequence[str] = (),
+) -> dict[str, object]:
+    """What a master for these slaves would do at each tick, from their declared variables alone.
+
+    Returns
+    -------
+    dict
+        ``algorithm``, ``step``, ``read_first`` (slaves whose outputs without feedthrough are read
+        before anything is set), ``evaluation_order``, ``step_multiples`` (those other than 1) and
+        ``delayed`` (each delayed connection with its initial value).
+    """
+    names = list(variables)
+    gauss_seidel = algorithm == "gauss-seidel"
+    order = evaluation_order(names, variables, connections) if gauss_seidel else names
+    outputs = bound_outputs(variables, connections, record)
+    read_first = [n for n in order if any(not variables[n][v].feedthrough for v in outputs[n])]
+    return {
+        "algorithm": algorithm,
+        "step": h,
+        "read_first": read_first if gauss_seidel else [],
+        "evaluation_order": order,
+        "step_multiples": {n: m for n, m in multiples.items() if m != 1},
+        "delayed": [f"{c} (initial {c.initial!r})" for c in connections if c.delayed],
+    }
 
 
 @dataclass
@@ -101,6 +148,7 @@ class Master:
         self.delayed = [c for c in self.connections if c.delayed]
         self.before_tick: list[Callable[[int, float], None]] = []
         self.after_tick: list[Callable[[int, float, list], None]] = []
+        self._record = list(record)
         self._layout(record)
         self.k = 0
         self.set_up: list[str] = []  # slaves whose setup succeeded, in order
@@ -108,20 +156,16 @@ class Master:
     # ------------------------------------------------------------------ set-up
     def _layout(self, record: Sequence[str]) -> None:
         """Assign every bound input and output a slot in one flat value list."""
+        variables = {n: s.variables() for n, s in self.slaves.items()}
+        outputs = bound_outputs(variables, self.connections, record)
         inputs: dict[str, list[str]] = {n: [] for n in self.slaves}
-        outputs: dict[str, list[str]] = {n: [] for n in self.slaves}
         for c in self.connections:
             if c.dst_var not in inputs[c.dst]:
                 inputs[c.dst].append(c.dst_var)
-            if c.src_var not in outputs[c.src]:
-                outputs[c.src].append(c.src_var)
         recorded_inputs: dict[str, list[str]] = {n: [] for n in self.slaves}
         for name in record:
             slave, var = name.split(".", 1)
-            causality = self.slaves[slave].variables()[var].causality
-            if causality == "output" and var not in outputs[slave]:
-                outputs[slave].append(var)
-            elif causality == "input" and var not in recorded_inputs[slave]:
+            if variables[slave][var].causality == "input" and var not in recorded_inputs[slave]:
                 recorded_inputs[slave].append(var)
                 if var not in inputs[slave]:
                     inputs[slave].append(var)
@@ -205,15 +249,14 @@ class Master:
 
     def describe(self) -> dict[str, object]:
         """The derived exchange plan: what is read first, the evaluation order, multiples, delays."""
-        gauss_seidel = self.algorithm == "gauss-seidel"
-        return {
-            "algorithm": self.algorithm,
-            "step": self.h,
-            "read_first": [st.name for st in self._sequence if st.pre_read] if gauss_seidel else [],
-            "evaluation_order": list(self.order),
-            "step_multiples": {n: m for n, m in self.multiples.items() if m != 1},
-            "delayed": [f"{c} (initial {c.initial!r})" for c in self.delayed],
-        }
+        return exchange_plan(
+            {n: s.variables() for n, s in self.slaves.items()},
+            self.connections,
+            self.h,
+            self.multiples,
+            self.algorithm,
+            self._record,
+        )
 
     def add_output_hook(self, slave: str, hook: OutputHook) -> None:
         """Call ``hook(t, values)`` right after ``slave``'s outputs are read (fault injection)."""

@@ -40,6 +40,10 @@ class Variable:
         Decides the evaluation order; an output that is False may be read before its inputs are set.
     description : str
         Free text for ``slfm info`` and error messages.
+    variability : str, optional
+        FMI's: ``constant``, ``fixed``, ``tunable``, ``discrete`` or ``continuous`` (None: not declared).
+    initial : str, optional
+        FMI's: ``exact``, ``approx`` or ``calculated`` (None: not declared).
     """
 
     name: str
@@ -49,6 +53,8 @@ class Variable:
     start: float | None = None
     feedthrough: bool = False
     description: str = ""
+    variability: str | None = None
+    initial: str | None = None
 
 
 class Slave(ABC):

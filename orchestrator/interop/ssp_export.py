@@ -16,9 +16,8 @@ from collections.abc import Iterable
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
-from fmus.fmi_xml import UNITS
 from orchestrator.errors import Problem, ScenarioError
-from orchestrator.scenario.files import Scenario, SlaveConfig
+from orchestrator.scenario.model import Scenario, SlaveConfig
 
 NS = (
     'xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" '
@@ -57,15 +56,32 @@ def parameter_set(name: str, values: dict[str, float]) -> str:
     )
 
 
+_EXPONENTS = ("kg", "m", "s", "A", "K", "mol", "cd", "rad")
+
+
 def _fmu_slaves(scn: Scenario) -> dict[str, SlaveConfig]:
-    return {n: c for n, c in scn.slaves.items() if c.fmu is not None}
+    return {n: c for n, c in scn.slaves.items() if c.is_fmu}
 
 
-def _units(used: Iterable[str]) -> list[str]:
-    lines = []
-    for name in sorted(set(used)):
-        base = " ".join(f'{k}="{e}"' for k, e in UNITS[name].items())
-        lines.append(f"    <ssc:Unit name={quoteattr(name)}><ssc:BaseUnit {base}/></ssc:Unit>")
+def unit_definitions(fmu: Path) -> dict[str, str]:
+    """The SI base-unit attributes of every unit an FMU defines, as SSP writes them (``kg="1" m="2"``)."""
+    from fmpy import read_model_description
+
+    out = {}
+    for unit in read_model_description(str(fmu), validate=False).unitDefinitions:
+        b = unit.baseUnit
+        if b is None:
+            continue
+        attrs = [f'{k}="{getattr(b, k)}"' for k in _EXPONENTS if getattr(b, k)]
+        attrs += [
+            f'{k}="{getattr(b, k)!r}"' for k, neutral in (("factor", 1.0), ("offset", 0.0)) if getattr(b, k) != neutral
+        ]
+        out[unit.name] = " ".join(attrs)
+    return out
+
+
+def _units(used: dict[str, str]) -> list[str]:
+    lines = [f"    <ssc:Unit name={quoteattr(n)}><ssc:BaseUnit {used[n]}/></ssc:Unit>" for n in sorted(used)]
     return ["  <ssd:Units>", *lines, "  </ssd:Units>"] if lines else []
 
 
@@ -87,14 +103,15 @@ def system_structure(scn: Scenario, bound: Iterable[str] = ()) -> str:
     description = scn.description or scn.name
     if others:
         description += f" (exported by slfm-cosim without its Python slaves: {', '.join(others)})"
-    components, units = [], []
+    components, units = [], {}
     for name, cfg in fmus.items():
+        defined = unit_definitions(cfg.fmu_file())
         connectors = []
         for var, v in cfg.variables.items():
             if v.causality in _KINDS and v.type == "Real":
-                connectors.append(_connector(var, v.causality, v.unit if v.unit in UNITS else None))
-                if v.unit in UNITS:
-                    units.append(v.unit)
+                connectors.append(_connector(var, v.causality, v.unit if v.unit in defined else None))
+                if v.unit in defined:
+                    units[v.unit] = defined[v.unit]
         binding = (
             f'        <ssd:ParameterBindings><ssd:ParameterBinding source="resources/{name}.ssv"/>'
             "</ssd:ParameterBindings>"
@@ -172,7 +189,7 @@ def export_ssp(scn: Scenario, out: Path) -> Path:
         with zipfile.ZipFile(partial, "w", zipfile.ZIP_DEFLATED) as zf:
             zf.writestr("SystemStructure.ssd", system_structure(scn, values))
             for name, cfg in fmus.items():
-                zf.write(cfg.fmu, f"resources/{name}.fmu")
+                zf.write(cfg.fmu_file(), f"resources/{name}.fmu")
                 if name in values:
                     zf.writestr(f"resources/{name}.ssv", parameter_set(set_name, values[name]))
         os.replace(partial, out)  # atomic: a reader never sees half a package

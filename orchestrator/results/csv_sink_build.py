@@ -1,4 +1,4 @@
-"""Build the C CSV sink (orchestrator/results/csv_sink.c) on first use, and say which sink to start.
+"""Build the C CSV sink (orchestrator/results/csv_sink.c) into the per-user cache, and say which sink to start.
 
 The C sink formats a value in ~0.05 us where Python's ``repr`` takes ~0.6 us, and starts in ~1 ms
 where a Python interpreter takes tens of milliseconds of memory traffic that slows the simulation
@@ -13,13 +13,10 @@ import tempfile
 from functools import cache
 from pathlib import Path
 
+from orchestrator import native
+from orchestrator.errors import SlfmError
+
 _SOURCE = Path(__file__).with_name("csv_sink.c")
-PROGRAM = Path(__file__).with_name("_csv_sink")
-
-
-def _stale() -> bool:
-    built = PROGRAM.stat().st_mtime if PROGRAM.exists() else -1.0
-    return any(built < f.stat().st_mtime for f in (_SOURCE, Path(__file__)))
 
 
 Q_MIN, Q_MAX = -1074, 971  # binary exponents of the double's integer significand
@@ -76,29 +73,23 @@ def powers_header() -> str:
     )
 
 
-def _build() -> None:
-    from fmus.build import compile_c  # imports FMPy: only when there is something to build
-
-    partial = PROGRAM.with_name(f".{PROGRAM.name}.tmp")
+def _build(program: Path, header: str) -> None:
     with tempfile.TemporaryDirectory(prefix="slfm-csv-") as tmp:
-        (Path(tmp) / "csv_powers.h").write_text(powers_header())
-        compile_c([_SOURCE], partial, include=[Path(tmp)], shared=False)
-    partial.replace(PROGRAM)  # atomic: a sink never starts from half a program
+        (Path(tmp) / "csv_powers.h").write_text(header)
+        native.compile_c([_SOURCE], program, include=[Path(tmp)], shared=False)
 
 
 @cache
 def native_sink() -> Path | None:
-    """The C sink program, built if missing or stale; None if it cannot be built or would misread."""
+    """The C sink program from the build cache (built there first if needed); None if it cannot be
+    built here (no compiler, an unusable cache) or would misread (a big-endian machine)."""
     if sys.byteorder != "little":  # the recorder sends little-endian doubles; the C sink reads native ones
         return None
+    header = powers_header()
     try:
-        if _stale():
-            from fmus.build import build_once
-
-            build_once(PROGRAM, _stale, _build)
-    except (RuntimeError, OSError):  # fmus.build.BuildError is a RuntimeError
+        return native.cached("csv-sink", native.digest(_SOURCE.read_bytes(), header), "", lambda p: _build(p, header))
+    except (SlfmError, OSError):  # no compiler, a failed build or an unusable cache: the Python sink writes the same
         return None
-    return PROGRAM
 
 
 def sink_command(path: Path, columns: int) -> list[str]:

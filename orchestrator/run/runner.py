@@ -28,12 +28,13 @@ import yaml
 from orchestrator.engine.events import EventSchedule
 from orchestrator.engine.pacing import RealTimePacer
 from orchestrator.errors import SimulationError
+from orchestrator.logs import run_log
 from orchestrator.results.metrics import control_metrics, observer_metrics, step_metrics
 from orchestrator.results.plots import default_plots, plot_lateness, plot_runs
 from orchestrator.results.recorder import Recorder
 from orchestrator.run.progress import ProgressBar
 from orchestrator.scenario.assemble import build_master, start_values
-from orchestrator.scenario.files import Scenario
+from orchestrator.scenario.model import Scenario
 
 
 class StopRequest:
@@ -265,17 +266,19 @@ def run_scenarios(
     list of RunResult
     """
     out_dir.mkdir(parents=True, exist_ok=True)
-    log = logging.getLogger(f"slfm.run.{out_dir}")
-    log.setLevel(logging.INFO)
-    log.propagate = False
-    handler = logging.FileHandler(out_dir / "run.log", mode="w")
-    handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(message)s"))
-    log.addHandler(handler)
+    with run_log(out_dir / "run.log") as log:
+        return _run_all(scenarios, out_dir, log, progress, plots)
+
+
+def _run_all(
+    scenarios: Sequence[Scenario], out_dir: Path, log: logging.Logger, progress: bool, plots: bool
+) -> list[RunResult]:
     first = scenarios[0]
     log.info("scenario %s (%s), variants: %s", first.name, first.file, ", ".join(s.variant for s in scenarios))
-    if first.plant is not None:
-        log.info("plant parameters: %s", first.plant.fmu_parameters())
-        log.info("plant parameter source: %s", first.plant.source)
+    if first.model_summary is not None:
+        source, parameters = first.model_summary
+        log.info("plant parameters: %s", parameters)
+        log.info("plant parameter source: %s", source)
 
     several = len(scenarios) > 1
     results = []
@@ -305,14 +308,13 @@ def run_scenarios(
         (out_dir / "scenario.resolved.yaml").write_text(
             yaml.safe_dump(resolved if several else resolved.get(first.variant, {}), sort_keys=False)
         )
-        log.removeHandler(handler)
-        handler.close()
     return results
 
 
 def _resolved_extra(scn: Scenario, plan: dict[str, Any]) -> dict[str, Any]:
     extra: dict[str, Any] = {"variant": scn.variant, "plan": plan}
-    if scn.plant is not None:
-        extra["plant_parameters"] = scn.plant.fmu_parameters()
-        extra["plant_parameter_source"] = scn.plant.source
+    if scn.model_summary is not None:
+        source, parameters = scn.model_summary
+        extra["plant_parameters"] = parameters
+        extra["plant_parameter_source"] = source
     return extra

@@ -1,11 +1,11 @@
-"""Turn a validated :class:`~orchestrator.scenario.files.Scenario` into slave objects and a master."""
+"""Turn a validated :class:`~orchestrator.scenario.model.Scenario` into slave objects and a master."""
 
 from __future__ import annotations
 
 from orchestrator.engine.master import Master
 from orchestrator.engine.slave import Slave
-from orchestrator.scenario.files import Scenario, SlaveConfig
-from orchestrator.slaves.fmu.fmi2 import open_fmu
+from orchestrator.scenario.model import Scenario, SlaveConfig
+from orchestrator.slaves.fmu import open_fmu
 
 
 def make_slave(cfg: SlaveConfig) -> Slave:
@@ -13,13 +13,17 @@ def make_slave(cfg: SlaveConfig) -> Slave:
     if cfg.type == "fmu" and cfg.sandbox_timeout is not None:
         from orchestrator.slaves.fmu.sandbox import SandboxedFMU
 
-        return SandboxedFMU(cfg.name, cfg.fmu, logging=cfg.logging, timeout=cfg.sandbox_timeout)
+        return SandboxedFMU(cfg.name, cfg.fmu_file(), logging=cfg.logging, timeout=cfg.sandbox_timeout)
     if cfg.type == "fmu":
-        return open_fmu(cfg.name, cfg.fmu, logging=cfg.logging)
+        return open_fmu(cfg.name, cfg.fmu_file(), logging=cfg.logging)
     if cfg.type == "hil":
         from orchestrator.slaves.hil.bridge import HILSlave
 
-        return HILSlave(cfg.name, cfg.variables, cfg.hil or {})
+        hil = dict(cfg.hil or {})
+        emulator = hil.get("emulator")
+        if emulator is not None and "plant" not in emulator:  # the emulator serves the slave's own FMU
+            hil["emulator"] = {**emulator, "plant": str(cfg.fmu_file())}
+        return HILSlave(cfg.name, cfg.variables, hil)
     assert cfg.cls is not None  # the validator guarantees a class for python slaves and signals
     return cfg.cls(cfg.name)
 

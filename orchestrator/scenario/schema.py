@@ -201,6 +201,7 @@ class Obj(Spec):
     """A mapping with known keys; unknown keys are problems with a suggestion."""
 
     fields: dict[str, Field] = field(default_factory=dict)
+    doc: str = ""
     expected = "a mapping"
 
     def check(self, value: Any, path: str, origin: Origin, ctx: Ctx) -> Any:

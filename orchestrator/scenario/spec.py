@@ -10,10 +10,24 @@ import math
 import re
 from typing import Any
 
-from fmus.beam import PRESETS
-from orchestrator.scenario.schema import Bool, Either, Enum, Field, ListOf, MapOf, Num, Obj, Spec, Str, found
+from orchestrator import plugins
+from orchestrator.scenario.schema import (
+    INVALID,
+    Bool,
+    Ctx,
+    Either,
+    Enum,
+    Field,
+    ListOf,
+    MapOf,
+    Num,
+    Obj,
+    Spec,
+    Str,
+    found,
+)
+from orchestrator.scenario.yaml_lines import Origin
 
-BUILTIN_PLANT = "builtin:SLFMPlant"
 FAULT_KINDS = ("bias", "gain", "stuck", "noise", "dropout")
 _NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 
@@ -22,6 +36,23 @@ def name_problem(key: Any) -> str | None:
     if isinstance(key, str) and _NAME.match(key):
         return None
     return f"expected a name of letters, digits and '_' (not starting with a digit), found {found(key)}"
+
+
+class ModelSection(Spec):
+    """The ``model:`` section: its schema is the one the plugin that registered it gives."""
+
+    expected = "a model section"
+
+    def check(self, value: Any, path: str, origin: Origin, ctx: Ctx) -> Any:
+        try:
+            section = plugins.registry().model
+        except plugins.PluginError as exc:
+            ctx.add(origin, path, str(exc))
+            return INVALID
+        if section is None:
+            ctx.add(origin, path, "no installed slfm plugin provides a model section; remove it")
+            return INVALID
+        return section.spec.check(value, path, origin, ctx)
 
 
 CONNECTION_OBJ = Obj(
@@ -64,16 +95,7 @@ SCHEMA = Obj(
                 }
             )
         ),
-        "model": Field(
-            Obj(
-                {
-                    "preset": Field(Enum(PRESETS), default="paper"),
-                    "modes": Field(Num(integer=True, ge=1), default=2),
-                    "zeta": Field(Num(ge=0.0), default=0.01),
-                    "beam": Field(Obj({k: Field(Num()) for k in ("EI", "rho", "l", "J_h", "m_p", "J_p")})),
-                }
-            )
-        ),
+        "model": Field(ModelSection(), doc="the plant model, as the plugin that provides it defines it"),
         "slaves": Field(
             MapOf(
                 Obj(

@@ -11,6 +11,8 @@ from typing import Any
 
 import yaml
 
+from orchestrator.errors import YAMLSyntaxError
+
 Origin = tuple[str, int | None]
 
 
@@ -40,14 +42,6 @@ class LList(list):
     def where(self, index: int) -> Origin:
         """Origin of item ``index``."""
         return self.origins[index] if index < len(self.origins) else self.origin
-
-
-class YAMLSyntaxError(ValueError):
-    """The file is not valid YAML, or repeats a key."""
-
-    def __init__(self, file: str, line: int | None, message: str) -> None:
-        self.file, self.line, self.message = file, line, message
-        super().__init__(f"{file}:{line}: {message}" if line else f"{file}: {message}")
 
 
 def _loader(file: str) -> type[yaml.SafeLoader]:

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 from typing import Any, ClassVar
 
 from orchestrator.engine.slave import Slave, Variable
+from orchestrator.errors import SlaveClassError
 
 REQUIRED = object()
 """Default of a parameter that the scenario must give."""
@@ -218,10 +219,6 @@ class PythonSlave(Slave):
             raise ValueError("; ".join(f"{n}: {m}" for n, m in problems))
         self.params = params
         self.configure(params)
-
-
-class SlaveClassError(ValueError):
-    """A ``package.module:Class`` path does not name a usable slave class."""
 
 
 def load_slave_class(path: str) -> type[PythonSlave]:

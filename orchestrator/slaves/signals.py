@@ -11,6 +11,7 @@ from typing import Any
 import numpy as np
 
 from orchestrator.engine.slave import Variable
+from orchestrator.errors import TableError
 from orchestrator.slaves.python import REQUIRED, Param, PythonSlave
 
 _Y = (Variable("y", "output", description="signal value"),)
@@ -87,10 +88,6 @@ class Sine(PythonSlave):
         if t < start:
             return (offset,)
         return (offset + amplitude * math.sin(2.0 * math.pi * frequency * (t - start) + phase),)
-
-
-class TableError(ValueError):
-    """A signal table file cannot be read."""
 
 
 def read_table(path: Path, column: str | None = None) -> tuple[np.ndarray, np.ndarray]:

@@ -12,7 +12,6 @@ checks, hooks) and the CSV stream.
 
 from __future__ import annotations
 
-import argparse
 import gc
 import json
 import math
@@ -26,7 +25,6 @@ from typing import Any
 
 import numpy as np
 
-from fmus.build import ensure_fmu
 from orchestrator.engine.graph import Connection
 from orchestrator.engine.master import Master
 from orchestrator.results.recorder import Recorder
@@ -148,8 +146,12 @@ def _closed_loop(scn: Scenario, steps: int, repeats: int, tmp: Path) -> tuple[di
     return result, {"slaves": list(master.order), "recorded_signals": len(scn.record)}
 
 
-def _single_fmu(steps: int, repeats: int) -> dict[str, float]:
-    fmu = ensure_fmu(2)
+def _single_fmu(scn: Scenario, steps: int, repeats: int) -> dict[str, float]:
+    """The scenario's first FMU alone: its first connected input held at 0.01, its first two outputs read."""
+    name, cfg = next((n, c) for n, c in scn.slaves.items() if c.is_fmu)
+    fmu = cfg.fmu_file()
+    u_name = next(c.dst_var for c in scn.connections if c.dst == name)
+    y_names = [v for v, var in cfg.variables.items() if var.causality == "output"][:2]
     plant = FMUSlave("plant", fmu)
 
     from orchestrator.slaves.fmu.sandbox import SandboxedFMU
@@ -157,10 +159,10 @@ def _single_fmu(steps: int, repeats: int) -> dict[str, float]:
 
     src = Constant("u")
     boxed = SandboxedFMU("plant", fmu)
-    conn = [Connection("u", "y", "plant", "tau")]
+    conn = [Connection("u", "y", "plant", u_name)]
 
     def setup(plant_slave: Any) -> Master:
-        m = Master({"u": src, "plant": plant_slave}, conn, h=1e-3, record=["plant.theta_t", "plant.theta_c"])
+        m = Master({"u": src, "plant": plant_slave}, conn, h=1e-3, record=[f"plant.{y}" for y in y_names])
         m.initialize({"u": {"value": 0.01}})
         return m
 
@@ -170,7 +172,8 @@ def _single_fmu(steps: int, repeats: int) -> dict[str, float]:
     md = read_model_description(str(fmu))
     vr = {v.name: v.valueReference for v in md.modelVariables}
     unzipped = extract(str(fmu))
-    slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier="SLFMPlant", instanceName="hand")
+    identifier = md.coSimulation.modelIdentifier
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=identifier, instanceName="hand")
     slave.instantiate()
 
     def fmpy_setup() -> None:
@@ -180,7 +183,7 @@ def _single_fmu(steps: int, repeats: int) -> dict[str, float]:
         slave.exitInitializationMode()
 
     def fmpy_hand(_: Any) -> None:
-        tau, out = [vr["tau"]], [vr["theta_t"], vr["theta_c"]]
+        tau, out = [vr[u_name]], [vr[y] for y in y_names]
         for k in range(steps):
             slave.setReal(tau, [0.01])
             slave.doStep(k * 1e-3, 1e-3)
@@ -210,14 +213,19 @@ def _single_fmu(steps: int, repeats: int) -> dict[str, float]:
     }
 
 
-def run_bench(steps: int = 10000, repeats: int = 5, scenario: Path | None = None) -> dict[str, Any]:
-    """All benchmark figures as one dictionary (microseconds per step unless the key says otherwise)."""
-    from orchestrator.cli import default_scenario
+def run_bench(scenario: Path, steps: int = 10000, repeats: int = 5) -> dict[str, Any]:
+    """All benchmark figures as one dictionary (microseconds per step unless the key says otherwise).
 
-    scn = load_scenario(scenario or default_scenario())[0]
+    Parameters
+    ----------
+    scenario : Path
+        The closed loop to measure; its first FMU slave is also measured alone.
+    steps, repeats : int
+    """
+    scn = load_scenario(scenario)[0]
     with tempfile.TemporaryDirectory(prefix="slfm-bench-") as tmp:
         loop, info = _closed_loop(scn, steps, repeats, Path(tmp))
-    out: dict[str, Any] = {**loop, **_single_fmu(steps, repeats)}
+    out: dict[str, Any] = {**loop, **_single_fmu(scn, steps, repeats)}
     out["steps"] = steps
     out["repeats"] = repeats
     out["cores"] = os.cpu_count()
@@ -226,29 +234,11 @@ def run_bench(steps: int = 10000, repeats: int = 5, scenario: Path | None = None
     return out
 
 
-def cmd_bench(args: argparse.Namespace) -> int:
-    """``slfm bench``."""
-    result = run_bench(args.steps, args.repeats, args.scenario)
-    if args.json:
+def print_bench(result: dict[str, Any], as_json: bool = False) -> None:
+    """Print the figures of :func:`run_bench`: one JSON object, or one line per figure."""
+    if as_json:
         print(json.dumps(result))
-        return 0
+        return
     for key, value in result.items():
         text = f"{value:.3f}" if isinstance(value, float) and math.isfinite(value) else str(value)
         print(f"{key:32s} {text}")
-    return 0
-
-
-def register(sub: argparse._SubParsersAction) -> None:
-    """Add ``bench`` to the ``slfm`` command."""
-    from orchestrator.cli import positive_int
-
-    p = sub.add_parser("bench", help="measure the cost per step", description=__doc__.splitlines()[0])
-    p.add_argument("--json", action="store_true", help="print one JSON object")
-    p.add_argument(
-        "--steps", type=positive_int, default=10000, help="communication steps per repetition (default 10000)"
-    )
-    p.add_argument("--repeats", type=positive_int, default=5, help="repetitions after the warm-up (default 5)")
-    p.add_argument(
-        "--scenario", type=Path, default=None, help="scenario of the closed loop (default: the paper scenario)"
-    )
-    p.set_defaults(func=cmd_bench)

@@ -36,7 +36,7 @@ from typing import Any
 
 import numpy as np
 
-from orchestrator.errors import Problem, ScenarioError
+from orchestrator.errors import Problem, ScenarioError, SweepError
 from orchestrator.scenario.files import Scenario, load_scenario
 
 METRIC_COLUMNS = [
@@ -64,10 +64,6 @@ METRIC_COLUMNS = [
     "run.wall_time_s",
 ]
 DISTRIBUTIONS = ("values", "logspace", "linspace", "uniform", "normal", "percent")
-
-
-class SweepError(ValueError):
-    """The sweep section or the output folder cannot be used."""
 
 
 # ---------------------------------------------------------------------------------------- sampling

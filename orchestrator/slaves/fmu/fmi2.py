@@ -16,104 +16,12 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-from fmpy import extract, fmi2, read_model_description
+from fmpy import extract, fmi2
 from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2Real, fmi2ValueReference
 
 from orchestrator.engine.slave import Slave, Variable
 from orchestrator.errors import SimulationError
-
-_STATUS = {0: "OK", 1: "Warning", 2: "Discard", 3: "Error", 4: "Fatal", 5: "Pending"}
-# FMI type -> the slave interface's; FMI 3.0's Float64 is what FMI 2.0 calls Real.
-_INTEGERS = ("Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64", "UInt64")
-_TYPES = {"Real": "Real", "Float64": "Real", "Integer": "Integer", "Enumeration": "Integer", "Boolean": "Boolean"}
-_TYPES.update(dict.fromkeys(_INTEGERS, "Integer"))
-
-
-class FMUDescriptionError(ValueError):
-    """The FMU file cannot be used: missing, not an FMU, or without FMI 2.0 Co-Simulation."""
-
-
-def describe_fmu(path: str | Path) -> dict[str, Variable]:
-    """Read an FMU's variables without loading its binary.
-
-    Parameters
-    ----------
-    path : str or Path
-        The .fmu file.
-
-    Returns
-    -------
-    dict of str to Variable
-        Inputs, outputs and parameters; outputs carry whether they depend directly on an input.
-    """
-    return _variables(read_description(path))
-
-
-def read_description(path: str | Path) -> Any:
-    """The FMU's model description (FMPy's), or an FMUDescriptionError saying why it cannot be used.
-
-    Parameters
-    ----------
-    path : str or Path
-        The .fmu file.
-
-    Returns
-    -------
-    fmpy.model_description.ModelDescription
-    """
-    path = Path(path)
-    if not path.is_file():
-        raise FMUDescriptionError(f"FMU file {path} does not exist")
-    try:
-        md = read_model_description(str(path), validate=False)
-    except Exception as exc:  # FMPy raises several types for a broken archive or XML
-        raise FMUDescriptionError(f"{path} is not a readable FMU: {exc}") from None
-    if md.fmiVersion not in ("2.0", "3.0") or md.coSimulation is None:
-        raise FMUDescriptionError(
-            f"{path} is FMI {md.fmiVersion} {'with' if md.coSimulation else 'without'} Co-Simulation; "
-            "expected FMI 2.0 or 3.0 Co-Simulation"
-        )
-    return md
-
-
-def _variables(md: Any) -> dict[str, Variable]:
-    inputs = {v.name for v in md.modelVariables if v.causality == "input"}
-    feedthrough: dict[str, bool] = {}
-    for unknown in md.outputs:
-        deps = unknown.dependencies
-        # No dependency list means "may depend on every input" (FMI 2.0, 3.3.3).
-        feedthrough[unknown.variable.name] = True if deps is None else any(d.name in inputs for d in deps)
-    out: dict[str, Variable] = {}
-    for v in md.modelVariables:
-        if v.causality not in ("input", "output", "parameter") or v.type not in _TYPES or v.dimensions:
-            continue  # arrays (FMI 3.0 dimensions) and strings, binaries, clocks cannot be exchanged
-        unit = v.unit or (v.declaredType.unit if v.declaredType is not None else None)
-        start = float(v.start) if v.start not in (None, "") and v.type != "Boolean" else None
-        out[v.name] = Variable(
-            name=v.name,
-            causality=v.causality,
-            unit=unit,
-            type=_TYPES[v.type],
-            start=start,
-            feedthrough=feedthrough.get(v.name, v.causality == "output"),
-            description=v.description or "",
-        )
-    return out
-
-
-def open_fmu(name: str, path: str | Path, logging: bool = False) -> FMUSlave:
-    """The slave for an FMU file: :class:`FMUSlave` for FMI 2.0, ``FMU3Slave`` for FMI 3.0.
-
-    Raises
-    ------
-    FMUDescriptionError
-        The file is missing, not an FMU, or has no FMI 2.0 / 3.0 Co-Simulation.
-    """
-    if read_description(path).fmiVersion == "3.0":
-        from orchestrator.slaves.fmu.fmi3 import FMU3Slave
-
-        return FMU3Slave(name, path, logging)
-    return FMUSlave(name, path, logging)
+from orchestrator.slaves.fmu.description import STATUS, read_description, slave_variables
 
 
 class FMUSlave(Slave):
@@ -133,7 +41,7 @@ class FMUSlave(Slave):
         super().__init__(name)
         self.path = Path(path)
         self._md = read_description(self.path)
-        self._variables = _variables(self._md)
+        self._variables = slave_variables(self._md)
         self._vr = {v.name: v.valueReference for v in self._md.modelVariables}
         self._unzipdir = extract(str(self.path))
         atexit.register(shutil.rmtree, self._unzipdir, ignore_errors=True)
@@ -158,7 +66,7 @@ class FMUSlave(Slave):
 
         def logger(env: Any, instance: bytes, status: int, category: bytes, message: bytes) -> None:
             text = message.decode("utf-8", "replace").replace("%%", "%") if message else ""
-            self._log.append(f"[{_STATUS.get(status, status)}] {text}")
+            self._log.append(f"[{STATUS.get(status, status)}] {text}")
 
         cb = fmi2CallbackFunctions()
         cb.logger = fmi2CallbackLoggerTYPE(logger)
@@ -175,7 +83,7 @@ class FMUSlave(Slave):
     def _check(self, status: int, what: str, variable: str | None = None) -> None:
         if status > 1:
             raise SimulationError(
-                self.name, self._t, f"{what} returned {_STATUS.get(status, status)}", variable, self.log_tail()
+                self.name, self._t, f"{what} returned {STATUS.get(status, status)}", variable, self.log_tail()
             )
 
     def setup(self, t0: float, values: Mapping[str, Any]) -> None:

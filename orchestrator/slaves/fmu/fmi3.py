@@ -14,7 +14,8 @@ from typing import Any
 from fmpy.fmi3 import FMU3Slave as FMPyFMU3Slave
 
 from orchestrator.errors import SimulationError
-from orchestrator.slaves.fmu.fmi2 import _STATUS, FMUSlave
+from orchestrator.slaves.fmu.description import STATUS
+from orchestrator.slaves.fmu.fmi2 import FMUSlave
 
 _CASTS = {"Float64": float, "Float32": float, "Boolean": bool}  # every other settable type is an integer
 
@@ -41,7 +42,7 @@ class FMU3Slave(FMUSlave):
 
         def log_message(env: Any, status: int, category: bytes, message: bytes) -> None:
             text = message.decode("utf-8", "replace") if message else ""
-            self._log.append(f"[{_STATUS.get(status, status)}] {text}")
+            self._log.append(f"[{STATUS.get(status, status)}] {text}")
 
         return log_message
 

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from orchestrator.slaves.fmu.fmi2 import FMUDescriptionError, read_description
+from orchestrator.errors import FMUDescriptionError
+from orchestrator.slaves.fmu.description import read_description
 
 __all__ = ["FMUDescriptionError", "fmu_summary"]
 

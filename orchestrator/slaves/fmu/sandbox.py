@@ -26,7 +26,7 @@ from typing import Any
 
 from orchestrator.engine.slave import Slave, Variable
 from orchestrator.errors import SimulationError
-from orchestrator.slaves.fmu.fmi2 import describe_fmu
+from orchestrator.slaves.fmu.description import describe_fmu
 from orchestrator.slaves.fmu.sandbox_worker import FRAME_HEAD, FrameReader
 
 

@@ -83,7 +83,7 @@ def encode_error(exc: BaseException) -> bytes:
 
 def serve(name: str, path: str, logging: bool, rx: FrameReader, tx: BinaryIO) -> int:
     """Answer frames from ``rx`` on ``tx`` until a ``Q`` frame or the end of ``rx``."""
-    from orchestrator.slaves.fmu.fmi2 import open_fmu
+    from orchestrator.slaves.fmu import open_fmu
 
     slave = open_fmu(name, path, logging)
     pending: BaseException | None = None

@@ -31,12 +31,13 @@ class Emulator:
     """The real-time rig emulator; see the module docstring and ``--help`` for the knobs."""
 
     def __init__(self, args: argparse.Namespace) -> None:
-        from fmus.build import ensure_builtin
-        from orchestrator.slaves.fmu.fmi2 import describe_fmu, open_fmu
+        from orchestrator import plugins
+        from orchestrator.slaves.fmu import open_fmu
+        from orchestrator.slaves.fmu.description import describe_fmu
 
         self.args = args
-        if args.plant.startswith("builtin"):
-            path = ensure_builtin(args.plant.partition(":")[2] or "SLFMPlant")
+        if args.plant == "builtin" or args.plant.startswith("builtin:"):
+            path = plugins.builtin_fmu(args.plant.partition(":")[2] or plugins.default_fmu()).build(None, 2)
         else:
             path = Path(args.plant)
         variables = describe_fmu(path)
@@ -203,7 +204,11 @@ def build_parser() -> argparse.ArgumentParser:
     """Options of ``slfm hil-emulator``."""
     p = argparse.ArgumentParser(prog="slfm hil-emulator", description="Run the plant FMU in real time as a HIL rig.")
     p.add_argument("--listen", default="127.0.0.1:0", help="HOST:PORT to bind (default 127.0.0.1, any free port)")
-    p.add_argument("--plant", default="builtin", help="builtin (SLFMPlant), builtin:QuanserRFL, or an FMU file")
+    p.add_argument(
+        "--plant",
+        default="builtin",
+        help="the rig's FMU: a file, builtin:NAME, or builtin (the installed plugins' default plant; default)",
+    )
     p.add_argument("--rate", type=float, default=1000.0, help="rig loop rate in Hz (default 1000)")
     p.add_argument("--latency-ms", type=float, default=0.0, help="added latency of each measurement (ms)")
     p.add_argument("--jitter-ms", type=float, default=0.0, help="uniform +- jitter on the latency (ms)")
@@ -238,7 +243,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.rate <= 0:
         print("slfm hil-emulator: --rate must be > 0", file=sys.stderr)
         return 2
-    from orchestrator.slaves.fmu.fmi2 import FMUDescriptionError
+    from orchestrator.errors import FMUDescriptionError
 
     try:
         emulator = Emulator(args)

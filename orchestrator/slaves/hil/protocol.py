@@ -16,6 +16,8 @@ import struct
 import zlib
 from dataclasses import dataclass
 
+from orchestrator.errors import ProtocolError
+
 MAGIC = b"SLFM"
 VERSION = 1
 HELLO, WELCOME, COMMAND, MEASUREMENT, BYE = 1, 2, 3, 4, 5
@@ -28,10 +30,6 @@ _HEADER = struct.Struct("<4sBBHIdIddHH")
 HEADER_SIZE = _HEADER.size  # 44
 MAX_VALUES = 1024
 MAX_SIZE = HEADER_SIZE + 8 * MAX_VALUES + 4
-
-
-class ProtocolError(ValueError):
-    """A datagram is not a valid packet; the message says what is wrong."""
 
 
 @dataclass(frozen=True)

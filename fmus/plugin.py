@@ -1,0 +1,140 @@
+"""This project's plant as an slfm plugin: built-in FMUs and the scenario's ``model:`` section.
+
+Registered through the ``slfm.plugins`` entry point (pyproject.toml); see :mod:`orchestrator.plugins`.
+Nothing here runs at import: the registry calls :func:`register` the first time a scenario names a
+built-in FMU or has a ``model:`` section.
+"""
+
+from __future__ import annotations
+
+from functools import cache
+from typing import Any
+
+from fmus.presets import PRESETS
+from orchestrator.engine.slave import Variable
+from orchestrator.plugins import BuiltinFMU, ModelSection, PluginCommand, Registry
+from orchestrator.scenario.schema import Enum, Field, Num, Obj
+
+MODEL_SPEC = Obj(
+    {
+        "preset": Field(Enum(PRESETS), default="paper", doc="where the modal numbers come from"),
+        "modes": Field(Num(integer=True, ge=1), default=2, doc="flexible modes of the plant"),
+        "zeta": Field(Num(ge=0.0), default=0.01, doc="modal damping ratio of every mode"),
+        "beam": Field(
+            Obj({k: Field(Num()) for k in ("EI", "rho", "l", "J_h", "m_p", "J_p")}),
+            doc="physical preset: the beam to solve (default: the paper's Table 1)",
+        ),
+    },
+    doc="the plant model: parameters of the built-in plant FMU and design model of the controllers",
+)
+
+
+class ModelValueError(ValueError):
+    """A ``model:`` section that cannot be resolved; ``key`` is the sub-key it is wrong at."""
+
+    def __init__(self, message: str, key: str = "") -> None:
+        super().__init__(message)
+        self.key = key
+
+
+def resolve_model(values: dict[str, Any]) -> Any:
+    """The plant parameters of a checked ``model:`` section (see fmus.presets.preset)."""
+    from fmus.beam import Beam
+    from fmus.presets import preset
+
+    beam_values = values.get("beam")
+    beam = Beam(**{k: v for k, v in beam_values.items() if v is not None}) if beam_values else None
+    if beam is not None and values.get("preset") == "paper":
+        raise ModelValueError("a beam is only used with preset: physical (the paper preset is fixed)", "beam")
+    return preset(values.get("preset") or "paper", values.get("modes") or 2, values.get("zeta") or 0.0, beam)
+
+
+def _summary(model: Any) -> tuple[str, dict[str, float]]:
+    return model.source, model.fmu_parameters()
+
+
+def _interface(variables: list) -> dict[str, Variable]:
+    """What an FMU built from these variable lists declares, as slaves see it (fmi_xml.Variable in)."""
+    inputs = {v.name for v in variables if v.causality == "input"}
+    out: dict[str, Variable] = {}
+    for v in variables:
+        if v.causality not in ("input", "output", "parameter"):
+            continue
+        out[v.name] = Variable(
+            name=v.name,
+            causality=v.causality,
+            unit=v.unit,
+            start=v.start,
+            feedthrough=v.causality == "output" and any(d in inputs for d in v.depends),
+            description=v.description,
+            variability=v.variability,
+            initial=v.initial,
+        )
+    return out
+
+
+@cache
+def _slfm_variables(n_modes: int) -> dict[str, Variable]:
+    from fmus.model_description import plant_variables
+    from fmus.presets import preset
+
+    return _interface(plant_variables(preset("paper", n_modes)))
+
+
+@cache
+def _quanser_variables() -> dict[str, Variable]:
+    from fmus.quanser import QuanserParameters, variables
+
+    return _interface(variables(QuanserParameters()))
+
+
+def _modes(model: Any) -> int:
+    return model.n_modes if model is not None else 2
+
+
+def _build_slfm(model: Any, fmi_version: int):
+    from fmus.build import ensure_builtin
+
+    return ensure_builtin("SLFMPlant", _modes(model), fmi_version)
+
+
+def _build_quanser(model: Any, fmi_version: int):
+    from fmus.build import ensure_builtin
+
+    return ensure_builtin("QuanserRFL", 2, fmi_version)
+
+
+def register(registry: Registry) -> None:
+    """Register SLFMPlant, QuanserRFL and the ``model:`` section."""
+    registry.add_fmu(
+        BuiltinFMU(
+            name="SLFMPlant",
+            description="the two-mode flexible link of the paper (any number of modes from model.modes)",
+            variables=lambda model: _slfm_variables(_modes(model)),
+            build=_build_slfm,
+            start_values=lambda model: model.fmu_parameters() if model is not None else {},
+        ),
+        default=True,
+    )
+    registry.add_fmu(
+        BuiltinFMU(
+            name="QuanserRFL",
+            description="the Quanser Rotary Flexible Link on the SRV02 servo (voltage input)",
+            variables=lambda model: _quanser_variables(),
+            build=_build_quanser,
+        )
+    )
+    registry.set_model(ModelSection(spec=MODEL_SPEC, resolve=resolve_model, summary=_summary))
+    registry.add_command("build-fmu", PluginCommand("compile a plant FMU from C", _configure_build, _run_build))
+
+
+def _configure_build(parser: Any) -> None:
+    from fmus.build import add_arguments
+
+    add_arguments(parser)
+
+
+def _run_build(args: Any) -> int:
+    from fmus.build import run
+
+    return run(args)

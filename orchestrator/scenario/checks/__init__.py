@@ -1,0 +1,115 @@
+"""Every check of one scenario variant, by subject; :func:`validate` runs them all.
+
+The schema (orchestrator.scenario.spec) checks each key on its own; these checks need more than
+one key: names that exist, units that agree, loops, the slaves' own parameter rules. Every problem
+is recorded with its file, line and key path, so one pass reports all of them.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from orchestrator import plugins
+from orchestrator.scenario.checks.connections import check_connections, check_order
+from orchestrator.scenario.checks.core import Checker
+from orchestrator.scenario.checks.events import check_events
+from orchestrator.scenario.checks.outputs import check_metrics, check_plots, check_record
+from orchestrator.scenario.checks.signals import check_signals
+from orchestrator.scenario.checks.slaves import check_slaves
+from orchestrator.scenario.checks.time import check_time
+from orchestrator.scenario.model import Scenario, SlaveConfig
+from orchestrator.scenario.schema import INVALID, Ctx
+from orchestrator.scenario.spec import SCHEMA
+from orchestrator.scenario.yaml_lines import LDict, plain
+
+
+def validate(file: Path, tree: LDict, variant: str, ctx: Ctx) -> Scenario | None:
+    """The scenario of one variant's tree, or None after recording its problems in ``ctx``."""
+    ck = Checker(file, tree, variant, ctx)
+    n_before = ck.count
+    data = SCHEMA.check(tree, "", ck.root_origin, ctx)
+    if data is INVALID:
+        data = _salvage(ck)
+    t = data.get("time") or {}
+    t0, stop, h = t.get("start", 0.0), t.get("stop"), t.get("step")
+    n_steps = check_time(ck, t0, stop, h)
+    model, summary = _model(ck, data.get("model"))
+    slaves = check_slaves(ck, data.get("slaves") or {}, model)
+    check_signals(ck, data.get("signals") or {}, slaves)
+    connections = check_connections(ck, data.get("connections") or [], slaves)
+    if ck.count == n_before:
+        check_order(ck, data.get("algorithm"), slaves, connections)
+    record = check_record(ck, data.get("record") or {}, slaves)
+    metrics = check_metrics(ck, data.get("metrics") or {}, slaves, record)
+    plots = check_plots(ck, data.get("plots") or [], slaves, record)
+    events = check_events(ck, data.get("events") or [], slaves, t0, stop)
+    if ck.count > n_before:
+        return None
+    realtime = _realtime(data.get("realtime"), slaves)
+    rec = data.get("record") or {}
+    decimation = rec.get("decimation") or 1
+    # A paced run has time to spare: stream every 50 ms, so a crash or SIGKILL loses at most that
+    # much (500 rows would be half a second at 1 kHz). Unpaced runs keep the cheaper 500.
+    paced_rows = max(1, round(0.05 / (h * decimation)))
+    flush_rows = rec.get("flush_rows") or (paced_rows if realtime else 500)
+    return Scenario(
+        file=file,
+        name=data.get("name") or file.stem,
+        variant=variant,
+        description=data.get("description") or "",
+        t0=t0,
+        stop=stop,
+        h=h,
+        n_steps=n_steps,
+        algorithm=data.get("algorithm") or "gauss-seidel",
+        model=model,
+        model_summary=summary,
+        slaves=slaves,
+        connections=connections,
+        events=events,
+        record=record,
+        decimation=decimation,
+        flush_rows=flush_rows,
+        metrics=metrics,
+        plots=plots,
+        output=data.get("output"),
+        tree=plain(tree),
+        realtime=realtime,
+    )
+
+
+def _salvage(ck: Checker) -> dict[str, Any]:
+    """Per-section values after a schema failure, so the semantic checks still report what they can."""
+    out = {}
+    for name, f in SCHEMA.fields.items():
+        if isinstance(ck.tree, dict) and name in ck.tree:
+            value = f.spec.check(ck.tree[name], name, ck.where(name), Ctx())
+            out[name] = None if value is INVALID else value
+        else:
+            out[name] = f.default
+    return out
+
+
+def _model(ck: Checker, values: dict[str, Any] | None) -> tuple[Any, tuple[str, dict[str, float]] | None]:
+    """The model object of a ``model:`` section, resolved by the plugin that registered it."""
+    if not values:
+        return None, None
+    section = plugins.registry().model
+    assert section is not None  # the schema refuses a model: section when no plugin registered one
+    try:
+        model = section.resolve(values)
+    except ValueError as exc:
+        key = getattr(exc, "key", "")
+        ck.add(("model", key) if key else ("model",), str(exc))
+        return None, None
+    return model, section.summary(model)
+
+
+def _realtime(spec: dict[str, Any] | None, slaves: dict[str, SlaveConfig]) -> dict[str, Any] | None:
+    """The pacing settings, or None; a hil slave switches pacing on unless it is turned off."""
+    spec = dict(spec or {})
+    enabled = spec.get("enabled")
+    if enabled is None:
+        enabled = any(cfg.type == "hil" for cfg in slaves.values())
+    return spec if enabled else None

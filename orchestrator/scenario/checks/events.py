@@ -1,0 +1,46 @@
+"""Timed events: parameter changes and fault injection on outputs."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from orchestrator.scenario.checks.core import Checker, did_you_mean, parse_endpoint
+from orchestrator.scenario.model import SlaveConfig
+from orchestrator.scenario.schema import INVALID
+
+
+def check_events(ck: Checker, events: list[Any], slaves: dict[str, SlaveConfig], t0: Any, stop: Any) -> list[dict]:
+    """The valid events; each sets existing parameters or faults an existing output within the run."""
+    out = []
+    for i, ev in enumerate(events):
+        path = ("events", i)
+        if ev is INVALID:
+            continue
+        if (ev.get("set") is None) == (ev.get("fault") is None):
+            ck.add(path, "an event needs exactly one of 'set' or 'fault'")
+            continue
+        if isinstance(t0, float) and isinstance(stop, float) and not t0 <= ev["time"] <= stop:
+            ck.add((*path, "time"), f"expected a time within [{t0:g}, {stop:g}], found {ev['time']:g}")
+        for target in ev.get("set") or {}:
+            slave, var = parse_endpoint(target)
+            cfg = slaves.get(slave)
+            if cfg is None or var is None or var not in cfg.variables:
+                names = [
+                    f"{n}.{v}" for n, s in slaves.items() for v, x in s.variables.items() if x.causality == "parameter"
+                ]
+                ck.add((*path, "set", target), f"no parameter {target!r}{did_you_mean(target, names)}")
+            elif cfg.variables[var].causality != "parameter":
+                ck.add((*path, "set", target), f"{target} is an {cfg.variables[var].causality}, not a parameter")
+        fault = ev.get("fault")
+        if fault:
+            slave, var = parse_endpoint(fault["target"])
+            cfg = slaves.get(slave)
+            if cfg is None or var not in cfg.variables or cfg.variables[var].causality != "output":
+                names = [
+                    f"{n}.{v}" for n, s in slaves.items() for v, x in s.variables.items() if x.causality == "output"
+                ]
+                ck.add(
+                    (*path, "fault", "target"), f"no output {fault['target']!r}{did_you_mean(fault['target'], names)}"
+                )
+        out.append(ev)
+    return out

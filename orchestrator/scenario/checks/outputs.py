@@ -1,0 +1,74 @@
+"""What a run produces: the recorded signals, the metrics groups and the plots."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from orchestrator.scenario.checks.connections import signal_ref
+from orchestrator.scenario.checks.core import Checker, found
+from orchestrator.scenario.model import SlaveConfig
+from orchestrator.scenario.schema import INVALID
+
+
+def check_record(ck: Checker, record: dict[str, Any], slaves: dict[str, SlaveConfig]) -> list[str]:
+    """The recorded ``slave.variable`` names (``all``: every output)."""
+    wanted = record.get("signals", "all")
+    if wanted in ("all", None):
+        # Every output; inputs are copies of the outputs connected to them (list one to record it).
+        return [
+            f"{n}.{v}"
+            for n, s in slaves.items()
+            for v, var in s.variables.items()
+            if var.causality == "output" and var.type == "Real"
+        ]
+    out = []
+    for i, text in enumerate(wanted):
+        ref = signal_ref(ck, text, ("record", "signals", i), slaves)
+        if ref and ref not in out:
+            out.append(ref)
+    return out
+
+
+def check_metrics(ck: Checker, metrics: dict[str, Any], slaves: dict[str, SlaveConfig], record: list[str]) -> dict:
+    """The metrics groups with their signals resolved; every signal they need is added to ``record``."""
+    out = dict(metrics)
+    for group in ("tip", "joint", "control"):
+        spec = metrics.get(group)
+        if not spec:
+            continue
+        ref = signal_ref(ck, spec["signal"], ("metrics", group, "signal"), slaves)
+        target = spec.get("target")
+        if isinstance(target, str):
+            target = signal_ref(ck, target, ("metrics", group, "target"), slaves)
+            if target and target not in record:
+                record.append(target)
+        elif target is not None and (isinstance(target, bool) or not isinstance(target, int | float)):
+            ck.add(("metrics", group, "target"), f"expected a number or 'slave.variable', found {found(target)}")
+        if ref and ref not in record:
+            record.append(ref)
+        out[group] = {**spec, "signal": ref, "target": target}
+    obs = metrics.get("observer")
+    if obs:
+        if len(obs["estimate"]) != len(obs["truth"]):
+            ck.add(("metrics", "observer"), "estimate and truth must list the same number of signals")
+        for key in ("estimate", "truth"):
+            for i, text in enumerate(obs[key]):
+                ref = signal_ref(ck, text, ("metrics", "observer", key, i), slaves)
+                if ref and ref not in record:
+                    record.append(ref)
+    return out
+
+
+def check_plots(ck: Checker, plots: list[Any], slaves: dict[str, SlaveConfig], record: list[str]) -> list[dict]:
+    """The valid plot specs; every signal they draw is added to ``record``."""
+    for i, spec in enumerate(plots):
+        if spec is INVALID:
+            continue
+        for j, item in enumerate(spec["signals"]):
+            panel = [item] if isinstance(item, str) else item
+            for m, text in enumerate(panel):
+                where = ("plots", i, "signals", j) if isinstance(item, str) else ("plots", i, "signals", j, m)
+                ref = signal_ref(ck, text, where, slaves)
+                if ref and ref not in record:
+                    record.append(ref)
+    return [p for p in plots if p is not INVALID]

@@ -1,0 +1,89 @@
+"""A validated scenario: what each slave is, how they connect, what is recorded and measured."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from orchestrator import plugins
+from orchestrator.engine.graph import Connection
+from orchestrator.engine.slave import Slave, Variable
+
+
+@dataclass
+class SlaveConfig:
+    """A slave as the scenario asks for it, resolved.
+
+    ``fmu`` is an FMU file; ``builtin`` names a plugin's FMU instead, built (into the per-user cache)
+    only when a run needs its binary, so validating a scenario never needs a compiler.
+    """
+
+    name: str
+    type: str  # fmu, python, hil, signal
+    variables: dict[str, Variable]
+    values: dict[str, Any]
+    step_multiple: int = 1
+    fmu: Path | None = None
+    builtin: str | None = None
+    model: Any = None  # the scenario's resolved model section, for a built-in FMU
+    cls: type[Slave] | None = None
+    logging: bool = False
+    hil: dict[str, Any] | None = None
+    sandbox_timeout: float | None = None  # set: the FMU runs in a child process
+
+    @property
+    def is_fmu(self) -> bool:
+        """True for a slave backed by an FMU (a file or a built-in one), whatever runs it."""
+        return self.fmu is not None or self.builtin is not None
+
+    @property
+    def fmu_ref(self) -> str:
+        """How the scenario names the FMU: a path, or ``builtin:NAME``."""
+        return f"builtin:{self.builtin}" if self.builtin else str(self.fmu)
+
+    def fmu_file(self, fmi_version: int = 2) -> Path:
+        """The FMU file, building a built-in one into the cache first if needed.
+
+        Raises
+        ------
+        CompilerNotFoundError
+            A built-in FMU is not cached and there is no C compiler.
+        """
+        if self.fmu is not None:
+            return self.fmu
+        if self.builtin is None:
+            raise ValueError(f"slave {self.name!r} has no FMU")
+        return plugins.builtin_fmu(self.builtin).build(self.model, fmi_version)
+
+
+@dataclass
+class Scenario:
+    """One fully validated run configuration (one variant of a file)."""
+
+    file: Path
+    name: str
+    variant: str
+    description: str
+    t0: float
+    stop: float
+    h: float
+    n_steps: int
+    algorithm: str
+    model: Any  # the resolved model: section (a plugin's object), or None
+    model_summary: tuple[str, dict[str, float]] | None
+    slaves: dict[str, SlaveConfig]
+    connections: list[Connection]
+    events: list[dict[str, Any]]
+    record: list[str]
+    decimation: int
+    flush_rows: int
+    metrics: dict[str, Any]
+    plots: list[dict[str, Any]]
+    output: str | None
+    tree: dict[str, Any]
+    realtime: dict[str, Any] | None = None
+
+    def time(self, k: int) -> float:
+        """t_k = t0 + k h."""
+        return self.t0 + k * self.h
