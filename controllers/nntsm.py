@@ -25,6 +25,7 @@ from orchestrator.slaves.python import Param, PythonSlave
 class NestedTerminalSMC(PythonSlave):
     """Nested non-singular terminal sliding-mode controller with fixed-time reaching."""
 
+    REPORTS = ("bounds.T_ctrl",)
     INPUTS = STATE_INPUTS
     OUTPUTS = (
         Variable("tau", "output", unit="N.m", feedthrough=True, description="hub torque command"),

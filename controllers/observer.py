@@ -54,6 +54,7 @@ def linear_gain(dm: DesignModel, params: Mapping[str, Any]) -> np.ndarray:
 class FixedTimeObserver(PythonSlave):
     """Fixed-time sliding-mode observer of the first-mode canonical state."""
 
+    REPORTS = ("bounds.T_ftsmo",)
     INPUTS = (
         Variable("y1", "input", unit="rad", description="measured tip angle theta_t"),
         Variable("y2", "input", unit="rad", description="measured clamped-joint angle theta_c"),

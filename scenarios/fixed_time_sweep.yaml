@@ -30,3 +30,4 @@ sweep:
       x: signals.theta_d.value
       y: tip.abs_band_time
       group: [slaves.plant.parameters.tau_max]
+      bound: {columns: [bounds.T_ctrl, bounds.T_ftsmo], label: "T_ctrl + T_FTSMO (paper)"}

@@ -14,7 +14,7 @@ from __future__ import annotations
 from abc import ABC, abstractmethod
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, ClassVar
 
 CAUSALITIES = ("input", "output", "parameter")
 
@@ -59,6 +59,9 @@ class Variable:
 
 class Slave(ABC):
     """Base of every co-simulation slave; the master cannot tell implementations apart."""
+
+    REPORTS: ClassVar[tuple[str, ...]] = ()
+    """``group.key`` entries of :meth:`report` that studies tabulate (sweep.csv columns)."""
 
     def __init__(self, name: str) -> None:
         self.name = name

@@ -7,11 +7,15 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.figure import Figure
+
+
+def subplots(*grid: int, figsize: tuple[float, float], **kw: object) -> tuple[Figure, object]:
+    """A figure and its axes, like pyplot.subplots but without pyplot's global state: nothing picks a
+    backend at import and no figure outlives its function (a PNG needs only the figure)."""
+    fig = Figure(figsize=figsize)
+    return fig, fig.subplots(*grid, **kw)
 
 
 def default_plots(names: Sequence[str]) -> list[dict[str, Any]]:
@@ -53,7 +57,7 @@ def plot_runs(
     written = []
     for spec in specs:
         panels = [[item] if isinstance(item, str) else list(item) for item in spec["signals"]]
-        fig, axes = plt.subplots(len(panels), 1, figsize=(8, 2.2 * len(panels) + 0.8), sharex=True, squeeze=False)
+        fig, axes = subplots(len(panels), 1, figsize=(8, 2.2 * len(panels) + 0.8), sharex=True, squeeze=False)
         for ax, panel in zip(axes[:, 0], panels):
             for signal in panel:
                 for variant, (names, table) in runs.items():
@@ -81,7 +85,6 @@ def plot_runs(
         fig.tight_layout()
         path = out_dir / f"{_safe(spec['name'])}.png"
         fig.savefig(path, dpi=110)
-        plt.close(fig)
         written.append(path)
     return written
 
@@ -89,7 +92,7 @@ def plot_runs(
 def plot_lateness(out_dir: Path, lateness_s: np.ndarray, h: float) -> Path:
     """Histogram of the real-time lateness of every tick (log count axis), with the period marked."""
     out_dir.mkdir(parents=True, exist_ok=True)
-    fig, ax = plt.subplots(figsize=(7, 3.5))
+    fig, ax = subplots(figsize=(7, 3.5))
     us = np.asarray(lateness_s) * 1e6
     ax.hist(us, bins=100, log=bool(len(us)))
     ax.axvline(h * 1e6, color="r", linestyle="--", linewidth=1, label=f"period {h * 1e6:g} us")
@@ -100,5 +103,4 @@ def plot_lateness(out_dir: Path, lateness_s: np.ndarray, h: float) -> Path:
     fig.tight_layout()
     path = out_dir / "lateness.png"
     fig.savefig(path, dpi=100)
-    plt.close(fig)
     return path

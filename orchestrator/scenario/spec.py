@@ -261,6 +261,15 @@ SCHEMA = Obj(
                                             "x": Field(Str(), required=True, doc="the swept key on the x axis"),
                                             "y": Field(Str(), default="tip.abs_band_time"),
                                             "group": Field(ListOf(Str()), default=[]),
+                                            "bound": Field(
+                                                Obj(
+                                                    {
+                                                        "columns": Field(ListOf(Str(), min_len=1), required=True),
+                                                        "label": Field(Str(), default=""),
+                                                    }
+                                                ),
+                                                doc="sweep.csv columns summed per run into a bound drawn as a line",
+                                            ),
                                         }
                                     )
                                 ),

@@ -24,13 +24,10 @@ import csv
 import hashlib
 import json
 import math
-import multiprocessing
 import os
 import sys
 import time
-from collections.abc import Iterable, Iterator
-from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
-from contextlib import contextmanager
+from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
@@ -38,6 +35,7 @@ import numpy as np
 
 from orchestrator.errors import Problem, ScenarioError, SweepError
 from orchestrator.scenario.files import Scenario, load_scenario
+from orchestrator.studies import executors
 
 METRIC_COLUMNS = [
     *(
@@ -58,11 +56,8 @@ METRIC_COLUMNS = [
     *(f"joint.{k}" for k in ("settling_time", "abs_band_time", "overshoot_pct", "ise", "iae", "itse", "itae")),
     *(f"control.{k}" for k in ("peak_abs", "energy", "total_variation", "saturated_fraction")),
     *(f"observer.{k}" for k in ("convergence_time", "rms_error")),
-    "bounds.T_ctrl",
-    "bounds.T_ftsmo",
-    "run.ticks",
-    "run.wall_time_s",
 ]
+RUN_COLUMNS = ["run.ticks", "run.wall_time_s"]
 DISTRIBUTIONS = ("values", "logspace", "linspace", "uniform", "normal", "percent")
 
 
@@ -190,77 +185,16 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
     return row
 
 
-# ---------------------------------------------------------------------------------------- executors
-# Each run solves small matrix problems; a multi-threaded BLAS in every worker only oversubscribes
-# the cores (measured: 1.07x from a second worker with threads, 2.03x without) and may change the
-# summation order between executors. Workers are spawned (a fork would inherit the parent's pools)
-# with these in their environment.
-WORKER_ENV = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
-
-
-@contextmanager
-def _worker_environment() -> Iterator[None]:
-    saved = {k: os.environ.get(k) for k in WORKER_ENV}
-    os.environ.update(WORKER_ENV)
-    try:
-        yield
-    finally:
-        for key, value in saved.items():
-            if value is None:
-                os.environ.pop(key, None)
-            else:
-                os.environ[key] = value
-
-
-def _local(tasks: list[dict[str, Any]], workers: int) -> Iterator[dict[str, Any]]:
-    ctx = multiprocessing.get_context("spawn")
-    with _worker_environment(), ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
-        pending = {pool.submit(run_task, t) for t in tasks}
-        try:
-            while pending:
-                done, pending = wait(pending, return_when=FIRST_COMPLETED)
-                for future in done:
-                    yield future.result()
-        finally:
-            for future in pending:
-                future.cancel()
-
-
-def _dask(tasks: list[dict[str, Any]], scheduler: str | None, n_local: int | None) -> Iterator[dict[str, Any]]:
-    try:
-        from distributed import Client, LocalCluster, as_completed
-    except ImportError:
-        raise SweepError("the Dask executor needs the 'distributed' package: pip install 'dask[distributed]'") from None
-    cluster = None
-    if scheduler:
-        try:
-            client = Client(scheduler, timeout="10s")
-        except OSError as exc:  # unreachable or not a scheduler; the runs done so far stay in the table
-            raise SweepError(f"cannot reach the Dask scheduler at {scheduler}: {exc}") from None
-    else:
-        with _worker_environment():
-            cluster = LocalCluster(
-                n_workers=n_local, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None
-            )
-        client = Client(cluster)
-    try:
-        futures = client.map(run_task, tasks, pure=False)
-        for future in as_completed(futures):
-            yield future.result()
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
-
-
 # ---------------------------------------------------------------------------------------- the table
 def _signature(path: Path, sets: list[str], spec: dict[str, Any]) -> str:
     text = Path(path).read_text() + json.dumps(sets) + json.dumps(spec, sort_keys=True, default=str)
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
-def _columns(keys: list[str]) -> list[str]:
-    return ["run", "sample", "variant", "status", "error", *keys, *METRIC_COLUMNS]
+def _columns(keys: list[str], scenarios: Iterable[Scenario]) -> list[str]:
+    """The table's columns: run identity, swept keys, metrics, what the slaves declare they report."""
+    reports = {r for scn in scenarios for cfg in scn.slaves.values() if cfg.cls for r in cfg.cls.REPORTS}
+    return ["run", "sample", "variant", "status", "error", *keys, *METRIC_COLUMNS, *sorted(reports), *RUN_COLUMNS]
 
 
 def _cell(value: Any) -> str:
@@ -346,7 +280,7 @@ def run_sweep(
             default=str,
         )
     )
-    columns = _columns(keys)
+    columns = _columns(keys, nominal)
     done = {int(r["run"]) for r in read_table(table_path) if r.get("status")}
     todo = [t for t in tasks if t["run"] not in done]
     if not table_path.exists():
@@ -355,7 +289,9 @@ def run_sweep(
     failed = 0
     finished = 0
     executor = (
-        _dask(todo, scheduler, dask_local or 2) if (scheduler or dask_local) else _local(todo, workers or _cores())
+        executors.dask(run_task, todo, scheduler, dask_local or 2)
+        if (scheduler or dask_local)
+        else executors.local(run_task, todo, workers or _cores())
     )
     with open(table_path, "a", newline="") as fh:
         writer = csv.writer(fh)

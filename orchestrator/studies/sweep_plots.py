@@ -1,5 +1,6 @@
 """Plots and the fixed-time table of a sweep: histograms, scatter against each swept value, and the
-time to an absolute error band against the initial error on a log axis with the paper's bound."""
+time to an absolute error band against the initial error on a log axis, with a bound the scenario
+names (for example the sum of settling-time bounds its slaves report)."""
 
 from __future__ import annotations
 
@@ -10,10 +11,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
+from orchestrator.results.plots import subplots
 
 DEFAULT_METRICS = ("tip.settling_time", "tip.abs_band_time", "tip.overshoot_pct", "tip.ise", "control.peak_abs")
 
@@ -36,7 +34,7 @@ def plot_sweep(out: Path, rows: Sequence[dict[str, str]], keys: Sequence[str], s
     variants = sorted({r["variant"] for r in rows})
     written: list[Path] = []
     for metric in metrics:
-        fig, ax = plt.subplots(figsize=(7, 4))
+        fig, ax = subplots(figsize=(7, 4))
         for v in variants:
             data = [_num(r.get(metric)) for r in rows if r["variant"] == v]
             data = [d for d in data if math.isfinite(d)]
@@ -52,12 +50,11 @@ def plot_sweep(out: Path, rows: Sequence[dict[str, str]], keys: Sequence[str], s
         fig.tight_layout()
         path = out / f"hist_{_safe(metric)}.png"
         fig.savefig(path, dpi=100)
-        plt.close(fig)
         written.append(path)
 
         numeric_keys = [k for k in keys if any(math.isfinite(_num(r.get(k))) for r in rows)]
         if numeric_keys:
-            fig, axes = plt.subplots(1, len(numeric_keys), figsize=(4 * len(numeric_keys), 3.5), squeeze=False)
+            fig, axes = subplots(1, len(numeric_keys), figsize=(4 * len(numeric_keys), 3.5), squeeze=False)
             for ax, key in zip(axes[0], numeric_keys):
                 for v in variants:
                     sel = [r for r in rows if r["variant"] == v]
@@ -69,7 +66,6 @@ def plot_sweep(out: Path, rows: Sequence[dict[str, str]], keys: Sequence[str], s
             fig.tight_layout()
             path = out / f"scatter_{_safe(metric)}.png"
             fig.savefig(path, dpi=100)
-            plt.close(fig)
             written.append(path)
     if conf.get("fixed_time"):
         written += fixed_time_figure(out, rows, conf["fixed_time"])
@@ -77,18 +73,20 @@ def plot_sweep(out: Path, rows: Sequence[dict[str, str]], keys: Sequence[str], s
 
 
 def fixed_time_figure(out: Path, rows: Sequence[dict[str, str]], conf: dict[str, Any]) -> list[Path]:
-    """Time to the absolute band against |x| (log axis) per variant and group, with T_ctrl + T_FTSMO."""
+    """Time to the absolute band against |x| (log axis) per variant and group; ``bound.columns``, if
+    given, are summed per run and their largest sum drawn as a line labelled ``bound.label``."""
     x_key, y_key = conf["x"], conf.get("y") or "tip.abs_band_time"
     groups = conf.get("group") or []
+    bound_conf = conf.get("bound") or {}
     series: dict[str, list[tuple[float, float]]] = {}
     bounds = []
     for r in rows:
         label = r["variant"] + "".join(f", {g.split('.')[-1]} = {r.get(g)}" for g in groups)
         series.setdefault(label, []).append((abs(_num(r.get(x_key))), _num(r.get(y_key))))
-        total = _num(r.get("bounds.T_ctrl")) + _num(r.get("bounds.T_ftsmo"))
-        if math.isfinite(total):
+        total = sum(_num(r.get(c)) for c in bound_conf.get("columns") or [])
+        if bound_conf.get("columns") and math.isfinite(total):
             bounds.append(total)
-    fig, ax = plt.subplots(figsize=(7.5, 4.5))
+    fig, ax = subplots(figsize=(7.5, 4.5))
     table = []
     for label, points in sorted(series.items()):
         points.sort()
@@ -96,7 +94,8 @@ def fixed_time_figure(out: Path, rows: Sequence[dict[str, str]], conf: dict[str,
         table += [(label, x, y) for x, y in points]
     if bounds:
         bound = max(bounds)
-        ax.axhline(bound, color="k", linestyle="--", linewidth=1, label=f"T_ctrl + T_FTSMO = {bound:.3g} s (paper)")
+        name = bound_conf.get("label") or " + ".join(bound_conf["columns"])
+        ax.axhline(bound, color="k", linestyle="--", linewidth=1, label=f"{name} = {bound:.3g} s")
     ax.set_xscale("log")
     ax.set_xlabel(f"|{x_key}| (initial error)")
     ax.set_ylabel(f"{y_key} (s); missing: never reached")
@@ -105,7 +104,6 @@ def fixed_time_figure(out: Path, rows: Sequence[dict[str, str]], conf: dict[str,
     fig.tight_layout()
     png = out / "fixed_time.png"
     fig.savefig(png, dpi=110)
-    plt.close(fig)
     csv_path = out / "fixed_time.csv"
     with open(csv_path, "w", newline="") as fh:
         writer = csv.writer(fh)
