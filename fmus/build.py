@@ -152,8 +152,10 @@ def build_model(spec: ModelSpec, out: Path, fmi_version: int = 2) -> Path:
         try:
             with zipfile.ZipFile(partial, "w", zipfile.ZIP_DEFLATED) as zf:
                 for path in sorted(root.rglob("*")):
-                    if path.is_file():
-                        zf.write(path, path.relative_to(root).as_posix())
+                    if path.is_file():  # a fixed date: the same inputs give the same bytes
+                        info = zipfile.ZipInfo(path.relative_to(root).as_posix(), date_time=(1980, 1, 1, 0, 0, 0))
+                        info.external_attr = 0o644 << 16
+                        zf.writestr(info, path.read_bytes(), zipfile.ZIP_DEFLATED)
             os.replace(partial, out)
         finally:
             partial.unlink(missing_ok=True)
