@@ -21,7 +21,16 @@ MODEL_SPEC = Obj(
         "modes": Field(Num(integer=True, ge=1), default=2, doc="flexible modes of the plant"),
         "zeta": Field(Num(ge=0.0), default=0.01, doc="modal damping ratio of every mode"),
         "beam": Field(
-            Obj({k: Field(Num()) for k in ("EI", "rho", "l", "J_h", "m_p", "J_p")}),
+            Obj(
+                {
+                    "EI": Field(Num(), doc="flexural rigidity (N m^2)"),
+                    "rho": Field(Num(), doc="linear mass density (kg/m)"),
+                    "l": Field(Num(), doc="length (m)"),
+                    "J_h": Field(Num(), doc="hub inertia (kg m^2)"),
+                    "m_p": Field(Num(), doc="payload mass at the tip (kg)"),
+                    "J_p": Field(Num(), doc="payload inertia at the tip (kg m^2)"),
+                }
+            ),
             doc="physical preset: the beam to solve (default: the paper's Table 1)",
         ),
     },

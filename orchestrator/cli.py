@@ -231,6 +231,23 @@ def cmd_scenarios(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def cmd_schema(args: argparse.Namespace) -> int:
+    import json
+
+    from orchestrator.scenario.reference import json_schema, markdown
+
+    text = markdown() if args.markdown else json.dumps(json_schema(), indent=2) + "\n"
+    if args.out:
+        try:
+            Path(args.out).write_text(text, encoding="utf-8")
+        except OSError as exc:
+            raise WriteError(args.out, exc.strerror or str(exc)) from None
+        print(args.out)
+    else:
+        sys.stdout.write(text)
+    return EXIT_OK
+
+
 def cmd_bench(args: argparse.Namespace) -> int:
     from orchestrator.studies.bench import print_bench, run_bench
 
@@ -254,7 +271,7 @@ def _scenario_args(p: argparse.ArgumentParser, optional: bool = False) -> None:
     p.add_argument("--variant", help="only this variant")
 
 
-CORE = ("run", "validate", "info", "export-ssp", "sweep", "scenarios", "bench", "hil-emulator")
+CORE = ("run", "validate", "info", "export-ssp", "sweep", "scenarios", "schema", "bench", "hil-emulator")
 
 
 def build_parser(with_plugins: bool = True) -> argparse.ArgumentParser:
@@ -321,6 +338,15 @@ def build_parser(with_plugins: bool = True) -> argparse.ArgumentParser:
     )
     p.add_argument("--copy", metavar="DIR", help="write every bundled scenario (and its data files) into DIR")
     p.set_defaults(func=cmd_scenarios)
+
+    p = sub.add_parser(
+        "schema",
+        help="print the scenario file's JSON Schema (or its reference in Markdown)",
+        description="The JSON Schema of scenario files, for editors; --markdown: docs/scenario-reference.md.",
+    )
+    p.add_argument("--markdown", action="store_true", help="the reference in Markdown instead")
+    p.add_argument("--out", help="write to this file instead of standard output")
+    p.set_defaults(func=cmd_schema)
 
     p = sub.add_parser("bench", help="measure the cost per step", description="Measure the cost per step.")
     p.add_argument("--json", action="store_true", help="print one JSON object")

@@ -18,11 +18,11 @@ from third_party_fmus import build_python_fmu
 
 ROOT = Path(__file__).resolve().parents[1]
 LAYERS = [
-    ("errors", "logs", "native", "plugins"),
+    ("errors", "logs", "native", "plugins", "settings"),
     ("engine",),
+    ("results",),
     ("slaves",),
     ("scenario",),
-    ("results",),
     ("run",),
     ("interop",),
     ("studies",),

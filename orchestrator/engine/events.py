@@ -9,12 +9,30 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
 from orchestrator.engine.master import Master
 from orchestrator.errors import SimulationError
+from orchestrator.settings import setting
+
+FAULT_KINDS = ("bias", "gain", "stuck", "noise", "dropout")
+
+
+@dataclass(frozen=True)
+class Fault:
+    """A sensor fault on one output, from the event's time on: every consumer sees the faulty value."""
+
+    target: str = setting(doc="'slave.output' it acts on")
+    kind: str = setting(
+        doc="bias: + value; gain: x value; stuck: holds the first value; noise: + value N(0, 1); dropout: value",
+        choices=FAULT_KINDS,
+    )
+    value: float = setting(0.0, "the fault's size, in the output's unit (gain: a factor)")
+    duration: float = setting(math.inf, "seconds it lasts (default: to the end of the run)", gt=0.0)
+    seed: int = setting(0, "seed of the noise", ge=0)
 
 
 def make_fault(kind: str, value: float, seed: int) -> Callable[[float], float]:

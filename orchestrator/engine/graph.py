@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 from orchestrator.engine.slave import Variable
 from orchestrator.errors import AlgebraicLoopError
+from orchestrator.settings import setting
 
 
 @dataclass(frozen=True)
@@ -25,10 +26,10 @@ class Connection:
     src_var: str
     dst: str
     dst_var: str
-    gain: float = 1.0
-    offset: float = 0.0
-    delayed: bool = False
-    initial: float = 0.0
+    gain: float = setting(1.0, "the destination gets gain * source + offset")
+    offset: float = setting(0.0, "added after the gain")
+    delayed: bool = setting(False, "carry the source's value from the previous communication point")
+    initial: float = setting(0.0, "delayed: the value carried at the first point")
 
     def __str__(self) -> str:
         return f"{self.src}.{self.src_var} -> {self.dst}.{self.dst_var}"

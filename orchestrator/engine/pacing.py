@@ -16,11 +16,13 @@ from __future__ import annotations
 import gc
 import os
 import time
+from dataclasses import dataclass, replace
 
 import numpy as np
 from threadpoolctl import threadpool_limits
 
 from orchestrator.errors import SimulationError
+from orchestrator.settings import setting
 
 OVERRUN_POLICIES = ("skip", "strict")
 
@@ -54,6 +56,21 @@ def restore_scheduler() -> None:
         pass
 
 
+@dataclass(frozen=True)
+class Realtime:
+    """Real-time pacing: hold each tick until its wall-clock deadline (on by itself when a slave is hil)."""
+
+    enabled: bool | None = setting(None, "pace to the wall clock (default: on when a slave is of type hil)")
+    speed: float = setting(1.0, "real-time factor wanted (1: real time, 2: twice as fast)", gt=0.0)
+    busy_wait_us: float = setting(200.0, "busy-wait this long before each deadline instead of sleeping (us)", ge=0.0)
+    overrun: str = setting(
+        "skip", "skip: count late ticks and go on; strict: stop after max_overruns", choices=OVERRUN_POLICIES
+    )
+    max_overruns: int = setting(10, "late ticks (by more than a period) allowed with overrun: strict", ge=0)
+    fifo: bool = setting(True, "ask for SCHED_FIFO (needs privileges; the report says whether it was granted)")
+    cpu: int | None = setting(None, "pin the process to this CPU", ge=0)
+
+
 class RealTimePacer:
     """Paces a master to the wall clock.
 
@@ -63,40 +80,25 @@ class RealTimePacer:
         Communication step (s).
     n_steps : int
         Ticks of the run (for the lateness buffer).
-    speed : float
-        Real-time factor wanted (1: real time, 2: twice as fast).
-    busy_wait_us : float
-        Busy-wait this long before each deadline instead of sleeping.
-    overrun : {"skip", "strict"}
-        ``skip``: count late ticks and go on; ``strict``: stop after ``max_overruns`` of them.
-    max_overruns : int
-    fifo : bool
-        Ask for SCHED_FIFO (needs privileges; the report says whether it was granted).
-    cpu : int, optional
-        Pin the process to this CPU.
+    settings : Realtime, optional
+        Speed, busy-wait, overrun policy, scheduling (see :class:`Realtime`; defaults there).
+    **changes
+        Fields of :class:`Realtime` to change from ``settings``.
     """
 
-    def __init__(
-        self,
-        h: float,
-        n_steps: int,
-        speed: float = 1.0,
-        busy_wait_us: float = 200.0,
-        overrun: str = "skip",
-        max_overruns: int = 10,
-        fifo: bool = True,
-        cpu: int | None = None,
-    ) -> None:
+    def __init__(self, h: float, n_steps: int, settings: Realtime | None = None, **changes: object) -> None:
+        s = replace(settings or Realtime(), **changes)
+        self.settings = s
         self.h = h
-        self.period = h / speed
-        self.busy = busy_wait_us * 1e-6
-        self.overrun = overrun
-        self.max_overruns = max_overruns
+        self.period = h / s.speed
+        self.busy = s.busy_wait_us * 1e-6
+        self.overrun = s.overrun
+        self.max_overruns = s.max_overruns
         self.lateness = np.zeros(n_steps + 1)
         self.overruns = 0
         self.ticks = 0
         self.notes: list[str] = []
-        self._fifo, self._cpu = fifo, cpu
+        self._fifo, self._cpu = s.fifo, s.cpu
         self._start = self._last = 0.0
         self._blas: threadpool_limits | None = None
 

@@ -12,8 +12,11 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from dataclasses import dataclass
 
 import numpy as np
+
+from orchestrator.settings import setting
 
 
 def _trapz(y: np.ndarray, t: np.ndarray) -> float:
@@ -28,13 +31,17 @@ def first_time_inside(t: np.ndarray, inside: np.ndarray) -> float:
     return float(t[0]) if len(outside) == 0 else float(t[outside[-1] + 1])
 
 
+@dataclass(frozen=True)
+class StepSettings:
+    """How step responses are judged (every metrics group of a scenario uses the same)."""
+
+    band: float = setting(0.02, "settling band, a fraction of the step", gt=0.0, lt=1.0)
+    abs_band: float = setting(1e-2, "absolute band for abs_band_time, in the signal's unit", gt=0.0)
+    steady_window: float = setting(1.0, "steady state: RMS error over this final window (s)", gt=0.0)
+
+
 def step_metrics(
-    t: np.ndarray,
-    y: np.ndarray,
-    target: float | np.ndarray,
-    band: float = 0.02,
-    abs_band: float = 1e-2,
-    steady_window: float = 1.0,
+    t: np.ndarray, y: np.ndarray, target: float | np.ndarray, settings: StepSettings | None = None
 ) -> dict[str, float]:
     """Step-response metrics of ``y`` against ``target``.
 
@@ -44,12 +51,8 @@ def step_metrics(
         Time and signal.
     target : float or ndarray
         Set-point (a constant or a signal of the same length; its final value defines the band).
-    band : float
-        Relative settling band.
-    abs_band : float
-        Absolute band for ``abs_band_time``.
-    steady_window : float
-        Length of the final window for ``steady_state_rms`` (s).
+    settings : StepSettings, optional
+        Relative settling band, absolute band, steady-state window (defaults there).
 
     Returns
     -------
@@ -57,6 +60,8 @@ def step_metrics(
         settling_time, abs_band_time, overshoot_pct, undershoot_pct, steady_state_rms, ise, iae,
         itse, itae, final_error. Times are NaN where the signal never settles.
     """
+    s = settings or StepSettings()
+    band, abs_band, steady_window = s.band, s.abs_band, s.steady_window
     ref = np.broadcast_to(np.asarray(target, dtype=float), y.shape)
     final = float(ref[-1])
     e = y - ref

@@ -29,7 +29,7 @@ from orchestrator.engine.events import EventSchedule
 from orchestrator.engine.pacing import RealTimePacer
 from orchestrator.errors import SimulationError
 from orchestrator.logs import run_log
-from orchestrator.results.metrics import control_metrics, observer_metrics, step_metrics
+from orchestrator.results.metrics import StepSettings, control_metrics, observer_metrics, step_metrics
 from orchestrator.results.plots import default_plots, plot_lateness, plot_runs
 from orchestrator.results.recorder import Recorder
 from orchestrator.run.progress import ProgressBar
@@ -105,9 +105,8 @@ def compute_metrics(scn: Scenario, rec: Recorder) -> dict[str, Any]:
         if g:
             target = g["target"]
             ref = rec.column(target) if isinstance(target, str) else (target if target is not None else 0.0)
-            out[group] = step_metrics(
-                t, rec.column(g["signal"]), ref, spec["band"], spec["abs_band"], spec["steady_window"]
-            )
+            settings = StepSettings(spec["band"], spec["abs_band"], spec["steady_window"])
+            out[group] = step_metrics(t, rec.column(g["signal"]), ref, settings)
     if spec.get("control"):
         out["control"] = control_metrics(t, rec.column(spec["control"]["signal"]), spec["control"].get("limit"))
     obs = spec.get("observer")
@@ -176,17 +175,7 @@ def run_variant(scn: Scenario, out_dir: Path, log: logging.Logger, progress: boo
     master.before_tick.append(stop)
     pacer = None
     if scn.realtime is not None:
-        rt = scn.realtime
-        pacer = RealTimePacer(
-            scn.h,
-            scn.n_steps,
-            rt.get("speed", 1.0),
-            rt.get("busy_wait_us", 200.0),
-            rt.get("overrun", "skip"),
-            rt.get("max_overruns", 10),
-            rt.get("fifo", True),
-            rt.get("cpu"),
-        )
+        pacer = RealTimePacer(scn.h, scn.n_steps, scn.realtime)
         master.before_tick.append(pacer)  # last: evaluation starts right at the deadline
     start = time.perf_counter()
     try:

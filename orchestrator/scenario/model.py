@@ -8,6 +8,7 @@ from typing import Any
 
 from orchestrator import plugins
 from orchestrator.engine.graph import Connection
+from orchestrator.engine.pacing import Realtime
 from orchestrator.engine.slave import Slave, Variable
 
 
@@ -82,7 +83,7 @@ class Scenario:
     plots: list[dict[str, Any]]
     output: str | None
     tree: dict[str, Any]
-    realtime: dict[str, Any] | None = None
+    realtime: Realtime | None = None  # pacing, when the run is paced
 
     def time(self, k: int) -> float:
         """t_k = t0 + k h."""

@@ -6,14 +6,17 @@ and returns the normalised value, so one pass reports everything wrong with a fi
 
 from __future__ import annotations
 
+import dataclasses
 import difflib
 import math
+import typing
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
 from orchestrator.errors import Problem
 from orchestrator.scenario.yaml_lines import Origin
+from orchestrator.settings import field_types
 
 INVALID = object()
 """Returned by a spec for a value that failed (its problem is already recorded)."""
@@ -72,6 +75,10 @@ class Spec:
         ctx.add(origin, path, f"expected {expected or self.expected}, found {found(value)}")
         return INVALID
 
+    def json_schema(self) -> dict[str, Any]:
+        """This check as JSON Schema (draft 2020-12), for editors; see ``slfm schema``."""
+        return {}
+
 
 @dataclass
 class Num(Spec):
@@ -105,6 +112,13 @@ class Num(Spec):
             return self.fail(value, path, origin, ctx)
         return int(value) if self.integer else float(value)
 
+    def json_schema(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"type": "integer" if self.integer else "number"}
+        for key, bound in (("exclusiveMinimum", self.gt), ("minimum", self.ge), ("exclusiveMaximum", self.lt)):
+            if bound is not None:
+                out[key] = bound
+        return out
+
 
 class Str(Spec):
     """A string."""
@@ -114,6 +128,9 @@ class Str(Spec):
     def check(self, value: Any, path: str, origin: Origin, ctx: Ctx) -> Any:
         return value if isinstance(value, str) else self.fail(value, path, origin, ctx)
 
+    def json_schema(self) -> dict[str, Any]:
+        return {"type": "string"}
+
 
 class Bool(Spec):
     """true or false."""
@@ -122,6 +139,9 @@ class Bool(Spec):
 
     def check(self, value: Any, path: str, origin: Origin, ctx: Ctx) -> Any:
         return value if isinstance(value, bool) else self.fail(value, path, origin, ctx)
+
+    def json_schema(self) -> dict[str, Any]:
+        return {"type": "boolean"}
 
 
 @dataclass
@@ -140,6 +160,9 @@ class Enum(Spec):
         hint = did_you_mean(value, list(self.choices)) if isinstance(value, str) else ""
         ctx.add(origin, path, f"expected {self.expected}, found {found(value)}{hint}")
         return INVALID
+
+    def json_schema(self) -> dict[str, Any]:
+        return {"enum": list(self.choices)}
 
 
 @dataclass
@@ -160,6 +183,12 @@ class ListOf(Spec):
         out = [self.item.check(v, f"{path}[{i}]", where(i), ctx) for i, v in enumerate(value)]
         return INVALID if any(v is INVALID for v in out) else out
 
+    def json_schema(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"type": "array", "items": self.item.json_schema()}
+        if self.min_len:
+            out["minItems"] = self.min_len
+        return out
+
 
 @dataclass
 class MapOf(Spec):
@@ -167,6 +196,7 @@ class MapOf(Spec):
 
     value: Spec
     key_check: Callable[[str], str | None] | None = None
+    key_pattern: str = ""  # what key_check accepts, for the JSON Schema
     expected = "a mapping"
 
     def check(self, value: Any, path: str, origin: Origin, ctx: Ctx) -> Any:
@@ -183,6 +213,12 @@ class MapOf(Spec):
                 ctx.add(where(k), sub, problem)
                 continue
             out[k] = self.value.check(v, sub, where(k), ctx)
+        return out
+
+    def json_schema(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"type": ["object", "null"], "additionalProperties": self.value.json_schema()}
+        if self.key_pattern:
+            out["propertyNames"] = {"pattern": self.key_pattern}
         return out
 
 
@@ -203,6 +239,12 @@ class Obj(Spec):
     fields: dict[str, Field] = field(default_factory=dict)
     doc: str = ""
     expected = "a mapping"
+
+    @classmethod
+    def of(cls, settings: type, doc: str = "") -> Obj:
+        """The mapping of a settings dataclass (orchestrator.settings): a key per field, its default,
+        bounds and documentation taken from the field, so they are written once."""
+        return _obj_of(settings, doc)
 
     def check(self, value: Any, path: str, origin: Origin, ctx: Ctx) -> Any:
         if value is None:
@@ -237,6 +279,23 @@ class Obj(Spec):
             bad = bad or out[name] is INVALID
         return INVALID if bad else out
 
+    def json_schema(self) -> dict[str, Any]:
+        properties = {}
+        for name, f in self.fields.items():
+            prop = dict(f.spec.json_schema())
+            if f.doc:
+                prop["description"] = f.doc
+            if _json_value(f.default):
+                prop["default"] = f.default
+            properties[name] = prop
+        out: dict[str, Any] = {"type": ["object", "null"], "properties": properties, "additionalProperties": False}
+        required = [n for n, f in self.fields.items() if f.required]
+        if required:
+            out["required"] = required
+        if self.doc:
+            out["description"] = self.doc
+        return out
+
 
 @dataclass
 class Either(Spec):
@@ -244,6 +303,7 @@ class Either(Spec):
 
     pick: Callable[[Any], Spec | None]
     expected_text: str = ""
+    alternatives: tuple[Spec, ...] = ()  # what pick can return, for the JSON Schema
 
     @property
     def expected(self) -> str:  # type: ignore[override]
@@ -254,3 +314,43 @@ class Either(Spec):
         if spec is None:
             return self.fail(value, path, origin, ctx)
         return spec.check(value, path, origin, ctx)
+
+    def json_schema(self) -> dict[str, Any]:
+        return {"anyOf": [a.json_schema() for a in self.alternatives], "description": self.expected_text}
+
+
+def _json_value(value: Any) -> bool:
+    """True for a default worth writing into the JSON Schema (given, and finite if a number)."""
+    if value is None or value == {} or value == []:
+        return False
+    return not (isinstance(value, float) and not math.isfinite(value))
+
+
+def _spec_of(hint: Any, meta: Any) -> Spec:
+    """The check of one settings field, from its type and its :func:`~orchestrator.settings.setting` bounds."""
+    if dataclasses.is_dataclass(hint):
+        return Obj.of(hint)
+    if hint is bool:
+        return Bool()
+    if hint in (int, float):
+        return Num(gt=meta.get("gt"), ge=meta.get("ge"), lt=meta.get("lt"), integer=hint is int)
+    if hint is str:
+        return Enum(tuple(meta["choices"])) if meta.get("choices") else Str()
+    if typing.get_origin(hint) is dict:
+        return MapOf(Spec())
+    raise TypeError(f"no scenario check for a settings field of type {hint!r}")
+
+
+def _obj_of(cls: type, doc: str = "") -> Obj:
+    """The :class:`Obj` of a settings dataclass: a key per field, its default and bounds from the field."""
+    types_ = field_types(cls)
+    fields = {}
+    for f in dataclasses.fields(cls):
+        required = f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING
+        default = None if required or f.default is dataclasses.MISSING else f.default
+        if dataclasses.is_dataclass(default):  # the checked tree stays plain data
+            default = dataclasses.asdict(default)
+        fields[f.name] = Field(
+            _spec_of(types_[f.name], f.metadata), required=required, default=default, doc=f.metadata.get("doc", "")
+        )
+    return Obj(fields, doc=doc or (cls.__doc__ or "").strip().splitlines()[0])

@@ -1,16 +1,22 @@
-"""The schema of a scenario file: every key, its type, its default and its bounds.
+"""The schema of a scenario file: every key, its type, its default, its bounds and what it means.
 
-Used by :mod:`orchestrator.scenario.files`, which adds the checks that need more than one key (names
-that exist, units that agree, loops, the slaves' own parameter rules).
+One section per concept; sections that a component consumes (real-time pacing, the HIL link,
+connections, faults, step-response settings) are derived from that component's settings class
+(orchestrator.settings), so each default is written once. ``slfm schema`` turns this into JSON Schema
+for editors and docs/scenario-reference.md is generated from it (tests/test_schema.py keeps both
+true). orchestrator.scenario.checks adds the checks that need more than one key.
 """
 
 from __future__ import annotations
 
-import math
 import re
 from typing import Any
 
 from orchestrator import plugins
+from orchestrator.engine.events import Fault
+from orchestrator.engine.graph import Connection
+from orchestrator.engine.pacing import Realtime
+from orchestrator.results.metrics import StepSettings
 from orchestrator.scenario.schema import (
     INVALID,
     Bool,
@@ -27,15 +33,21 @@ from orchestrator.scenario.schema import (
     found,
 )
 from orchestrator.scenario.yaml_lines import Origin
+from orchestrator.slaves.hil.bridge import HILSettings
 
-FAULT_KINDS = ("bias", "gain", "stuck", "noise", "dropout")
-_NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+NAME_PATTERN = r"^[A-Za-z_][A-Za-z0-9_]*$"
+_NAME = re.compile(NAME_PATTERN)
 
 
 def name_problem(key: Any) -> str | None:
+    """None for a valid slave, signal or variant name, else what is wrong with it."""
     if isinstance(key, str) and _NAME.match(key):
         return None
     return f"expected a name of letters, digits and '_' (not starting with a digit), found {found(key)}"
+
+
+def _named(value: Spec) -> MapOf:
+    return MapOf(value, key_check=name_problem, key_pattern=NAME_PATTERN)
 
 
 class ModelSection(Spec):
@@ -43,9 +55,12 @@ class ModelSection(Spec):
 
     expected = "a model section"
 
+    def _section(self) -> Any:
+        return plugins.registry().model
+
     def check(self, value: Any, path: str, origin: Origin, ctx: Ctx) -> Any:
         try:
-            section = plugins.registry().model
+            section = self._section()
         except plugins.PluginError as exc:
             ctx.add(origin, path, str(exc))
             return INVALID
@@ -54,230 +69,214 @@ class ModelSection(Spec):
             return INVALID
         return section.spec.check(value, path, origin, ctx)
 
+    def json_schema(self) -> dict[str, Any]:
+        section = self._section()
+        return section.spec.json_schema() if section is not None else {"type": "null"}
 
+    @property
+    def fields(self) -> dict[str, Field]:
+        """The plugin's fields (for the generated reference)."""
+        section = self._section()
+        return section.spec.fields if section is not None else {}
+
+
+TIME = Obj(
+    {
+        "start": Field(Num(), default=0.0, doc="start time in s"),
+        "stop": Field(Num(), required=True, doc="end time in s"),
+        "step": Field(Num(gt=0.0), required=True, doc="communication step in s; (stop - start) / step must be whole"),
+    },
+    doc="the time axis: t_k = start + k step",
+)
+
+SLAVE = Obj(
+    {
+        "type": Field(Enum(("fmu", "python", "hil")), required=True, doc="what runs it"),
+        "fmu": Field(Str(), doc="fmu, hil: an FMU file (relative to this file) or builtin:NAME"),
+        "class": Field(Str(), doc="python: package.module:Class, a subclass of PythonSlave"),
+        "parameters": Field(MapOf(Spec()), default={}, doc="parameter values by name"),
+        "initial": Field(MapOf(Num()), default={}, doc="start values of inputs, outputs or states"),
+        "parameters_from": Field(Str(), doc="fmu: an SSP parameter set (.ssv), under explicit parameters"),
+        "step_multiple": Field(Num(integer=True, ge=1), default=1, doc="step every k communication steps"),
+        "logging": Field(Bool(), default=False, doc="fmu: the FMU's debug logging"),
+        "sandbox": Field(Bool(), default=False, doc="fmu: run the FMU in a child process (a crash is an error)"),
+        "sandbox_timeout": Field(Num(gt=0.0), default=30.0, doc="seconds without an answer before a sandbox is hung"),
+        "hil": Field(Obj.of(HILSettings), doc="hil: the link to the rig"),
+    },
+    doc="one co-simulation slave",
+)
+
+CONNECTION_OPTIONS = ("gain", "offset", "delayed", "initial")
 CONNECTION_OBJ = Obj(
     {
-        "from": Field(Str(), required=True, doc="source 'slave.output'"),
+        "from": Field(Str(), required=True, doc="source 'slave.output' (a bare signal name: its output y)"),
         "to": Field(Str(), required=True, doc="destination 'slave.input'"),
-        "gain": Field(Num(), default=1.0),
-        "offset": Field(Num(), default=0.0),
-        "delayed": Field(Bool(), default=False),
-        "initial": Field(Num(), default=0.0),
+        **{k: v for k, v in Obj.of(Connection).fields.items() if k in CONNECTION_OPTIONS},
+    },
+    doc="a connection with options",
+)
+CONNECTION = Either(
+    lambda v: Str() if isinstance(v, str) else CONNECTION_OBJ if isinstance(v, dict) else None,
+    "'a.out -> b.in' or a mapping with from and to",
+    (Str(), CONNECTION_OBJ),
+)
+
+EVENT = Obj(
+    {
+        "time": Field(Num(), required=True, doc="when (s): the first communication point within half a step"),
+        "set": Field(MapOf(Num()), doc="parameter values to set, by 'slave.parameter'"),
+        "fault": Field(Obj.of(Fault), doc="a sensor fault"),
+        "note": Field(Str(), default="", doc="free text for the run log"),
+    },
+    doc="a timed event: exactly one of set or fault",
+)
+
+RECORD = Obj(
+    {
+        "signals": Field(
+            Either(
+                lambda v: Enum(("all",)) if isinstance(v, str) else ListOf(Str()),
+                "'all' or a list of 'slave.variable'",
+                (Enum(("all",)), ListOf(Str())),
+            ),
+            default="all",
+            doc="all: every output; or a list (inputs too)",
+        ),
+        "decimation": Field(Num(integer=True, ge=1), default=1, doc="record every k-th communication point"),
+        "flush_rows": Field(Num(integer=True, ge=1), doc="rows per CSV chunk (default 500, or 50 ms of rows paced)"),
+    },
+    doc="what goes into results.csv and results.mat",
+)
+
+_STEP = Obj(
+    {
+        "signal": Field(Str(), required=True, doc="'slave.variable' judged"),
+        "target": Field(Spec(), doc="set-point: a number or 'slave.variable' (default 0)"),
     }
+)
+METRICS = Obj(
+    {
+        "tip": Field(_STEP, doc="step-response metrics of the tip"),
+        "joint": Field(_STEP, doc="step-response metrics of the joint"),
+        "control": Field(
+            Obj(
+                {
+                    "signal": Field(Str(), required=True, doc="'slave.variable' of the control"),
+                    "limit": Field(Num(ge=0.0), doc="actuator limit, for the time spent saturated"),
+                }
+            ),
+            doc="peak, energy, total variation, saturation of the control",
+        ),
+        "observer": Field(
+            Obj(
+                {
+                    "estimate": Field(ListOf(Str(), min_len=1), required=True, doc="estimated signals"),
+                    "truth": Field(ListOf(Str(), min_len=1), required=True, doc="true signals, in the same order"),
+                    "band": Field(Num(gt=0.0), default=0.02, doc="convergence band, of each signal's range"),
+                }
+            ),
+            doc="convergence of an observer",
+        ),
+        **Obj.of(StepSettings).fields,
+    },
+    doc="what metrics.json holds (definitions: docs/results.md)",
+)
+
+PLOT = Obj(
+    {
+        "name": Field(Str(), required=True, doc="file name (NAME.png)"),
+        "title": Field(Str(), default=""),
+        "signals": Field(
+            ListOf(
+                Either(
+                    lambda v: Str() if isinstance(v, str) else ListOf(Str(), min_len=1),
+                    "'slave.variable' or a list of them (drawn in one panel)",
+                    (Str(), ListOf(Str(), min_len=1)),
+                ),
+                min_len=1,
+            ),
+            required=True,
+            doc="one panel per item; a list shares a panel",
+        ),
+        "ylabel": Field(Str(), default=""),
+        "compare": Field(Bool(), default=True, doc="overlay the variants in compare_NAME.png"),
+    },
+    doc="one PNG figure",
+)
+
+SWEEP_PARAMETER = Obj(
+    {
+        "values": Field(ListOf(Spec(), min_len=1), doc="these values"),
+        "logspace": Field(ListOf(Num(), min_len=3), doc="[start exponent, stop exponent, count]"),
+        "linspace": Field(ListOf(Num(), min_len=3), doc="[start, stop, count]"),
+        "uniform": Field(ListOf(Num(), min_len=2), doc="random mode: [low, high]"),
+        "normal": Field(ListOf(Num(), min_len=2), doc="random mode: [mean, standard deviation]"),
+        "percent": Field(Num(ge=0.0), doc="+- percent of the nominal value"),
+        "also": Field(ListOf(Str()), default=[], doc="keys that get the same value"),
+    },
+    doc="how one swept key varies: exactly one of values, logspace, linspace, uniform, normal, percent",
+)
+
+SWEEP = Obj(
+    {
+        "mode": Field(Enum(("grid", "random")), default="grid", doc="every combination, or seeded samples"),
+        "samples": Field(Num(integer=True, ge=1), default=100, doc="random mode: number of samples"),
+        "seed": Field(Num(integer=True, ge=0), default=0, doc="random mode: the generator's seed"),
+        "variants": Field(ListOf(Str(), min_len=1), doc="default: every variant"),
+        "parameters": Field(MapOf(SWEEP_PARAMETER), required=True, doc="by dotted key, as --set names them"),
+        "plots": Field(
+            Obj(
+                {
+                    "metrics": Field(ListOf(Str()), doc="sweep.csv columns drawn as histograms and scatter"),
+                    "fixed_time": Field(
+                        Obj(
+                            {
+                                "x": Field(Str(), required=True, doc="the swept key on the x axis"),
+                                "y": Field(Str(), default="tip.abs_band_time", doc="the column on the y axis"),
+                                "group": Field(ListOf(Str()), default=[], doc="swept keys that split the series"),
+                                "bound": Field(
+                                    Obj(
+                                        {
+                                            "columns": Field(ListOf(Str(), min_len=1), required=True),
+                                            "label": Field(Str(), default=""),
+                                        }
+                                    ),
+                                    doc="sweep.csv columns summed per run into a bound drawn as a line",
+                                ),
+                            }
+                        ),
+                        doc="time to a band against the initial error (fixed_time.png, fixed_time.csv)",
+                    ),
+                }
+            )
+        ),
+    },
+    doc="the runs `slfm sweep` makes of this scenario: a grid, or random samples",
 )
 
 SCHEMA = Obj(
     {
         "extends": Field(Str(), doc="a scenario file this one builds on (merged before this file's keys)"),
-        "name": Field(Str()),
-        "description": Field(Str(), default=""),
-        "time": Field(
-            Obj(
-                {
-                    "start": Field(Num(), default=0.0),
-                    "stop": Field(Num(), required=True, doc="end time in s"),
-                    "step": Field(Num(gt=0.0), required=True, doc="communication step in s"),
-                }
-            ),
-            required=True,
+        "name": Field(Str(), doc="names the results folder (default: the file's name)"),
+        "description": Field(Str(), default="", doc="one line for listings"),
+        "time": Field(TIME, required=True),
+        "algorithm": Field(
+            Enum(("gauss-seidel", "jacobi")), default="gauss-seidel", doc="order of the exchange (exchange semantics)"
         ),
-        "algorithm": Field(Enum(("gauss-seidel", "jacobi")), default="gauss-seidel"),
-        "realtime": Field(
-            Obj(
-                {
-                    "enabled": Field(Bool(), doc="pace to the wall clock (default: on when a slave is hil)"),
-                    "speed": Field(Num(gt=0.0), default=1.0),
-                    "busy_wait_us": Field(Num(ge=0.0), default=200.0),
-                    "overrun": Field(Enum(("skip", "strict")), default="skip"),
-                    "max_overruns": Field(Num(integer=True, ge=0), default=10),
-                    "fifo": Field(Bool(), default=True),
-                    "cpu": Field(Num(integer=True, ge=0)),
-                }
-            )
-        ),
+        "realtime": Field(Obj.of(Realtime)),
         "model": Field(ModelSection(), doc="the plant model, as the plugin that provides it defines it"),
-        "slaves": Field(
-            MapOf(
-                Obj(
-                    {
-                        "type": Field(Enum(("fmu", "python", "hil")), required=True),
-                        "fmu": Field(Str()),
-                        "class": Field(Str()),
-                        "parameters": Field(MapOf(Spec()), default={}),
-                        "initial": Field(MapOf(Num()), default={}),
-                        "parameters_from": Field(Str(), doc="an SSP parameter set (.ssv) for an FMU slave"),
-                        "step_multiple": Field(Num(integer=True, ge=1), default=1),
-                        "logging": Field(Bool(), default=False),
-                        "sandbox": Field(Bool(), default=False, doc="run the FMU in a child process"),
-                        "sandbox_timeout": Field(Num(gt=0.0), default=30.0, doc="seconds before a sandbox is hung"),
-                        "hil": Field(
-                            Obj(
-                                {
-                                    "address": Field(Str(), doc="HOST:PORT of the rig"),
-                                    "bind": Field(Str(), default="127.0.0.1:0"),
-                                    "configure_timeout": Field(Num(gt=0.0), default=2.0),
-                                    "watchdog": Field(
-                                        Obj(
-                                            {
-                                                "misses": Field(Num(integer=True, ge=1), default=20),
-                                                "timeout": Field(Num(gt=0.0), default=0.1),
-                                            }
-                                        )
-                                    ),
-                                    "emulator": Field(MapOf(Spec()), doc="options of slfm hil-emulator"),
-                                }
-                            )
-                        ),
-                    }
-                ),
-                key_check=name_problem,
-            ),
-            required=True,
+        "slaves": Field(_named(SLAVE), required=True, doc="the slaves by name"),
+        "signals": Field(
+            _named(MapOf(Spec())), default={}, doc="sources with one output y: constant, step, ramp, sine, table"
         ),
-        "signals": Field(MapOf(MapOf(Spec()), key_check=name_problem), default={}),
-        "connections": Field(
-            ListOf(
-                Either(
-                    lambda v: Str() if isinstance(v, str) else CONNECTION_OBJ if isinstance(v, dict) else None,
-                    "'a.out -> b.in' or a mapping with from and to",
-                )
-            ),
-            default=[],
-        ),
-        "events": Field(
-            ListOf(
-                Obj(
-                    {
-                        "time": Field(Num(), required=True),
-                        "set": Field(MapOf(Num())),
-                        "fault": Field(
-                            Obj(
-                                {
-                                    "target": Field(Str(), required=True, doc="'slave.output'"),
-                                    "kind": Field(Enum(FAULT_KINDS), required=True),
-                                    "value": Field(Num(), default=0.0),
-                                    "duration": Field(Num(gt=0.0), default=math.inf),
-                                    "seed": Field(Num(integer=True, ge=0), default=0),
-                                }
-                            )
-                        ),
-                        "note": Field(Str(), default=""),
-                    }
-                )
-            ),
-            default=[],
-        ),
-        "record": Field(
-            Obj(
-                {
-                    "signals": Field(
-                        Either(
-                            lambda v: Enum(("all",)) if isinstance(v, str) else ListOf(Str()),
-                            "'all' or a list of 'slave.variable'",
-                        ),
-                        default="all",
-                    ),
-                    "decimation": Field(Num(integer=True, ge=1), default=1),
-                    "flush_rows": Field(Num(integer=True, ge=1), doc="default 500, or 50 ms of rows when paced"),
-                }
-            )
-        ),
-        "metrics": Field(
-            Obj(
-                {
-                    "tip": Field(Obj({"signal": Field(Str(), required=True), "target": Field(Spec())})),
-                    "joint": Field(Obj({"signal": Field(Str(), required=True), "target": Field(Spec())})),
-                    "control": Field(Obj({"signal": Field(Str(), required=True), "limit": Field(Num(ge=0.0))})),
-                    "observer": Field(
-                        Obj(
-                            {
-                                "estimate": Field(ListOf(Str(), min_len=1), required=True),
-                                "truth": Field(ListOf(Str(), min_len=1), required=True),
-                                "band": Field(Num(gt=0.0), default=0.02),
-                            }
-                        )
-                    ),
-                    "band": Field(Num(gt=0.0, lt=1.0), default=0.02),
-                    "abs_band": Field(Num(gt=0.0), default=1e-2),
-                    "steady_window": Field(Num(gt=0.0), default=1.0),
-                }
-            )
-        ),
-        "plots": Field(
-            ListOf(
-                Obj(
-                    {
-                        "name": Field(Str(), required=True),
-                        "title": Field(Str(), default=""),
-                        "signals": Field(
-                            ListOf(
-                                Either(
-                                    lambda v: Str() if isinstance(v, str) else ListOf(Str(), min_len=1),
-                                    "'slave.variable' or a list of them (drawn in one panel)",
-                                ),
-                                min_len=1,
-                            ),
-                            required=True,
-                        ),
-                        "ylabel": Field(Str(), default=""),
-                        "compare": Field(Bool(), default=True),
-                    }
-                )
-            ),
-            default=[],
-        ),
-        "variants": Field(MapOf(MapOf(Spec()), key_check=name_problem), default={}),
-        "output": Field(Str()),
-        "sweep": Field(
-            Obj(
-                {
-                    "mode": Field(Enum(("grid", "random")), default="grid"),
-                    "samples": Field(Num(integer=True, ge=1), default=100, doc="random mode: number of samples"),
-                    "seed": Field(Num(integer=True, ge=0), default=0),
-                    "variants": Field(ListOf(Str(), min_len=1)),
-                    "parameters": Field(
-                        MapOf(
-                            Obj(
-                                {
-                                    "values": Field(ListOf(Spec(), min_len=1)),
-                                    "logspace": Field(ListOf(Num(), min_len=3), doc="[start exponent, stop, count]"),
-                                    "linspace": Field(ListOf(Num(), min_len=3), doc="[start, stop, count]"),
-                                    "uniform": Field(ListOf(Num(), min_len=2), doc="[low, high]"),
-                                    "normal": Field(ListOf(Num(), min_len=2), doc="[mean, standard deviation]"),
-                                    "percent": Field(Num(ge=0.0), doc="+- percent of the nominal value"),
-                                    "also": Field(ListOf(Str()), default=[], doc="keys that get the same value"),
-                                }
-                            )
-                        ),
-                        required=True,
-                    ),
-                    "plots": Field(
-                        Obj(
-                            {
-                                "metrics": Field(ListOf(Str())),
-                                "fixed_time": Field(
-                                    Obj(
-                                        {
-                                            "x": Field(Str(), required=True, doc="the swept key on the x axis"),
-                                            "y": Field(Str(), default="tip.abs_band_time"),
-                                            "group": Field(ListOf(Str()), default=[]),
-                                            "bound": Field(
-                                                Obj(
-                                                    {
-                                                        "columns": Field(ListOf(Str(), min_len=1), required=True),
-                                                        "label": Field(Str(), default=""),
-                                                    }
-                                                ),
-                                                doc="sweep.csv columns summed per run into a bound drawn as a line",
-                                            ),
-                                        }
-                                    )
-                                ),
-                            }
-                        )
-                    ),
-                }
-            )
-        ),
-    }
+        "connections": Field(ListOf(CONNECTION), default=[], doc="what feeds each input"),
+        "events": Field(ListOf(EVENT), default=[], doc="parameter changes and faults at given times"),
+        "record": Field(RECORD),
+        "metrics": Field(METRICS),
+        "plots": Field(ListOf(PLOT), default=[], doc="PNG figures (default: one per slave)"),
+        "variants": Field(_named(MapOf(Spec())), default={}, doc="named sets of dotted overrides, run in turn"),
+        "output": Field(Str(), doc="folder the results folder goes into (default runs)"),
+        "sweep": Field(SWEEP),
+    },
+    doc="an slfm scenario file",
 )

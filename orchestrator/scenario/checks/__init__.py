@@ -11,6 +11,7 @@ from pathlib import Path
 from typing import Any
 
 from orchestrator import plugins
+from orchestrator.engine.pacing import Realtime
 from orchestrator.scenario.checks.connections import check_connections, check_order
 from orchestrator.scenario.checks.core import Checker
 from orchestrator.scenario.checks.events import check_events
@@ -22,6 +23,7 @@ from orchestrator.scenario.model import Scenario, SlaveConfig
 from orchestrator.scenario.schema import INVALID, Ctx
 from orchestrator.scenario.spec import SCHEMA
 from orchestrator.scenario.yaml_lines import LDict, plain
+from orchestrator.settings import from_mapping
 
 
 def validate(file: Path, tree: LDict, variant: str, ctx: Ctx) -> Scenario | None:
@@ -106,10 +108,10 @@ def _model(ck: Checker, values: dict[str, Any] | None) -> tuple[Any, tuple[str, 
     return model, section.summary(model)
 
 
-def _realtime(spec: dict[str, Any] | None, slaves: dict[str, SlaveConfig]) -> dict[str, Any] | None:
+def _realtime(spec: dict[str, Any] | None, slaves: dict[str, SlaveConfig]) -> Realtime | None:
     """The pacing settings, or None; a hil slave switches pacing on unless it is turned off."""
-    spec = dict(spec or {})
-    enabled = spec.get("enabled")
+    settings = from_mapping(Realtime, spec)
+    enabled = settings.enabled
     if enabled is None:
         enabled = any(cfg.type == "hil" for cfg in slaves.values())
-    return spec if enabled else None
+    return settings if enabled else None

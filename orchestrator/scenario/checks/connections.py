@@ -9,6 +9,7 @@ from orchestrator.errors import AlgebraicLoopError
 from orchestrator.scenario.checks.core import Checker, did_you_mean, found, parse_endpoint
 from orchestrator.scenario.model import SlaveConfig
 from orchestrator.scenario.schema import INVALID
+from orchestrator.scenario.spec import CONNECTION_OPTIONS
 
 
 def _endpoint(
@@ -45,10 +46,10 @@ def check_connections(ck: Checker, items: list[Any], slaves: dict[str, SlaveConf
                 ck.add(path, f"expected 'slave.output -> slave.input', found {item!r}")
                 continue
             src_text, dst_text = item.split("->")
-            opts: dict[str, Any] = {"gain": 1.0, "offset": 0.0, "delayed": False, "initial": 0.0}
+            opts: dict[str, Any] = {}  # Connection's own defaults
         else:
             src_text, dst_text = item["from"], item["to"]
-            opts = {k: item[k] for k in ("gain", "offset", "delayed", "initial")}
+            opts = {k: item[k] for k in CONNECTION_OPTIONS}
         src = _endpoint(ck, src_text, path, slaves, "output")
         dst = _endpoint(ck, dst_text, path, slaves, "input")
         if not (src and dst):

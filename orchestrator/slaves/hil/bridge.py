@@ -23,13 +23,34 @@ import subprocess
 import sys
 import time
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
 from orchestrator.engine.slave import Slave, Variable
 from orchestrator.errors import SimulationError, WatchdogError
+from orchestrator.settings import from_mapping, setting
 from orchestrator.slaves.hil import protocol as pr
+
+
+@dataclass(frozen=True)
+class Watchdog:
+    """When the bridge gives up on a rig that falls silent (and sends the safe command)."""
+
+    misses: int = setting(20, "consecutive steps without a new measurement (counted once measurements flow)", ge=1)
+    timeout: float = setting(0.1, "seconds without any measurement, counted from the first step", gt=0.0)
+
+
+@dataclass(frozen=True)
+class HILSettings:
+    """The link to a rig, or to the emulator the bridge starts, over the HIL protocol (docs/hil-protocol.md)."""
+
+    address: str | None = setting(None, "HOST:PORT of the rig")
+    bind: str = setting("127.0.0.1:0", "local HOST:PORT to send from (default: loopback, any free port)")
+    configure_timeout: float = setting(2.0, "seconds to wait for the rig's answer to the handshake", gt=0.0)
+    watchdog: Watchdog = setting(Watchdog(), "when a silent rig trips the bridge into its safe state")
+    emulator: dict[str, Any] | None = setting(None, "options of slfm hil-emulator, started on a free loopback port")
 
 
 def parse_address(text: str) -> tuple[str, int]:
@@ -49,18 +70,16 @@ class HILSlave(Slave):
     variables : mapping
         The interface it stands in for (the plant FMU's variables).
     config : mapping
-        The scenario's ``hil`` section: ``address``, ``bind``, ``configure_timeout``,
-        ``watchdog: {misses, timeout}``, ``emulator: {...}`` (see docs/hil-protocol.md).
+        The scenario's ``hil`` section (:class:`HILSettings`; defaults there).
     """
 
     def __init__(self, name: str, variables: Mapping[str, Variable], config: Mapping[str, Any]) -> None:
         super().__init__(name)
         self._variables = dict(variables)
-        self.config = dict(config)
-        wd = self.config.get("watchdog") or {}
-        self.misses_limit = int(wd.get("misses", 20))
-        self.timeout = float(wd.get("timeout", 0.1))
-        self.configure_timeout = float(self.config.get("configure_timeout", 2.0))
+        self.settings = from_mapping(HILSettings, dict(config))
+        self.misses_limit = self.settings.watchdog.misses
+        self.timeout = self.settings.watchdog.timeout
+        self.configure_timeout = self.settings.configure_timeout
         self._sock: socket.socket | None = None
         self._emulator: subprocess.Popen | None = None
         self._inputs: list[str] = []
@@ -96,19 +115,19 @@ class HILSlave(Slave):
         self._rtt: list[float] = []
         if values:
             self._log.append(f"{len(values)} parameter/start values are not sent to a rig: {', '.join(values)}")
-        address = self.config.get("address", "auto")
-        if self.config.get("emulator") is not None:
+        address = self.settings.address or ""
+        if self.settings.emulator is not None:
             address = self._start_emulator()
         self.rig = parse_address(address)
         self._sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        self._sock.bind(parse_address(self.config.get("bind", "127.0.0.1:0")))
+        self._sock.bind(parse_address(self.settings.bind))
         self._sock.connect(self.rig)
         self._handshake()
         self._sock.setblocking(False)
         self._last_rx_wall: float | None = None  # the silence timer starts with the first step
 
     def _start_emulator(self) -> str:
-        emu = self.config["emulator"] or {}
+        emu = self.settings.emulator or {}
         args = [sys.executable, "-m", "orchestrator.slaves.hil.emulator", "--listen", "127.0.0.1:0"]
         for key, value in emu.items():
             args += [f"--{key.replace('_', '-')}", str(value)]
