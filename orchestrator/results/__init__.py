@@ -1,0 +1,1 @@
+"""What a run produces: the recorder and its CSV sink, the MAT file, metrics, plots."""

@@ -1,0 +1,1 @@
+"""Studies over many runs: sweeps and their executors and plots, benchmarks."""
