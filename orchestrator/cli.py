@@ -108,11 +108,13 @@ def cmd_run(args: argparse.Namespace) -> int:
                 f" ISE {_fmt(tip['ise'])}, IAE {_fmt(tip['iae'])}, ITSE {_fmt(tip['itse'])}, ITAE {_fmt(tip['itae'])}"
             )
         print(line)
+        if r.note:
+            print(f"    {r.note}")
         if r.error:
             print(f"    {r.error}", file=sys.stderr)
     if any(r.status == "interrupted" for r in results):
         return EXIT_INTERRUPTED
-    return EXIT_FAILED if any(r.status != "completed" for r in results) else EXIT_OK
+    return EXIT_FAILED if any(r.status not in ("completed", "terminated") for r in results) else EXIT_OK
 
 
 def cmd_validate(args: argparse.Namespace) -> int:

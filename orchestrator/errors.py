@@ -147,3 +147,14 @@ class SimulationError(RunError):
 
 class WatchdogError(SimulationError):
     """A real-time or hardware watchdog stopped the run."""
+
+
+class StopRequested(SlfmError):  # noqa: N818 - a request, not an error
+    """A slave asked to end the simulation (FMI: terminate, terminateSimulation): not a failure.
+
+    ``t`` is the time the slave reached; the run ends normally there, every slave is terminated.
+    """
+
+    def __init__(self, slave: str, t: float, reason: str) -> None:
+        self.slave, self.t, self.reason = slave, t, reason
+        super().__init__(f"terminated by {slave} at t = {t:.6g} s: {reason}")

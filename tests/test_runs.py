@@ -333,13 +333,19 @@ class Stop3(Fmi3Slave):
 """
 
 
-def test_an_fmi3_fmu_asking_to_terminate_ends_the_run_with_its_reason(tmp_path, capsys):
+def test_an_fmi3_fmu_asking_to_terminate_ends_the_run_normally_with_its_reason(tmp_path, capsys):
+    """FMI 3.0 terminateSimulation: not a failure (exit 0), every tick up to the time reached kept."""
     build_python_fmu(tmp_path, "pythonfmu3", STOP_FMI3, "Stop3")
     scenario = write(tmp_path, "time: {stop: 1.0, step: 0.01}\nslaves:\n  stop: {type: fmu, fmu: Stop3.fmu}\n")
-    err, data = run_failing(scenario, capsys)
-    assert "slave stop failed at t = 0.21 s: the FMU asked to terminate the simulation" in err
-    assert "[OK] giving up at 0.2" in err  # the FMU's own log
-    np.testing.assert_allclose(data[:, 0], np.arange(21) * 0.01, rtol=0, atol=1e-12)  # every tick up to the stop
+    out = tmp_path / "out"
+    assert main(["run", str(scenario), "--out", str(out), "--no-plots"]) == 0
+    printed = capsys.readouterr().out
+    run = json.loads((out / "metrics.json").read_text())["variants"]["main"]["run"]
+    assert run["status"] == "terminated" and run["error"] is None
+    assert "terminated by stop at t = 0.21 s: the FMU asked to terminate the simulation" in run["note"]
+    assert run["note"] in printed
+    data = read_csv(out / "results.csv")[1]
+    np.testing.assert_allclose(data[:, 0], np.arange(22) * 0.01, rtol=0, atol=1e-12)  # up to 0.21, reached
 
 
 GAIN = """

@@ -10,10 +10,12 @@ it is declared delayed (it then carries its source's value from the previous com
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
+from typing import Any
 
 from orchestrator.engine.slave import Variable
+from orchestrator.engine.types import CONVERSIONS, TypeRuleError, converter, is_number
 from orchestrator.errors import AlgebraicLoopError
 from orchestrator.settings import setting
 
@@ -30,9 +32,27 @@ class Connection:
     offset: float = setting(0.0, "added after the gain")
     delayed: bool = setting(False, "carry the source's value from the previous communication point")
     initial: float = setting(0.0, "delayed: the value carried at the first point")
+    convert: str | None = setting(None, "narrowing into an integer type: how to get there", choices=CONVERSIONS)
+    threshold: float | None = setting(None, "narrowing into a Boolean: true when the value is greater than this")
 
     def __str__(self) -> str:
         return f"{self.src}.{self.src_var} -> {self.dst}.{self.dst_var}"
+
+    def converter(self, src_type: str, dst_type: str) -> Callable[[Any], Any] | None:
+        """What this connection applies to a value after its gain and offset (None: nothing).
+
+        A gain or an offset makes a Float64 of any number, so the rules of orchestrator.engine.types
+        then apply from Float64.
+
+        Raises
+        ------
+        TypeRuleError
+            The types cannot be joined as this connection asks.
+        """
+        scaled = self.gain != 1.0 or self.offset != 0.0
+        if scaled and not is_number(src_type):
+            raise TypeRuleError(f"gain and offset apply to numbers, not to {src_type}")
+        return converter("Float64" if scaled else src_type, dst_type, self.convert, self.threshold)
 
 
 def ordering_edges(

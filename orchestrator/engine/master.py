@@ -21,11 +21,13 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
 from orchestrator.engine.graph import Connection, evaluation_order
 from orchestrator.engine.slave import Slave, Variable
 from orchestrator.engine.slots import slot_getter
-from orchestrator.errors import SimulationError
+from orchestrator.engine.types import is_number
+from orchestrator.errors import SimulationError, StopRequested, shown
 
 ALGORITHMS = ("gauss-seidel", "jacobi")
 
@@ -88,9 +90,9 @@ class _Stage:
     slave: Slave
     multiple: int
     in_slots: list[tuple[int, int]]  # (position among the inputs, slot) of the recorded inputs
-    # Per input: (index into values or delayed, gain, offset, from_delayed)
-    sources: list[tuple[int, float, float, bool]]
-    plain: bool  # every input is an undelayed copy with gain 1 and offset 0
+    # Per input: (index into values or delayed, gain, offset, from_delayed, type conversion or None)
+    sources: list[tuple[int, float, float, bool, Callable[[Any], Any] | None]]
+    plain: bool  # every input is an undelayed copy with gain 1, offset 0 and no conversion
     plain_sources: list[int]
     out_start: int
     out_end: int
@@ -100,6 +102,8 @@ class _Stage:
     gather: Callable[[list], Sequence[float]]  # the values list -> this slave's inputs
     set_inputs: Callable[[Sequence[float]], None]  # the slave's own bound methods, looked up once
     get_outputs: Callable[[], Sequence[float]]
+    checked: bool  # its outputs are counted and type-checked (slaves that do not guarantee them)
+    numeric: list[int]  # positions of its numeric outputs (the others are strings or bytes)
     output_hooks: list[OutputHook] = field(default_factory=list)
 
 
@@ -152,6 +156,7 @@ class Master:
         self._layout(record)
         self.k = 0
         self.set_up: list[str] = []  # slaves whose setup succeeded, in order
+        self.stopped: StopRequested | None = None  # the request that ended the run, if one did
 
     # ------------------------------------------------------------------ set-up
     def _layout(self, record: Sequence[str]) -> None:
@@ -197,24 +202,27 @@ class Master:
         by_dst = {(c.dst, c.dst_var): c for c in self.connections}
         self._stages: dict[str, _Stage] = {}
         for n in self.order:
+            slave = self.slaves[n]
+            declared = slave.variables()
             sources = []
             for v in inputs[n]:
                 c = by_dst.get((n, v))
                 if c is None:  # recorded but unconnected input: keeps its start value
                     continue
+                conv = c.converter(variables[c.src][c.src_var].type, declared[v].type)
                 if c.delayed:
-                    sources.append((self.delayed.index(c), c.gain, c.offset, True))
+                    sources.append((self.delayed.index(c), c.gain, c.offset, True, conv))
                 else:
-                    sources.append((self.index[f"{c.src}.{c.src_var}"], c.gain, c.offset, False))
+                    sources.append((self.index[f"{c.src}.{c.src_var}"], c.gain, c.offset, False, conv))
             connected = [v for v in inputs[n] if (n, v) in by_dst]
             in_slots = [(i, self.index[f"{n}.{v}"]) for i, v in enumerate(connected) if v in recorded_inputs[n]]
-            plain = all(g == 1.0 and o == 0.0 and not d for _, g, o, d in sources)
+            plain = all(g == 1.0 and o == 0.0 and not d and f is None for _, g, o, d, f in sources)
             outs = outputs[n]
-            declared = self.slaves[n].variables()
             feedthrough = [declared[v].feedthrough for v in outs]
             start = self.index[f"{n}.{outs[0]}"] if outs else slot
-            slave = self.slaves[n]
             plain_sources = [src[0] for src in sources]
+            slave.bind(connected, outs)  # before its methods are looked up: binding may choose them
+            numeric = [i for i, v in enumerate(outs) if is_number(declared[v].type)]
             self._stages[n] = st = _Stage(
                 name=n,
                 slave=slave,
@@ -231,13 +239,22 @@ class Master:
                 gather=slot_getter(plain_sources),
                 set_inputs=slave.set_inputs,
                 get_outputs=slave.get_outputs,
+                checked=not slave.EXACT_OUTPUTS or len(numeric) < len(outs),
+                numeric=numeric,
             )
-            if in_slots or not plain:  # gains, offsets, delays or recorded inputs: the general path
+            if in_slots or not plain:  # gains, offsets, delays, conversions or recorded inputs: the general path
                 st.gather = lambda values, st=st: self._inputs(st, values)
-            slave.bind(connected, outs)
         self._sequence = [self._stages[n] for n in self.order]
         self._pre_read = [st for st in self._sequence if st.pre_read]
         self._decimated = any(st.multiple != 1 for st in self._sequence)
+
+    def types(self, names: Sequence[str]) -> list[str]:
+        """The value type of each ``slave.variable`` (for recorders)."""
+        out = []
+        for name in names:
+            slave, var = name.split(".", 1)
+            out.append(self.slaves[slave].variables()[var].type)
+        return out
 
     def reports(self) -> dict[str, dict[str, float]]:
         """Every set-up slave's report, merged by group (a slave that failed to set up has none)."""
@@ -269,9 +286,11 @@ class Master:
     def initialize(self, values: Mapping[str, Mapping[str, object]]) -> None:
         """Set up every slave with its parameter and start values and run FMI initialization."""
         self.k = 0
+        self.stopped = None
         self.delayed_values = [c.initial for c in self.delayed]
         self.set_up = []
         for n, s in self.slaves.items():
+            s.set_clock(self.t0, self.h, self.multiples[n])
             s.setup(self.t0, values.get(n, {}))
             self.set_up.append(n)
         for s in self.slaves.values():
@@ -290,24 +309,59 @@ class Master:
             vals = [values[i] for i in st.plain_sources]
         else:
             delayed = self.delayed_values
-            vals = [g * (delayed[i] if d else values[i]) + o for i, g, o, d in st.sources]
+            vals = []
+            for i, g, o, d, f in st.sources:
+                v = delayed[i] if d else values[i]
+                if g != 1.0 or o != 0.0:
+                    v = g * v + o
+                vals.append(f(v) if f is not None else v)
         for pos, slot in st.in_slots:
             values[slot] = vals[pos]
         return vals
 
     def _read(self, st: _Stage, t: float) -> None:
         outs = st.get_outputs()
-        self.values[st.out_start : st.out_end] = outs
-        if not _isfinite(sum(outs)):  # one sum catches any NaN or inf among the outputs
-            raise self._not_finite(st, t, outs)
+        if st.checked:
+            self._check_outputs(st, t, outs)
+        else:
+            self.values[st.out_start : st.out_end] = outs
+            if not _isfinite(sum(outs)):  # one sum catches any NaN or inf among the outputs
+                raise self._not_finite(st, t, outs)
         if st.output_hooks:
             for hook in st.output_hooks:
                 hook(t, self.values)
 
+    def _check_outputs(self, st: _Stage, t: float, outs: Any) -> None:
+        """Store the outputs of a slave that does not guarantee them: their count, type and finiteness."""
+        try:
+            count = len(outs)
+        except TypeError:
+            raise SimulationError(st.name, t, f"returned {shown(outs)} instead of a sequence of outputs") from None
+        n = st.out_end - st.out_start
+        if count != n:
+            declared = ", ".join(st.out_names)
+            raise SimulationError(st.name, t, f"returned {count} output values for {n} bound outputs ({declared})")
+        self.values[st.out_start : st.out_end] = outs
+        numeric = outs if len(st.numeric) == n else [outs[i] for i in st.numeric]
+        try:
+            finite = _isfinite(sum(numeric))
+        except TypeError:
+            finite = False
+        if not finite:
+            raise self._not_finite(st, t, outs)
+
     @staticmethod
-    def _not_finite(st: _Stage, t: float, outs: Sequence[float]) -> SimulationError:
-        name, value = next((n, v) for n, v in zip(st.out_names, outs) if not _isfinite(v))
-        return SimulationError(st.name, t, f"output is {value!r}", name, st.slave.log_tail())
+    def _not_finite(st: _Stage, t: float, outs: Sequence[Any]) -> SimulationError:
+        for i in st.numeric:
+            name, value = st.out_names[i], outs[i]
+            if isinstance(value, bool) or not isinstance(value, int | float):
+                try:
+                    value = float(value)  # a numpy number is a number
+                except (TypeError, ValueError):
+                    return SimulationError(st.name, t, f"output is {shown(value)}, expected a number", name)
+            if not _isfinite(value):
+                return SimulationError(st.name, t, f"output is {value!r}", name, st.slave.log_tail())
+        return SimulationError(st.name, t, f"outputs {shown(list(outs))} are not numbers")
 
     def evaluate(self, k: int) -> None:
         """Bring every active slave's inputs and outputs to t_k (steps 1 to 3 of the tick)."""
@@ -341,20 +395,52 @@ class Master:
             observer(k, t, values)
 
     def advance(self, k: int) -> None:
-        """Step every active slave from t_k (step 4 of the tick)."""
+        """Step every active slave from t_k (step 4 of the tick).
+
+        Raises
+        ------
+        StopRequested
+            A slave ended the simulation. If it reached t_{k+1}, the other slaves complete this step
+            and t_{k+1} is evaluated (recorded) as the final point before the request is raised.
+        """
         t = self.t0 + k * self.h
         h = self.h
-        if self._decimated:
-            for st in self._sequence:
-                if k % st.multiple == 0:
-                    st.slave.do_step(t, st.multiple * h)
-        else:
-            for st in self._sequence:
-                st.slave.do_step(t, h)
+        try:
+            if self._decimated:
+                for st in self._sequence:
+                    if k % st.multiple == 0:
+                        st.slave.do_step(t, st.multiple * h)
+            else:
+                for st in self._sequence:
+                    st.slave.do_step(t, h)
+        except StopRequested as stop:
+            self._finish_tick(stop, k)
+            raise
+        self._end_tick(k)
+
+    def _end_tick(self, k: int) -> None:
         values, delayed = self.values, self.delayed_values
         for j, src in enumerate(self._delayed_src):
             delayed[j] = values[src]
         self.k = k + 1
+
+    def _finish_tick(self, stop: StopRequested, k: int) -> None:
+        """After a stop request during the step from t_k: the final point is t_{k+1} if the slave got there."""
+        self.stopped = stop
+        if stop.t < self.time(k + 1) - 1e-9 * self.h:
+            return  # it stopped within the step: the last consistent point is t_k, already evaluated
+        after = False
+        t = self.time(k)
+        for st in self._sequence:
+            if st.name == stop.slave:
+                after = True
+            elif after and k % st.multiple == 0:
+                try:
+                    st.slave.do_step(t, st.multiple * self.h)
+                except StopRequested:  # several at once: the first one is the reason
+                    pass
+        self._end_tick(k)
+        self.evaluate(k + 1)
 
     def run(self, n_steps: int) -> None:
         """Ticks 0 .. n_steps - 1 with steps, then tick n_steps evaluated (the final point).
@@ -363,6 +449,8 @@ class Master:
         ------
         SimulationError
             Naming the slave that failed; an error inside a Python slave is reported the same way.
+        StopRequested
+            A slave ended the simulation; every tick up to the time it reached is evaluated.
         """
         k = self.k
         try:
@@ -371,6 +459,9 @@ class Master:
                 self.advance(k)
                 k += 1
             self.evaluate(n_steps)
+        except StopRequested as stop:
+            self.stopped = stop
+            raise
         except SimulationError:
             raise
         except Exception as exc:

@@ -16,6 +16,8 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, ClassVar
 
+from orchestrator.engine.types import canonical
+
 CAUSALITIES = ("input", "output", "parameter")
 
 
@@ -32,8 +34,10 @@ class Variable:
     unit : str, optional
         Unit string; connections between two variables with units must agree.
     type : str
-        ``Real``, ``Integer`` or ``Boolean``; connections must agree.
-    start : float, optional
+        FMI 3.0's type name (``Float64``, ``Int32``, ``Boolean``, ``String``, ...; see
+        orchestrator.engine.types; FMI 2.0's ``Real`` and ``Integer`` are accepted for Float64 and Int32).
+        Connections join equal types or widen; narrowing needs a conversion.
+    start : object, optional
         Start value.
     feedthrough : bool
         Outputs only: True if the value at t depends on the inputs set at the same t.
@@ -44,17 +48,27 @@ class Variable:
         FMI's: ``constant``, ``fixed``, ``tunable``, ``discrete`` or ``continuous`` (None: not declared).
     initial : str, optional
         FMI's: ``exact``, ``approx`` or ``calculated`` (None: not declared).
+    shape : tuple of int
+        An array's dimensions (empty for a scalar). Its elements are declared too, as ``name[i]`` or
+        ``name[i,j]`` (1-based, FMI's structured names), each with ``element_of`` set.
+    element_of : tuple of (str, int), optional
+        For an array element: the array's name and the element's position in it (0-based, row-major).
     """
 
     name: str
     causality: str
     unit: str | None = None
-    type: str = "Real"
-    start: float | None = None
+    type: str = "Float64"
+    start: object = None
     feedthrough: bool = False
     description: str = ""
     variability: str | None = None
     initial: str | None = None
+    shape: tuple[int, ...] = ()
+    element_of: tuple[str, int] | None = None
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "type", canonical(self.type))
 
 
 class Slave(ABC):
@@ -62,6 +76,10 @@ class Slave(ABC):
 
     REPORTS: ClassVar[tuple[str, ...]] = ()
     """``group.key`` entries of :meth:`report` that studies tabulate (sweep.csv columns)."""
+
+    EXACT_OUTPUTS: ClassVar[bool] = False
+    """True if :meth:`get_outputs` always returns exactly the bound outputs as numbers of their types
+    (an FMU, the hardware bridge); the master then skips counting and type-checking them."""
 
     def __init__(self, name: str) -> None:
         self.name = name
@@ -73,6 +91,10 @@ class Slave(ABC):
     @abstractmethod
     def setup(self, t0: float, values: Mapping[str, Any]) -> None:
         """Instantiate, and apply parameter and start values, before initialization."""
+
+    def set_clock(self, t0: float, h: float, multiple: int) -> None:
+        """The master's time base, before :meth:`setup`: its time is t0 + k h and this slave steps
+        every ``multiple`` ticks. A slave that keeps its own time computes it from these."""
 
     def enter_initialization(self) -> None:
         """Enter initialization mode; inputs set from here on are the initial inputs."""
@@ -94,7 +116,11 @@ class Slave(ABC):
 
     @abstractmethod
     def do_step(self, t: float, h: float) -> None:
-        """Advance from t to t + h with the inputs held."""
+        """Advance from t to t + h with the inputs held.
+
+        Raises StopRequested when the slave ends the simulation (FMI's terminate request), with the time
+        it reached; SimulationError when it fails.
+        """
 
     def set_parameter(self, name: str, value: float) -> None:
         """Change a parameter during the run (scenario events)."""

@@ -108,7 +108,7 @@ def system_structure(scn: Scenario, bound: Iterable[str] = ()) -> str:
         defined = unit_definitions(cfg.fmu_file())
         connectors = []
         for var, v in cfg.variables.items():
-            if v.causality in _KINDS and v.type == "Real":
+            if v.causality in _KINDS and v.type == "Float64" and not v.shape:
                 connectors.append(_connector(var, v.causality, v.unit if v.unit in defined else None))
                 if v.unit in defined:
                     units[v.unit] = defined[v.unit]

@@ -154,12 +154,17 @@ class Recorder:
         write_mat(path, self.names, self.table)
 
 
+def mat_key(name: str) -> str:
+    """A signal's variable name in results.mat: ``slave.var`` becomes ``slave_var`` (MATLAB names)."""
+    key = name.replace(".", "_").replace("(", "_").replace(")", "").replace("[", "_").replace("]", "")
+    return key.replace(",", "_")[:63]
+
+
 def write_mat(path: Path, names: Sequence[str], table: np.ndarray) -> None:
     """MATLAB v5 file with ``time``, one vector per signal (dots become ``_``) and ``signal_names``."""
     out: dict[str, object] = {"time": table[:, 0]}
     for i, name in enumerate(names):
-        key = name.replace(".", "_").replace("(", "_").replace(")", "")[:63]
-        out[key] = table[:, 1 + i]
+        out[mat_key(name)] = table[:, 1 + i]
     out["signal_names"] = np.array(list(names), dtype=object)
     scipy.io.savemat(path, out, do_compression=True, oned_as="column")
 

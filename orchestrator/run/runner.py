@@ -27,11 +27,12 @@ import yaml
 
 from orchestrator.engine.events import EventSchedule
 from orchestrator.engine.pacing import RealTimePacer
-from orchestrator.errors import SimulationError
+from orchestrator.errors import SimulationError, StopRequested
 from orchestrator.logs import run_log
 from orchestrator.results.metrics import StepSettings, control_metrics, observer_metrics, step_metrics
 from orchestrator.results.plots import default_plots, plot_lateness, plot_runs
 from orchestrator.results.recorder import Recorder
+from orchestrator.results.typed import TypedRecorder, make_recorder
 from orchestrator.run.progress import ProgressBar
 from orchestrator.scenario.assemble import build_master, start_values
 from orchestrator.scenario.model import Scenario
@@ -71,7 +72,7 @@ class RunResult:
     """What one variant's run produced."""
 
     variant: str
-    status: str  # completed, failed, interrupted
+    status: str  # completed, terminated (a slave ended the run), failed, interrupted
     error: str | None
     ticks: int
     wall_time: float
@@ -80,6 +81,7 @@ class RunResult:
     metrics: dict[str, Any] = field(default_factory=dict)
     out_dir: Path | None = None
     plan: dict[str, Any] = field(default_factory=dict)
+    note: str | None = None  # terminated: by whom, when, why
 
 
 def _finite(obj: Any) -> Any:
@@ -93,7 +95,7 @@ def _finite(obj: Any) -> Any:
     return obj
 
 
-def compute_metrics(scn: Scenario, rec: Recorder) -> dict[str, Any]:
+def compute_metrics(scn: Scenario, rec: Recorder | TypedRecorder) -> dict[str, Any]:
     """The metrics groups the scenario asks for, from the recorded signals."""
     spec = scn.metrics or {}
     out: dict[str, Any] = {}
@@ -129,24 +131,33 @@ def simulate(scn: Scenario, slaves: dict | None = None) -> dict[str, Any]:
     Returns
     -------
     dict
-        The metrics groups as in metrics.json, with ``run.status`` ``completed`` or ``failed``.
+        The metrics groups as in metrics.json, with ``run.status`` ``completed``, ``terminated`` or
+        ``failed``. Slaves it made itself are closed (FMU instances and folders freed) before it returns.
     """
+    own = slaves is None
     master = build_master(scn, slaves)
-    rec = Recorder(None, scn.record, [master.index[n] for n in scn.record], scn.n_steps, scn.decimation)
+    rec = make_recorder(
+        None, scn.record, [master.index[n] for n in scn.record], master.types(scn.record), scn.n_steps, scn.decimation
+    )
     master.after_tick.append(rec)
-    status, error = "completed", None
+    status, error, note = "completed", None, None
     start = time.perf_counter()
     try:
         master.initialize(start_values(scn))
         master.run(scn.n_steps)
+    except StopRequested as exc:
+        status, note = "terminated", str(exc)
     except SimulationError as exc:
         status, error = "failed", str(exc)
     finally:
         master.terminate()
+        if own:
+            master.close()
     metrics = compute_metrics(scn, rec)
     for group, values in master.reports().items():
         metrics.setdefault(group, {}).update(values)
-    metrics["run"] = {"status": status, "error": error, "ticks": master.k, "wall_time_s": time.perf_counter() - start}
+    wall = time.perf_counter() - start
+    metrics["run"] = {"status": status, "error": error, "note": note, "ticks": master.k, "wall_time_s": wall}
     return metrics
 
 
@@ -156,10 +167,11 @@ def run_variant(scn: Scenario, out_dir: Path, log: logging.Logger, progress: boo
     master = build_master(scn)
     plan = {**master.describe(), "steps": scn.n_steps}
     log.info("[%s] evaluation plan: %s", scn.variant, json.dumps(plan))
-    rec = Recorder(
+    rec = make_recorder(
         out_dir / "results.csv",
         scn.record,
         [master.index[n] for n in scn.record],
+        master.types(scn.record),
         scn.n_steps,
         scn.decimation,
         scn.flush_rows,
@@ -170,7 +182,7 @@ def run_variant(scn: Scenario, out_dir: Path, log: logging.Logger, progress: boo
     bar = ProgressBar(scn.n_steps, scn.variant) if progress else None
     if bar:
         master.after_tick.append(bar)
-    status, error = "completed", None
+    status, error, note = "completed", None, None
     stop = StopRequest()
     master.before_tick.append(stop)
     pacer = None
@@ -184,6 +196,8 @@ def run_variant(scn: Scenario, out_dir: Path, log: logging.Logger, progress: boo
             if pacer:
                 pacer.start()
             master.run(scn.n_steps)
+    except StopRequested as exc:
+        status, note = "terminated", str(exc)
     except SimulationError as exc:
         status, error = "failed", str(exc)
     except KeyboardInterrupt:
@@ -201,6 +215,8 @@ def run_variant(scn: Scenario, out_dir: Path, log: logging.Logger, progress: boo
     if error:
         log.error("[%s] %s", scn.variant, error)
         log.error("[%s] %d recorded rows kept in %s", scn.variant, rec.rows, rec.path)
+    if note:
+        log.info("[%s] %s", scn.variant, note)
     rec.write_mat(out_dir / "results.mat")
     metrics = compute_metrics(scn, rec)
     for group, values in master.reports().items():
@@ -213,6 +229,7 @@ def run_variant(scn: Scenario, out_dir: Path, log: logging.Logger, progress: boo
     metrics["run"] = {
         "status": status,
         "error": error,
+        "note": note,
         "ticks": master.k,
         "simulated_time_s": sim_time,
         "wall_time_s": wall,
@@ -221,7 +238,7 @@ def run_variant(scn: Scenario, out_dir: Path, log: logging.Logger, progress: boo
     }
     log.info("[%s] %s: %d ticks in %.3f s wall", scn.variant, status, master.k, wall)
     return RunResult(
-        scn.variant, status, error, master.k, wall, list(scn.record), rec.table.copy(), metrics, out_dir, plan
+        scn.variant, status, error, master.k, wall, list(scn.record), rec.table.copy(), metrics, out_dir, plan, note
     )
 
 

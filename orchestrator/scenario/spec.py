@@ -95,7 +95,7 @@ SLAVE = Obj(
         "fmu": Field(Str(), doc="fmu, hil: an FMU file (relative to this file) or builtin:NAME"),
         "class": Field(Str(), doc="python: package.module:Class, a subclass of PythonSlave"),
         "parameters": Field(MapOf(Spec()), default={}, doc="parameter values by name"),
-        "initial": Field(MapOf(Num()), default={}, doc="start values of inputs, outputs or states"),
+        "initial": Field(MapOf(Spec()), default={}, doc="start values of inputs, outputs or states"),
         "parameters_from": Field(Str(), doc="fmu: an SSP parameter set (.ssv), under explicit parameters"),
         "step_multiple": Field(Num(integer=True, ge=1), default=1, doc="step every k communication steps"),
         "logging": Field(Bool(), default=False, doc="fmu: the FMU's debug logging"),
@@ -106,7 +106,7 @@ SLAVE = Obj(
     doc="one co-simulation slave",
 )
 
-CONNECTION_OPTIONS = ("gain", "offset", "delayed", "initial")
+CONNECTION_OPTIONS = ("gain", "offset", "delayed", "initial", "convert", "threshold")
 CONNECTION_OBJ = Obj(
     {
         "from": Field(Str(), required=True, doc="source 'slave.output' (a bare signal name: its output y)"),
@@ -124,7 +124,7 @@ CONNECTION = Either(
 EVENT = Obj(
     {
         "time": Field(Num(), required=True, doc="when (s): the first communication point within half a step"),
-        "set": Field(MapOf(Num()), doc="parameter values to set, by 'slave.parameter'"),
+        "set": Field(MapOf(Spec()), doc="parameter values to set, by 'slave.parameter'"),
         "fault": Field(Obj.of(Fault), doc="a sensor fault"),
         "note": Field(Str(), default="", doc="free text for the run log"),
     },

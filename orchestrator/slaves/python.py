@@ -91,6 +91,13 @@ class Param:
         return None
 
 
+def _start(v: Variable) -> Any:
+    """An input's value before anything is connected to it: its start, else zero of its type."""
+    if v.start is not None:
+        return v.start
+    return {"String": "", "Binary": b"", "Boolean": False}.get(v.type, 0.0)
+
+
 class PythonSlave(Slave):
     """Base class of Python co-simulation slaves.
 
@@ -106,7 +113,8 @@ class PythonSlave(Slave):
         super().__init__(name)
         self.params: dict[str, Any] = {}
         self.t = 0.0
-        self._u = [v.start or 0.0 for v in self.INPUTS]
+        self._t0, self._hb, self._m, self._tick = 0.0, None, 1, 0  # the master's clock (set_clock)
+        self._u = [_start(v) for v in self.INPUTS]
         self._in_pos: list[int] = []
         self._out_pos: list[int] = []
         self._all_inputs = True
@@ -174,12 +182,16 @@ class PythonSlave(Slave):
     def variables(self) -> Mapping[str, Variable]:
         return self.declared_variables()
 
+    def set_clock(self, t0: float, h: float, multiple: int) -> None:
+        self._t0, self._hb, self._m = t0, h, multiple
+
     def setup(self, t0: float, values: Mapping[str, Any]) -> None:
         starts = {v.name for v in self.INPUTS}
         given = {k: v for k, v in values.items() if k not in starts}
         self.params = self.resolve_parameters(given)
-        self._u = [float(values.get(v.name, v.start or 0.0)) for v in self.INPUTS]
+        self._u = [values.get(v.name, _start(v)) for v in self.INPUTS]
         self.t = t0
+        self._t0, self._tick = t0, 0
         self.configure(self.params)
         self.initialize(t0)
 
@@ -207,7 +219,12 @@ class PythonSlave(Slave):
 
     def do_step(self, t: float, h: float) -> None:
         self.update(t, h, self._u)
-        self.t = t + h
+        hb = self._hb
+        if hb is None:  # driven without a master
+            self.t = t + h
+        else:  # the master's t0 + k h exactly, never an accumulated sum
+            self._tick += self._m
+            self.t = self._t0 + self._tick * hb
 
     def set_parameter(self, name: str, value: Any) -> None:
         spec = self.PARAMETERS.get(name)

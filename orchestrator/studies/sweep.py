@@ -300,7 +300,7 @@ def run_sweep(
                 writer.writerow([_cell(row.get(c)) for c in columns])
                 fh.flush()
                 finished += 1
-                failed += row.get("status") != "completed"
+                failed += row.get("status") not in ("completed", "terminated")
                 if progress:
                     _progress(finished, len(todo), failed, time.perf_counter() - start)
         finally:

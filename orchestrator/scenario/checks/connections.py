@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Any
 
 from orchestrator.engine.graph import Connection, evaluation_order
+from orchestrator.engine.types import TypeRuleError
 from orchestrator.errors import AlgebraicLoopError
 from orchestrator.scenario.checks.core import Checker, did_you_mean, found, parse_endpoint
 from orchestrator.scenario.model import SlaveConfig
@@ -33,8 +35,22 @@ def _endpoint(
     return slave, var
 
 
+def _describe(slave: str, var: str, v: Any) -> str:
+    shape = f" {list(v.shape)}" if v.shape else ""
+    return f"{slave}.{var} ({v.type}{shape})"
+
+
+def elements(cfg: SlaveConfig, var: str) -> list[str]:
+    """The scalar names behind ``var``: itself, or an array's elements in row-major order."""
+    v = cfg.variables[var]
+    if not v.shape:
+        return [var]
+    return [n for n, x in cfg.variables.items() if x.element_of is not None and x.element_of[0] == var]
+
+
 def check_connections(ck: Checker, items: list[Any], slaves: dict[str, SlaveConfig]) -> list[Connection]:
-    """The valid connections, each input connected at most once, types and units agreeing."""
+    """The valid connections (a whole array becomes one per element), each input connected at most
+    once, types joined as orchestrator.engine.types allows, units agreeing."""
     out: list[Connection] = []
     seen: dict[tuple[str, str], int] = {}
     for i, item in enumerate(items):
@@ -49,23 +65,32 @@ def check_connections(ck: Checker, items: list[Any], slaves: dict[str, SlaveConf
             opts: dict[str, Any] = {}  # Connection's own defaults
         else:
             src_text, dst_text = item["from"], item["to"]
-            opts = {k: item[k] for k in CONNECTION_OPTIONS}
+            opts = {k: item[k] for k in CONNECTION_OPTIONS if item.get(k) is not None}
         src = _endpoint(ck, src_text, path, slaves, "output")
         dst = _endpoint(ck, dst_text, path, slaves, "input")
         if not (src and dst):
             continue
         sv, dv = slaves[src[0]].variables[src[1]], slaves[dst[0]].variables[dst[1]]
-        if sv.type != dv.type:
-            ck.add(path, f"type mismatch: {src[0]}.{src[1]} is {sv.type} but {dst[0]}.{dst[1]} is {dv.type}")
+        if sv.shape != dv.shape:
+            ck.add(path, f"shape mismatch: {_describe(*src, sv)} but {_describe(*dst, dv)}")
+            continue
+        probe = Connection(src[0], src[1], dst[0], dst[1], **opts)
+        try:
+            probe.converter(sv.type, dv.type)
+        except TypeRuleError as exc:
+            ck.add(path, f"type mismatch: {_describe(*src, sv)} into {_describe(*dst, dv)}: {exc}")
             continue
         if sv.unit and dv.unit and sv.unit != dv.unit:
             ck.add(path, f"unit mismatch: {src[0]}.{src[1]} is in {sv.unit} but {dst[0]}.{dst[1]} expects {dv.unit}")
             continue
-        if dst in seen:
-            ck.add(path, f"{dst[0]}.{dst[1]} is already connected by connections[{seen[dst]}]")
+        pairs = list(zip(elements(slaves[src[0]], src[1]), elements(slaves[dst[0]], dst[1])))
+        taken = [seen[(dst[0], d)] for _, d in pairs if (dst[0], d) in seen]
+        if taken:
+            ck.add(path, f"{dst[0]}.{dst[1]} is already connected by connections[{taken[0]}]")
             continue
-        seen[dst] = i
-        out.append(Connection(src[0], src[1], dst[0], dst[1], **opts))
+        for s, d in pairs:
+            seen[(dst[0], d)] = i
+            out.append(replace(probe, src_var=s, dst_var=d))
     return out
 
 

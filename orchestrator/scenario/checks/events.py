@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from orchestrator.scenario.checks.core import Checker, did_you_mean, parse_endpoint
+from orchestrator.scenario.checks.slaves import value_problem
 from orchestrator.scenario.model import SlaveConfig
 from orchestrator.scenario.schema import INVALID
 
@@ -21,7 +22,7 @@ def check_events(ck: Checker, events: list[Any], slaves: dict[str, SlaveConfig],
             continue
         if isinstance(t0, float) and isinstance(stop, float) and not t0 <= ev["time"] <= stop:
             ck.add((*path, "time"), f"expected a time within [{t0:g}, {stop:g}], found {ev['time']:g}")
-        for target in ev.get("set") or {}:
+        for target, value in (ev.get("set") or {}).items():
             slave, var = parse_endpoint(target)
             cfg = slaves.get(slave)
             if cfg is None or var is None or var not in cfg.variables:
@@ -31,6 +32,16 @@ def check_events(ck: Checker, events: list[Any], slaves: dict[str, SlaveConfig],
                 ck.add((*path, "set", target), f"no parameter {target!r}{did_you_mean(target, names)}")
             elif cfg.variables[var].causality != "parameter":
                 ck.add((*path, "set", target), f"{target} is an {cfg.variables[var].causality}, not a parameter")
+            elif cfg.variables[var].variability not in (None, "tunable"):
+                v = cfg.variables[var]
+                ck.add(
+                    (*path, "set", target),
+                    f"{target} is a parameter with variability = {v.variability}: it can only be set before "
+                    f"the run (under slaves.{slave}.parameters), not by an event; only tunable parameters "
+                    "change during a run",
+                )
+            elif cfg.is_fmu and (problem := value_problem(cfg.variables[var], value)):
+                ck.add((*path, "set", target), problem)
         fault = ev.get("fault")
         if fault:
             slave, var = parse_endpoint(fault["target"])

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from orchestrator.scenario.checks.connections import signal_ref
+from orchestrator.scenario.checks.connections import elements, signal_ref
 from orchestrator.scenario.checks.core import Checker, found
 from orchestrator.scenario.model import SlaveConfig
 from orchestrator.scenario.schema import INVALID
@@ -14,18 +14,23 @@ def check_record(ck: Checker, record: dict[str, Any], slaves: dict[str, SlaveCon
     """The recorded ``slave.variable`` names (``all``: every output)."""
     wanted = record.get("signals", "all")
     if wanted in ("all", None):
-        # Every output; inputs are copies of the outputs connected to them (list one to record it).
+        # Every output of every type, arrays element by element; inputs are copies of the outputs
+        # connected to them (list one to record it).
         return [
             f"{n}.{v}"
             for n, s in slaves.items()
             for v, var in s.variables.items()
-            if var.causality == "output" and var.type == "Real"
+            if var.causality == "output" and not var.shape
         ]
     out = []
     for i, text in enumerate(wanted):
         ref = signal_ref(ck, text, ("record", "signals", i), slaves)
-        if ref and ref not in out:
-            out.append(ref)
+        if ref is None:
+            continue
+        slave, var = ref.split(".", 1)
+        for element in elements(slaves[slave], var):  # an array: each of its elements
+            if f"{slave}.{element}" not in out:
+                out.append(f"{slave}.{element}")
     return out
 
 

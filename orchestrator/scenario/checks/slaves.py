@@ -6,11 +6,13 @@ from typing import Any
 
 from orchestrator import plugins
 from orchestrator.engine.slave import Variable
+from orchestrator.engine.types import FLOATS, RANGES
 from orchestrator.errors import FMUDescriptionError, SlaveClassError
 from orchestrator.scenario.checks.core import Checker, did_you_mean, found
 from orchestrator.scenario.model import SlaveConfig
 from orchestrator.scenario.schema import INVALID
 from orchestrator.scenario.ssp import read_parameter_set
+from orchestrator.slaves.fmu.description import flatten
 from orchestrator.slaves.python import PythonSlave, load_slave_class
 
 
@@ -158,19 +160,85 @@ def _ssv_values(ck: Checker, path: tuple, variables: dict[str, Variable], ref: s
     return values
 
 
+def _settable_at_start(v: Variable) -> bool:
+    """What FMI lets an importer set before initialization: inputs, and non-constant exact/approx values."""
+    return v.causality == "input" or (v.variability != "constant" and v.initial in ("exact", "approx"))
+
+
+def _attributes(v: Variable) -> str:
+    parts = [f"causality = {v.causality}"]
+    parts += [f"{k} = {getattr(v, k)}" for k in ("variability", "initial") if getattr(v, k)]
+    return ", ".join(parts)
+
+
+def value_problem(v: Variable, value: Any) -> str | None:
+    """None if ``value`` suits the variable's type (and shape), else what was expected and found."""
+    if v.shape:
+        size = 1
+        for n in v.shape:
+            size *= n
+        flat = flatten(value)
+        if not isinstance(value, list) or len(flat) != size:
+            return f"expected a list of {size} values for an array of shape {list(v.shape)}, found {found(value)}"
+        element = Variable(v.name, v.causality, type=v.type)
+        return next((p for p in (value_problem(element, x) for x in flat) if p), None)
+    kind = v.type
+    if kind in FLOATS:
+        ok = isinstance(value, int | float) and not isinstance(value, bool)
+        return None if ok else f"expected a number, found {found(value)}"
+    if kind == "Boolean":
+        return None if isinstance(value, bool) else f"expected true or false (Boolean), found {found(value)}"
+    if kind in RANGES:
+        if isinstance(value, bool) or not isinstance(value, int):
+            return f"expected an integer ({kind}), found {found(value)}"
+        lo, hi = RANGES[kind]
+        return None if lo <= value <= hi else f"expected an integer in [{lo}, {hi}] ({kind}), found {value}"
+    if kind == "String":
+        return None if isinstance(value, str) else f"expected a string, found {found(value)}"
+    if kind == "Binary":
+        try:
+            bytes.fromhex(value)
+            return None
+        except (TypeError, ValueError):
+            return f"expected hexadecimal text (Binary), found {found(value)}"
+    return f"variables of type {kind} cannot be given a value"
+
+
 def _fmu_values(ck: Checker, path: tuple, variables: dict[str, Variable], spec: dict[str, Any]) -> dict[str, Any]:
     values: dict[str, Any] = {}
-    for section, allowed in (("parameters", ("parameter",)), ("initial", ("output", "input", "parameter"))):
+    for section in ("parameters", "initial"):
         for var, value in (spec.get(section) or {}).items():
             v = variables.get(var)
-            if v is None or v.causality not in allowed:
-                names = [n for n, x in variables.items() if x.causality in allowed]
-                what = "parameter" if section == "parameters" else "variable with a start value"
-                ck.add((*path, section, var), f"the FMU has no {what} {var!r}{did_you_mean(var, names)}")
-                continue
-            if section == "parameters" and (isinstance(value, bool) or not isinstance(value, int | float)):
-                ck.add((*path, section, var), f"expected a number, found {found(value)}")
-                continue
+            key = (*path, section, var)
+            if section == "parameters":
+                if v is None or v.causality != "parameter":
+                    names = [n for n, x in variables.items() if x.causality == "parameter"]
+                    extra = f" ({var} has {_attributes(v)})" if v is not None else ""
+                    ck.add(key, f"the FMU has no parameter {var!r}{did_you_mean(var, names)}{extra}")
+                    continue
+                if v.variability == "constant":
+                    ck.add(key, f"{var} is a constant ({_attributes(v)}): it cannot be set")
+                    continue
+            else:
+                if v is None:
+                    names = [n for n, x in variables.items() if _settable_at_start(x)]
+                    ck.add(key, f"the FMU has no variable with a start value {var!r}{did_you_mean(var, names)}")
+                    continue
+                if not _settable_at_start(v):
+                    ck.add(
+                        key,
+                        f"{var} takes no start value ({_attributes(v)}): the FMU computes it"
+                        if v.initial == "calculated"
+                        else f"{var} takes no start value ({_attributes(v)})",
+                    )
+                    continue
+            if v.type == "Binary" and isinstance(value, str) and value_problem(v, value) is None:
+                value = bytes.fromhex(value)
+            else:
+                problem = value_problem(v, value)
+                if problem:
+                    ck.add(key, problem)
+                    continue
             values[var] = value
     return values
 

@@ -1,20 +1,27 @@
-"""What an FMU declares, read from its model description alone (no binary is loaded)."""
+"""What an FMU declares, read from its model description alone (no binary is loaded).
+
+Every FMI 2.0 type (Real, Integer, Boolean, String, Enumeration) and every FMI 3.0 type (Float32/64,
+Int8 to UInt64, Boolean, String, Binary, Enumeration) becomes a slave variable with its FMI 3.0 type
+name; an FMI 3.0 array is declared whole (with its shape) and element by element (``y[1]``,
+``A[2,3]``: 1-based, row-major, FMI's structured names). Clocks are not exchanged (FMI 3.0 Scheduled
+Execution and clocked partitions are out of scope).
+"""
 
 from __future__ import annotations
 
+import itertools
 from pathlib import Path
 from typing import Any
 
 from fmpy import read_model_description
 
 from orchestrator.engine.slave import Variable
+from orchestrator.engine.types import ALIASES, parse_start
 from orchestrator.errors import FMUDescriptionError
 
 STATUS = {0: "OK", 1: "Warning", 2: "Discard", 3: "Error", 4: "Fatal", 5: "Pending"}
-# FMI type -> the slave interface's; FMI 3.0's Float64 is what FMI 2.0 calls Real.
-_INTEGERS = ("Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64", "UInt64")
-_TYPES = {"Real": "Real", "Float64": "Real", "Integer": "Integer", "Enumeration": "Integer", "Boolean": "Boolean"}
-_TYPES.update(dict.fromkeys(_INTEGERS, "Integer"))
+INTERFACES = ("co-simulation", "model-exchange")
+EXCHANGED = ("input", "output", "parameter", "structuralParameter")
 
 
 def describe_fmu(path: str | Path) -> dict[str, Variable]:
@@ -28,7 +35,8 @@ def describe_fmu(path: str | Path) -> dict[str, Variable]:
     Returns
     -------
     dict of str to Variable
-        Inputs, outputs and parameters; outputs carry whether they depend directly on an input.
+        Inputs, outputs and parameters (arrays whole and by element); outputs carry whether they
+        depend directly on an input.
     """
     return slave_variables(read_description(path))
 
@@ -52,12 +60,43 @@ def read_description(path: str | Path) -> Any:
         md = read_model_description(str(path), validate=False)
     except Exception as exc:  # FMPy raises several types for a broken archive or XML
         raise FMUDescriptionError(f"{path} is not a readable FMU: {exc}") from None
-    if md.fmiVersion not in ("2.0", "3.0") or md.coSimulation is None:
+    if md.fmiVersion not in ("2.0", "3.0"):
+        raise FMUDescriptionError(f"{path} is FMI {md.fmiVersion}; expected FMI 2.0 or 3.0")
+    if md.coSimulation is None and md.modelExchange is None:
+        what = "only Scheduled Execution" if getattr(md, "scheduledExecution", None) else "no interface"
         raise FMUDescriptionError(
-            f"{path} is FMI {md.fmiVersion} {'with' if md.coSimulation else 'without'} Co-Simulation; "
-            "expected FMI 2.0 or 3.0 Co-Simulation"
+            f"{path} offers {what}; slfm runs Co-Simulation and Model Exchange FMUs "
+            "(FMI 3.0 Scheduled Execution and clocks are not supported)"
         )
     return md
+
+
+def interfaces(md: Any) -> list[str]:
+    """The interfaces an FMU offers, as scenarios name them (``co-simulation``, ``model-exchange``)."""
+    return [name for name, iface in zip(INTERFACES, (md.coSimulation, md.modelExchange)) if iface is not None]
+
+
+def effective_initial(causality: str, variability: str | None, initial: str | None) -> str | None:
+    """``initial`` as declared, or the standard's default for its causality and variability."""
+    if initial:
+        return initial
+    if causality in ("parameter", "structuralParameter") or variability == "constant":
+        return "exact"
+    if causality in ("output", "local", "calculatedParameter"):
+        return "calculated"
+    return None  # inputs and the independent variable have none
+
+
+def element_names(name: str, shape: tuple[int, ...]) -> list[str]:
+    """``name[1]``, ``name[2]``, ... (or ``name[1,1]``, ...) in row-major order."""
+    return [f"{name}[{','.join(str(i + 1) for i in index)}]" for index in itertools.product(*(range(n) for n in shape))]
+
+
+def flatten(value: Any) -> list[Any]:
+    """A nested list (an array value in a scenario) in row-major order."""
+    if isinstance(value, list | tuple):
+        return [x for item in value for x in flatten(item)]
+    return [value]
 
 
 def slave_variables(md: Any) -> dict[str, Variable]:
@@ -70,19 +109,40 @@ def slave_variables(md: Any) -> dict[str, Variable]:
         feedthrough[unknown.variable.name] = True if deps is None else any(d.name in inputs for d in deps)
     out: dict[str, Variable] = {}
     for v in md.modelVariables:
-        if v.causality not in ("input", "output", "parameter") or v.type not in _TYPES or v.dimensions:
-            continue  # arrays (FMI 3.0 dimensions) and strings, binaries, clocks cannot be exchanged
+        if v.causality not in EXCHANGED or v.type == "Clock":
+            continue
+        kind = ALIASES.get(v.type, v.type)
         unit = v.unit or (v.declaredType.unit if v.declaredType is not None else None)
-        start = float(v.start) if v.start not in (None, "") and v.type != "Boolean" else None
-        out[v.name] = Variable(
-            name=v.name,
-            causality=v.causality,
+        shape = tuple(v.shape or ())
+        causality = "parameter" if v.causality == "structuralParameter" else v.causality
+        common = dict(
+            causality=causality,
             unit=unit,
-            type=_TYPES[v.type],
-            start=start,
+            type=kind,
             feedthrough=feedthrough.get(v.name, v.causality == "output"),
             description=v.description or "",
             variability=v.variability,
-            initial=v.initial,
+            initial=effective_initial(v.causality, v.variability, v.initial),
         )
+        starts = _starts(kind, v.start, shape)
+        out[v.name] = Variable(name=v.name, start=starts[0] if not shape else None, shape=shape, **common)
+        if shape:
+            for i, element in enumerate(element_names(v.name, shape)):
+                out[element] = Variable(name=element, start=starts[i], element_of=(v.name, i), **common)
     return out
+
+
+def _starts(kind: str, text: str | None, shape: tuple[int, ...]) -> list[object]:
+    """The start value of a scalar (a list of one), or of each element of an array."""
+    size = 1
+    for n in shape:
+        size *= n
+    if text in (None, ""):
+        return [None] * size
+    if kind in ("String",) and not shape:
+        return [text]
+    parts = str(text).split()
+    if len(parts) == 1 and size > 1:
+        parts = parts * size
+    values = [parse_start(kind, p) for p in parts]
+    return values + [None] * (size - len(values))

@@ -1,27 +1,37 @@
 """An FMI 2.0 Co-Simulation FMU as a slave, through FMPy (FMI 3.0: orchestrator.slaves.fmu.fmi3).
 
-The FMU is extracted and instantiated once; a second run of the same slave resets it instead of
-re-instantiating (repeated instantiation is what leaks in long sweeps). The hot-path calls go to
-the shared library's functions directly, with value references, buffers and argument tuples
-prepared in ``bind``.
+The FMU is extracted (safely: orchestrator.slaves.fmu.archive) and instantiated once; a second run
+of the same slave resets it instead of re-instantiating (repeated instantiation is what leaks in
+long sweeps). When every bound variable is a scalar Float64 the hot-path calls go to the shared
+library's functions directly, with value references, buffers and argument tuples prepared in
+``bind``; any other binding goes through one typed call per FMI type (orchestrator.slaves.fmu.access).
+
+Ending and failing follow the standard: a step that returns Discard with ``fmi2Terminated`` set ends
+the run normally (:class:`~orchestrator.errors.StopRequested`); Discard without it, and Error, are
+failures; after Fatal the FMU gets no further call, its library is never unloaded and its folder is
+kept until the process exits.
 """
 
 from __future__ import annotations
 
-import atexit
 import ctypes
-import shutil
 from collections import deque
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-from fmpy import extract, fmi2
+from fmpy import fmi2
 from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2Real, fmi2ValueReference
 
 from orchestrator.engine.slave import Slave, Variable
-from orchestrator.errors import SimulationError
-from orchestrator.slaves.fmu.description import STATUS, read_description, slave_variables
+from orchestrator.errors import SimulationError, StopRequested, clip
+from orchestrator.slaves.fmu import archive
+from orchestrator.slaves.fmu.access import FMI2_FAMILY, TypedAccess, is_plain, slots
+from orchestrator.slaves.fmu.description import STATUS, element_names, flatten, read_description, slave_variables
+
+FATAL = 4
+_NEVER_UNLOADED: list[Any] = []  # FMUs that returned Fatal: their code may still run, so they stay loaded
+_FMI2_TERMINATED, _FMI2_LAST_SUCCESSFUL_TIME = 3, 2  # fmi2StatusKind
 
 
 class FMUSlave(Slave):
@@ -37,23 +47,30 @@ class FMUSlave(Slave):
         Ask the FMU for debug logging (errors and warnings are always captured).
     """
 
+    EXACT_OUTPUTS = True
+
     def __init__(self, name: str, path: str | Path, logging: bool = False) -> None:
         super().__init__(name)
         self.path = Path(path)
         self._md = read_description(self.path)
+        self._check_interface()
         self._variables = slave_variables(self._md)
         self._vr = {v.name: v.valueReference for v in self._md.modelVariables}
-        self._unzipdir = extract(str(self.path))
-        atexit.register(shutil.rmtree, self._unzipdir, ignore_errors=True)
+        self._unzipdir = str(archive.extract_fmu(self.path))
         self._logging = logging
         self._log: deque[str] = deque(maxlen=40)
         self._fmu: Any = None
+        self._fatal = False
         self._t = 0.0
         self._callbacks = self._make_callbacks()
         # Arguments of the hot-path calls, filled in place: the tuples below never change.
         self._component = ctypes.c_void_p()
         self._t_arg, self._h_arg = ctypes.c_double(), ctypes.c_double()
         self._step_args: tuple = (self._component, self._t_arg, self._h_arg, 1)
+
+    def _check_interface(self) -> None:
+        if self._md.coSimulation is None:
+            raise SimulationError(self.name, 0.0, f"{self.path} has no Co-Simulation interface")
 
     def _make_callbacks(self) -> fmi2CallbackFunctions:
         """Callbacks of this instance, kept alive as long as it is.
@@ -66,7 +83,7 @@ class FMUSlave(Slave):
 
         def logger(env: Any, instance: bytes, status: int, category: bytes, message: bytes) -> None:
             text = message.decode("utf-8", "replace").replace("%%", "%") if message else ""
-            self._log.append(f"[{STATUS.get(status, status)}] {text}")
+            self._log.append(f"[{STATUS.get(status, status)}] {clip(text)}")
 
         cb = fmi2CallbackFunctions()
         cb.logger = fmi2CallbackLoggerTYPE(logger)
@@ -80,13 +97,32 @@ class FMUSlave(Slave):
     def log_tail(self) -> list[str]:
         return list(self._log)
 
+    @property
+    def broken(self) -> bool:
+        return self._fatal
+
+    def _fail(self, status: int, what: str, variable: str | None = None) -> SimulationError:
+        """The error for a call that returned ``status`` > Warning; after Fatal the FMU is left alone."""
+        label = STATUS.get(status, status)
+        if status >= FATAL:
+            self._fatal = True
+            what += f" returned {label}; the FMU gets no further call"
+        else:
+            what += f" returned {label}"
+        return SimulationError(self.name, self._t, what, variable, self.log_tail())
+
     def _check(self, status: int, what: str, variable: str | None = None) -> None:
         if status > 1:
+            raise self._fail(status, what, variable)
+
+    def _alive(self, what: str) -> None:
+        if self._fatal:
             raise SimulationError(
-                self.name, self._t, f"{what} returned {STATUS.get(status, status)}", variable, self.log_tail()
+                self.name, self._t, f"{what}: the FMU returned Fatal earlier and gets no further call"
             )
 
     def setup(self, t0: float, values: Mapping[str, Any]) -> None:
+        self._alive("setup")
         self._t = t0
         try:
             if self._fmu is None:
@@ -94,7 +130,7 @@ class FMUSlave(Slave):
                 self._fmu = fmu  # only an instantiated FMU is kept: a later setup resets it
                 self._bind_hot_path(fmu)
             else:
-                self._fmu.reset()
+                self._guard("reset", self._fmu.reset)
             self._start(t0)
         except SimulationError:
             raise
@@ -106,32 +142,53 @@ class FMUSlave(Slave):
     FMPY_CLASS: Any = FMU2Slave
     CALLBACKS_KEYWORD = "callbacks"  # how FMPY_CLASS.instantiate takes what _make_callbacks returns
 
+    def _identifier(self) -> str:
+        return self._md.coSimulation.modelIdentifier
+
     def _instantiate(self) -> Any:
         fmu = self.FMPY_CLASS(
             guid=self._md.guid,
             unzipDirectory=self._unzipdir,
-            modelIdentifier=self._md.coSimulation.modelIdentifier,
+            modelIdentifier=self._identifier(),
             instanceName=self.name,
         )
         fmu.instantiate(loggingOn=self._logging, **{self.CALLBACKS_KEYWORD: self._callbacks})
         return fmu
 
     def _start(self, t0: float) -> None:
-        self._fmu.setupExperiment(startTime=t0)
+        self._guard("fmi2SetupExperiment", self._fmu.setupExperiment, startTime=t0)
+
+    # ------------------------------------------------------------------ values of any type
+    def _family(self, kind: str) -> str:
+        return FMI2_FAMILY[kind]
+
+    def _get(self, family: str, vrs: list[int], n: int) -> list[Any]:
+        return getattr(self._fmu, f"get{family}")(vrs)
+
+    def _put(self, family: str, vrs: list[int], values: list[Any]) -> None:
+        getattr(self._fmu, f"set{family}")(vrs, values)
+
+    def _typed(self, names: Sequence[str]) -> TypedAccess:
+        return TypedAccess(slots(self._variables, self._vr, names), self._family, self._get, self._put)
 
     def _set_one(self, name: str, value: Any) -> None:
-        setter, cast = {
-            "Real": (self._fmu.setReal, float),
-            "Integer": (self._fmu.setInteger, int),
-            "Boolean": (self._fmu.setBoolean, bool),
-        }[self._variables[name].type]
-        self._guard(f"setting {name} = {value!r}", setter, [self._vr[name]], [cast(value)], variable=name)
+        """Set one variable; an array takes a (nested) list of all its elements, row-major."""
+        v = self._variables[name]
+        names, values = (element_names(name, v.shape), flatten(value)) if v.shape else ([name], [value])
+        what = f"setting {name} = {clip(repr(value))}"
+        self._guard(what, lambda: self._typed(names).write(values), variable=name)
 
-    def _guard(self, what: str, call: Any, *args: Any, variable: str | None = None) -> None:
+    def _guard(self, what: str, call: Any, *args: Any, variable: str | None = None, **kwargs: Any) -> Any:
         """Run an FMPy call (which raises on an error status) and report failure as a SimulationError."""
+        self._alive(what)
         try:
-            call(*args)
-        except Exception:
+            return call(*args, **kwargs)
+        except SimulationError:
+            raise
+        except Exception as exc:
+            status = getattr(exc, "status", 3)
+            if status == FATAL:
+                self._fatal = True
             raise SimulationError(self.name, self._t, f"{what} failed", variable, self.log_tail()) from None
 
     HOT_FUNCTIONS = ("fmi2SetReal", "fmi2GetReal", "fmi2DoStep")
@@ -160,13 +217,15 @@ class FMUSlave(Slave):
         self._guard("fmi2ExitInitializationMode", self._fmu.exitInitializationMode)
 
     def bind(self, inputs: Sequence[str], outputs: Sequence[str]) -> None:
-        for name in (*inputs, *outputs):
-            if self._variables[name].type != "Real":
-                raise ValueError(
-                    f"{self.name}.{name}: only Real (FMI 3.0: Float64) variables can be connected or recorded"
-                )
         self._in_names = list(inputs)
         self._out_names = list(outputs)
+        if not (is_plain(self._variables, inputs) and is_plain(self._variables, outputs)):
+            self._in_access, self._out_access = self._typed(inputs), self._typed(outputs)
+            self.set_inputs = self._set_typed  # type: ignore[method-assign]
+            self.get_outputs = self._get_typed  # type: ignore[method-assign]
+            return
+        self.__dict__.pop("set_inputs", None)
+        self.__dict__.pop("get_outputs", None)
         self._n_in = len(inputs)
         self._in_vr = (fmi2ValueReference * self._n_in)(*(self._vr[n] for n in inputs))
         self._in_buf = (fmi2Real * self._n_in)()
@@ -184,13 +243,22 @@ class FMUSlave(Slave):
     def set_inputs(self, values: Sequence[float]) -> None:
         if self._n_in:
             self._in_buf[:] = values
-            if self._set_real(*self._set_args) > 1:
-                self._check(3, f"{self.HOT_FUNCTIONS[0]} of the inputs", ", ".join(self._in_names))
+            status = self._set_real(*self._set_args)
+            if status > 1:
+                self._check(status, f"{self.HOT_FUNCTIONS[0]} of the inputs", ", ".join(self._in_names))
 
     def get_outputs(self) -> Sequence[float]:
-        if self._get_real(*self._get_args) > 1:
-            self._check(3, f"{self.HOT_FUNCTIONS[1]} of the outputs")
+        status = self._get_real(*self._get_args)
+        if status > 1:
+            self._check(status, f"{self.HOT_FUNCTIONS[1]} of the outputs")
         return self._out_view.tolist()
+
+    def _set_typed(self, values: Sequence[Any]) -> None:
+        if self._in_names:
+            self._guard("setting the inputs", self._in_access.write, values, variable=", ".join(self._in_names))
+
+    def _get_typed(self) -> Sequence[Any]:
+        return self._guard("reading the outputs", self._out_access.read)
 
     def do_step(self, t: float, h: float) -> None:
         self._t_arg.value = t
@@ -198,25 +266,41 @@ class FMUSlave(Slave):
         status = self._do_step(*self._step_args)
         if status > 1:
             self._t = t
-            self._check(status, f"{self.HOT_FUNCTIONS[2]}(t = {t!r}, h = {h!r})")
+            self._step_failed(status, t, h)
         self._t = t + h  # the current communication point, for errors raised before the next step
 
-    def set_parameter(self, name: str, value: float) -> None:
+    def _step_failed(self, status: int, t: float, h: float) -> None:
+        what = f"{self.HOT_FUNCTIONS[2]}(t = {t!r}, h = {h!r})"
+        if status == 2:  # Discard: ended on request, or a step it could not complete
+            terminated = self._fmu.getBooleanStatus(_FMI2_TERMINATED)
+            if terminated:
+                reached = self._fmu.getRealStatus(_FMI2_LAST_SUCCESSFUL_TIME)
+                raise StopRequested(self.name, reached, "the FMU asked to terminate the simulation (fmi2Terminated)")
+            raise self._fail(status, what + " could not complete the step and did not ask to terminate; it")
+        raise self._fail(status, what)
+
+    def set_parameter(self, name: str, value: Any) -> None:
         self._set_one(name, value)
 
     def terminate(self) -> None:
-        if self._fmu is not None:
+        if self._fmu is not None and not self._fatal:
             try:
                 self._fmu.terminate()
             except Exception:  # a failed FMU may refuse; the run's own error is what matters
                 pass
 
     def close(self) -> None:
-        """Free the instance and unload the library."""
+        """Free the instance, unload the library, remove the extraction folder (not after Fatal)."""
+        if self._fatal:
+            if self._fmu is not None:
+                _NEVER_UNLOADED.append(self._fmu)
+            archive.keep(self._unzipdir)
+            self._fmu = None
+            return
         if self._fmu is not None:
             try:
                 self._fmu.freeInstance()
             except Exception:
                 pass
             self._fmu = None
-        shutil.rmtree(self._unzipdir, ignore_errors=True)
+        archive.release(self._unzipdir)

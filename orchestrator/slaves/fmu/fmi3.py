@@ -1,9 +1,11 @@
 """An FMI 3.0 Co-Simulation FMU as a slave, through FMPy.
 
 The same slave as :class:`~orchestrator.slaves.fmu.fmi2.FMUSlave` (instantiate once, reset between runs,
-untyped ctypes hot path); what differs is FMI 3.0's: Float64 for Real, the start time given when
-entering initialization, a number of values in fmi3Get/SetFloat64, and fmi3DoStep's out-arguments,
-of which terminateSimulation ends the run. Event mode and early return are not requested.
+untyped ctypes hot path, typed calls for everything else); what differs is FMI 3.0's: Float64 for
+Real, every integer width, Binary, arrays (one value reference, many values), the start time given
+when entering initialization, a number of values in every getter and setter, and fmi3DoStep's
+out-arguments, of which terminateSimulation ends the run normally at the last successful time.
+Event mode and early return are not requested; Scheduled Execution and clocks are not supported.
 """
 
 from __future__ import annotations
@@ -13,11 +15,9 @@ from typing import Any
 
 from fmpy.fmi3 import FMU3Slave as FMPyFMU3Slave
 
-from orchestrator.errors import SimulationError
+from orchestrator.errors import StopRequested, clip
 from orchestrator.slaves.fmu.description import STATUS
 from orchestrator.slaves.fmu.fmi2 import FMUSlave
-
-_CASTS = {"Float64": float, "Float32": float, "Boolean": bool}  # every other settable type is an integer
 
 
 class FMU3Slave(FMUSlave):
@@ -34,7 +34,6 @@ class FMU3Slave(FMUSlave):
         self._terminate = flags[1]
         self._last_time = ctypes.c_double()
         self._step_args = (*self._step_args, *map(ctypes.byref, flags), ctypes.byref(self._last_time))
-        self._md_types = {v.name: v.type for v in self._md.modelVariables}
 
     def _make_callbacks(self) -> Any:
         """The log function of this instance; FMPy wraps it and keeps the wrapper with the instance
@@ -42,18 +41,18 @@ class FMU3Slave(FMUSlave):
 
         def log_message(env: Any, status: int, category: bytes, message: bytes) -> None:
             text = message.decode("utf-8", "replace") if message else ""
-            self._log.append(f"[{STATUS.get(status, status)}] {text}")
+            self._log.append(f"[{STATUS.get(status, status)}] {clip(text)}")
 
         return log_message
 
     def _start(self, t0: float) -> None:
         self._t0 = t0  # FMI 3.0 takes the start time when entering initialization mode
 
-    def _set_one(self, name: str, value: Any) -> None:
-        kind = "Int64" if self._md_types[name] == "Enumeration" else self._md_types[name]
-        setter = getattr(self._fmu, f"set{kind}")
-        cast = _CASTS.get(kind, int)
-        self._guard(f"setting {name} = {value!r}", setter, [self._vr[name]], [cast(value)], variable=name)
+    def _family(self, kind: str) -> str:
+        return "Int64" if kind == "Enumeration" else kind
+
+    def _get(self, family: str, vrs: list[int], n: int) -> list[Any]:
+        return getattr(self._fmu, f"get{family}")(vrs, n)
 
     def _value_args(self, vrs: Any, count: ctypes.c_size_t, buf: Any) -> tuple:
         return (self._component, vrs, count, buf, count)
@@ -65,8 +64,18 @@ class FMU3Slave(FMUSlave):
         self._guard("fmi3ExitInitializationMode", self._fmu.exitInitializationMode)
 
     def do_step(self, t: float, h: float) -> None:
-        super().do_step(t, h)
-        if self._terminate.value:
-            raise SimulationError(
-                self.name, self._last_time.value, "the FMU asked to terminate the simulation", log=self.log_tail()
+        self._t_arg.value = t
+        self._h_arg.value = h
+        status = self._do_step(*self._step_args)
+        if self._terminate.value and status <= 2:
+            self._t = t
+            raise StopRequested(
+                self.name, self._last_time.value, "the FMU asked to terminate the simulation (terminateSimulation)"
             )
+        if status > 1:
+            self._t = t
+            what = f"fmi3DoStep(t = {t!r}, h = {h!r})"
+            if status == 2:
+                what += " could not complete the step and did not ask to terminate; it"
+            raise self._fail(status, what)
+        self._t = t + h

@@ -25,9 +25,10 @@ from pathlib import Path
 from typing import Any
 
 from orchestrator.engine.slave import Slave, Variable
-from orchestrator.errors import SimulationError
+from orchestrator.errors import SimulationError, StopRequested
+from orchestrator.slaves.fmu.access import is_plain
 from orchestrator.slaves.fmu.description import describe_fmu
-from orchestrator.slaves.fmu.sandbox_worker import FRAME_HEAD, FrameReader
+from orchestrator.slaves.fmu.sandbox_worker import FRAME_HEAD, FrameReader, encode_values
 
 
 class SandboxedFMU(Slave):
@@ -43,6 +44,8 @@ class SandboxedFMU(Slave):
     timeout : float
         Seconds to wait for any answer of the child before it is declared hung and killed.
     """
+
+    EXACT_OUTPUTS = True
 
     def __init__(self, name: str, path: str | Path, logging: bool = False, timeout: float = 30.0) -> None:
         super().__init__(name)
@@ -73,6 +76,9 @@ class SandboxedFMU(Slave):
         self._get_frame = FRAME_HEAD.pack(b"G", 0)
         self._stepped = False  # a step was sent since the last answer
         self._failed: SimulationError | None = None
+        self._fatal = False  # the FMU returned Fatal: the child makes no further call to it
+        self._typed = False  # values travel as JSON (a binding that is not all Float64)
+        self._n_out = 0
 
     # ------------------------------------------------------------------ the pipe
     def _died(self, what: str) -> SimulationError:
@@ -130,7 +136,10 @@ class SandboxedFMU(Slave):
         return op, payload
 
     def _error(self, e: dict[str, Any]) -> Exception:
+        if e["type"] == "StopRequested":
+            return StopRequested(e["slave"], e["t"], e["reason"])
         if e["type"] == "SimulationError":
+            self._fatal = self._fatal or e.get("fatal", False)
             return SimulationError(e["slave"], e["t"], e["reason"], e["variable"], e["log"])
         if e["type"] in ("ValueError", "TypeError", "KeyError"):
             return ValueError(e["message"])
@@ -145,7 +154,7 @@ class SandboxedFMU(Slave):
     # ------------------------------------------------------------------ Slave interface
     @property
     def broken(self) -> bool:
-        return self._proc is None
+        return self._proc is None or self._fatal
 
     def variables(self) -> Mapping[str, Variable]:
         return self._variables
@@ -161,24 +170,38 @@ class SandboxedFMU(Slave):
         self._call("exit_initialization")
 
     def bind(self, inputs: Sequence[str], outputs: Sequence[str]) -> None:
-        self._call("bind", list(inputs), list(outputs))
+        self._typed = not (is_plain(self._variables, inputs) and is_plain(self._variables, outputs))
+        self._call("bind", list(inputs), list(outputs), self._typed)
         self._in, self._outs = struct.Struct(f"<{len(inputs)}d"), struct.Struct(f"<{len(outputs)}d")
         self._in_head = FRAME_HEAD.pack(b"I", self._in.size)
+        self._n_out = len(outputs)
+        self._binary = [self._variables[n].type == "Binary" for n in outputs]
 
-    def set_inputs(self, values: Sequence[float]) -> None:
-        self._out += self._in_head + self._in.pack(*values)
+    def set_inputs(self, values: Sequence[Any]) -> None:
+        if self._typed:
+            data = encode_values(values)
+            self._out += FRAME_HEAD.pack(b"I", len(data)) + data
+        else:
+            self._out += self._in_head + self._in.pack(*values)
 
-    def get_outputs(self) -> Sequence[float]:
+    def get_outputs(self) -> Sequence[Any]:
         what = f"the step from t = {self._t:.6g} s or the read after it" if self._stepped else "get_outputs"
         self._out += self._get_frame
         self._flush(what)
         self._stepped = False
-        return list(self._outs.unpack(self._reply(what)[1]))
+        payload = self._reply(what)[1]
+        if not self._typed:
+            return list(self._outs.unpack(payload))
+        return [bytes.fromhex(v) if b else v for v, b in zip(json.loads(payload), self._binary)]
 
     def do_step(self, t: float, h: float) -> None:
         self._t = t
         self._stepped = True
         self._out += self._step_head + struct.pack("<dd", t, h)
+        if not self._n_out:
+            # nothing reads this FMU's outputs, so nothing would collect a failure or a stop request of
+            # its step: wait for the child's answer now (one round trip), as the in-process slave would
+            self.get_outputs()
 
     def set_parameter(self, name: str, value: float) -> None:
         self._call("set_parameter", name, value)
@@ -187,7 +210,7 @@ class SandboxedFMU(Slave):
         if self._proc is not None and self._failed is None:
             try:
                 self._call("terminate")
-            except (SimulationError, ValueError):
+            except (SimulationError, StopRequested, ValueError):
                 pass  # terminate must not raise for a slave that failed
 
     def close(self) -> None:

@@ -71,14 +71,57 @@ class FrameReader:
         return op, payload
 
 
-def encode_error(exc: BaseException) -> bytes:
-    """An exception as JSON: a SimulationError keeps its fields, anything else its type and text."""
-    from orchestrator.errors import SimulationError
+def encode_error(exc: BaseException, fatal: bool = False) -> bytes:
+    """An exception as JSON: a SimulationError or StopRequested keeps its fields, anything else its type and text."""
+    from orchestrator.errors import SimulationError, StopRequested
 
+    if isinstance(exc, StopRequested):
+        return json.dumps({"type": "StopRequested", "slave": exc.slave, "t": exc.t, "reason": exc.reason}).encode()
     if isinstance(exc, SimulationError):
         fields = {"slave": exc.slave, "t": exc.t, "reason": exc.reason, "variable": exc.variable, "log": exc.log}
-        return json.dumps({"type": "SimulationError", **fields}).encode()
+        return json.dumps({"type": "SimulationError", "fatal": fatal, **fields}).encode()
     return json.dumps({"type": type(exc).__name__, "message": str(exc)}).encode()
+
+
+def encode_values(values: Any) -> bytes:
+    """Values of any type as JSON (bytes as hex), for bindings that are not all Float64."""
+    return json.dumps([v.hex() if isinstance(v, bytes) else v for v in values]).encode()
+
+
+class _Stepper:
+    """What the child does with the frames of one FMU; errors wait for the parent's next request.
+
+    A stop request that reached the end of its step is answered like the in-process slave's: the
+    outputs at the end of that step are still read once, then the request is reported.
+    """
+
+    def __init__(self, slave: Any) -> None:
+        self.slave = slave
+        self.pending: BaseException | None = None
+        self.stop: Any = None  # a StopRequested not yet reported
+        self.stop_reached = False  # it reached the end of its step: one more read is answered
+        self.n_in = self.n_out = 0
+        self.typed = False
+
+    def inputs(self, payload: bytes) -> None:
+        values = json.loads(payload) if self.typed else struct.unpack(f"<{self.n_in}d", payload)
+        self.slave.set_inputs(values)
+
+    def step(self, payload: bytes) -> None:
+        from orchestrator.errors import StopRequested
+
+        t, h = struct.unpack("<dd", payload)
+        try:
+            self.slave.do_step(t, h)
+        except StopRequested as exc:
+            self.stop, self.stop_reached = exc, exc.t >= t + h - 1e-9 * h
+
+    def outputs(self) -> tuple[bytes, bytes]:
+        if self.stop is not None and not self.stop_reached:
+            return b"E", encode_error(self.stop)
+        self.stop_reached = False
+        values = self.slave.get_outputs()
+        return b"Y", encode_values(values) if self.typed else struct.pack(f"<{self.n_out}d", *values)
 
 
 def serve(name: str, path: str, logging: bool, rx: FrameReader, tx: BinaryIO) -> int:
@@ -86,40 +129,39 @@ def serve(name: str, path: str, logging: bool, rx: FrameReader, tx: BinaryIO) ->
     from orchestrator.slaves.fmu import open_fmu
 
     slave = open_fmu(name, path, logging)
-    pending: BaseException | None = None
-    n_in = n_out = 0
+    st = _Stepper(slave)
     while True:
         frame = rx.read()
         if frame is None or frame[0] == b"Q":
             break
         op, payload = frame
         if op in (b"I", b"S"):
-            if pending is None:
+            if st.pending is None and st.stop is None:
                 try:
-                    if op == b"I":
-                        slave.set_inputs(struct.unpack(f"<{n_in}d", payload))
-                    else:
-                        slave.do_step(*struct.unpack("<dd", payload))
+                    st.inputs(payload) if op == b"I" else st.step(payload)
                 except Exception as exc:  # answered to the next request, which is where the parent waits
-                    pending = exc
+                    st.pending = exc
             continue
-        if pending is not None:
-            write_frame(tx, b"E", encode_error(pending))
-            pending = None
+        if st.pending is not None:
+            write_frame(tx, b"E", encode_error(st.pending, slave.broken))
+            st.pending = None
         elif op == b"G":
             try:
-                write_frame(tx, b"Y", struct.pack(f"<{n_out}d", *slave.get_outputs()))
+                write_frame(tx, *st.outputs())
             except Exception as exc:
-                write_frame(tx, b"E", encode_error(exc))
+                write_frame(tx, b"E", encode_error(exc, slave.broken))
         else:
             method, args = json.loads(payload)
             try:
-                result: Any = getattr(slave, method)(*args)
+                result: Any = None
                 if method == "bind":
-                    n_in, n_out = len(args[0]), len(args[1])
+                    slave.bind(args[0], args[1])
+                    st.n_in, st.n_out, st.typed = len(args[0]), len(args[1]), bool(args[2])
+                else:
+                    result = getattr(slave, method)(*args)
                 write_frame(tx, b"R", json.dumps(result).encode())
             except Exception as exc:
-                write_frame(tx, b"E", encode_error(exc))
+                write_frame(tx, b"E", encode_error(exc, slave.broken))
         tx.flush()
     slave.close()
     return 0

@@ -73,6 +73,8 @@ class HILSlave(Slave):
         The scenario's ``hil`` section (:class:`HILSettings`; defaults there).
     """
 
+    EXACT_OUTPUTS = True
+
     def __init__(self, name: str, variables: Mapping[str, Variable], config: Mapping[str, Any]) -> None:
         super().__init__(name)
         self._variables = dict(variables)

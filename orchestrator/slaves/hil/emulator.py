@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from orchestrator.engine.pacing import request_fifo
+from orchestrator.engine.types import is_number
 from orchestrator.errors import SimulationError
 from orchestrator.slaves.hil import protocol as pr
 
@@ -41,8 +42,10 @@ class Emulator:
         else:
             path = Path(args.plant)
         variables = describe_fmu(path)
-        self.offered_in = [n for n, v in variables.items() if v.causality == "input" and v.type == "Real"]
-        self.offered_out = [n for n, v in variables.items() if v.causality == "output" and v.type == "Real"]
+        # numbers travel as float64 (exact for every integer up to 2^53); strings and arrays do not travel
+        numeric = {n for n, v in variables.items() if is_number(v.type) and not v.shape}
+        self.offered_in = [n for n, v in variables.items() if v.causality == "input" and n in numeric]
+        self.offered_out = [n for n, v in variables.items() if v.causality == "output" and n in numeric]
         self.plant = open_fmu("rig", path)
         self.rng = np.random.default_rng(args.seed)
         self.h = 1.0 / args.rate
