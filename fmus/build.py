@@ -29,7 +29,8 @@ from orchestrator import native
 from orchestrator.errors import BuildError, CompilerNotFoundError
 
 # Only the FMI entry points leave the shared library: two of our FMUs in one host that loads with
-# RTLD_GLOBAL must not bind each other's internal functions.
+# RTLD_GLOBAL must not bind each other's internal functions. No library is linked (the physics needs
+# no libm): the binary FMPy rebuilds from the embedded sources, which links none, loads anywhere.
 FMU_FLAGS = ("-fvisibility=hidden",)
 
 
@@ -146,7 +147,7 @@ def build_model(spec: ModelSpec, out: Path, fmi_version: int = 2) -> Path:
         bindir.mkdir(parents=True)
         library = bindir / f"{spec.identifier}{fmpy.sharedLibraryExtension}"
         sources = [root / "sources" / f for f in source_list.split(",")]
-        native.compile_c(sources, library, include=[root / "sources"], flags=FMU_FLAGS)
+        native.compile_c(sources, library, include=[root / "sources"], flags=FMU_FLAGS, libraries=())
         out.parent.mkdir(parents=True, exist_ok=True)
         partial = out.with_name(f".{out.name}.{os.getpid()}.tmp")
         try:

@@ -19,8 +19,8 @@ from xml.sax.saxutils import quoteattr
 SOURCE_DIR = Path(__file__).with_name("src")
 FMI_VERSIONS = (2, 3)
 # The instance logic shared by both standards, and each standard's entry points.
-GENERIC_HEADERS = ("model_api.h", "fmu_instance.h")
-WRAPPER_SOURCES = {2: ("fmu_instance.c", "fmi2_wrapper.c"), 3: ("fmu_instance.c", "fmi3_wrapper.c")}
+GENERIC_HEADERS = ("model_api.h", "fmu_instance.h", "expm.h")
+WRAPPER_SOURCES = {2: ("fmu_instance.c", "expm.c", "fmi2_wrapper.c"), 3: ("fmu_instance.c", "expm.c", "fmi3_wrapper.c")}
 FMI_HEADERS = {
     2: ("fmi2Functions.h", "fmi2FunctionTypes.h", "fmi2TypesPlatform.h"),
     3: ("fmi3Functions.h", "fmi3FunctionTypes.h", "fmi3PlatformTypes.h"),
@@ -235,7 +235,7 @@ def _render3(identifier: str, description: str, variables: Sequence[Variable], t
         '  generationTool="slfm-cosim"',
         '  variableNamingConvention="structured">',
         f'  <ModelExchange modelIdentifier="{identifier}" canGetAndSetFMUState="true" '
-        'canSerializeFMUState="true" completedIntegratorStepNotNeeded="true"/>',
+        'canSerializeFMUState="true" needsCompletedIntegratorStep="false"/>',
         f'  <CoSimulation modelIdentifier="{identifier}" canHandleVariableCommunicationStepSize="true" '
         'canGetAndSetFMUState="true" canSerializeFMUState="true" providesIntermediateUpdate="false" '
         'hasEventMode="false"/>',

@@ -15,6 +15,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "expm.h"
 #include "model_api.h"
 #include "model_config.h"
 #include "quanser_vr.h"
@@ -144,7 +145,7 @@ static double motor_torque(const ModelData *m) {
 static double encoder(const ModelData *m, double angle) {
     if (m->encoder_counts >= 1.0) {
         double q = 2.0 * 3.14159265358979323846 / m->encoder_counts;
-        return q * floor(angle / q + 0.5);
+        return q * round_half_away(angle / q);
     }
     return angle;
 }
@@ -204,60 +205,19 @@ void model_get_derivatives(const ModelData *m, double *dx) {
     }
 }
 
-#define N5 5
-
-static void matmul5(double a[N5][N5], double b[N5][N5], double out[N5][N5]) {
-    double t[N5][N5];
-    for (int i = 0; i < N5; i++)
-        for (int j = 0; j < N5; j++) {
-            double s = 0.0;
-            for (int k = 0; k < N5; k++) s += a[i][k] * b[k][j];
-            t[i][j] = s;
-        }
-    memcpy(out, t, sizeof(t));
-}
-
-/* e^M by scaling and squaring: M / 2^s has norm <= 1/2, its Taylor series to degree 18 is exact
- * to rounding, then square s times. */
-static void expm5(double M[N5][N5], double E[N5][N5]) {
-    double norm = 0.0;
-    for (int i = 0; i < N5; i++) {
-        double row = 0.0;
-        for (int j = 0; j < N5; j++) row += fabs(M[i][j]);
-        if (row > norm) norm = row;
-    }
-    int s = norm > 0.5 ? (int)ceil(log2(norm / 0.5)) : 0;
-    double scale = ldexp(1.0, -s), X[N5][N5], term[N5][N5];
-    for (int i = 0; i < N5; i++)
-        for (int j = 0; j < N5; j++) {
-            X[i][j] = M[i][j] * scale;
-            E[i][j] = (i == j) ? 1.0 : 0.0;
-            term[i][j] = E[i][j];
-        }
-    for (int k = 1; k <= 18; k++) {
-        matmul5(term, X, term);
-        for (int i = 0; i < N5; i++)
-            for (int j = 0; j < N5; j++) {
-                term[i][j] /= k;
-                E[i][j] += term[i][j];
-            }
-    }
-    for (int i = 0; i < s; i++) matmul5(E, E, E);
-}
-
 void model_step(ModelData *m, double h) {
-    double A[4][4], b[4], M[N5][N5], E[N5][N5];
+    double A[4][4], b[4], M[25], E[25];
     system(m, A, b);
     memset(M, 0, sizeof(M));
-    for (int i = 0; i < 4; i++) {
-        for (int j = 0; j < 4; j++) M[i][j] = A[i][j] * h;
-        M[i][4] = b[i] * h;
+    for (int i = 0; i < 4; i++) { /* [x; u] with u held: e^([A b; 0 0] h) */
+        for (int j = 0; j < 4; j++) M[5 * i + j] = A[i][j] * h;
+        M[5 * i + 4] = b[i] * h;
     }
-    expm5(M, E);
+    expm_small(5, M, E);
     double u = input_torque(m), x[4];
     for (int i = 0; i < 4; i++) {
-        x[i] = E[i][4] * u;
-        for (int j = 0; j < 4; j++) x[i] += E[i][j] * m->x[j];
+        x[i] = E[5 * i + 4] * u;
+        for (int j = 0; j < 4; j++) x[i] += E[5 * i + j] * m->x[j];
     }
     memcpy(m->x, x, sizeof(x));
 }

@@ -13,9 +13,11 @@ def make_slave(cfg: SlaveConfig) -> Slave:
     if cfg.type == "fmu" and cfg.sandbox_timeout is not None:
         from orchestrator.slaves.fmu.sandbox import SandboxedFMU
 
-        return SandboxedFMU(cfg.name, cfg.fmu_file(), logging=cfg.logging, timeout=cfg.sandbox_timeout)
+        return SandboxedFMU(
+            cfg.name, cfg.fmu_file(), logging=cfg.logging, timeout=cfg.sandbox_timeout, options=cfg.fmu_options
+        )
     if cfg.type == "fmu":
-        return open_fmu(cfg.name, cfg.fmu_file(), logging=cfg.logging)
+        return open_fmu(cfg.name, cfg.fmu_file(), logging=cfg.logging, **cfg.fmu_options)
     if cfg.type == "hil":
         from orchestrator.slaves.hil.bridge import HILSlave
 

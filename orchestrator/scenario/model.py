@@ -32,6 +32,9 @@ class SlaveConfig:
     logging: bool = False
     hil: dict[str, Any] | None = None
     sandbox_timeout: float | None = None  # set: the FMU runs in a child process
+    interface: str | None = None  # co-simulation or model-exchange (None: what the FMU offers first)
+    tolerance: float = 1e-6  # model exchange: the integrator's relative tolerance
+    max_step: float | None = None  # model exchange: its largest step
 
     @property
     def is_fmu(self) -> bool:
@@ -42,6 +45,11 @@ class SlaveConfig:
     def fmu_ref(self) -> str:
         """How the scenario names the FMU: a path, or ``builtin:NAME``."""
         return f"builtin:{self.builtin}" if self.builtin else str(self.fmu)
+
+    @property
+    def fmu_options(self) -> dict[str, Any]:
+        """How the FMU is run: its interface and, for Model Exchange, the integrator's settings."""
+        return {"interface": self.interface, "tolerance": self.tolerance, "max_step": self.max_step}
 
     def fmu_file(self, fmi_version: int = 2) -> Path:
         """The FMU file, building a built-in one into the cache first if needed.

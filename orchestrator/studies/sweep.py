@@ -148,7 +148,7 @@ def overrides(sample: dict[str, Any], spec: dict[str, Any]) -> list[str]:
 
 
 # ---------------------------------------------------------------------------------------- one run
-_CACHE: dict[tuple[str, str, float | None], Any] = {}
+_CACHE: dict[tuple[str, str, float | None, str], Any] = {}
 """Per worker process: FMU slaves by (name, file, sandbox timeout), instantiated once and reset
 between runs; replaced when broken (a sandbox whose FMU crashed)."""
 
@@ -167,7 +167,7 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
         scn = load_scenario(task["path"], task["sets"], task["variant"])[0]
         slaves = {}
         for name, cfg in scn.slaves.items():
-            key = (name, str(cfg.fmu), cfg.sandbox_timeout)
+            key = (name, str(cfg.fmu_file()) if cfg.is_fmu else "", cfg.sandbox_timeout, repr(cfg.fmu_options))
             if cfg.type == "fmu":
                 if key not in _CACHE or _CACHE[key].broken:
                     _CACHE[key] = make_slave(cfg)

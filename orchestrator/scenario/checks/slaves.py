@@ -12,7 +12,8 @@ from orchestrator.scenario.checks.core import Checker, did_you_mean, found
 from orchestrator.scenario.model import SlaveConfig
 from orchestrator.scenario.schema import INVALID
 from orchestrator.scenario.ssp import read_parameter_set
-from orchestrator.slaves.fmu.description import flatten
+from orchestrator.slaves.fmu import choose_interface
+from orchestrator.slaves.fmu.description import describe_fmu, flatten
 from orchestrator.slaves.python import PythonSlave, load_slave_class
 
 
@@ -57,11 +58,11 @@ def _fmu_slave(ck: Checker, name: str, spec: dict[str, Any], model: Any) -> Slav
     else:
         fmu_path = (ck.base / fmu_ref).resolve()
         try:
-            from orchestrator.slaves.fmu.description import describe_fmu
-
             variables = describe_fmu(fmu_path)
+            if spec.get("interface"):
+                choose_interface(fmu_path, spec["interface"])
         except FMUDescriptionError as exc:
-            ck.add((*path, "fmu"), str(exc))
+            ck.add((*path, "interface" if fmu_path.is_file() and spec.get("interface") else "fmu"), str(exc))
             return None
     if spec.get("parameters_from"):  # over the model section's values, under explicit parameters
         values.update(_ssv_values(ck, path, variables, spec["parameters_from"]))
@@ -78,6 +79,9 @@ def _fmu_slave(ck: Checker, name: str, spec: dict[str, Any], model: Any) -> Slav
         logging=spec["logging"],
         hil=spec.get("hil") if kind == "hil" else None,
         sandbox_timeout=spec["sandbox_timeout"] if spec["sandbox"] and kind == "fmu" else None,
+        interface=spec.get("interface"),
+        tolerance=spec["tolerance"],
+        max_step=spec.get("max_step"),
     )
 
 

@@ -4,19 +4,58 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from orchestrator.slaves.fmu.description import read_description
+from orchestrator.errors import FMUDescriptionError
+from orchestrator.slaves.fmu.description import interfaces, read_description
 from orchestrator.slaves.fmu.fmi2 import FMUSlave
 from orchestrator.slaves.fmu.fmi3 import FMU3Slave
+from orchestrator.slaves.fmu.me import ModelExchange3Slave, ModelExchangeSlave
 
 
-def open_fmu(name: str, path: str | Path, logging: bool = False) -> FMUSlave:
-    """The slave for an FMU file: :class:`FMUSlave` for FMI 2.0, ``FMU3Slave`` for FMI 3.0.
+def choose_interface(path: str | Path, interface: str | None = None) -> str:
+    """``interface`` if the FMU offers it; by default Co-Simulation when offered, else Model Exchange.
 
     Raises
     ------
     FMUDescriptionError
-        The file is missing, not an FMU, or has no FMI 2.0 / 3.0 Co-Simulation.
+        The FMU does not offer the interface asked for.
     """
-    if read_description(path).fmiVersion == "3.0":
-        return FMU3Slave(name, path, logging)
-    return FMUSlave(name, path, logging)
+    offered = interfaces(read_description(path))
+    if interface is None:
+        return offered[0]
+    if interface not in offered:
+        raise FMUDescriptionError(f"{path} has no {interface} interface (it offers {', '.join(offered)})")
+    return interface
+
+
+def open_fmu(
+    name: str,
+    path: str | Path,
+    logging: bool = False,
+    interface: str | None = None,
+    tolerance: float = 1e-6,
+    max_step: float | None = None,
+) -> FMUSlave:
+    """The slave for an FMU file, FMI 2.0 or 3.0, Co-Simulation or Model Exchange.
+
+    Parameters
+    ----------
+    name : str
+    path : str or Path
+    logging : bool
+        The FMU's debug logging.
+    interface : {"co-simulation", "model-exchange"}, optional
+        Default: Co-Simulation when the FMU offers it, else Model Exchange.
+    tolerance, max_step : float
+        Model Exchange: the integrator's relative tolerance and largest step (s).
+
+    Raises
+    ------
+    FMUDescriptionError
+        The file is missing, not an FMU, or does not offer the interface.
+    """
+    kind = choose_interface(path, interface)
+    fmi3 = read_description(path).fmiVersion == "3.0"
+    if kind == "model-exchange":
+        cls = ModelExchange3Slave if fmi3 else ModelExchangeSlave
+        return cls(name, path, logging, tolerance=tolerance, max_step=max_step)
+    return FMU3Slave(name, path, logging) if fmi3 else FMUSlave(name, path, logging)

@@ -81,21 +81,24 @@ class TypedAccess:
         setter: Callable[[str, list[int], list[Any]], None],
     ) -> None:
         self._get, self._set = getter, setter
+        # FMI 2.0 numbers value references per type: a reference is only unique within its family
         groups: dict[str, list[int]] = {}  # family -> value references, each once, in first-bound order
-        sizes: dict[int, int] = {}
+        sizes: dict[tuple[str, int], int] = {}
         for s in bound:
-            vrs = groups.setdefault(family(s.type), [])
+            fam = family(s.type)
+            vrs = groups.setdefault(fam, [])
             if s.vr not in vrs:
                 vrs.append(s.vr)
-            sizes[s.vr] = s.size
-        self._groups = [(fam, vrs, sum(sizes[v] for v in vrs)) for fam, vrs in groups.items()]
+            sizes[(fam, s.vr)] = s.size
+        self._groups = [(fam, vrs, sum(sizes[(fam, v)] for v in vrs)) for fam, vrs in groups.items()]
         offset = {}
-        for g, (_, vrs, _) in enumerate(self._groups):
+        for g, (fam, vrs, _) in enumerate(self._groups):
             position = 0
             for vr in vrs:
-                offset[vr] = (g, position)
-                position += sizes[vr]
-        self._where = [(offset[s.vr][0], offset[s.vr][1] + s.element) for s in bound]
+                offset[(fam, vr)] = (g, position)
+                position += sizes[(fam, vr)]
+        where = [offset[(family(s.type), s.vr)] for s in bound]
+        self._where = [(g, i + s.element) for (g, i), s in zip(where, bound)]
         self._casts = [_CASTS.get(s.type) for s in bound]
         covered = set(self._where)
         complete = all((g, i) in covered for g, (_, _, n) in enumerate(self._groups) for i in range(n))

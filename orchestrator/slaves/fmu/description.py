@@ -77,7 +77,10 @@ def interfaces(md: Any) -> list[str]:
 
 
 def effective_initial(causality: str, variability: str | None, initial: str | None) -> str | None:
-    """``initial`` as declared, or the standard's default for its causality and variability."""
+    """``initial`` as declared, or the standard's default for its causality and variability (inputs and
+    the independent variable have none, whatever a reader fills in)."""
+    if causality in ("input", "independent"):
+        return None
     if initial:
         return initial
     if causality in ("parameter", "structuralParameter") or variability == "constant":

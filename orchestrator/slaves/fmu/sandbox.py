@@ -43,11 +43,20 @@ class SandboxedFMU(Slave):
         The FMU's debug logging.
     timeout : float
         Seconds to wait for any answer of the child before it is declared hung and killed.
+    options : dict, optional
+        How the child opens the FMU (``interface``, ``tolerance``, ``max_step``: see open_fmu).
     """
 
     EXACT_OUTPUTS = True
 
-    def __init__(self, name: str, path: str | Path, logging: bool = False, timeout: float = 30.0) -> None:
+    def __init__(
+        self,
+        name: str,
+        path: str | Path,
+        logging: bool = False,
+        timeout: float = 30.0,
+        options: dict[str, Any] | None = None,
+    ) -> None:
         super().__init__(name)
         self.path = Path(path)
         self.timeout = timeout
@@ -61,6 +70,7 @@ class SandboxedFMU(Slave):
                 name,
                 str(self.path),
                 "1" if logging else "0",
+                json.dumps(options or {}),
             ],
             stdin=subprocess.PIPE,
             stdout=subprocess.PIPE,

@@ -5,7 +5,8 @@ Frames are ``op (1 byte) | length (uint32 little-endian) | payload``. ``I`` (inp
 to the next request. ``G`` is answered with ``Y`` (the outputs, doubles) or ``E`` (an error, JSON);
 ``C`` (a call, JSON ``[method, args]``) with ``R`` (its result, JSON) or ``E``.
 
-Usage: ``python -m orchestrator.slaves.fmu.sandbox_worker NAME FMU_PATH LOGGING`` (run by the parent only).
+Usage: ``python -m orchestrator.slaves.fmu.sandbox_worker NAME FMU_PATH LOGGING OPTIONS_JSON`` (run by the
+parent only).
 """
 
 from __future__ import annotations
@@ -124,11 +125,11 @@ class _Stepper:
         return b"Y", encode_values(values) if self.typed else struct.pack(f"<{self.n_out}d", *values)
 
 
-def serve(name: str, path: str, logging: bool, rx: FrameReader, tx: BinaryIO) -> int:
+def serve(name: str, path: str, logging: bool, rx: FrameReader, tx: BinaryIO, options: dict | None = None) -> int:
     """Answer frames from ``rx`` on ``tx`` until a ``Q`` frame or the end of ``rx``."""
     from orchestrator.slaves.fmu import open_fmu
 
-    slave = open_fmu(name, path, logging)
+    slave = open_fmu(name, path, logging, **(options or {}))
     st = _Stepper(slave)
     while True:
         frame = rx.read()
@@ -175,8 +176,8 @@ def main(argv: list[str]) -> int:
     devnull = os.open(os.devnull, os.O_RDONLY)
     os.dup2(devnull, 0)
     faulthandler.enable()  # a crash leaves the Python stack on stderr, which the parent reports
-    name, path, logging = argv
-    return serve(name, path, logging == "1", rx, tx)
+    name, path, logging, options = argv
+    return serve(name, path, logging == "1", rx, tx, json.loads(options))
 
 
 if __name__ == "__main__":
