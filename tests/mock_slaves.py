@@ -88,3 +88,67 @@ class Faulty(PythonSlave):
                 raise ZeroDivisionError("division by zero in the slave's own code")
             return (float("nan"),)
         return (t,)
+
+
+def typed_values(k: int) -> dict[str, object]:
+    """The value of each typed source output at tick k (also what tests expect an FMU got)."""
+    return {
+        "f64": 0.25 * k,
+        "f32": 0.5 * k,
+        "i8": (k % 200) - 100,
+        "u8": k % 250,
+        "i16": -1000 * k,
+        "u16": 1000 * k,
+        "i32": -70000 * k,
+        "u32": 70000 * k,
+        "i64": -(2**40) * k,
+        "u64": 2**62 + k,
+        "b": k % 2 == 0,
+        "s": f'tick {k}, "quoted"',
+        "bin": bytes([k % 256, 255 - k % 256]),
+        "e": 1 + k % 3,
+        "u1": float(k),
+        "u2": -float(k),
+        "u3": 0.5,
+    }
+
+
+class TypedSource(PythonSlave):
+    """An output of every FMI 3.0 type, changing every tick (see typed_values)."""
+
+    OUTPUTS = tuple(
+        Variable(name, "output", type=kind)
+        for name, kind in (
+            ("f64", "Float64"),
+            ("f32", "Float32"),
+            ("i8", "Int8"),
+            ("u8", "UInt8"),
+            ("i16", "Int16"),
+            ("u16", "UInt16"),
+            ("i32", "Int32"),
+            ("u32", "UInt32"),
+            ("i64", "Int64"),
+            ("u64", "UInt64"),
+            ("b", "Boolean"),
+            ("s", "String"),
+            ("bin", "Binary"),
+            ("e", "Enumeration"),
+            ("u1", "Float64"),
+            ("u2", "Float64"),
+            ("u3", "Float64"),
+        )
+    )
+    PARAMETERS = {"h": Param(0.1, "the scenario's step, to count ticks (s)", gt=0.0)}
+
+    def output(self, t: float, u: Sequence[float]) -> Sequence[object]:
+        values = typed_values(round(t / self.params["h"]))
+        return [values[v.name] for v in self.OUTPUTS]
+
+
+class TimeProbe(PythonSlave):
+    """y = the time it is told, so a test can see whether it drifts from t0 + k h."""
+
+    OUTPUTS = (Variable("y", "output"),)
+
+    def output(self, t: float, u: Sequence[float]) -> Sequence[float]:
+        return (t,)

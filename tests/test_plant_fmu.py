@@ -346,6 +346,12 @@ def test_embedded_sources_rebuild_with_fmpy_and_cmake(tmp_path, version):
     (tmp_path / "build").mkdir()
     build_platform_binary(unzipped, build_dir=tmp_path / "build")
     assert library.exists()
+    # FMPy's build links no library: the sources need none (no libm), so the binary loads in a
+    # process that has not loaded libm itself (this interpreter is linked statically)
+    needed = subprocess.run(["nm", "-D", "--undefined-only", str(library)], capture_output=True, text=True).stdout
+    assert not re.search(r"\b(sin|cos|exp|sinh|cosh|sqrt|floor|ldexp|log2?|ceil)\b", needed), needed
+    load = [sys.executable, "-c", f"import ctypes; ctypes.CDLL({str(library)!r}); print('loaded')"]
+    assert subprocess.run(load, capture_output=True, text=True).stdout == "loaded\n"
     rebuilt = tmp_path / "rebuilt.fmu"
     with zipfile.ZipFile(rebuilt, "w") as zf:
         for p in unzipped.rglob("*"):

@@ -93,6 +93,7 @@ class _Stage:
     # Per input: (index into values or delayed, gain, offset, from_delayed, type conversion or None)
     sources: list[tuple[int, float, float, bool, Callable[[Any], Any] | None]]
     plain: bool  # every input is an undelayed copy with gain 1, offset 0 and no conversion
+    in_names: list[str]  # the connected inputs, in the order of sources
     plain_sources: list[int]
     out_start: int
     out_end: int
@@ -230,6 +231,7 @@ class Master:
                 in_slots=in_slots,
                 sources=sources,
                 plain=plain,
+                in_names=connected,
                 plain_sources=plain_sources,
                 out_start=start,
                 out_end=start + len(outs),
@@ -310,11 +312,17 @@ class Master:
         else:
             delayed = self.delayed_values
             vals = []
-            for i, g, o, d, f in st.sources:
+            for j, (i, g, o, d, f) in enumerate(st.sources):
                 v = delayed[i] if d else values[i]
                 if g != 1.0 or o != 0.0:
                     v = g * v + o
-                vals.append(f(v) if f is not None else v)
+                if f is not None:
+                    try:
+                        v = f(v)
+                    except ValueError as exc:  # a conversion that does not fit the destination's type
+                        name, now = st.in_names[j], self.time(self.k)
+                        raise SimulationError(st.name, now, f"the value for {name}: {exc}", name) from None
+                vals.append(v)
         for pos, slot in st.in_slots:
             values[slot] = vals[pos]
         return vals

@@ -123,3 +123,12 @@ def parse_start(t: str, text: str | None) -> object:
     if t == "Binary":
         return bytes.fromhex(text)
     return text
+
+
+def from_float(t: str) -> Callable[[float], object] | None:
+    """How a number that travelled as float64 (the HIL protocol) becomes a value of type ``t`` again."""
+    if t == "Boolean":
+        return lambda v: v != 0.0
+    if t in RANGES:
+        return round  # an integer sent as float64 is exact; round() gives it back as an int
+    return None

@@ -12,7 +12,9 @@ in-process instead, with ``repr``.
 
 from __future__ import annotations
 
+import csv
 import fcntl
+import io
 import os
 import struct
 import subprocess
@@ -78,7 +80,7 @@ class Recorder:
         if self.path is None:
             return
         with open(self.path, "w") as fh:
-            fh.write(",".join(["time", *self.names]) + "\n")
+            fh.write(header_line(self.names))
         if sink:
             try:
                 self._proc = subprocess.Popen(
@@ -154,6 +156,13 @@ class Recorder:
         write_mat(path, self.names, self.table)
 
 
+def header_line(names: Sequence[str]) -> str:
+    """The CSV header: ``time`` and the signal names, quoted where CSV needs it (``a.M[1,2]``)."""
+    buffer = io.StringIO()
+    csv.writer(buffer, lineterminator="\n").writerow(["time", *names])
+    return buffer.getvalue()
+
+
 def mat_key(name: str) -> str:
     """A signal's variable name in results.mat: ``slave.var`` becomes ``slave_var`` (MATLAB names)."""
     key = name.replace(".", "_").replace("(", "_").replace(")", "").replace("[", "_").replace("]", "")
@@ -175,7 +184,7 @@ def read_csv(path: Path) -> tuple[list[str], np.ndarray]:
     A last line cut short (a run killed while writing) is ignored, so the file is always readable.
     """
     with open(path) as fh:
-        header = fh.readline().rstrip("\n").split(",")
+        header = next(csv.reader([fh.readline()]))
         rows = []
         for line in fh:
             if not line.endswith("\n"):

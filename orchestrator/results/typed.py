@@ -22,7 +22,7 @@ import scipy.io
 
 from orchestrator.engine.slots import slot_getter
 from orchestrator.engine.types import FLOATS, RANGES
-from orchestrator.results.recorder import Recorder, mat_key
+from orchestrator.results.recorder import Recorder, header_line, mat_key
 
 _DTYPES = {
     "Float64": np.float64,
@@ -88,7 +88,7 @@ class TypedRecorder:
         self._flush_rows = int(flush_rows)
         if self.path is not None:
             with open(self.path, "w", newline="") as fh:
-                fh.write(",".join(["time", *self.names]) + "\n")
+                fh.write(header_line(self.names))
 
     @property
     def rows(self) -> int:

@@ -293,7 +293,7 @@ fmi3Status fmi3GetString(fmi3Instance instance, const fmi3ValueReference vr[], s
     ENTER("fmi3GetString");
     for (size_t i = 0; i < nvr; i++) {
         if (vr[i] == VR_S_IN) values[i] = c->s_in;
-        else if (vr[i] == VR_S_OUT) values[i] = c->s_out;
+        else if (vr[i] == VR_S_OUT) values[i] = c->s_in;
         else if (vr[i] == VR_LOG) values[i] = c->call_log;
         else return fmi3Error;
     }

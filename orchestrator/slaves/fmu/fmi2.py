@@ -189,7 +189,8 @@ class FMUSlave(Slave):
             status = getattr(exc, "status", 3)
             if status == FATAL:
                 self._fatal = True
-            raise SimulationError(self.name, self._t, f"{what} failed", variable, self.log_tail()) from None
+            why = f"{what} failed: {clip(exc)}"
+            raise SimulationError(self.name, self._t, why, variable, self.log_tail()) from None
 
     HOT_FUNCTIONS = ("fmi2SetReal", "fmi2GetReal", "fmi2DoStep")
 

@@ -96,19 +96,21 @@ class _Events:
     def _set_inputs_me(self, values: Sequence[Any]) -> None:
         if not self._in_names:
             return
-        changed = self._previous_inputs is not None and any(
-            values[i] != self._previous_inputs[i] for i in self._discrete_inputs
-        )
-        self._previous_inputs = list(values)
-        if changed:  # a discrete input changes only in event mode
+        previous, self._previous_inputs = self._previous_inputs, list(values)
+        if previous is None or list(values) == previous:
+            self._set_typed(values)
+            return
+        if any(values[i] != previous[i] for i in self._discrete_inputs):  # only in event mode
             self._guard("enterEventMode", self._fmu.enterEventMode)
             self._set_typed(values)
             self._iterate_events()
             self._guard("enterContinuousTimeMode", self._fmu.enterContinuousTimeMode)
-            self._solver.reset(self._time)
             self.event_times.append(self._time)
         else:
             self._set_typed(values)
+        # Inputs are held over each step, so the derivatives jump here: the integrator restarts
+        # rather than extrapolate its history across the jump.
+        self._solver.reset(self._time)
 
     def _iterate_events(self, initial: bool = False) -> None:
         """Update discrete states until the FMU needs no further iteration."""

@@ -103,9 +103,19 @@ class _Stepper:
         self.stop_reached = False  # it reached the end of its step: one more read is answered
         self.n_in = self.n_out = 0
         self.typed = False
+        self.binary_in: list[bool] = []
+
+    def bind(self, inputs: list[str], outputs: list[str], typed: bool) -> None:
+        self.slave.bind(inputs, outputs)
+        self.n_in, self.n_out, self.typed = len(inputs), len(outputs), typed
+        variables = self.slave.variables()
+        self.binary_in = [variables[n].type == "Binary" for n in inputs]
 
     def inputs(self, payload: bytes) -> None:
-        values = json.loads(payload) if self.typed else struct.unpack(f"<{self.n_in}d", payload)
+        if self.typed:
+            values = [bytes.fromhex(v) if b else v for v, b in zip(json.loads(payload), self.binary_in)]
+        else:
+            values = struct.unpack(f"<{self.n_in}d", payload)
         self.slave.set_inputs(values)
 
     def step(self, payload: bytes) -> None:
@@ -156,8 +166,7 @@ def serve(name: str, path: str, logging: bool, rx: FrameReader, tx: BinaryIO, op
             try:
                 result: Any = None
                 if method == "bind":
-                    slave.bind(args[0], args[1])
-                    st.n_in, st.n_out, st.typed = len(args[0]), len(args[1]), bool(args[2])
+                    st.bind(args[0], args[1], bool(args[2]))
                 else:
                     result = getattr(slave, method)(*args)
                 write_frame(tx, b"R", json.dumps(result).encode())

@@ -29,6 +29,7 @@ from typing import Any
 import numpy as np
 
 from orchestrator.engine.slave import Slave, Variable
+from orchestrator.engine.types import from_float
 from orchestrator.errors import SimulationError, WatchdogError
 from orchestrator.settings import from_mapping, setting
 from orchestrator.slaves.hil import protocol as pr
@@ -98,6 +99,9 @@ class HILSlave(Slave):
 
     def bind(self, inputs: Sequence[str], outputs: Sequence[str]) -> None:
         self._inputs, self._outputs = list(inputs), list(outputs)
+        # Numbers travel as float64; integer and Boolean outputs become their type again.
+        self._casts = [from_float(self._variables[n].type) for n in outputs]
+        self._typed = any(self._casts)
 
     def setup(self, t0: float, values: Mapping[str, Any]) -> None:
         self.close()
@@ -209,7 +213,8 @@ class HILSlave(Slave):
                 self.stats["gaps"] += (packet.seq - self._last_rx_seq - 1) & 0xFFFFFFFF
             self._have_rx = True
             self._last_rx_seq, self._last_rx_sent = packet.seq, packet.sent
-            self._y = list(packet.values)
+            values = packet.values
+            self._y = [c(v) if c else v for c, v in zip(self._casts, values)] if self._typed else list(values)
             self._fresh = True
             self.stats["received"] += 1
             now = time.perf_counter()

@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from orchestrator.engine.pacing import request_fifo
-from orchestrator.engine.types import is_number
+from orchestrator.engine.types import from_float, is_number
 from orchestrator.errors import SimulationError
 from orchestrator.slaves.hil import protocol as pr
 
@@ -46,6 +46,7 @@ class Emulator:
         numeric = {n for n, v in variables.items() if is_number(v.type) and not v.shape}
         self.offered_in = [n for n, v in variables.items() if v.causality == "input" and n in numeric]
         self.offered_out = [n for n, v in variables.items() if v.causality == "output" and n in numeric]
+        self.types = {n: v.type for n, v in variables.items()}
         self.plant = open_fmu("rig", path)
         self.rng = np.random.default_rng(args.seed)
         self.h = 1.0 / args.rate
@@ -64,6 +65,7 @@ class Emulator:
         if ok:  # be ready before saying so: measurements start right after the WELCOME
             self.inputs, self.outputs = want_in, want_out
             self.plant.bind(want_in, want_out)
+            self.casts = [from_float(self.types[n]) for n in want_in]
             self.plant.setup(0.0, {})
             self.plant.enter_initialization()
             self.plant.exit_initialization()
@@ -177,7 +179,7 @@ class Emulator:
     def _step(self, now: float, elapsed: float) -> None:
         """One rig period: apply the newest command, step the plant, send the measurement."""
         a = self.args
-        self.plant.set_inputs(self.command)
+        self.plant.set_inputs([c(v) if c else v for c, v in zip(self.casts, self.command)])
         t = self.rig_k * self.h
         try:
             self.plant.do_step(t, self.h)
