@@ -24,6 +24,8 @@ struct ModelData {
     double V, tau_d;
     double J_eq, J_l, K_s, B_eq, R_m, k_t, k_m, K_g, eta_g, eta_m, V_max, encoder_counts;
     double x[4]; /* theta, alpha, theta', alpha' */
+    double step_key[25], step_E[25]; /* the last step matrix h [A b; 0 0] and its exponential */
+    int step_cached;
 };
 
 size_t model_data_size(void) { return sizeof(ModelData); }
@@ -206,14 +208,20 @@ void model_get_derivatives(const ModelData *m, double *dx) {
 }
 
 void model_step(ModelData *m, double h) {
-    double A[4][4], b[4], M[25], E[25];
+    double A[4][4], b[4], M[25];
     system(m, A, b);
     memset(M, 0, sizeof(M));
     for (int i = 0; i < 4; i++) { /* [x; u] with u held: e^([A b; 0 0] h) */
         for (int j = 0; j < 4; j++) M[5 * i + j] = A[i][j] * h;
         M[5 * i + 4] = b[i] * h;
     }
-    expm_small(5, M, E);
+    /* the same step matrix every step of a fixed-step run: computed once per (h, parameters) */
+    if (!m->step_cached || memcmp(M, m->step_key, sizeof(M)) != 0) {
+        expm_small(5, M, m->step_E);
+        memcpy(m->step_key, M, sizeof(M));
+        m->step_cached = 1;
+    }
+    const double *E = m->step_E;
     double u = input_torque(m), x[4];
     for (int i = 0; i < 4; i++) {
         x[i] = E[5 * i + 4] * u;

@@ -29,6 +29,10 @@ struct ModelData {
     double omega[N], zeta[N], dphi0[N], phil[N];
     double theta, dtheta;
     double p[N], dp[N];
+    /* Each mode's step matrices for the last (h, omega, zeta): fixed-step co-simulation asks for the
+     * same ones every step, so the matrix exponential is computed once, not at every step. */
+    double step_key[N][3], step_phi[N][4], step_gamma[N][2];
+    int step_cached[N];
 };
 
 size_t model_data_size(void) { return sizeof(ModelData); }
@@ -206,14 +210,22 @@ void model_get_derivatives(const ModelData *m, double *dx) {
 }
 
 /* One flexible mode over h with the input held: the exact solution of
- * p'' + 2 zeta w p' + w^2 p = bu, from e^(M h) with M = [[0, 1, 0], [-w^2, -2 zeta w, bu], [0, 0, 0]]
- * acting on [p, p', 1]. Every damping (under, critical, over) and w = 0 alike, without libm. */
-static void mode_step(double *p, double *dp, double w, double zeta, double bu, double h) {
-    double M[9] = {0.0, h, 0.0, -w * w * h, -2.0 * zeta * w * h, bu * h, 0.0, 0.0, 0.0}, E[9];
-    expm_small(3, M, E);
-    double p0 = *p, v0 = *dp;
-    *p = E[0] * p0 + E[1] * v0 + E[2];
-    *dp = E[3] * p0 + E[4] * v0 + E[5];
+ * p'' + 2 zeta w p' + w^2 p = bu, from e^(M h) with M = [[0, 1, 0], [-w^2, -2 zeta w, 1], [0, 0, 0]]
+ * acting on [p, p', bu]: every damping (under, critical, over) and w = 0 alike, without libm. */
+static void mode_step(ModelData *m, int j, double bu, double h) {
+    double w = m->omega[j], zeta = m->zeta[j];
+    double *key = m->step_key[j], *phi = m->step_phi[j], *gamma = m->step_gamma[j];
+    if (!m->step_cached[j] || key[0] != h || key[1] != w || key[2] != zeta) {
+        double M[9] = {0.0, h, 0.0, -w * w * h, -2.0 * zeta * w * h, h, 0.0, 0.0, 0.0}, E[9];
+        expm_small(3, M, E);
+        phi[0] = E[0], phi[1] = E[1], phi[2] = E[3], phi[3] = E[4];
+        gamma[0] = E[2], gamma[1] = E[5];
+        key[0] = h, key[1] = w, key[2] = zeta;
+        m->step_cached[j] = 1;
+    }
+    double p0 = m->p[j], v0 = m->dp[j];
+    m->p[j] = phi[0] * p0 + phi[1] * v0 + gamma[0] * bu;
+    m->dp[j] = phi[2] * p0 + phi[3] * v0 + gamma[1] * bu;
 }
 
 void model_step(ModelData *m, double h) {
@@ -221,5 +233,5 @@ void model_step(ModelData *m, double h) {
     double acc = tau_a / m->J_t;
     m->theta += h * m->dtheta + 0.5 * h * h * acc;
     m->dtheta += h * acc;
-    for (int j = 0; j < N; j++) mode_step(&m->p[j], &m->dp[j], m->omega[j], m->zeta[j], m->dphi0[j] * tau_a, h);
+    for (int j = 0; j < N; j++) mode_step(m, j, m->dphi0[j] * tau_a, h);
 }

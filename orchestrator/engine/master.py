@@ -103,8 +103,9 @@ class _Stage:
     gather: Callable[[list], Sequence[float]]  # the values list -> this slave's inputs
     set_inputs: Callable[[Sequence[float]], None]  # the slave's own bound methods, looked up once
     get_outputs: Callable[[], Sequence[float]]
-    checked: bool  # its outputs are counted and type-checked (slaves that do not guarantee them)
+    checked: bool  # its outputs are counted (slaves that do not guarantee them)
     numeric: list[int]  # positions of its numeric outputs (the others are strings or bytes)
+    numeric_only: bool  # every output is a number: one sum checks them all
     output_hooks: list[OutputHook] = field(default_factory=list)
 
 
@@ -158,6 +159,7 @@ class Master:
         self.k = 0
         self.set_up: list[str] = []  # slaves whose setup succeeded, in order
         self.stopped: StopRequested | None = None  # the request that ended the run, if one did
+        self.now = [self.t0]  # the clock slaves read: t_k of the point being evaluated
 
     # ------------------------------------------------------------------ set-up
     def _layout(self, record: Sequence[str]) -> None:
@@ -241,8 +243,9 @@ class Master:
                 gather=slot_getter(plain_sources),
                 set_inputs=slave.set_inputs,
                 get_outputs=slave.get_outputs,
-                checked=not slave.EXACT_OUTPUTS or len(numeric) < len(outs),
+                checked=not slave.EXACT_OUTPUTS,
                 numeric=numeric,
+                numeric_only=len(numeric) == len(outs),
             )
             if in_slots or not plain:  # gains, offsets, delays, conversions or recorded inputs: the general path
                 st.gather = lambda values, st=st: self._inputs(st, values)
@@ -291,8 +294,9 @@ class Master:
         self.stopped = None
         self.delayed_values = [c.initial for c in self.delayed]
         self.set_up = []
+        self.now[0] = self.t0
         for n, s in self.slaves.items():
-            s.set_clock(self.t0, self.h, self.multiples[n])
+            s.set_clock(self.now)
             s.setup(self.t0, values.get(n, {}))
             self.set_up.append(n)
         for s in self.slaves.values():
@@ -329,51 +333,52 @@ class Master:
 
     def _read(self, st: _Stage, t: float) -> None:
         outs = st.get_outputs()
-        if st.checked:
-            self._check_outputs(st, t, outs)
-        else:
-            self.values[st.out_start : st.out_end] = outs
-            if not _isfinite(sum(outs)):  # one sum catches any NaN or inf among the outputs
-                raise self._not_finite(st, t, outs)
+        if st.checked:  # a slave that does not guarantee count and type: one cheap check here
+            try:
+                count = len(outs)
+            except TypeError:
+                raise SimulationError(st.name, t, f"returned {shown(outs)} instead of a list of outputs") from None
+            if count != st.out_end - st.out_start:
+                declared = ", ".join(st.out_names)
+                raise SimulationError(
+                    st.name, t, f"returned {count} output values for {len(st.out_names)} ({declared})"
+                )
+        self.values[st.out_start : st.out_end] = outs
+        try:
+            finite = _isfinite(sum(outs)) if st.numeric_only else self._finite_numbers(st, outs)
+        except TypeError:  # a string or None where a number was declared
+            finite = False
+        if not finite:
+            error = self._not_finite(st, t, outs)
+            if error is not None:
+                raise error
         if st.output_hooks:
             for hook in st.output_hooks:
                 hook(t, self.values)
 
-    def _check_outputs(self, st: _Stage, t: float, outs: Any) -> None:
-        """Store the outputs of a slave that does not guarantee them: their count, type and finiteness."""
-        try:
-            count = len(outs)
-        except TypeError:
-            raise SimulationError(st.name, t, f"returned {shown(outs)} instead of a sequence of outputs") from None
-        n = st.out_end - st.out_start
-        if count != n:
-            declared = ", ".join(st.out_names)
-            raise SimulationError(st.name, t, f"returned {count} output values for {n} bound outputs ({declared})")
-        self.values[st.out_start : st.out_end] = outs
-        numeric = outs if len(st.numeric) == n else [outs[i] for i in st.numeric]
-        try:
-            finite = _isfinite(sum(numeric))
-        except TypeError:
-            finite = False
-        if not finite:
-            raise self._not_finite(st, t, outs)
+    @staticmethod
+    def _finite_numbers(st: _Stage, outs: Sequence[Any]) -> bool:
+        return _isfinite(sum(outs[i] for i in st.numeric))
 
     @staticmethod
-    def _not_finite(st: _Stage, t: float, outs: Sequence[Any]) -> SimulationError:
+    def _not_finite(st: _Stage, t: float, outs: Sequence[Any]) -> SimulationError | None:
+        """The error for the first numeric output that is not a finite number (None: they all are,
+        and only their sum overflowed)."""
         for i in st.numeric:
             name, value = st.out_names[i], outs[i]
-            if isinstance(value, bool) or not isinstance(value, int | float):
+            if not isinstance(value, int | float):
                 try:
                     value = float(value)  # a numpy number is a number
                 except (TypeError, ValueError):
                     return SimulationError(st.name, t, f"output is {shown(value)}, expected a number", name)
             if not _isfinite(value):
                 return SimulationError(st.name, t, f"output is {value!r}", name, st.slave.log_tail())
-        return SimulationError(st.name, t, f"outputs {shown(list(outs))} are not numbers")
+        return None
 
     def evaluate(self, k: int) -> None:
         """Bring every active slave's inputs and outputs to t_k (steps 1 to 3 of the tick)."""
         t = self.t0 + k * self.h
+        self.now[0] = t
         for hook in self.before_tick:
             hook(k, t)
         values = self.values

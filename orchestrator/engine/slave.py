@@ -92,9 +92,9 @@ class Slave(ABC):
     def setup(self, t0: float, values: Mapping[str, Any]) -> None:
         """Instantiate, and apply parameter and start values, before initialization."""
 
-    def set_clock(self, t0: float, h: float, multiple: int) -> None:
-        """The master's time base, before :meth:`setup`: its time is t0 + k h and this slave steps
-        every ``multiple`` ticks. A slave that keeps its own time computes it from these."""
+    def set_clock(self, now: list[float]) -> None:
+        """The master's clock, before :meth:`setup`: ``now[0]`` is t0 + k h at every communication
+        point (the master updates it). A slave that needs the time reads it there."""
 
     def enter_initialization(self) -> None:
         """Enter initialization mode; inputs set from here on are the initial inputs."""

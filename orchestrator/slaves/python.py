@@ -112,8 +112,7 @@ class PythonSlave(Slave):
     def __init__(self, name: str) -> None:
         super().__init__(name)
         self.params: dict[str, Any] = {}
-        self.t = 0.0
-        self._t0, self._hb, self._m, self._tick = 0.0, None, 1, 0  # the master's clock (set_clock)
+        self._now = [0.0]  # the time its outputs are for; a master shares its own clock (set_clock)
         self._u = [_start(v) for v in self.INPUTS]
         self._in_pos: list[int] = []
         self._out_pos: list[int] = []
@@ -182,16 +181,21 @@ class PythonSlave(Slave):
     def variables(self) -> Mapping[str, Variable]:
         return self.declared_variables()
 
-    def set_clock(self, t0: float, h: float, multiple: int) -> None:
-        self._t0, self._hb, self._m = t0, h, multiple
+    @property
+    def t(self) -> float:
+        """The time of the communication point the slave is at."""
+        return self._now[0]
+
+    def set_clock(self, now: list[float]) -> None:
+        self._now = now  # the master's t0 + k h itself, never an accumulated sum
+        self.do_step = self._update  # type: ignore[method-assign]
 
     def setup(self, t0: float, values: Mapping[str, Any]) -> None:
         starts = {v.name for v in self.INPUTS}
         given = {k: v for k, v in values.items() if k not in starts}
         self.params = self.resolve_parameters(given)
         self._u = [values.get(v.name, _start(v)) for v in self.INPUTS]
-        self.t = t0
-        self._t0, self._tick = t0, 0
+        self._now[0] = t0
         self.configure(self.params)
         self.initialize(t0)
 
@@ -212,19 +216,18 @@ class PythonSlave(Slave):
                 u[pos] = value
 
     def get_outputs(self) -> Sequence[float]:
-        y = self.output(self.t, self._u)
+        y = self.output(self._now[0], self._u)
         if self._all_outputs:
             return y
         return [y[i] for i in self._out_pos]
 
     def do_step(self, t: float, h: float) -> None:
         self.update(t, h, self._u)
-        hb = self._hb
-        if hb is None:  # driven without a master
-            self.t = t + h
-        else:  # the master's t0 + k h exactly, never an accumulated sum
-            self._tick += self._m
-            self.t = self._t0 + self._tick * hb
+        self._now[0] = t + h  # driven without a master: the time it stepped to
+
+    def _update(self, t: float, h: float) -> None:
+        """do_step under a master, whose clock already says what time it is."""
+        self.update(t, h, self._u)
 
     def set_parameter(self, name: str, value: Any) -> None:
         spec = self.PARAMETERS.get(name)
