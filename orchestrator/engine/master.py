@@ -103,7 +103,7 @@ class _Stage:
     gather: Callable[[list], Sequence[float]]  # the values list -> this slave's inputs
     set_inputs: Callable[[Sequence[float]], None]  # the slave's own bound methods, looked up once
     get_outputs: Callable[[], Sequence[float]]
-    checked: bool  # its outputs are counted (slaves that do not guarantee them)
+    read: Callable[[_Stage, float], None]  # the master's _read or _read_checked for this slave
     numeric: list[int]  # positions of its numeric outputs (the others are strings or bytes)
     numeric_only: bool  # every output is a number: one sum checks them all
     output_hooks: list[OutputHook] = field(default_factory=list)
@@ -243,7 +243,7 @@ class Master:
                 gather=slot_getter(plain_sources),
                 set_inputs=slave.set_inputs,
                 get_outputs=slave.get_outputs,
-                checked=not slave.EXACT_OUTPUTS,
+                read=self._read if slave.EXACT_OUTPUTS and len(numeric) == len(outs) else self._read_checked,
                 numeric=numeric,
                 numeric_only=len(numeric) == len(outs),
             )
@@ -332,17 +332,27 @@ class Master:
         return vals
 
     def _read(self, st: _Stage, t: float) -> None:
+        """Read a slave whose outputs are numbers of the bound count by construction (an FMU)."""
         outs = st.get_outputs()
-        if st.checked:  # a slave that does not guarantee count and type: one cheap check here
-            try:
-                count = len(outs)
-            except TypeError:
-                raise SimulationError(st.name, t, f"returned {shown(outs)} instead of a list of outputs") from None
-            if count != st.out_end - st.out_start:
-                declared = ", ".join(st.out_names)
-                raise SimulationError(
-                    st.name, t, f"returned {count} output values for {len(st.out_names)} ({declared})"
-                )
+        self.values[st.out_start : st.out_end] = outs
+        if not _isfinite(sum(outs)):  # one sum catches any NaN or inf among the outputs
+            error = self._not_finite(st, t, outs)
+            if error is not None:
+                raise error
+        if st.output_hooks:
+            for hook in st.output_hooks:
+                hook(t, self.values)
+
+    def _read_checked(self, st: _Stage, t: float) -> None:
+        """Read a slave that does not guarantee its outputs (a Python slave): count, type, finiteness."""
+        outs = st.get_outputs()
+        try:
+            count = len(outs)
+        except TypeError:
+            raise SimulationError(st.name, t, f"returned {shown(outs)} instead of a list of outputs") from None
+        if count != st.out_end - st.out_start:
+            bound = f"{len(st.out_names)} ({', '.join(st.out_names)})"
+            raise SimulationError(st.name, t, f"returned {count} output values for {bound}")
         self.values[st.out_start : st.out_end] = outs
         try:
             finite = _isfinite(sum(outs)) if st.numeric_only else self._finite_numbers(st, outs)
@@ -384,24 +394,24 @@ class Master:
         values = self.values
         if self.algorithm == "gauss-seidel" and not self._decimated:
             for st in self._pre_read:
-                self._read(st, t)
+                st.read(st, t)
             for st in self._sequence:
                 st.set_inputs(st.gather(values))
                 if st.post_read:
-                    self._read(st, t)
+                    st.read(st, t)
         elif self.algorithm == "gauss-seidel":
             for st in self._pre_read:
                 if k % st.multiple == 0:
-                    self._read(st, t)
+                    st.read(st, t)
             for st in self._sequence:
                 if k % st.multiple == 0:
                     st.set_inputs(st.gather(values))
                     if st.post_read:
-                        self._read(st, t)
+                        st.read(st, t)
         else:
             active = [st for st in self._sequence if k % st.multiple == 0]
             for st in active:
-                self._read(st, t)
+                st.read(st, t)
             for st in active:
                 st.set_inputs(st.gather(values))
         for observer in self.after_tick:

@@ -214,9 +214,14 @@ int main(int argc, char **argv) {
         have += (size_t)r;
         size_t whole = have - have % row;
         if (whole == 0) continue;
+        off_t kept = lseek(fd, 0, SEEK_END);
         if (write_all(fd, out, format_rows(in, whole / 8, columns, out))) {
-            fprintf(stderr, "slfm csv sink: writing %s: %s\n", argv[1], strerror(errno));
-            return 1;
+            /* a full disk or a file-size limit: cut the file back to its last whole row, so what is
+             * there stays a readable CSV, and say why on the way out (the recorder reports it) */
+            int failure = errno;
+            if (kept >= 0 && ftruncate(fd, kept) != 0) perror("slfm csv sink: ftruncate");
+            fprintf(stderr, "slfm csv sink: cannot write %s: %s\n", argv[1], strerror(failure));
+            return 3;
         }
         memmove(in, (char *)in + whole, have - whole);
         have -= whole;

@@ -50,7 +50,15 @@ def main(argv: list[str]) -> int:
         whole = len(data) - len(data) % row_bytes
         pending = data[whole:]
         if whole:
-            os.write(fd, format_rows(data[:whole], columns))
+            kept = os.lseek(fd, 0, os.SEEK_END)
+            try:
+                view = memoryview(format_rows(data[:whole], columns))
+                while view:
+                    view = view[os.write(fd, view) :]
+            except OSError as exc:  # cut back to the last whole row, as the C sink does
+                os.ftruncate(fd, kept)
+                print(f"slfm csv sink: cannot write {path}: {exc.strerror}", file=sys.stderr)
+                return 3
     os.close(fd)
     return 0
 

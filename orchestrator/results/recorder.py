@@ -18,13 +18,16 @@ import io
 import os
 import struct
 import subprocess
+import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
 import scipy.io
 
+from orchestrator import files
 from orchestrator.engine.slots import slot_getter
+from orchestrator.errors import WriteError
 from orchestrator.results.csv_sink import format_rows
 from orchestrator.results.csv_sink_build import sink_command
 
@@ -70,7 +73,8 @@ class Recorder:
         self._row_bytes = 8 * self.width
         self._pack = struct.Struct(f"<{self.width}d").pack_into
         self._get = slot_getter(slots)
-        self._data = bytearray(self._row_bytes * (max(int(n_steps), 0) // self.decimation + 2))
+        # room for the whole run (at most 2^20 rows at first: a longer run grows the buffer as it goes)
+        self._data = bytearray(self._row_bytes * min(max(int(n_steps), 0) // self.decimation + 2, 1 << 20))
         self._end = 0  # bytes of whole rows recorded
         self._sent = 0  # bytes of them on their way to the CSV
         self._flush_bytes = self._row_bytes * int(flush_rows) if self.path is not None else 1 << 62
@@ -79,13 +83,14 @@ class Recorder:
         self._fd = -1
         if self.path is None:
             return
-        with open(self.path, "w") as fh:
-            fh.write(header_line(self.names))
+        files.start(self.path, header_line(self.names).encode())
         if sink:
+            self._errors = tempfile.TemporaryFile()  # the sink's reason, should it fail to write
             try:
                 self._proc = subprocess.Popen(
                     sink_command(self.path.resolve(), self.width),
                     stdin=subprocess.PIPE,
+                    stderr=self._errors,
                     cwd=str(Path(__file__).resolve().parents[2]),
                 )
                 self._fd = self._proc.stdin.fileno()
@@ -124,18 +129,38 @@ class Recorder:
                 while view:
                     view = view[os.write(self._fd, view) :]
                 return
-            except OSError:  # the sink died: keep recording, format here
-                self._proc = None
-        with open(self.path, "ab") as fh:
-            fh.write(format_rows(data, self.width))
+            except OSError:  # the sink died: why?
+                self._sink_ended()
+        files.append(self.path, format_rows(data, self.width))
+
+    def _sink_ended(self) -> None:
+        """After the sink's pipe broke or closed: its failure to write is ours; any other end of it
+        (killed, no memory) leaves the formatting to this process."""
+        proc, self._proc = self._proc, None
+        try:
+            proc.stdin.close()
+        except OSError:
+            pass
+        code = proc.wait()
+        self._errors.seek(0)
+        message = self._errors.read().decode(errors="replace").strip()
+        if code == 3:  # it could not write the file, and cut it back to its last whole row
+            raise WriteError(self.path, message.rsplit(": ", 1)[-1] or "the CSV sink could not write it")
 
     def close(self) -> None:
-        """Flush, then wait until the CSV is complete; safe to call twice."""
-        self.flush()
-        if self._proc is not None:
-            self._proc.stdin.close()
-            self._proc.wait()
-            self._proc = None
+        """Flush, then wait until the CSV is complete; safe to call twice.
+
+        Raises
+        ------
+        WriteError
+            The CSV could not be written (a full disk, a file-size limit); it holds every whole row
+            written before.
+        """
+        try:
+            self.flush()
+        finally:
+            if self._proc is not None:
+                self._sink_ended()
 
     @property
     def table(self) -> np.ndarray:
@@ -175,7 +200,14 @@ def write_mat(path: Path, names: Sequence[str], table: np.ndarray) -> None:
     for i, name in enumerate(names):
         out[mat_key(name)] = table[:, 1 + i]
     out["signal_names"] = np.array(list(names), dtype=object)
-    scipy.io.savemat(path, out, do_compression=True, oned_as="column")
+    save_mat(path, out)
+
+
+def save_mat(path: Path, variables: dict[str, object]) -> None:
+    """A MATLAB file written whole or not at all (a full disk leaves no half file to misread)."""
+    buffer = io.BytesIO()
+    scipy.io.savemat(buffer, variables, do_compression=True, oned_as="column")
+    files.write_atomic(path, buffer.getvalue())
 
 
 def read_csv(path: Path) -> tuple[list[str], np.ndarray]:

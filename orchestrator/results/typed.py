@@ -18,11 +18,11 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import scipy.io
 
+from orchestrator import files
 from orchestrator.engine.slots import slot_getter
 from orchestrator.engine.types import FLOATS, RANGES
-from orchestrator.results.recorder import Recorder, header_line, mat_key
+from orchestrator.results.recorder import Recorder, header_line, mat_key, save_mat
 
 _DTYPES = {
     "Float64": np.float64,
@@ -87,8 +87,7 @@ class TypedRecorder:
         self._written = 0
         self._flush_rows = int(flush_rows)
         if self.path is not None:
-            with open(self.path, "w", newline="") as fh:
-                fh.write(header_line(self.names))
+            files.start(self.path, header_line(self.names).encode())
 
     @property
     def rows(self) -> int:
@@ -111,8 +110,7 @@ class TypedRecorder:
         kinds = ["Float64", *self.types]
         for row in self._rows[self._written :]:
             writer.writerow([_cell(k, v) for k, v in zip(kinds, row)])
-        with open(self.path, "a", newline="") as fh:
-            fh.write(buffer.getvalue())
+        files.append(self.path, buffer.getvalue().encode())
         self._written = len(self._rows)
 
     def close(self) -> None:
@@ -150,4 +148,4 @@ class TypedRecorder:
                 col = np.array([bytes(v).hex() for v in col], dtype=object)
             out[mat_key(name)] = col
         out["signal_names"] = np.array(list(self.names), dtype=object)
-        scipy.io.savemat(path, out, do_compression=True, oned_as="column")
+        save_mat(path, out)

@@ -188,7 +188,6 @@ class PythonSlave(Slave):
 
     def set_clock(self, now: list[float]) -> None:
         self._now = now  # the master's t0 + k h itself, never an accumulated sum
-        self.do_step = self._update  # type: ignore[method-assign]
 
     def setup(self, t0: float, values: Mapping[str, Any]) -> None:
         starts = {v.name for v in self.INPUTS}
@@ -223,11 +222,9 @@ class PythonSlave(Slave):
 
     def do_step(self, t: float, h: float) -> None:
         self.update(t, h, self._u)
-        self._now[0] = t + h  # driven without a master: the time it stepped to
-
-    def _update(self, t: float, h: float) -> None:
-        """do_step under a master, whose clock already says what time it is."""
-        self.update(t, h, self._u)
+        # The time it stepped to, for a slave driven without a master; under one, the master sets
+        # its clock to t0 + k h before anything is read again.
+        self._now[0] = t + h
 
     def set_parameter(self, name: str, value: Any) -> None:
         spec = self.PARAMETERS.get(name)

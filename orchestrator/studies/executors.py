@@ -15,6 +15,7 @@ from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from contextlib import contextmanager
 from typing import Any
 
+from orchestrator import procs
 from orchestrator.errors import SweepError
 
 WORKER_ENV = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
@@ -37,7 +38,8 @@ def _worker_environment() -> Iterator[None]:
 def local(run: Callable[[Any], Any], tasks: list[Any], workers: int) -> Iterator[Any]:
     """``run(task)`` for every task on ``workers`` spawned processes, results as they finish."""
     ctx = multiprocessing.get_context("spawn")
-    with _worker_environment(), ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
+    pool_args = {"initializer": procs.die_with_parent, "initargs": (os.getpid(),)}  # no orphan after a SIGKILL
+    with _worker_environment(), ProcessPoolExecutor(max_workers=workers, mp_context=ctx, **pool_args) as pool:
         pending = {pool.submit(run, t) for t in tasks}
         try:
             while pending:

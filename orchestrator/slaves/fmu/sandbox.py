@@ -24,6 +24,7 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
+from orchestrator import procs
 from orchestrator.engine.slave import Slave, Variable
 from orchestrator.errors import SimulationError, StopRequested
 from orchestrator.slaves.fmu.access import is_plain
@@ -62,7 +63,7 @@ class SandboxedFMU(Slave):
         self.timeout = timeout
         self._variables = describe_fmu(self.path)  # without loading the binary here
         self._stderr = tempfile.TemporaryFile()
-        self._proc: subprocess.Popen | None = subprocess.Popen(
+        self._proc: subprocess.Popen | None = procs.popen(
             [
                 sys.executable,
                 "-m",

@@ -28,6 +28,7 @@ from typing import Any
 
 import numpy as np
 
+from orchestrator import procs
 from orchestrator.engine.slave import Slave, Variable
 from orchestrator.engine.types import from_float
 from orchestrator.errors import SimulationError, WatchdogError
@@ -137,7 +138,7 @@ class HILSlave(Slave):
         args = [sys.executable, "-m", "orchestrator.slaves.hil.emulator", "--listen", "127.0.0.1:0"]
         for key, value in emu.items():
             args += [f"--{key.replace('_', '-')}", str(value)]
-        self._emulator = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        self._emulator = procs.popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         line = self._emulator.stdout.readline()
         if not line.startswith("listening on "):
             err = self._emulator.stderr.read() if self._emulator.poll() is not None else ""

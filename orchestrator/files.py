@@ -1,0 +1,154 @@
+"""Reading inputs and writing outputs without surprises.
+
+Reading: only regular files of bounded size are read as scenarios, tables and parameter sets (a
+named pipe would block forever, ``/dev/zero`` never ends).
+
+Writing: slfm replaces or truncates only regular files. A path that is a symbolic link, a device,
+a pipe or a folder is refused before anything is written, so ``--out /dev/full`` cannot replace a
+device node and a results.csv that someone linked to another file is not followed. Whole files are
+written to a temporary file beside the target and renamed over it, so a full disk or a file-size
+limit leaves either the old file or no file, never half of one. Every failure is a
+:class:`~orchestrator.errors.WriteError` naming the file and the operating system's reason.
+"""
+
+from __future__ import annotations
+
+import errno
+import os
+import stat
+from pathlib import Path
+
+from orchestrator.errors import InputError, WriteError
+
+MAX_INPUT_BYTES = 16 << 20  # a scenario, table or parameter set larger than 16 MiB is refused
+
+
+def reason(exc: OSError) -> str:
+    """The operating system's reason, with what it means when that is not obvious."""
+    text = exc.strerror or str(exc)
+    if exc.errno in (errno.ENOSPC, errno.EDQUOT):
+        return f"{text} (the disk is full)"
+    if exc.errno == errno.EFBIG:
+        return f"{text} (a file-size limit, ulimit -f)"
+    if exc.errno == errno.EROFS:
+        return f"{text} (a read-only file system)"
+    return text
+
+
+def read_input(path: Path, what: str = "file", limit: int = MAX_INPUT_BYTES) -> bytes:
+    """The bytes of a regular file of at most ``limit`` bytes.
+
+    Raises
+    ------
+    InputError
+        Missing, not a regular file (a pipe, a device, a folder), unreadable or too large; the
+        message names the file.
+    OSError
+        Never: every failure is an InputError.
+    """
+    try:
+        info = os.stat(path)
+    except OSError as exc:
+        raise InputError(f"cannot read {what} {path}: {reason(exc)}") from None
+    if not stat.S_ISREG(info.st_mode):
+        raise InputError(f"cannot read {what} {path}: not a regular file (a folder, pipe or device)")
+    if info.st_size > limit:
+        raise InputError(f"{what} {path} has {info.st_size} bytes; at most {limit} are read")
+    try:
+        with open(path, "rb") as fh:
+            data = fh.read(limit + 1)
+    except OSError as exc:
+        raise InputError(f"cannot read {what} {path}: {reason(exc)}") from None
+    if len(data) > limit:
+        raise InputError(f"{what} {path} grew past {limit} bytes while it was read")
+    return data
+
+
+def check_target(path: Path) -> None:
+    """Refuse a target that exists and is not a regular file.
+
+    Raises
+    ------
+    WriteError
+    """
+    try:
+        info = os.lstat(path)
+    except FileNotFoundError:
+        return
+    except OSError as exc:
+        raise WriteError(path, reason(exc)) from None
+    if not stat.S_ISREG(info.st_mode):
+        mode = info.st_mode
+        kind = "a symbolic link" if stat.S_ISLNK(mode) else "a folder" if stat.S_ISDIR(mode) else "a device or pipe"
+        raise WriteError(path, f"it is {kind}, not a regular file; slfm replaces only regular files")
+
+
+def write_atomic(path: Path, data: bytes | str) -> Path:
+    """Write a whole file by a rename over ``path``: the old file or the new one, never half of one.
+
+    Raises
+    ------
+    WriteError
+        The target is not a regular file, or writing failed (the temporary file is removed).
+    """
+    path = Path(path)
+    check_target(path)
+    payload = data.encode("utf-8") if isinstance(data, str) else data
+    partial = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    try:
+        fd = os.open(partial, os.O_WRONLY | os.O_CREAT | os.O_TRUNC | getattr(os, "O_NOFOLLOW", 0), 0o644)
+        try:
+            view = memoryview(payload)
+            while view:
+                view = view[os.write(fd, view) :]
+        finally:
+            os.close(fd)
+        os.replace(partial, path)
+    except OSError as exc:
+        partial.unlink(missing_ok=True)
+        raise WriteError(path, reason(exc)) from None
+    return path
+
+
+def start(path: Path, data: bytes = b"") -> None:
+    """Create (or truncate) a file slfm then appends to, beginning with ``data`` (never through a symlink).
+
+    Raises
+    ------
+    WriteError
+    """
+    path = Path(path)
+    check_target(path)
+    try:
+        fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC | getattr(os, "O_NOFOLLOW", 0), 0o644)
+    except OSError as exc:
+        raise WriteError(path, reason(exc)) from None
+    os.close(fd)
+    if data:
+        append(path, data)
+
+
+def append(path: Path, data: bytes) -> None:
+    """Append to a file slfm created; on failure the file is cut back to where it was (whole lines stay whole).
+
+    Raises
+    ------
+    WriteError
+    """
+    try:
+        fd = os.open(path, os.O_WRONLY | os.O_APPEND | getattr(os, "O_NOFOLLOW", 0))
+    except OSError as exc:
+        raise WriteError(path, reason(exc)) from None
+    size = os.fstat(fd).st_size
+    try:
+        view = memoryview(data)
+        while view:
+            view = view[os.write(fd, view) :]
+    except OSError as exc:
+        try:
+            os.ftruncate(fd, size)
+        except OSError:
+            pass
+        raise WriteError(path, reason(exc)) from None
+    finally:
+        os.close(fd)
