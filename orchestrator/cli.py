@@ -67,7 +67,8 @@ def scenario_path(text: str | None) -> Path:
 def _load(args: argparse.Namespace):
     from orchestrator.scenario.files import load_scenario
 
-    return load_scenario(scenario_path(args.scenario), args.set or [], getattr(args, "variant", None))
+    import_code = not getattr(args, "no_import", False)
+    return load_scenario(scenario_path(args.scenario), args.set or [], getattr(args, "variant", None), import_code)
 
 
 def _make_out(out: Path, command: str) -> bool:
@@ -121,6 +122,13 @@ def cmd_validate(args: argparse.Namespace) -> int:
     scenarios = _load(args)
     names = ", ".join(s.variant for s in scenarios)
     print(f"{scenarios[0].file}: valid ({len(scenarios)} variant{'s' if len(scenarios) > 1 else ''}: {names})")
+    if args.no_import:
+        python = sorted({n for n, v in scenarios[0].tree.get("slaves", {}).items() if v.get("type") == "python"})
+        if python:
+            print(
+                f"  without importing: the classes of {', '.join(python)} were checked by their form only, "
+                "not their parameters or the connections and records that name them"
+            )
     return EXIT_OK
 
 
@@ -298,8 +306,14 @@ def build_parser(with_plugins: bool = True) -> argparse.ArgumentParser:
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=cmd_run)
 
-    p = sub.add_parser("validate", help="check a scenario without running it", description="Validate a scenario.")
+    p = sub.add_parser(
+        "validate",
+        help="check a scenario without running it",
+        description="Validate a scenario. Python slaves are checked by importing their modules, which runs their "
+        "code as running a script does; --no-import checks everything else without running any of it.",
+    )
     _scenario_args(p)
+    p.add_argument("--no-import", action="store_true", help="import no module the scenario names")
     p.set_defaults(func=cmd_validate)
 
     p = sub.add_parser(

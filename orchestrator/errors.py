@@ -58,11 +58,17 @@ class Problem:
 class ScenarioError(InputError):
     """A scenario is invalid; carries every problem found, each with file, line and key path."""
 
-    def __init__(self, problems: list[Problem]) -> None:
+    SHOWN = 100  # problems listed in the message; the rest are counted
+
+    def __init__(self, problems: list[Problem], more: int = 0) -> None:
         self.problems = list(problems)
-        count = len(self.problems)
+        self.more = more  # problems found but not kept (a file with thousands of mistakes)
+        count = len(self.problems) + more
         head = f"{count} problem{'s' if count != 1 else ''} in scenario"
-        super().__init__(head + ":\n" + "\n".join(f"  {p}" for p in self.problems))
+        lines = [f"  {p}" for p in self.problems[: self.SHOWN]]
+        if count > self.SHOWN:
+            lines.append(f"  … and {count - self.SHOWN} more (the first {self.SHOWN} are shown)")
+        super().__init__(head + ":\n" + "\n".join(lines))
 
 
 class YAMLSyntaxError(InputError):
@@ -143,6 +149,15 @@ class SimulationError(RunError):
         if self.log:
             text += "\n  last log lines of the slave:\n" + "\n".join(f"    {line}" for line in self.log)
         super().__init__(text)
+
+
+class InternalError(SimulationError):
+    """A run failed in slfm's own code, in no slave's: a bug of slfm (reported as one, with exit 1)."""
+
+    def __init__(self, t: float, reason: str) -> None:
+        super().__init__("slfm", t, reason)
+        text = f"slfm itself failed at t = {t:.6g} s: {reason} (in no slave's code: please report it)"
+        Exception.__init__(self, text)
 
 
 class WatchdogError(SimulationError):

@@ -16,6 +16,7 @@ from __future__ import annotations
 import errno
 import os
 import stat
+import tempfile
 from pathlib import Path
 
 from orchestrator.errors import InputError, WriteError
@@ -64,6 +65,26 @@ def read_input(path: Path, what: str = "file", limit: int = MAX_INPUT_BYTES) -> 
     return data
 
 
+def make_folder(path: Path) -> Path:
+    """Create a folder (and its parents) for outputs, or use the one there.
+
+    Raises
+    ------
+    WriteError
+        Something that is not a folder is in the way, or the folder cannot be created.
+    """
+    path = Path(path)
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+    except FileExistsError:
+        raise WriteError(path, "it exists and is not a folder") from None
+    except NotADirectoryError:
+        raise WriteError(path, "a part of the path is a file, not a folder") from None
+    except OSError as exc:
+        raise WriteError(path, reason(exc)) from None
+    return path
+
+
 def check_target(path: Path) -> None:
     """Refuse a target that exists and is not a regular file.
 
@@ -94,9 +115,12 @@ def write_atomic(path: Path, data: bytes | str) -> Path:
     path = Path(path)
     check_target(path)
     payload = data.encode("utf-8") if isinstance(data, str) else data
-    partial = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    partial: Path | None = None
     try:
-        fd = os.open(partial, os.O_WRONLY | os.O_CREAT | os.O_TRUNC | getattr(os, "O_NOFOLLOW", 0), 0o644)
+        # a fresh name (O_EXCL): two writers of one file, or a link planted at the name, cannot meet
+        fd, name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+        partial = Path(name)
+        os.fchmod(fd, 0o644)
         try:
             view = memoryview(payload)
             while view:
@@ -105,7 +129,8 @@ def write_atomic(path: Path, data: bytes | str) -> Path:
             os.close(fd)
         os.replace(partial, path)
     except OSError as exc:
-        partial.unlink(missing_ok=True)
+        if partial is not None:
+            partial.unlink(missing_ok=True)
         raise WriteError(path, reason(exc)) from None
     return path
 

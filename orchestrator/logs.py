@@ -13,6 +13,9 @@ import sys
 from collections.abc import Iterator
 from pathlib import Path
 
+from orchestrator import files
+from orchestrator.errors import WriteError
+
 ROOT = "slfm"
 
 
@@ -34,6 +37,25 @@ def configure_cli() -> None:
         root.addHandler(handler)
 
 
+class _RunLogFile(logging.Handler):
+    """A run.log that never prints a traceback: the first failed write is kept (see :func:`run_log`)
+    and the log stops there, the run goes on."""
+
+    def __init__(self, path: Path) -> None:
+        super().__init__(logging.INFO)
+        self.path = Path(path)
+        self.error: WriteError | None = None
+        files.start(self.path)
+
+    def emit(self, record: logging.LogRecord) -> None:
+        if self.error is not None:
+            return
+        try:
+            files.append(self.path, (self.format(record) + "\n").encode("utf-8", "replace"))
+        except WriteError as exc:
+            self.error = exc
+
+
 @contextlib.contextmanager
 def run_log(path: Path) -> Iterator[logging.Logger]:
     """Everything slfm logs at INFO and above goes to ``path`` (truncated) while the block runs.
@@ -42,11 +64,16 @@ def run_log(path: Path) -> Iterator[logging.Logger]:
     ------
     logging.Logger
         The ``slfm.run`` logger.
+
+    Raises
+    ------
+    WriteError
+        ``path`` is not a regular file, or a line could not be written (after the block, unless
+        the block raised: the block's own error is the one to report).
     """
     root = logging.getLogger(ROOT)
-    handler = logging.FileHandler(path, mode="w", encoding="utf-8")
+    handler = _RunLogFile(path)
     handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(message)s"))
-    handler.setLevel(logging.INFO)
     level = root.level
     root.setLevel(logging.INFO)
     root.addHandler(handler)
@@ -56,3 +83,5 @@ def run_log(path: Path) -> Iterator[logging.Logger]:
         root.removeHandler(handler)
         root.setLevel(level)
         handler.close()
+    if handler.error is not None:
+        raise handler.error

@@ -18,7 +18,7 @@ from third_party_fmus import build_python_fmu
 
 ROOT = Path(__file__).resolve().parents[1]
 LAYERS = [
-    ("errors", "logs", "native", "plugins", "settings"),
+    ("errors", "logs", "native", "plugins", "settings", "files", "procs"),
     ("engine",),
     ("results",),
     ("slaves",),

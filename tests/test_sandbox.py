@@ -144,7 +144,7 @@ def test_only_fmu_slaves_can_be_sandboxed(tmp_path, capsys):
         "  pd: {type: python, class: 'controllers.pd:JointPD', sandbox: true}\n"
     )
     assert main(["validate", str(path)]) == 2
-    assert f"{path}:3: slaves.pd.sandbox: only FMU slaves run in a sandbox; this slave is of type python" in (
+    assert f"{path}:3: slaves.pd.sandbox: has no effect on a slave of type python; only on type fmu" in (
         capsys.readouterr().err
     )
 
@@ -200,5 +200,5 @@ def test_a_sandbox_whose_process_cannot_start_is_a_named_failure(tmp_path, monke
     args = ["run", paper, "--out", str(tmp_path / "o"), "--no-plots", "--quiet", "--set", "slaves.plant.sandbox=true"]
     assert main(args) == 1
     err = capsys.readouterr().err
-    assert "slfm run: slave plant failed at t = 0 s: the FMU's process exited with code 1 during bind" in err
+    assert "slave plant failed at t = 0 s: the FMU's process exited with code 1 during bind" in err
     assert "Traceback" not in err

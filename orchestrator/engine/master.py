@@ -27,12 +27,22 @@ from orchestrator.engine.graph import Connection, evaluation_order
 from orchestrator.engine.slave import Slave, Variable
 from orchestrator.engine.slots import slot_getter
 from orchestrator.engine.types import is_number
-from orchestrator.errors import SimulationError, StopRequested, shown
+from orchestrator.errors import InternalError, SimulationError, SlfmError, StopRequested, WriteError, clip, shown
 
 ALGORITHMS = ("gauss-seidel", "jacobi")
 
 OutputHook = Callable[[float, list], None]
 _isfinite = math.isfinite
+
+
+def _in_life(name: str, t: float, what: str, call: Callable[..., object], *args: Any) -> None:
+    """Run one call of a slave's life; an exception of its code becomes a SimulationError naming it."""
+    try:
+        call(*args)
+    except SlfmError:
+        raise
+    except Exception as exc:
+        raise SimulationError(name, t, f"{what} failed: {type(exc).__name__}: {clip(exc)}") from exc
 
 
 def bound_outputs(
@@ -224,7 +234,8 @@ class Master:
             feedthrough = [declared[v].feedthrough for v in outs]
             start = self.index[f"{n}.{outs[0]}"] if outs else slot
             plain_sources = [src[0] for src in sources]
-            slave.bind(connected, outs)  # before its methods are looked up: binding may choose them
+            # before its methods are looked up: binding may choose them
+            _in_life(n, self.t0, "bind", slave.bind, connected, outs)
             numeric = [i for i, v in enumerate(outs) if is_number(declared[v].type)]
             self._stages[n] = st = _Stage(
                 name=n,
@@ -295,14 +306,15 @@ class Master:
         self.delayed_values = [c.initial for c in self.delayed]
         self.set_up = []
         self.now[0] = self.t0
+        t0 = self.t0
         for n, s in self.slaves.items():
             s.set_clock(self.now)
-            s.setup(self.t0, values.get(n, {}))
+            _in_life(n, t0, "setup", s.setup, t0, values.get(n, {}))
             self.set_up.append(n)
-        for s in self.slaves.values():
-            s.enter_initialization()
-        for s in self.slaves.values():
-            s.exit_initialization()
+        for n, s in self.slaves.items():
+            _in_life(n, t0, "entering initialization", s.enter_initialization)
+        for n, s in self.slaves.items():
+            _in_life(n, t0, "exiting initialization", s.exit_initialization)
 
     # ------------------------------------------------------------------ the tick
     def time(self, k: int) -> float:
@@ -482,26 +494,41 @@ class Master:
                 self.advance(k)
                 k += 1
             self.evaluate(n_steps)
+            t_end = self.time(n_steps)
+            for name, slave in self.slaves.items():
+                _in_life(name, t_end, "finishing the run", slave.finish, t_end)
         except StopRequested as stop:
             self.stopped = stop
             raise
-        except SimulationError:
+        except (SimulationError, WriteError):  # named already; a recorder that cannot write is no slave's fault
             raise
         except Exception as exc:
             raise self._blame(exc, k) from exc
 
     def _blame(self, exc: Exception, k: int) -> SimulationError:
-        """Turn an exception raised by a slave's own code into a SimulationError naming that slave."""
+        """Turn an exception raised by a slave's own code into a SimulationError naming that slave.
+
+        The innermost frame that belongs to a slave decides: a method of the slave object, else a
+        function of the module its class comes from (a helper of a controller module).
+        """
+        frames = []
         tb = exc.__traceback__
-        culprit = None
         while tb is not None:
-            owner = tb.tb_frame.f_locals.get("self")
-            for name, slave in self.slaves.items():
-                if owner is slave:
-                    culprit = name
+            frames.append(tb.tb_frame)
             tb = tb.tb_next
-        reason = f"{type(exc).__name__}: {exc}"
-        return SimulationError(culprit or "orchestrator", self.time(k), reason)
+        culprit = None
+        for frame in reversed(frames):
+            owner = frame.f_locals.get("self")
+            culprit = next((n for n, s in self.slaves.items() if owner is s), None)
+            if culprit is None:
+                module = frame.f_globals.get("__name__")
+                culprit = next((n for n, s in self.slaves.items() if type(s).__module__ == module), None)
+            if culprit is not None:
+                break
+        reason = f"{type(exc).__name__}: {clip(exc)}"
+        if culprit is None:
+            return InternalError(self.time(k), reason)
+        return SimulationError(culprit, self.time(k), reason)
 
     def terminate(self) -> None:
         """Terminate every slave; safe to call after a failure."""

@@ -126,6 +126,10 @@ class Slave(ABC):
         """Change a parameter during the run (scenario events)."""
         raise ValueError(f"slave {self.name!r} does not support changing parameter {name!r} during a run")
 
+    def finish(self, t: float) -> None:
+        """The run reached its last point ``t``: raise SimulationError if its result cannot be trusted
+        (a hardware bridge that never received a measurement). Called before :meth:`terminate`."""
+
     def terminate(self) -> None:
         """End the run; called once, also after a failure. Must not raise for a slave that failed."""
 

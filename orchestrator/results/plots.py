@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import io
 import re
 from collections.abc import Mapping, Sequence
 from pathlib import Path
@@ -10,12 +11,26 @@ from typing import Any
 import numpy as np
 from matplotlib.figure import Figure
 
+from orchestrator import files
+
 
 def subplots(*grid: int, figsize: tuple[float, float], **kw: object) -> tuple[Figure, object]:
     """A figure and its axes, like pyplot.subplots but without pyplot's global state: nothing picks a
     backend at import and no figure outlives its function (a PNG needs only the figure)."""
     fig = Figure(figsize=figsize)
     return fig, fig.subplots(*grid, **kw)
+
+
+def save_figure(fig: Figure, path: Path, dpi: int) -> Path:
+    """Write ``fig`` as a PNG whole or not at all (see orchestrator.files.write_atomic).
+
+    Raises
+    ------
+    WriteError
+    """
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", dpi=dpi)
+    return files.write_atomic(path, buffer.getvalue())
 
 
 def default_plots(names: Sequence[str]) -> list[dict[str, Any]]:
@@ -84,8 +99,7 @@ def plot_runs(
         fig.suptitle(spec.get("title") or spec["name"], fontsize=10)
         fig.tight_layout()
         path = out_dir / f"{_safe(spec['name'])}.png"
-        fig.savefig(path, dpi=110)
-        written.append(path)
+        written.append(save_figure(fig, path, 110))
     return written
 
 
@@ -101,6 +115,4 @@ def plot_lateness(out_dir: Path, lateness_s: np.ndarray, h: float) -> Path:
     ax.legend(fontsize=7)
     ax.grid(True, alpha=0.3)
     fig.tight_layout()
-    path = out_dir / "lateness.png"
-    fig.savefig(path, dpi=100)
-    return path
+    return save_figure(fig, out_dir / "lateness.png", 100)

@@ -11,11 +11,10 @@ Layout of an output folder::
 
 from __future__ import annotations
 
+import contextlib
 import json
 import logging
 import math
-import signal
-import threading
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -25,46 +24,19 @@ from typing import Any
 import numpy as np
 import yaml
 
+from orchestrator import files
 from orchestrator.engine.events import EventSchedule
 from orchestrator.engine.pacing import RealTimePacer
-from orchestrator.errors import SimulationError, StopRequested
+from orchestrator.errors import SimulationError, StopRequested, WriteError
 from orchestrator.logs import run_log
 from orchestrator.results.metrics import StepSettings, control_metrics, observer_metrics, step_metrics
 from orchestrator.results.plots import default_plots, plot_lateness, plot_runs
 from orchestrator.results.recorder import Recorder
 from orchestrator.results.typed import TypedRecorder, make_recorder
+from orchestrator.run.interrupts import InterruptGuard
 from orchestrator.run.progress import ProgressBar
 from orchestrator.scenario.assemble import build_master, start_values
 from orchestrator.scenario.model import Scenario
-
-
-class StopRequest:
-    """Turns SIGINT / SIGTERM into a clean stop at the next tick boundary.
-
-    The handler only sets a flag; the ``before_tick`` hook raises KeyboardInterrupt between two
-    ticks, so no recording or slave call is ever cut in half.
-    """
-
-    def __init__(self) -> None:
-        self.signal: int | None = None
-        self._previous: dict[int, Any] = {}
-
-    def __enter__(self) -> StopRequest:
-        if threading.current_thread() is threading.main_thread():
-            for sig in (signal.SIGINT, signal.SIGTERM):
-                self._previous[sig] = signal.signal(sig, self._handle)
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        for sig, handler in self._previous.items():
-            signal.signal(sig, handler)
-
-    def _handle(self, signum: int, frame: object) -> None:
-        self.signal = signum
-
-    def __call__(self, k: int, t: float) -> None:
-        if self.signal is not None:
-            raise KeyboardInterrupt(signal.Signals(self.signal).name)
 
 
 @dataclass
@@ -82,6 +54,7 @@ class RunResult:
     out_dir: Path | None = None
     plan: dict[str, Any] = field(default_factory=dict)
     note: str | None = None  # terminated: by whom, when, why
+    write_error: WriteError | None = None  # an output of a finished run that could not be written
 
 
 def _finite(obj: Any) -> Any:
@@ -135,7 +108,10 @@ def simulate(scn: Scenario, slaves: dict | None = None) -> dict[str, Any]:
         ``failed``. Slaves it made itself are closed (FMU instances and folders freed) before it returns.
     """
     own = slaves is None
-    master = build_master(scn, slaves)
+    try:
+        master = build_master(scn, slaves)
+    except SimulationError as exc:
+        return {"run": {"status": "failed", "error": str(exc), "note": None, "ticks": 0, "wall_time_s": 0.0}}
     rec = make_recorder(
         None, scn.record, [master.index[n] for n in scn.record], master.types(scn.record), scn.n_steps, scn.decimation
     )
@@ -153,45 +129,101 @@ def simulate(scn: Scenario, slaves: dict | None = None) -> dict[str, Any]:
         master.terminate()
         if own:
             master.close()
-    metrics = compute_metrics(scn, rec)
-    for group, values in master.reports().items():
-        metrics.setdefault(group, {}).update(values)
+    metrics = _metrics_of(scn, rec, master)
     wall = time.perf_counter() - start
     metrics["run"] = {"status": status, "error": error, "note": note, "ticks": master.k, "wall_time_s": wall}
     return metrics
 
 
-def run_variant(scn: Scenario, out_dir: Path, log: logging.Logger, progress: bool = True) -> RunResult:
-    """Run one variant into ``out_dir``; never raises for a failing simulation."""
-    out_dir.mkdir(parents=True, exist_ok=True)
-    master = build_master(scn)
+class _Live:
+    """The variant being run, for a salvage from the interrupt watcher (see orchestrator.run.interrupts)."""
+
+    scn: Scenario | None = None
+    rec: Recorder | TypedRecorder | None = None
+    master: Any = None
+
+
+def _metrics_of(scn: Scenario, rec: Recorder | TypedRecorder, master: Any) -> dict[str, Any]:
+    metrics = compute_metrics(scn, rec)
+    for group, values in master.reports().items():
+        metrics.setdefault(group, {}).update(values)
+    return metrics
+
+
+def _failed_to_start(scn: Scenario, error: str, log: logging.Logger) -> RunResult:
+    log.error("[%s] %s", scn.variant, error)
+    run = {"status": "failed", "error": error, "note": None, "ticks": 0, "wall_time_s": 0.0}
+    table = np.zeros((0, len(scn.record) + 1))
+    return RunResult(scn.variant, "failed", error, 0, 0.0, list(scn.record), table, {"run": run})
+
+
+def run_variant(
+    scn: Scenario,
+    out_dir: Path,
+    log: logging.Logger,
+    progress: bool = True,
+    guard: InterruptGuard | None = None,
+    live: _Live | None = None,
+) -> RunResult:
+    """Run one variant into ``out_dir``; never raises for a failing simulation.
+
+    Parameters
+    ----------
+    scn : Scenario
+    out_dir : Path
+        Created if missing; gets results.csv and results.mat.
+    log : logging.Logger
+    progress : bool
+        A progress bar on a terminal.
+    guard : InterruptGuard, optional
+        Stops the run at the next tick after a signal (default: a guard of its own).
+    live : optional
+        Where the running variant is published for a salvage after a second signal.
+
+    Raises
+    ------
+    WriteError
+        results.csv cannot be created (nothing ran).
+    """
+    files.make_folder(out_dir)
+    try:
+        master = build_master(scn)
+    except SimulationError as exc:  # a slave could not be made or bound: it is named, nothing ran
+        return _failed_to_start(scn, str(exc), log)
+    try:
+        rec = make_recorder(
+            out_dir / "results.csv",
+            scn.record,
+            [master.index[n] for n in scn.record],
+            master.types(scn.record),
+            scn.n_steps,
+            scn.decimation,
+            scn.flush_rows,
+        )
+    except BaseException:
+        master.close()
+        raise
     plan = {**master.describe(), "steps": scn.n_steps}
     log.info("[%s] evaluation plan: %s", scn.variant, json.dumps(plan))
-    rec = make_recorder(
-        out_dir / "results.csv",
-        scn.record,
-        [master.index[n] for n in scn.record],
-        master.types(scn.record),
-        scn.n_steps,
-        scn.decimation,
-        scn.flush_rows,
-    )
     master.after_tick.append(rec)
     if scn.events:
         master.before_tick.append(EventSchedule(master, scn.events, lambda m: log.info("[%s] %s", scn.variant, m)))
     bar = ProgressBar(scn.n_steps, scn.variant) if progress else None
     if bar:
         master.after_tick.append(bar)
-    status, error, note = "completed", None, None
-    stop = StopRequest()
-    master.before_tick.append(stop)
+    status, error, note, write_error = "completed", None, None, None
+    own_guard = guard is None
+    guard = guard or InterruptGuard()
+    master.before_tick.append(guard)
     pacer = None
     if scn.realtime is not None:
         pacer = RealTimePacer(scn.h, scn.n_steps, scn.realtime)
         master.before_tick.append(pacer)  # last: evaluation starts right at the deadline
+    if live is not None:
+        live.scn, live.rec, live.master = scn, rec, master
     start = time.perf_counter()
     try:
-        with stop:
+        with guard if own_guard else contextlib.nullcontext():
             master.initialize(start_values(scn))
             if pacer:
                 pacer.start()
@@ -200,31 +232,41 @@ def run_variant(scn: Scenario, out_dir: Path, log: logging.Logger, progress: boo
         status, note = "terminated", str(exc)
     except SimulationError as exc:
         status, error = "failed", str(exc)
+    except WriteError as exc:  # results.csv could not take more rows: the run cannot go on
+        status, error, write_error = "failed", str(exc), exc
     except KeyboardInterrupt:
-        why = signal.Signals(stop.signal).name if stop.signal else "SIGINT"
-        status, error = "interrupted", f"interrupted ({why}) at t = {master.time(master.k):.6g} s"
+        status, error = "interrupted", f"interrupted ({guard.name}) at t = {master.time(master.k):.6g} s"
     finally:
         wall = time.perf_counter() - start
         if pacer:
             pacer.stop()
         master.terminate()
         master.close()  # this run's own slaves: free FMU instances now, not at interpreter exit
-        rec.close()
+        try:
+            rec.close()
+        except WriteError as exc:
+            write_error = write_error or exc
         if bar:
             bar.close()
+        if live is not None:
+            live.scn = None
     if error:
         log.error("[%s] %s", scn.variant, error)
         log.error("[%s] %d recorded rows kept in %s", scn.variant, rec.rows, rec.path)
     if note:
         log.info("[%s] %s", scn.variant, note)
-    rec.write_mat(out_dir / "results.mat")
-    metrics = compute_metrics(scn, rec)
-    for group, values in master.reports().items():
-        metrics.setdefault(group, {}).update(values)
+    try:
+        rec.write_mat(out_dir / "results.mat")
+    except WriteError as exc:
+        write_error = write_error or exc
+    metrics = _metrics_of(scn, rec, master)
     if pacer:
         metrics["realtime"] = pacer.report()
         log.info("[%s] real time: %s", scn.variant, json.dumps(metrics["realtime"]))
-        plot_lateness(out_dir, pacer.lateness[: pacer.ticks], scn.h)
+        try:
+            plot_lateness(out_dir, pacer.lateness[: pacer.ticks], scn.h)
+        except WriteError as exc:
+            write_error = write_error or exc
     sim_time = master.time(master.k) - scn.t0
     metrics["run"] = {
         "status": status,
@@ -236,9 +278,22 @@ def run_variant(scn: Scenario, out_dir: Path, log: logging.Logger, progress: boo
         "realtime_factor": sim_time / wall if wall > 0 else math.inf,
         "us_per_step": 1e6 * wall / max(master.k, 1),
     }
+    if write_error is not None and str(write_error) != error:
+        log.error("[%s] %s", scn.variant, write_error)
     log.info("[%s] %s: %d ticks in %.3f s wall", scn.variant, status, master.k, wall)
     return RunResult(
-        scn.variant, status, error, master.k, wall, list(scn.record), rec.table.copy(), metrics, out_dir, plan, note
+        scn.variant,
+        status,
+        error,
+        master.k,
+        wall,
+        list(scn.record),
+        rec.table.copy(),
+        metrics,
+        out_dir,
+        plan,
+        note,
+        write_error,
     )
 
 
@@ -270,15 +325,47 @@ def run_scenarios(
     Returns
     -------
     list of RunResult
+
+    Raises
+    ------
+    WriteError
+        An output could not be written (after everything else that could be was written).
     """
-    out_dir.mkdir(parents=True, exist_ok=True)
-    with run_log(out_dir / "run.log") as log:
-        return _run_all(scenarios, out_dir, log, progress, plots)
+    files.make_folder(out_dir)
+    live = _Live()
+    results: list[RunResult] = []
+
+    def salvage(reason: str) -> None:  # from the interrupt watcher: the main thread is stuck in a slave
+        done = list(results)
+        if live.scn is not None and live.rec is not None:
+            live.rec.close()
+            metrics = _metrics_of(live.scn, live.rec, live.master)
+            metrics["run"] = {"status": "interrupted", "error": f"interrupted: {reason}", "ticks": live.master.k}
+            done.append(
+                RunResult(live.scn.variant, "interrupted", reason, live.master.k, 0.0, [], np.zeros(0), metrics)
+            )
+        _write_metrics(out_dir, scenarios[0], done)
+
+    with run_log(out_dir / "run.log") as log, InterruptGuard(salvage) as guard:
+        _run_all(scenarios, out_dir, log, progress, plots, guard, live, results)
+    return results
+
+
+def _write_metrics(out_dir: Path, first: Scenario, results: Sequence[RunResult]) -> None:
+    doc = {"scenario": first.name, "file": str(first.file), "variants": {r.variant: r.metrics for r in results}}
+    files.write_atomic(out_dir / "metrics.json", json.dumps(_finite(doc), indent=2) + "\n")
 
 
 def _run_all(
-    scenarios: Sequence[Scenario], out_dir: Path, log: logging.Logger, progress: bool, plots: bool
-) -> list[RunResult]:
+    scenarios: Sequence[Scenario],
+    out_dir: Path,
+    log: logging.Logger,
+    progress: bool,
+    plots: bool,
+    guard: InterruptGuard,
+    live: _Live,
+    results: list[RunResult],
+) -> None:
     first = scenarios[0]
     log.info("scenario %s (%s), variants: %s", first.name, first.file, ", ".join(s.variant for s in scenarios))
     if first.model_summary is not None:
@@ -287,34 +374,33 @@ def _run_all(
         log.info("plant parameter source: %s", source)
 
     several = len(scenarios) > 1
-    results = []
     resolved: dict[str, Any] = {}
+    write_errors: list[WriteError] = []
     try:
         for scn in scenarios:
             vdir = out_dir / scn.variant if several else out_dir
-            result = run_variant(scn, vdir, log, progress)
+            result = run_variant(scn, vdir, log, progress, guard, live)
             results.append(result)
             resolved[scn.variant] = {**scn.tree, "resolved": _resolved_extra(scn, result.plan)}
-            if plots:
+            if result.write_error is not None:
+                write_errors.append(result.write_error)
+            if plots and result.ticks:
                 specs = scn.plots or default_plots(result.names)
                 plot_runs(vdir, {scn.variant: (result.names, result.table)}, specs, _references(scn))
-            if result.status == "interrupted":
+            if result.status == "interrupted" or result.write_error is not None:
                 break
-        if plots and several:
+        if plots and several and any(r.ticks for r in results):
             specs = first.plots or default_plots(results[0].names)
             runs = {r.variant: (r.names, r.table) for r in results}
             plot_runs(out_dir, runs, [{**s, "name": f"compare_{s['name']}"} for s in specs], _references(first))
     finally:
-        doc = {
-            "scenario": first.name,
-            "file": str(first.file),
-            "variants": {r.variant: r.metrics for r in results},
-        }
-        (out_dir / "metrics.json").write_text(json.dumps(_finite(doc), indent=2) + "\n")
-        (out_dir / "scenario.resolved.yaml").write_text(
-            yaml.safe_dump(resolved if several else resolved.get(first.variant, {}), sort_keys=False)
+        _write_metrics(out_dir, first, results)
+        files.write_atomic(
+            out_dir / "scenario.resolved.yaml",
+            yaml.safe_dump(resolved if several else resolved.get(first.variant, {}), sort_keys=False),
         )
-    return results
+    if write_errors:
+        raise write_errors[0]
 
 
 def _resolved_extra(scn: Scenario, plan: dict[str, Any]) -> dict[str, Any]:

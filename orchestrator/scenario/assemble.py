@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from orchestrator.engine.master import Master
 from orchestrator.engine.slave import Slave
+from orchestrator.errors import SimulationError, SlfmError, clip
 from orchestrator.scenario.model import Scenario, SlaveConfig
 from orchestrator.slaves.fmu import open_fmu
 
@@ -30,18 +31,54 @@ def make_slave(cfg: SlaveConfig) -> Slave:
     return cfg.cls(cfg.name)
 
 
+def make_slaves(scn: Scenario) -> dict[str, Slave]:
+    """Every slave of ``scn``, made in scenario order.
+
+    Raises
+    ------
+    SimulationError
+        A slave's own code failed while it was made (named); the slaves made before it are closed.
+    SlfmError
+        What the slave reports on purpose (a missing compiler, an FMU that cannot be used).
+    """
+    made: dict[str, Slave] = {}
+    try:
+        for name, cfg in scn.slaves.items():
+            try:
+                made[name] = make_slave(cfg)
+            except SlfmError:
+                raise
+            except Exception as exc:
+                raise SimulationError(name, scn.t0, f"cannot be created: {type(exc).__name__}: {clip(exc)}") from exc
+    except BaseException:
+        for slave in made.values():
+            slave.close()
+        raise
+    return made
+
+
 def build_master(scn: Scenario, slaves: dict[str, Slave] | None = None) -> Master:
-    """A master for ``scn``; pass ``slaves`` to reuse already created slaves (sweeps, benchmarks)."""
-    slaves = slaves or {name: make_slave(cfg) for name, cfg in scn.slaves.items()}
-    return Master(
-        slaves,
-        scn.connections,
-        h=scn.h,
-        t0=scn.t0,
-        multiples={name: cfg.step_multiple for name, cfg in scn.slaves.items()},
-        algorithm=scn.algorithm,
-        record=scn.record,
-    )
+    """A master for ``scn``; pass ``slaves`` to reuse already created slaves (sweeps, benchmarks).
+
+    Slaves it makes itself are closed again if the master cannot be built.
+    """
+    own = slaves is None
+    slaves = slaves or make_slaves(scn)
+    try:
+        return Master(
+            slaves,
+            scn.connections,
+            h=scn.h,
+            t0=scn.t0,
+            multiples={name: cfg.step_multiple for name, cfg in scn.slaves.items()},
+            algorithm=scn.algorithm,
+            record=scn.record,
+        )
+    except BaseException:
+        if own:
+            for slave in slaves.values():
+                slave.close()
+        raise
 
 
 def start_values(scn: Scenario) -> dict[str, dict[str, object]]:

@@ -13,12 +13,13 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from orchestrator.errors import Problem, ScenarioError, YAMLSyntaxError
+from orchestrator import files
+from orchestrator.errors import InputError, Problem, ScenarioError, YAMLSyntaxError
 from orchestrator.scenario.checks import validate
 from orchestrator.scenario.model import Scenario
 from orchestrator.scenario.schema import Ctx, did_you_mean, found
 from orchestrator.scenario.spec import name_problem
-from orchestrator.scenario.yaml_lines import LDict, LList, Origin, load
+from orchestrator.scenario.yaml_lines import MAX_TEXT, LDict, LList, Origin, load
 
 __all__ = ["Scenario", "apply_override", "load_scenario", "merge", "parse_set"]
 
@@ -34,6 +35,17 @@ def parse_set(text: str) -> tuple[str, Any]:
     except YAMLSyntaxError as exc:
         raise ScenarioError([_cli_problem(key, exc.message)]) from None
     return key.strip(), value
+
+
+_STRUCTURAL = (
+    "has no effect here: extends and variants are read before any override is applied; "
+    "change them in the file (or write a variant for each case)"
+)
+
+
+def _structural(dotted: str) -> bool:
+    """True for a key an override cannot change: the file's ``extends`` and ``variants``."""
+    return dotted.split(".", 1)[0].strip() in ("extends", "variants")
 
 
 def _cli_problem(key: str, message: str) -> Problem:
@@ -95,9 +107,9 @@ def _read_tree(path: Path, ctx: Ctx, chain: tuple[Path, ...] = (), cited: Origin
     """
     where, key = (cited, "extends") if cited else ((str(path), None), "")
     try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        ctx.add(where, key, f"cannot read scenario file {path}: {exc.strerror}")
+        text = files.read_input(path, "scenario file", MAX_TEXT).decode("utf-8")
+    except InputError as exc:
+        ctx.add(where, key, str(exc))
         return None
     except UnicodeDecodeError as exc:
         hint = " (an FMU: `slfm info` shows its variables; a scenario names it in slaves.<name>.fmu)"
@@ -137,7 +149,9 @@ def _read_tree(path: Path, ctx: Ctx, chain: tuple[Path, ...] = (), cited: Origin
     return merge(base, tree)
 
 
-def load_scenario(path: str | Path, sets: Sequence[str] = (), variant: str | None = None) -> list[Scenario]:
+def load_scenario(
+    path: str | Path, sets: Sequence[str] = (), variant: str | None = None, import_code: bool = True
+) -> list[Scenario]:
     """Load, override and validate a scenario file.
 
     Parameters
@@ -148,6 +162,9 @@ def load_scenario(path: str | Path, sets: Sequence[str] = (), variant: str | Non
         ``path.to.key=value`` overrides, applied last (after a variant's own overrides).
     variant : str, optional
         Only this variant.
+    import_code : bool
+        Import the modules of Python slaves (default). False checks what can be checked without
+        running any code the scenario names; the scenarios returned then lack their Python slaves.
 
     Returns
     -------
@@ -163,8 +180,11 @@ def load_scenario(path: str | Path, sets: Sequence[str] = (), variant: str | Non
     ctx = Ctx()
     tree = _read_tree(path, ctx)
     if tree is None:
-        raise ScenarioError(ctx.problems)
+        raise ScenarioError(ctx.problems, ctx.more)
     overrides_cli = [parse_set(text) for text in sets]
+    for key, _ in overrides_cli:
+        if _structural(key):
+            ctx.add(("--set", None), key, _STRUCTURAL)
     variants = tree.pop("variants", None) or {}
     variants_origin = tree.origins.pop("variants", (str(path), None))
     if not isinstance(variants, dict):
@@ -174,7 +194,7 @@ def load_scenario(path: str | Path, sets: Sequence[str] = (), variant: str | Non
     if variant is not None:
         if variant not in names:
             ctx.add(variants_origin, "variants", f"no variant {variant!r}{did_you_mean(variant, names)}")
-            raise ScenarioError(ctx.problems)
+            raise ScenarioError(ctx.problems, ctx.more)
         names = [variant]
     scenarios = []
     for name in names:
@@ -190,13 +210,17 @@ def load_scenario(path: str | Path, sets: Sequence[str] = (), variant: str | Non
             continue
         for key, value in overrides.items():
             origin = overrides.where(key) if isinstance(overrides, LDict) else variants_origin
+            if _structural(str(key)):
+                ctx.add(origin, f"variants.{name}.{key}", _STRUCTURAL)
+                continue
             apply_override(branch, str(key), copy.deepcopy(value), origin, ctx)
         # The command line has the last word, over the file and over the variant.
         for key, value in overrides_cli:
-            apply_override(branch, key, copy.deepcopy(value), ("--set", None), ctx)
-        scenario = validate(path, branch, name, ctx)
+            if not _structural(key):
+                apply_override(branch, key, copy.deepcopy(value), ("--set", None), ctx)
+        scenario = validate(path, branch, name, ctx, import_code)
         if scenario is not None:
             scenarios.append(scenario)
     if ctx.problems:
-        raise ScenarioError(ctx.problems)
+        raise ScenarioError(ctx.problems, ctx.more)
     return scenarios

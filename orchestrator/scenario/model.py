@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -10,6 +10,7 @@ from orchestrator import plugins
 from orchestrator.engine.graph import Connection
 from orchestrator.engine.pacing import Realtime
 from orchestrator.engine.slave import Slave, Variable
+from orchestrator.scenario.limits import Limits
 
 
 @dataclass
@@ -92,6 +93,7 @@ class Scenario:
     output: str | None
     tree: dict[str, Any]
     realtime: Realtime | None = None  # pacing, when the run is paced
+    limits: Limits = field(default_factory=Limits)
 
     def time(self, k: int) -> float:
         """t_k = t0 + k h."""

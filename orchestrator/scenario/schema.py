@@ -22,17 +22,28 @@ INVALID = object()
 """Returned by a spec for a value that failed (its problem is already recorded)."""
 
 
+MAX_PROBLEMS = 1000
+"""Problems kept for the report; more are counted (validation time stays linear in the input)."""
+
+
 class Ctx:
-    """Collects problems while a scenario is checked."""
+    """Collects problems while a scenario is checked (each once, at most :data:`MAX_PROBLEMS` kept)."""
 
     def __init__(self) -> None:
         self.problems: list[Problem] = []
+        self.more = 0  # problems found beyond MAX_PROBLEMS
+        self._seen: set[Problem] = set()
 
     def add(self, origin: Origin, path: str, message: str) -> None:
         """Record a problem at ``origin`` for key path ``path``."""
         problem = Problem(origin[0], origin[1], path, message)
-        if problem not in self.problems:
-            self.problems.append(problem)
+        if problem in self._seen:
+            return
+        if len(self.problems) >= MAX_PROBLEMS:
+            self.more += 1
+            return
+        self._seen.add(problem)
+        self.problems.append(problem)
 
 
 def found(value: Any) -> str:
@@ -102,6 +113,8 @@ class Num(Spec):
             return self.fail(value, path, origin, ctx)
         if self.integer and not isinstance(value, int):
             return self.fail(value, path, origin, ctx)
+        if isinstance(value, int) and abs(value) > 2**63:
+            return self.fail(value, path, origin, ctx, f"{self.expected} (of magnitude at most 2^63)")
         if not math.isfinite(value):
             return self.fail(value, path, origin, ctx, f"{self.expected} (finite)")
         if (

@@ -17,6 +17,7 @@ from orchestrator.engine.events import Fault
 from orchestrator.engine.graph import Connection
 from orchestrator.engine.pacing import Realtime
 from orchestrator.results.metrics import StepSettings
+from orchestrator.scenario.limits import Limits
 from orchestrator.scenario.schema import (
     INVALID,
     Bool,
@@ -44,6 +45,30 @@ def name_problem(key: Any) -> str | None:
     if isinstance(key, str) and _NAME.match(key):
         return None
     return f"expected a name of letters, digits and '_' (not starting with a digit), found {found(key)}"
+
+
+FILE_NAME_PATTERN = r"^[A-Za-z0-9_][A-Za-z0-9_.+-]{0,99}$"
+_FILE_NAME = re.compile(FILE_NAME_PATTERN)
+
+
+def safe_file_name(text: str) -> str:
+    """``text`` made a file name that :class:`FileName` accepts (a file's stem with spaces, say)."""
+    out = re.sub(r"[^A-Za-z0-9_.+-]", "_", text)[:100]
+    return out if _FILE_NAME.match(out) else f"_{out}"[:100]
+
+
+class FileName(Str):
+    """A name that becomes part of a file or folder name: no path, nothing hidden, at most 100 characters."""
+
+    expected = "a name of letters, digits, '_', '.', '+' and '-' (at most 100, not starting with '.' or '-')"
+
+    def check(self, value: Any, path: str, origin: Origin, ctx: Ctx) -> Any:
+        if isinstance(value, str) and _FILE_NAME.match(value):
+            return value
+        return self.fail(value, path, origin, ctx)
+
+    def json_schema(self) -> dict[str, Any]:
+        return {"type": "string", "pattern": FILE_NAME_PATTERN}
 
 
 def _named(value: Spec) -> MapOf:
@@ -190,7 +215,7 @@ METRICS = Obj(
 
 PLOT = Obj(
     {
-        "name": Field(Str(), required=True, doc="file name (NAME.png)"),
+        "name": Field(FileName(), required=True, doc="file name (NAME.png)"),
         "title": Field(Str(), default=""),
         "signals": Field(
             ListOf(
@@ -263,7 +288,7 @@ SWEEP = Obj(
 SCHEMA = Obj(
     {
         "extends": Field(Str(), doc="a scenario file this one builds on (merged before this file's keys)"),
-        "name": Field(Str(), doc="names the results folder (default: the file's name)"),
+        "name": Field(FileName(), doc="names the results folder (default: the file's name)"),
         "description": Field(Str(), default="", doc="one line for listings"),
         "time": Field(TIME, required=True),
         "algorithm": Field(
@@ -283,6 +308,7 @@ SCHEMA = Obj(
         "variants": Field(_named(MapOf(Spec())), default={}, doc="named sets of dotted overrides, run in turn"),
         "output": Field(Str(), doc="folder the results folder goes into (default runs)"),
         "sweep": Field(SWEEP),
+        "limits": Field(Obj.of(Limits), doc="how large a run and a sweep may be (raise them for a large study)"),
     },
     doc="an slfm scenario file",
 )

@@ -1,19 +1,30 @@
-"""Safe YAML loading that remembers where every key and list item came from.
+"""Safe YAML loading that remembers where every key and list item came from, within limits.
 
 Mappings load as :class:`LDict` and sequences as :class:`LList`; both carry ``origin`` (file, line)
 of themselves and ``origins`` of their entries, so a validator can say "file:line: key: ...".
 Overrides from ``--set`` or a variant keep their own origin.
+
+Every document is bounded before it is built: its size, its nesting depth, the number of values
+it expands to (aliases counted as often as they are used, so an alias bomb of a few hundred bytes
+is refused rather than expanded), the keys of one mapping, and the digits of an integer.
 """
 
 from __future__ import annotations
 
+import re
 from typing import Any
 
 import yaml
 
-from orchestrator.errors import YAMLSyntaxError
+from orchestrator.errors import YAMLSyntaxError, clip
 
 Origin = tuple[str, int | None]
+
+MAX_TEXT = 4 << 20  # characters of one document
+MAX_DEPTH = 64  # nested mappings and lists
+MAX_VALUES = 1_000_000  # values a document expands to, aliases expanded
+MAX_KEYS = 10_000  # keys of one mapping
+MAX_DIGITS = 64  # digits of an integer
 
 
 class LDict(dict):
@@ -44,14 +55,58 @@ class LList(list):
         return self.origins[index] if index < len(self.origins) else self.origin
 
 
+_EXPONENT = re.compile(r"^[-+]?[0-9][0-9_]*(?:\.[0-9_]*)?[eE][-+]?[0-9]+$")
+
+
+def _line(node: yaml.Node) -> int:
+    return node.start_mark.line + 1
+
+
+def _expanded(node: yaml.Node, memo: dict[int, int]) -> int:
+    """How many values ``node`` stands for once every alias in it is expanded."""
+    key = id(node)
+    if key not in memo:
+        memo[key] = 1  # a recursive alias counts once instead of looping
+        if isinstance(node, yaml.MappingNode):
+            memo[key] = 1 + sum(_expanded(k, memo) + _expanded(v, memo) for k, v in node.value)
+        elif isinstance(node, yaml.SequenceNode):
+            memo[key] = 1 + sum(_expanded(child, memo) for child in node.value)
+    return memo[key]
+
+
 def _loader(file: str) -> type[yaml.SafeLoader]:
     class Loader(yaml.SafeLoader):
-        pass
+        depth = 0
+
+        def compose_node(self, parent: Any, index: Any) -> Any:
+            self.depth += 1
+            try:
+                if self.depth > MAX_DEPTH:
+                    line = self.peek_event().start_mark.line + 1
+                    raise YAMLSyntaxError(file, line, f"mappings and lists nested deeper than {MAX_DEPTH} levels")
+                return super().compose_node(parent, index)
+            finally:
+                self.depth -= 1
+
+        def compose_document(self) -> Any:
+            node = super().compose_document()
+            if node is not None and (n := _expanded(node, {})) > MAX_VALUES:
+                why = f"the document expands to {n} values (aliases used over and over); at most {MAX_VALUES}"
+                raise YAMLSyntaxError(file, 1, why)
+            return node
+
+    def integer(loader: yaml.SafeLoader, node: yaml.ScalarNode) -> int:
+        digits = sum(ch.isdigit() for ch in node.value)
+        if digits > MAX_DIGITS:
+            raise YAMLSyntaxError(file, _line(node), f"an integer of {digits} digits; at most {MAX_DIGITS}")
+        return loader.construct_yaml_int(node)
 
     def mapping(loader: yaml.SafeLoader, node: yaml.MappingNode) -> LDict:
         out = LDict()
         out.origin = (file, node.start_mark.line + 1)
         loader.flatten_mapping(node)
+        if len(node.value) > MAX_KEYS:
+            raise YAMLSyntaxError(file, _line(node), f"a mapping of {len(node.value)} keys; at most {MAX_KEYS}")
         for key_node, value_node in node.value:
             key = loader.construct_object(key_node, deep=True)
             if not isinstance(key, str | int | float | bool) and key is not None:
@@ -74,11 +129,19 @@ def _loader(file: str) -> type[yaml.SafeLoader]:
 
     Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, mapping)
     Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SEQUENCE_TAG, sequence)
+    Loader.add_constructor("tag:yaml.org,2002:int", integer)
+    # YAML 1.2 reads 1e-3 and 1.0e9 as numbers; PyYAML (YAML 1.1) reads them as text (it wants 1.0e+9)
+    Loader.add_implicit_resolver("tag:yaml.org,2002:float", _EXPONENT, list("-+0123456789"))
+    # a date is no scenario value: kept as written, so the key's check names what it expected
+    Loader.add_constructor("tag:yaml.org,2002:timestamp", lambda loader, node: node.value)
     return Loader
 
 
 def load(text: str, file: str) -> Any:
-    """Parse YAML text; raises :class:`YAMLSyntaxError` with the line of a syntax error or duplicate key."""
+    """Parse YAML text; raises :class:`YAMLSyntaxError` with the line of a syntax error, a duplicate key
+    or a limit exceeded (see the module's docstring)."""
+    if len(text) > MAX_TEXT:
+        raise YAMLSyntaxError(file, None, f"{len(text)} characters; a scenario has at most {MAX_TEXT}")
     try:
         return yaml.load(text, Loader=_loader(file))
     except YAMLSyntaxError:
@@ -89,7 +152,9 @@ def load(text: str, file: str) -> Any:
         what = exc.problem or exc.context or "invalid YAML"
         raise YAMLSyntaxError(file, line, f"YAML syntax error: {what}") from None
     except yaml.YAMLError as exc:
-        raise YAMLSyntaxError(file, None, f"YAML error: {exc}") from None
+        raise YAMLSyntaxError(file, None, f"YAML error: {clip(exc)}") from None
+    except (ValueError, RecursionError) as exc:  # a value PyYAML's constructors cannot build
+        raise YAMLSyntaxError(file, None, f"YAML error: {clip(exc)}") from None
 
 
 def plain(value: Any) -> Any:

@@ -11,14 +11,16 @@ hooks, in the (t, x, u, params) spirit of python-control: the slave keeps x itse
 from __future__ import annotations
 
 import importlib
+import inspect
 import math
+import re
 from abc import abstractmethod
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, ClassVar
 
 from orchestrator.engine.slave import Slave, Variable
-from orchestrator.errors import SlaveClassError
+from orchestrator.errors import SlaveClassError, clip, shown
 
 REQUIRED = object()
 """Default of a parameter that the scenario must give."""
@@ -238,26 +240,53 @@ class PythonSlave(Slave):
         self.configure(params)
 
 
+_CLASS_PATH = re.compile(r"^[A-Za-z_]\w*(\.[A-Za-z_]\w*)*:[A-Za-z_]\w*$")
+
+
+def check_class_path(path: object) -> None:
+    """Raise :class:`SlaveClassError` unless ``path`` has the form ``package.module:Class`` (nothing imported)."""
+    if not isinstance(path, str) or not _CLASS_PATH.match(path):
+        raise SlaveClassError(
+            f"expected 'package.module:Class' (dotted Python names, no relative import), found {shown(path)}"
+        )
+
+
 def load_slave_class(path: str) -> type[PythonSlave]:
     """Import the class named by ``package.module:Class``.
+
+    Importing runs the module's code, as running a script does: a scenario runs the code it names
+    (``slfm validate --no-import`` checks a scenario without importing anything).
 
     Raises
     ------
     SlaveClassError
-        With what was expected and what was found.
+        With what was expected and what was found: not of the form ``package.module:Class``
+        (relative and empty names included), a module that cannot be imported (missing, a syntax
+        error, an exception while it is imported), no such class, or a class that is not a
+        concrete :class:`PythonSlave`.
     """
-    if not isinstance(path, str) or path.count(":") != 1:
-        raise SlaveClassError(f"expected 'package.module:Class', found {path!r}")
+    check_class_path(path)
     module_name, class_name = path.split(":")
     try:
         module = importlib.import_module(module_name)
+    except SyntaxError as exc:
+        where = f"{exc.filename}:{exc.lineno}" if exc.filename else module_name
+        why = f"{where}: syntax error: {clip(exc.msg)}"
+        raise SlaveClassError(f"cannot import module {shown(module_name)}: {why}") from None
     except ImportError as exc:
-        raise SlaveClassError(f"cannot import module {module_name!r}: {exc}") from None
+        raise SlaveClassError(f"cannot import module {shown(module_name)}: {clip(exc)}") from None
+    except (Exception, SystemExit) as exc:  # the module's own code failed while it was imported
+        raise SlaveClassError(
+            f"cannot import module {shown(module_name)}: importing it raised {type(exc).__name__}: {clip(exc)}"
+        ) from None
     cls = getattr(module, class_name, None)
     if cls is None:
         names = [n for n, v in vars(module).items() if isinstance(v, type) and issubclass(v, PythonSlave)]
-        hint = f" (it has {', '.join(sorted(names))})" if names else ""
-        raise SlaveClassError(f"module {module_name!r} has no class {class_name!r}{hint}")
+        hint = f" (it has {', '.join(sorted(names)[:20])})" if names else ""
+        raise SlaveClassError(f"module {shown(module_name)} has no class {shown(class_name)}{hint}")
     if not (isinstance(cls, type) and issubclass(cls, PythonSlave)):
         raise SlaveClassError(f"{path} is not a subclass of orchestrator.slaves.python.PythonSlave")
+    if inspect.isabstract(cls):
+        missing = ", ".join(sorted(cls.__abstractmethods__))
+        raise SlaveClassError(f"{path} is abstract: it does not implement {missing}()")
     return cls

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import io
 import math
 from collections.abc import Mapping, Sequence
 from pathlib import Path
@@ -10,8 +11,9 @@ from typing import Any
 
 import numpy as np
 
+from orchestrator import files
 from orchestrator.engine.slave import Variable
-from orchestrator.errors import TableError
+from orchestrator.errors import InputError, TableError, clip, shown
 from orchestrator.slaves.python import REQUIRED, Param, PythonSlave
 
 _Y = (Variable("y", "output", description="signal value"),)
@@ -91,29 +93,60 @@ class Sine(PythonSlave):
 
 
 def read_table(path: Path, column: str | None = None) -> tuple[np.ndarray, np.ndarray]:
-    """Read a CSV with a header: first column time (increasing), then values; pick ``column`` or the second."""
+    """Read a CSV with a header: first column time (strictly increasing), then values.
+
+    Parameters
+    ----------
+    path : Path
+        A regular text file of at most :data:`orchestrator.files.MAX_INPUT_BYTES`.
+    column : str, optional
+        The value column by header name (default: the second column).
+
+    Returns
+    -------
+    tuple of ndarray
+        Times and values, finite.
+
+    Raises
+    ------
+    TableError
+        Naming the file and, for a bad row, its line and what was found.
+    """
     try:
-        with open(path, newline="") as fh:
-            rows = list(csv.reader(fh))
-    except OSError as exc:
-        raise TableError(f"cannot read table {path}: {exc.strerror}") from None
+        text = files.read_input(path, "table").decode("utf-8")
+    except InputError as exc:
+        raise TableError(str(exc)) from None
+    except UnicodeDecodeError as exc:
+        raise TableError(f"table {path} is not a text file (byte {exc.start} is not UTF-8): expected CSV") from None
+    try:
+        rows = [row for row in csv.reader(io.StringIO(text, newline="")) if row]
+    except csv.Error as exc:
+        raise TableError(f"table {path} is not valid CSV: {exc}") from None
     if len(rows) < 2:
-        raise TableError(f"table {path} needs a header line and at least one row")
+        found = "nothing" if not rows else "only a header"
+        raise TableError(f"table {path} needs a header line and at least one row of numbers; it has {found}")
     header = [h.strip() for h in rows[0]]
     col = 1 if column is None else (header.index(column) if column in header else -1)
     if col < 0 or col >= len(header):
-        raise TableError(f"table {path} has no column {column!r} (columns: {', '.join(header)})")
+        names = ", ".join(clip(h, 40) for h in header[:20])
+        if column is None:
+            raise TableError(f"table {path} has one column ({names}); expected time and a column of values")
+        raise TableError(f"table {path} has no column {shown(column)} (columns: {names})")
     times, values = [], []
     for lineno, row in enumerate(rows[1:], start=2):
         try:
-            times.append(float(row[0]))
-            values.append(float(row[col]))
+            t, v = float(row[0]), float(row[col])
         except (ValueError, IndexError):
-            raise TableError(f"{path}:{lineno}: expected numbers in columns 1 and {col + 1}, found {row!r}") from None
-    t = np.array(times)
-    if np.any(np.diff(t) <= 0):
-        raise TableError(f"table {path}: the time column must be strictly increasing")
-    return t, np.array(values)
+            raise TableError(
+                f"{path}:{lineno}: expected numbers in columns 1 and {col + 1}, found {shown(row)}"
+            ) from None
+        if not (math.isfinite(t) and math.isfinite(v)):
+            raise TableError(f"{path}:{lineno}: expected finite numbers, found {shown(row)}")
+        if times and t <= times[-1]:
+            raise TableError(f"{path}:{lineno}: the time column must increase strictly; {t:g} follows {times[-1]:g}")
+        times.append(t)
+        values.append(v)
+    return np.array(times), np.array(values)
 
 
 class Table(PythonSlave):

@@ -5,13 +5,15 @@ names (for example the sum of settling-time bounds its slaves report)."""
 from __future__ import annotations
 
 import csv
+import io
 import math
 import re
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from orchestrator.results.plots import subplots
+from orchestrator import files
+from orchestrator.results.plots import save_figure, subplots
 
 DEFAULT_METRICS = ("tip.settling_time", "tip.abs_band_time", "tip.overshoot_pct", "tip.ise", "control.peak_abs")
 
@@ -48,9 +50,7 @@ def plot_sweep(out: Path, rows: Sequence[dict[str, str]], keys: Sequence[str], s
             ax.set_title(f"no finite value of {metric} in any run", fontsize=8)
         ax.grid(True, alpha=0.3)
         fig.tight_layout()
-        path = out / f"hist_{_safe(metric)}.png"
-        fig.savefig(path, dpi=100)
-        written.append(path)
+        written.append(save_figure(fig, out / f"hist_{_safe(metric)}.png", 100))
 
         numeric_keys = [k for k in keys if any(math.isfinite(_num(r.get(k))) for r in rows)]
         if numeric_keys:
@@ -64,9 +64,7 @@ def plot_sweep(out: Path, rows: Sequence[dict[str, str]], keys: Sequence[str], s
                 ax.grid(True, alpha=0.3)
             axes[0, 0].legend(fontsize=7)
             fig.tight_layout()
-            path = out / f"scatter_{_safe(metric)}.png"
-            fig.savefig(path, dpi=100)
-            written.append(path)
+            written.append(save_figure(fig, out / f"scatter_{_safe(metric)}.png", 100))
     if conf.get("fixed_time"):
         written += fixed_time_figure(out, rows, conf["fixed_time"])
     return written
@@ -102,11 +100,9 @@ def fixed_time_figure(out: Path, rows: Sequence[dict[str, str]], conf: dict[str,
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=7)
     fig.tight_layout()
-    png = out / "fixed_time.png"
-    fig.savefig(png, dpi=110)
-    csv_path = out / "fixed_time.csv"
-    with open(csv_path, "w", newline="") as fh:
-        writer = csv.writer(fh)
-        writer.writerow(["series", x_key, y_key])
-        writer.writerows([(label, repr(x), "" if math.isnan(y) else repr(y)) for label, x, y in table])
-    return [png, csv_path]
+    png = save_figure(fig, out / "fixed_time.png", 110)
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(["series", x_key, y_key])
+    writer.writerows([(label, repr(x), "" if math.isnan(y) else repr(y)) for label, x, y in table])
+    return [png, files.write_atomic(out / "fixed_time.csv", buffer.getvalue())]

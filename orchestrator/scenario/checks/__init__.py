@@ -19,16 +19,21 @@ from orchestrator.scenario.checks.outputs import check_metrics, check_plots, che
 from orchestrator.scenario.checks.signals import check_signals
 from orchestrator.scenario.checks.slaves import check_slaves
 from orchestrator.scenario.checks.time import check_time
+from orchestrator.scenario.limits import Limits, count_problem, run_problem, sweep_problem, sweep_size
 from orchestrator.scenario.model import Scenario, SlaveConfig
 from orchestrator.scenario.schema import INVALID, Ctx
-from orchestrator.scenario.spec import SCHEMA
+from orchestrator.scenario.spec import SCHEMA, safe_file_name
 from orchestrator.scenario.yaml_lines import LDict, plain
 from orchestrator.settings import from_mapping
 
 
-def validate(file: Path, tree: LDict, variant: str, ctx: Ctx) -> Scenario | None:
-    """The scenario of one variant's tree, or None after recording its problems in ``ctx``."""
-    ck = Checker(file, tree, variant, ctx)
+def validate(file: Path, tree: LDict, variant: str, ctx: Ctx, import_code: bool = True) -> Scenario | None:
+    """The scenario of one variant's tree, or None after recording its problems in ``ctx``.
+
+    With ``import_code`` False no module the scenario names is imported: its Python slaves are
+    checked by their class strings only and left out of the scenario (which then cannot run).
+    """
+    ck = Checker(file, tree, variant, ctx, import_code)
     n_before = ck.count
     data = SCHEMA.check(tree, "", ck.root_origin, ctx)
     if data is INVALID:
@@ -46,18 +51,20 @@ def validate(file: Path, tree: LDict, variant: str, ctx: Ctx) -> Scenario | None
     metrics = check_metrics(ck, data.get("metrics") or {}, slaves, record)
     plots = check_plots(ck, data.get("plots") or [], slaves, record)
     events = check_events(ck, data.get("events") or [], slaves, t0, stop)
+    limits = from_mapping(Limits, data.get("limits"))
+    rec = data.get("record") or {}
+    decimation = rec.get("decimation") or 1
+    _check_size(ck, limits, n_steps, slaves, record, decimation, data.get("sweep"))
     if ck.count > n_before:
         return None
     realtime = _realtime(data.get("realtime"), slaves)
-    rec = data.get("record") or {}
-    decimation = rec.get("decimation") or 1
     # A paced run has time to spare: stream every 50 ms, so a crash or SIGKILL loses at most that
     # much (500 rows would be half a second at 1 kHz). Unpaced runs keep the cheaper 500.
     paced_rows = max(1, round(0.05 / (h * decimation)))
     flush_rows = rec.get("flush_rows") or (paced_rows if realtime else 500)
     return Scenario(
         file=file,
-        name=data.get("name") or file.stem,
+        name=data.get("name") or safe_file_name(file.stem),
         variant=variant,
         description=data.get("description") or "",
         t0=t0,
@@ -78,7 +85,30 @@ def validate(file: Path, tree: LDict, variant: str, ctx: Ctx) -> Scenario | None
         output=data.get("output"),
         tree=plain(tree),
         realtime=realtime,
+        limits=limits,
     )
+
+
+def _check_size(
+    ck: Checker,
+    limits: Limits,
+    n_steps: int,
+    slaves: dict[str, SlaveConfig],
+    record: list[str],
+    decimation: int,
+    sweep: dict[str, Any] | None,
+) -> None:
+    """A run and a sweep within ``limits`` (see orchestrator.scenario.limits)."""
+    problems = [run_problem(limits, n_steps, len(slaves), len(record), decimation)] if n_steps else []
+    if sweep:
+        bad_count = count_problem(sweep)
+        problems.append(bad_count)
+        if n_steps and not bad_count:
+            runs = sweep_size(sweep, len(sweep.get("variants") or [ck.variant]))
+            problems.append(("sweep", sweep_problem(runs, limits, n_steps, len(slaves))))
+    for problem in problems:
+        if problem and problem[1]:
+            ck.add(tuple(problem[0].split(".")), problem[1])
 
 
 def _salvage(ck: Checker) -> dict[str, Any]:

@@ -7,7 +7,7 @@ from typing import Any
 
 from orchestrator.engine.graph import Connection, evaluation_order
 from orchestrator.engine.types import TypeRuleError
-from orchestrator.errors import AlgebraicLoopError
+from orchestrator.errors import AlgebraicLoopError, shown
 from orchestrator.scenario.checks.core import Checker, did_you_mean, found, parse_endpoint
 from orchestrator.scenario.model import SlaveConfig
 from orchestrator.scenario.schema import INVALID
@@ -19,7 +19,8 @@ def _endpoint(
 ) -> tuple[str, str] | None:
     slave, var = parse_endpoint(text)
     if slave not in slaves:
-        ck.add(path, f"no slave or signal named {slave!r}{did_you_mean(slave, list(slaves))}")
+        if not ck.declared(slave):  # a declared one failed its own check, which is reported already
+            ck.add(path, f"no slave or signal named {shown(slave)}{did_you_mean(slave, list(slaves))}")
         return None
     cfg = slaves[slave]
     if var is None:
@@ -111,7 +112,8 @@ def signal_ref(ck: Checker, text: Any, path: tuple, slaves: dict[str, SlaveConfi
         return None
     slave, var = parse_endpoint(text)
     if slave not in slaves:
-        ck.add(path, f"no slave or signal named {slave!r}{did_you_mean(slave, list(slaves))}")
+        if not ck.declared(slave):  # a declared one failed its own check, which is reported already
+            ck.add(path, f"no slave or signal named {shown(slave)}{did_you_mean(slave, list(slaves))}")
         return None
     var = var or ("y" if slaves[slave].type == "signal" else None)
     variables = slaves[slave].variables

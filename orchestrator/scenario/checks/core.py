@@ -49,10 +49,13 @@ class Checker:
     variant : str
     ctx : Ctx
         Where problems are collected (shared by the variants of a file).
+    import_code : bool
+        Import the Python slaves' modules (False: check their class strings only).
     """
 
-    def __init__(self, file: Path, tree: LDict, variant: str, ctx: Ctx) -> None:
+    def __init__(self, file: Path, tree: LDict, variant: str, ctx: Ctx, import_code: bool = True) -> None:
         self.file, self.tree, self.variant, self.ctx = file, tree, variant, ctx
+        self.import_code = import_code
         self.base = file.parent
         self.root_origin: Origin = (str(file), 1)
 
@@ -65,6 +68,10 @@ class Checker:
         key = ".".join(str(p) for p in path)
         key = re.sub(r"\.(\d+)(?=\.|$)", r"[\1]", key)
         self.ctx.add(self.where(*path), key, message)
+
+    def declared(self, name: str) -> bool:
+        """True if the file declares a slave or signal ``name`` (whether or not it passed its checks)."""
+        return any(isinstance(self.tree.get(k), dict) and name in self.tree[k] for k in ("slaves", "signals"))
 
     @property
     def count(self) -> int:

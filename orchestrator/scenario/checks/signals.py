@@ -4,11 +4,12 @@ from __future__ import annotations
 
 from typing import Any
 
+from orchestrator.errors import TableError
 from orchestrator.scenario.checks.core import Checker, did_you_mean, found
 from orchestrator.scenario.checks.slaves import python_values
 from orchestrator.scenario.model import SlaveConfig
 from orchestrator.scenario.schema import INVALID
-from orchestrator.slaves.signals import SIGNAL_TYPES
+from orchestrator.slaves.signals import SIGNAL_TYPES, read_table
 
 
 def check_signals(ck: Checker, specs: dict[str, Any], slaves: dict[str, SlaveConfig]) -> None:
@@ -30,6 +31,12 @@ def check_signals(ck: Checker, specs: dict[str, Any], slaves: dict[str, SlaveCon
         if kind == "table":
             given.setdefault("base_dir", str(ck.base))
         values = python_values(ck, path, cls, given, None)
-        if kind == "table" and "file" in values and not (ck.base / str(values["file"])).is_file():
-            ck.add((*path, "file"), f"table file {ck.base / str(values['file'])} does not exist")
+        if kind == "table" and isinstance(values.get("file"), str):
+            table = ck.base / values["file"]
+            try:  # read now, so a bad table is a problem of the scenario, not a failure of the run
+                read_table(table, values.get("column") or None)
+            except TableError as exc:
+                message = str(exc)
+                key = "column" if "has no column" in message and values.get("column") else "file"
+                ck.add((*path, key), f"table file {table} does not exist" if not table.exists() else message)
         slaves[name] = SlaveConfig(name=name, type="signal", variables=cls.declared_variables(), values=values, cls=cls)

@@ -7,14 +7,28 @@ from typing import Any
 from orchestrator import plugins
 from orchestrator.engine.slave import Variable
 from orchestrator.engine.types import FLOATS, RANGES
-from orchestrator.errors import FMUDescriptionError, SlaveClassError
+from orchestrator.errors import FMUDescriptionError, SlaveClassError, shown
 from orchestrator.scenario.checks.core import Checker, did_you_mean, found
 from orchestrator.scenario.model import SlaveConfig
 from orchestrator.scenario.schema import INVALID
 from orchestrator.scenario.ssp import read_parameter_set
 from orchestrator.slaves.fmu import choose_interface
 from orchestrator.slaves.fmu.description import describe_fmu, flatten
-from orchestrator.slaves.python import PythonSlave, load_slave_class
+from orchestrator.slaves.python import PythonSlave, check_class_path, load_slave_class
+
+ONLY_FOR = {
+    "fmu": ("fmu", "hil"),
+    "class": ("python",),
+    "parameters_from": ("fmu", "hil"),
+    "logging": ("fmu",),
+    "sandbox": ("fmu",),
+    "sandbox_timeout": ("fmu",),
+    "interface": ("fmu",),
+    "tolerance": ("fmu",),
+    "max_step": ("fmu",),
+    "hil": ("hil",),
+}
+"""Slave keys that only some slave types use; given to another type they are refused, not ignored."""
 
 
 def check_slaves(ck: Checker, specs: dict[str, Any], model: Any) -> dict[str, SlaveConfig]:
@@ -25,8 +39,11 @@ def check_slaves(ck: Checker, specs: dict[str, Any], model: Any) -> dict[str, Sl
             continue
         kind = spec["type"]
         path = ("slaves", name)
-        if spec["sandbox"] and kind != "fmu":
-            ck.add((*path, "sandbox"), f"only FMU slaves run in a sandbox; this slave is of type {kind}")
+        given = ck.tree.get("slaves", {}).get(name) or {}
+        for key in given:
+            if key in ONLY_FOR and kind not in ONLY_FOR[key]:
+                kinds = " or ".join(sorted(ONLY_FOR[key]))
+                ck.add((*path, key), f"has no effect on a slave of type {kind}; only on type {kinds}")
         cfg = _fmu_slave(ck, name, spec, model) if kind in ("fmu", "hil") else _python_slave(ck, name, spec, model)
         if cfg is not None:
             out[name] = cfg
@@ -91,6 +108,9 @@ def _python_slave(ck: Checker, name: str, spec: dict[str, Any], model: Any) -> S
         ck.add((*path, "type"), "a slave of type python needs a key 'class' (package.module:Class)")
         return None
     try:
+        if not ck.import_code:  # slfm validate --no-import: the form only, no code of the scenario runs
+            check_class_path(spec["class"])
+            return None
         cls = load_slave_class(spec["class"])
     except SlaveClassError as exc:
         ck.add((*path, "class"), str(exc))
@@ -143,22 +163,25 @@ def _ssv_values(ck: Checker, path: tuple, variables: dict[str, Variable], ref: s
     """Parameter values of an SSP parameter set (.ssv), checked against the FMU's variables."""
     key = (*path, "parameters_from")
     file = (ck.base / ref).resolve()
-    if not file.is_file():
-        ck.add(key, f"parameter set file {file} {'is not a file' if file.exists() else 'does not exist'}")
+    if not file.exists():
+        ck.add(key, f"parameter set file {file} does not exist")
         return {}
     try:
         parameters = read_parameter_set(file)
-    except ValueError as exc:
+    except ValueError as exc:  # InputError (not a regular file, too large) included
         ck.add(key, str(exc))
         return {}
     values: dict[str, float] = {}
     settable = [n for n, v in variables.items() if v.causality in ("parameter", "input", "output")]
     for p in parameters:
         v = variables.get(p.name)
+        name = shown(p.name)
         if v is None or p.name not in settable:
-            ck.add(key, f"{file.name}: the FMU has no variable {p.name!r}{did_you_mean(p.name, settable)}")
+            ck.add(key, f"{file.name}: the FMU has no variable {name}{did_you_mean(p.name, settable)}")
         elif p.type != "Real":
             ck.add(key, f"{file.name}: {p.name} is {p.type}; only Real values are read")
+        elif p.name in values and values[p.name] != float(p.value):
+            ck.add(key, f"{file.name}: {p.name} is given twice, as {values[p.name]:g} and as {float(p.value):g}")
         else:
             values[p.name] = float(p.value)
     return values

@@ -13,7 +13,11 @@ def check_time(ck: Checker, t0: float | None, stop: float | None, h: float | Non
         ck.add(("time", "stop"), f"expected a stop time after start = {t0:g}, found {stop:g}")
         return 0
     n = (stop - t0) / h
-    if abs(n - round(n)) > 1e-6 * max(1.0, n):
-        ck.add(("time", "step"), f"(stop - start) / step = {n:.6g} is not a whole number of steps")
+    if n < 1.0:
+        ck.add(("time", "step"), f"expected a step that fits the run (stop - start = {stop - t0:g} s), found {h:g}")
+        return 0
+    # rounding of (stop - start) / step is a few ulps of n; 1e-9 n is far above that and far below a step
+    if abs(n - round(n)) > 1e-9 * n:
+        ck.add(("time", "step"), f"(stop - start) / step = {n:.12g} is not a whole number of steps")
         return 0
     return round(n)
