@@ -11,7 +11,6 @@ tools can rebuild it elsewhere.
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 import tempfile
 import zipfile
@@ -25,8 +24,8 @@ from fmus import fmi_xml, quanser
 from fmus import model_description as md
 from fmus.beam import PlantParameters
 from fmus.presets import preset
-from orchestrator import native
-from orchestrator.errors import BuildError, CompilerNotFoundError
+from orchestrator import files, native
+from orchestrator.errors import BuildError, CompilerNotFoundError, WriteError
 
 # Only the FMI entry points leave the shared library: two of our FMUs in one host that loads with
 # RTLD_GLOBAL must not bind each other's internal functions. No library is linked (the physics needs
@@ -89,12 +88,12 @@ def _spec(model: str, n_modes: int) -> ModelSpec:
 
 
 def _build_description(spec: ModelSpec, source_files: Sequence[str]) -> str:
-    files = "\n".join(f'      <SourceFile name="{f}"/>' for f in source_files)
+    listed = "\n".join(f'      <SourceFile name="{f}"/>' for f in source_files)
     return f"""<?xml version="1.0" encoding="UTF-8"?>
 <fmiBuildDescription fmiVersion="3.0">
   <BuildConfiguration modelIdentifier="{spec.identifier}" description="{spec.label}">
     <SourceFileSet language="C99">
-{files}
+{listed}
     </SourceFileSet>
   </BuildConfiguration>
 </fmiBuildDescription>
@@ -110,8 +109,8 @@ def _package(spec: ModelSpec, fmi_version: int) -> tuple[dict[str, bytes], str]:
     if fmi_version not in fmi_xml.FMI_VERSIONS:
         raise ValueError(f"--fmi must be one of {', '.join(map(str, fmi_xml.FMI_VERSIONS))}, got {fmi_version!r}")
     source_files = fmi_xml.sources(spec.source_files, fmi_version)
-    files = (*source_files, *spec.header_files, *fmi_xml.GENERIC_HEADERS)
-    sources = {f"sources/{f}": (fmi_xml.SOURCE_DIR / f).read_bytes() for f in files}
+    names = (*source_files, *spec.header_files, *fmi_xml.GENERIC_HEADERS)
+    sources = {f"sources/{f}": (fmi_xml.SOURCE_DIR / f).read_bytes() for f in names}
     for f in fmi_xml.FMI_HEADERS[fmi_version]:
         sources[f"sources/{f}"] = (_fmi_headers() / f).read_bytes()
     guid = fmi_xml.guid_for(spec.render("{GUID}", fmi_version), b"".join(sources.values()))
@@ -137,10 +136,10 @@ def build_model(spec: ModelSpec, out: Path, fmi_version: int = 2) -> Path:
     -------
     Path
     """
-    files, source_list = _package(spec, fmi_version)
+    contents, source_list = _package(spec, fmi_version)
     with tempfile.TemporaryDirectory(prefix="slfm-fmu-") as tmp:
         root = Path(tmp)
-        for name, data in files.items():
+        for name, data in contents.items():
             (root / name).parent.mkdir(parents=True, exist_ok=True)
             (root / name).write_bytes(data)
         bindir = root / "binaries" / (fmpy.platform_tuple if fmi_version == 3 else fmpy.platform)
@@ -148,25 +147,21 @@ def build_model(spec: ModelSpec, out: Path, fmi_version: int = 2) -> Path:
         library = bindir / f"{spec.identifier}{fmpy.sharedLibraryExtension}"
         sources = [root / "sources" / f for f in source_list.split(",")]
         native.compile_c(sources, library, include=[root / "sources"], flags=FMU_FLAGS, libraries=())
-        out.parent.mkdir(parents=True, exist_ok=True)
-        partial = out.with_name(f".{out.name}.{os.getpid()}.tmp")
-        try:
+        files.make_folder(out.parent)
+        with files.replacing(out) as partial:
             with zipfile.ZipFile(partial, "w", zipfile.ZIP_DEFLATED) as zf:
                 for path in sorted(root.rglob("*")):
                     if path.is_file():  # a fixed date: the same inputs give the same bytes
                         info = zipfile.ZipInfo(path.relative_to(root).as_posix(), date_time=(1980, 1, 1, 0, 0, 0))
                         info.external_attr = 0o644 << 16
                         zf.writestr(info, path.read_bytes(), zipfile.ZIP_DEFLATED)
-            os.replace(partial, out)
-        finally:
-            partial.unlink(missing_ok=True)
     return out
 
 
 def cache_key(spec: ModelSpec, fmi_version: int) -> tuple[str, str]:
     """(name, digest) of a model's cached build: everything that goes into the FMU but the binary."""
-    files, _ = _package(spec, fmi_version)
-    parts = [name.encode() + b"\0" + data for name, data in sorted(files.items())]
+    contents, _ = _package(spec, fmi_version)
+    parts = [name.encode() + b"\0" + data for name, data in sorted(contents.items())]
     return f"{spec.cache_name}-fmi{fmi_version}", native.digest(*parts, " ".join(FMU_FLAGS))
 
 
@@ -225,8 +220,11 @@ def run(args: argparse.Namespace) -> int:
     except BuildError as exc:
         print(f"slfm build-fmu: error: {exc}", file=sys.stderr)
         return 1
+    except WriteError as exc:
+        print(f"slfm build-fmu: {exc}", file=sys.stderr)
+        return 1
     except OSError as exc:
-        print(f"slfm build-fmu: cannot write {args.out}: {exc.strerror or exc}", file=sys.stderr)
+        print(f"slfm build-fmu: cannot write {args.out}: {files.reason(exc)}", file=sys.stderr)
         return 1
     print(path)
     return 0

@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import faulthandler
 import os
+import re
 import sys
 import traceback
 from collections.abc import Callable, Sequence
@@ -17,7 +18,9 @@ from datetime import datetime
 from importlib import metadata
 from pathlib import Path
 
+from orchestrator import files
 from orchestrator.errors import InputError, SlfmError, WriteError, shown
+from orchestrator.files import reason as files_reason
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_INTERRUPTED = 0, 1, 2, 130
 
@@ -72,15 +75,20 @@ def _load(args: argparse.Namespace):
 
 
 def _make_out(out: Path, command: str) -> bool:
-    """Create the results folder; False after saying why it cannot be (a file there, no permission)."""
+    """Create the results folder; False after saying why a path given by mistake cannot be one.
+
+    Raises
+    ------
+    WriteError
+        The folder cannot be created (no permission, a read-only file system, a full disk).
+    """
     try:
         out.mkdir(parents=True, exist_ok=True)
-    except FileExistsError:
-        print(f"slfm {command}: --out {out}: exists and is not a folder", file=sys.stderr)
+    except (FileExistsError, NotADirectoryError):
+        print(f"slfm {command}: --out {out}: exists and is not a folder (or is under a file)", file=sys.stderr)
         return False
     except OSError as exc:
-        print(f"slfm {command}: --out {out}: cannot create the folder: {exc.strerror}", file=sys.stderr)
-        return False
+        raise WriteError(out, files_reason(exc)) from None
     return True
 
 
@@ -192,6 +200,8 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     from orchestrator.studies.sweep import run_sweep
 
     path = scenario_path(args.scenario)
+    if args.scheduler is not None:
+        check_scheduler(args.scheduler)
     out = Path(args.out) if args.out else Path("runs") / f"{path.stem}-sweep"
     if not _make_out(out, "sweep"):
         return EXIT_BAD_INPUT
@@ -202,7 +212,28 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         f"sweep in {out}: {summary['runs']} runs, {summary['done_now']} run now, {summary['skipped']} already done, "
         f"{summary['failed_now']} failed, {summary['wall_time_s']:.1f} s ({summary['runs_per_s']:.2f} runs/s)"
     )
+    if summary["invalid"] == summary["runs"]:
+        print(f"slfm sweep: every run is invalid (their errors are in {out / 'sweep.csv'})", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    if summary["invalid"] + summary["failed"] == summary["runs"]:
+        print(f"slfm sweep: every run failed (their errors are in {out / 'sweep.csv'})", file=sys.stderr)
+        return EXIT_FAILED
     return EXIT_OK
+
+
+_SCHEDULER = re.compile(r"^(?:(tcp|tls|ucx|inproc)://)?([A-Za-z0-9_.\-]+|\[[0-9A-Fa-f:]+\]):(\d{1,5})$")
+
+
+def check_scheduler(text: str) -> None:
+    """Refuse a ``--scheduler`` that is not ``[tcp://]HOST:PORT`` before anything runs.
+
+    Raises
+    ------
+    InputError
+    """
+    match = _SCHEDULER.match(text)
+    if not match or not 0 < int(match.group(3)) < 65536:
+        raise InputError(f"--scheduler: expected tcp://HOST:PORT (a Dask scheduler's address), found {shown(text)}")
 
 
 def cmd_export_ssp(args: argparse.Namespace) -> int:
@@ -248,10 +279,7 @@ def cmd_schema(args: argparse.Namespace) -> int:
 
     text = markdown() if args.markdown else json.dumps(json_schema(), indent=2) + "\n"
     if args.out:
-        try:
-            Path(args.out).write_text(text, encoding="utf-8")
-        except OSError as exc:
-            raise WriteError(args.out, exc.strerror or str(exc)) from None
+        files.write_atomic(Path(args.out), text)
         print(args.out)
     else:
         sys.stdout.write(text)

@@ -13,10 +13,12 @@ limit leaves either the old file or no file, never half of one. Every failure is
 
 from __future__ import annotations
 
+import contextlib
 import errno
 import os
 import stat
 import tempfile
+from collections.abc import Iterator
 from pathlib import Path
 
 from orchestrator.errors import InputError, WriteError
@@ -70,16 +72,16 @@ def make_folder(path: Path) -> Path:
 
     Raises
     ------
+    InputError
+        A file is in the way (the path, or a folder on it, is a file): a mistake in the path given.
     WriteError
-        Something that is not a folder is in the way, or the folder cannot be created.
+        The folder cannot be created (no permission, a read-only file system, a full disk).
     """
     path = Path(path)
     try:
         path.mkdir(parents=True, exist_ok=True)
-    except FileExistsError:
-        raise WriteError(path, "it exists and is not a folder") from None
-    except NotADirectoryError:
-        raise WriteError(path, "a part of the path is a file, not a folder") from None
+    except (FileExistsError, NotADirectoryError):
+        raise InputError(f"cannot write {path}: it, or a folder on its path, is a file and not a folder") from None
     except OSError as exc:
         raise WriteError(path, reason(exc)) from None
     return path
@@ -133,6 +135,37 @@ def write_atomic(path: Path, data: bytes | str) -> Path:
             partial.unlink(missing_ok=True)
         raise WriteError(path, reason(exc)) from None
     return path
+
+
+@contextlib.contextmanager
+def replacing(path: Path) -> Iterator[Path]:
+    """A fresh temporary path beside ``path`` for a writer that needs a file name (a zip archive);
+    renamed over ``path`` when the block succeeds, removed when it fails.
+
+    Raises
+    ------
+    WriteError
+        ``path`` is not a regular file (checked before and after the block), or writing failed.
+    """
+    path = Path(path)
+    check_target(path)
+    try:
+        fd, name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    except OSError as exc:
+        raise WriteError(path, reason(exc)) from None
+    os.close(fd)
+    partial = Path(name)
+    try:
+        yield partial
+        check_target(path)
+        os.chmod(partial, 0o644)
+        os.replace(partial, path)
+    except WriteError:
+        raise
+    except OSError as exc:
+        raise WriteError(path, reason(exc)) from None
+    finally:
+        partial.unlink(missing_ok=True)
 
 
 def start(path: Path, data: bytes = b"") -> None:

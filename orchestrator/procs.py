@@ -36,6 +36,13 @@ def die_with_parent(parent: int | None = None) -> None:
         os._exit(1)
 
 
+def worker_setup(parent: int) -> None:
+    """Initializer of a pool worker: die with the parent, and leave Ctrl-C to it (the terminal sends
+    SIGINT to the whole process group; the parent stops the workers it no longer needs)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    die_with_parent(parent)
+
+
 def _child_setup(parent: int) -> None:
     # Runs in the child between fork and exec (handlers reset by exec; a mask would be inherited).
     signal.pthread_sigmask(signal.SIG_SETMASK, set())

@@ -22,6 +22,7 @@ _TYPED2_VARIABLES = [
     ("r_fixed", 4, "Real", "parameter", "fixed", "1", None),
     ("stop_time", 5, "Real", "parameter", "fixed", "1e300", None),
     ("fatal_time", 6, "Real", "parameter", "fixed", "1e300", None),
+    ("hang_time", 7, "Real", "parameter", "fixed", "1e300", None),
     ("i_in", 1, "Integer", "input", "discrete", "0", None),
     ("i_out", 2, "Integer", "output", "discrete", None, ["i_in"]),
     ("count", 3, "Integer", "output", "discrete", None, []),

@@ -238,9 +238,20 @@ def test_loss_and_jitter_are_survived_and_counted(tmp_path):
 @pytest.mark.parametrize(
     ("args", "message"),
     [
-        (["--loss", "1.5"], r"--loss must be a probability in \[0, 1\]"),
-        (["--rate", "0"], r"--rate must be > 0"),
-        (["--fifo-priority", "120"], r"--fifo-priority must be 0 to 99, not 120"),
+        (["--loss", "1.5"], r"--loss: expected a probability from 0 to 1, found 1.5"),
+        (["--rate", "0"], r"--rate: expected a rate in Hz from 0.001 to 100000, found 0.0"),
+        (["--rate", "1e-300"], r"--rate: expected a rate in Hz from 0.001 to 100000, found 1e-300"),
+        (["--rate", "nan"], r"--rate: expected a rate in Hz from 0.001 to 100000, found nan"),
+        (["--rate", "inf"], r"--rate: expected a rate in Hz from 0.001 to 100000, found inf"),
+        (["--latency-ms", "-1"], r"--latency-ms: expected milliseconds from 0 to 10000, found -1.0"),
+        (["--fifo-priority", "120"], r"--fifo-priority: expected a priority from 0 to 99, found 120"),
+        (["--listen", "127.0.0.1:99999"], r"--listen: expected HOST:PORT with a port from 0 to 65535"),
+        (["--listen", "no-such-host.invalid:5000"], r"--listen: cannot resolve host 'no-such-host.invalid'"),
+        (["--listen", "192.0.2.1:5000"], r"--listen: 192.0.2.1 \(192.0.2.1\) is not an address of this machine"),
+        (
+            ["--key-env", "SLFM_TEST_NO_SUCH_VARIABLE"],
+            r"the environment variable SLFM_TEST_NO_SUCH_VARIABLE is not set",
+        ),
         (["--plant", "/no/such.fmu"], r"--plant /no/such.fmu: FMU file /no/such.fmu does not exist"),
         (
             ["--plant", "builtin:Nope"],

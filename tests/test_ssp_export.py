@@ -110,7 +110,7 @@ def test_a_scenario_without_fmus_or_an_out_folder_is_refused(tmp_path, capsys):
     assert "is a folder, expected an .ssp file name" in capsys.readouterr().err
     (tmp_path / "afile").write_text("")
     assert main(["export-ssp", str(PHYSICAL), "--out", str(tmp_path / "afile" / "x.ssp")]) == 2
-    assert f"--out {tmp_path / 'afile' / 'x.ssp'}: cannot write the package: File exists" in capsys.readouterr().err
+    assert f"cannot write {tmp_path / 'afile'}: it, or a folder on its path, is a file" in capsys.readouterr().err
 
 
 OPEN_LOOP = """

@@ -10,12 +10,12 @@ in the system's description, and their connections to the FMUs are left for the 
 
 from __future__ import annotations
 
-import os
 import zipfile
 from collections.abc import Iterable
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
+from orchestrator import files
 from orchestrator.errors import Problem, ScenarioError
 from orchestrator.scenario.model import Scenario, SlaveConfig
 
@@ -183,16 +183,12 @@ def export_ssp(scn: Scenario, out: Path) -> Path:
         raise ScenarioError([Problem(str(scn.file), None, "slaves", why)])
     set_name = f"{scn.name}.{scn.variant}"
     values = {name: v for name, cfg in fmus.items() if (v := _values(cfg))}
-    out.parent.mkdir(parents=True, exist_ok=True)
-    partial = out.with_name(f".{out.name}.{os.getpid()}.tmp")
-    try:
+    files.make_folder(out.parent)
+    with files.replacing(out) as partial:  # atomic: a reader never sees half a package
         with zipfile.ZipFile(partial, "w", zipfile.ZIP_DEFLATED) as zf:
             zf.writestr("SystemStructure.ssd", system_structure(scn, values))
             for name, cfg in fmus.items():
                 zf.write(cfg.fmu_file(), f"resources/{name}.fmu")
                 if name in values:
                     zf.writestr(f"resources/{name}.ssv", parameter_set(set_name, values[name]))
-        os.replace(partial, out)  # atomic: a reader never sees half a package
-    finally:
-        partial.unlink(missing_ok=True)
     return out

@@ -12,12 +12,14 @@ with exit code 130.
 
 from __future__ import annotations
 
+import contextlib
 import os
+import select
 import signal
 import socket
 import sys
 import threading
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from types import FrameType
 from typing import Any
 
@@ -103,8 +105,6 @@ class InterruptGuard:
         assert self._pair is not None
         reader = self._pair[0]
         received = 0
-        import select
-
         while not self._done.is_set():
             select.select([reader], [], [], None)
             try:
@@ -130,14 +130,53 @@ class InterruptGuard:
             os._exit(130)
 
 
-def hung_in() -> str:
-    """What the main thread is executing, as ``slave NAME`` when it is inside a slave's method."""
+def _slave_of(frames: list[FrameType]) -> str | None:
+    """``slave NAME (Class.method)`` of the innermost frame that runs a slave's method, or None."""
     from orchestrator.engine.slave import Slave
 
-    frame = sys._current_frames().get(threading.main_thread().ident)
-    while frame is not None:
+    for frame in frames:
         owner = frame.f_locals.get("self")
         if isinstance(owner, Slave):
             return f"slave {owner.name} ({type(owner).__name__}.{frame.f_code.co_name})"
+    return None
+
+
+def hung_in() -> str:
+    """What the main thread is executing, as ``slave NAME`` when it is inside a slave's method."""
+    frame = sys._current_frames().get(threading.main_thread().ident)
+    frames = []
+    while frame is not None:
+        frames.append(frame)
         frame = frame.f_back
-    return "the main thread"
+    return _slave_of(frames) or "the main thread"
+
+
+def raised_in(exc: BaseException) -> str | None:
+    """The slave whose code was running where ``exc`` was raised (a KeyboardInterrupt), or None."""
+    frames = []
+    tb = exc.__traceback__
+    while tb is not None:
+        frames.append(tb.tb_frame)
+        tb = tb.tb_next
+    return _slave_of(frames[::-1])
+
+
+@contextlib.contextmanager
+def terminate_as_interrupt() -> Iterator[None]:
+    """SIGTERM raises KeyboardInterrupt, as Ctrl-C does, while the block runs (in the main thread).
+
+    For loops whose unit of work is a whole run (a sweep): stopping at once loses only the runs in
+    flight, and the ``finally`` clauses that stop workers and keep the table run either way.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def handle(signum: int, frame: FrameType | None) -> None:
+        raise KeyboardInterrupt(signal.Signals(signum).name)
+
+    previous = signal.signal(signal.SIGTERM, handle)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)

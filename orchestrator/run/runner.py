@@ -33,7 +33,7 @@ from orchestrator.results.metrics import StepSettings, control_metrics, observer
 from orchestrator.results.plots import default_plots, plot_lateness, plot_runs
 from orchestrator.results.recorder import Recorder
 from orchestrator.results.typed import TypedRecorder, make_recorder
-from orchestrator.run.interrupts import InterruptGuard
+from orchestrator.run.interrupts import InterruptGuard, raised_in
 from orchestrator.run.progress import ProgressBar
 from orchestrator.scenario.assemble import build_master, start_values
 from orchestrator.scenario.model import Scenario
@@ -234,8 +234,10 @@ def run_variant(
         status, error = "failed", str(exc)
     except WriteError as exc:  # results.csv could not take more rows: the run cannot go on
         status, error, write_error = "failed", str(exc), exc
-    except KeyboardInterrupt:
-        status, error = "interrupted", f"interrupted ({guard.name}) at t = {master.time(master.k):.6g} s"
+    except KeyboardInterrupt as exc:
+        inside = raised_in(exc) if guard.count >= 2 else None
+        how = f"{guard.name} twice, stopped inside {inside}" if inside else guard.name
+        status, error = "interrupted", f"interrupted ({how}) at t = {master.time(master.k):.6g} s"
     finally:
         wall = time.perf_counter() - start
         if pacer:

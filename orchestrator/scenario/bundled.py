@@ -6,10 +6,9 @@ scenarios --copy DIR`` writes the files out for editing (with the files they ext
 
 from __future__ import annotations
 
-import shutil
 from pathlib import Path
 
-from orchestrator import plugins
+from orchestrator import files, plugins
 from orchestrator.errors import Problem, ScenarioError, clip, shown
 
 SUFFIXES = (".yaml", ".yml")
@@ -65,12 +64,10 @@ def description(path: Path) -> str:
 
 def copy_to(folder: Path) -> list[Path]:
     """Write every bundled scenario and the data files beside it into ``folder``; returns what was written."""
-    folder.mkdir(parents=True, exist_ok=True)
+    files.make_folder(folder)
     written = []
     for source_dir in plugins.registry().scenario_dirs:
         for path in sorted(source_dir.iterdir()):
             if path.is_file() and path.suffix in (*SUFFIXES, ".csv", ".ssv", ".ssp"):
-                target = folder / path.name
-                shutil.copyfile(path, target)
-                written.append(target)
+                written.append(files.write_atomic(folder / path.name, path.read_bytes()))
     return written

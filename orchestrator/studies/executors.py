@@ -38,7 +38,7 @@ def _worker_environment() -> Iterator[None]:
 def local(run: Callable[[Any], Any], tasks: list[Any], workers: int) -> Iterator[Any]:
     """``run(task)`` for every task on ``workers`` spawned processes, results as they finish."""
     ctx = multiprocessing.get_context("spawn")
-    pool_args = {"initializer": procs.die_with_parent, "initargs": (os.getpid(),)}  # no orphan after a SIGKILL
+    pool_args = {"initializer": procs.worker_setup, "initargs": (os.getpid(),)}  # no orphan after a SIGKILL
     with _worker_environment(), ProcessPoolExecutor(max_workers=workers, mp_context=ctx, **pool_args) as pool:
         pending = {pool.submit(run, t) for t in tasks}
         try:
@@ -46,9 +46,13 @@ def local(run: Callable[[Any], Any], tasks: list[Any], workers: int) -> Iterator
                 done, pending = wait(pending, return_when=FIRST_COMPLETED)
                 for future in done:
                     yield future.result()
-        finally:
+        except BaseException:
+            # interrupted (or the caller stopped early): the runs in flight are abandoned, not awaited
             for future in pending:
                 future.cancel()
+            for process in list(getattr(pool, "_processes", {}).values()):
+                process.kill()
+            raise
 
 
 def dask(run: Callable[[Any], Any], tasks: list[Any], scheduler: str | None, n_local: int | None) -> Iterator[Any]:

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import csv
 import hashlib
+import io
 import json
 import math
 import os
@@ -33,8 +34,11 @@ from typing import Any
 
 import numpy as np
 
-from orchestrator.errors import Problem, ScenarioError, SweepError
+from orchestrator import files
+from orchestrator.errors import InputError, Problem, ScenarioError, SweepError, clip, shown
+from orchestrator.run.interrupts import terminate_as_interrupt
 from orchestrator.scenario.files import Scenario, load_scenario
+from orchestrator.scenario.limits import sweep_problem, sweep_size
 from orchestrator.studies import executors
 
 METRIC_COLUMNS = [
@@ -58,6 +62,7 @@ METRIC_COLUMNS = [
     *(f"observer.{k}" for k in ("convergence_time", "rms_error")),
 ]
 RUN_COLUMNS = ["run.ticks", "run.wall_time_s"]
+MAX_TABLE_BYTES = 1 << 30  # a sweep.csv read back to resume
 DISTRIBUTIONS = ("values", "logspace", "linspace", "uniform", "normal", "percent")
 
 
@@ -187,8 +192,10 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
 
 # ---------------------------------------------------------------------------------------- the table
 def _signature(path: Path, sets: list[str], spec: dict[str, Any]) -> str:
-    text = Path(path).read_text() + json.dumps(sets) + json.dumps(spec, sort_keys=True, default=str)
-    return hashlib.sha256(text.encode()).hexdigest()[:16]
+    text = (
+        files.read_input(Path(path), "scenario file") + json.dumps([sets, spec], sort_keys=True, default=str).encode()
+    )
+    return hashlib.sha256(text).hexdigest()[:16]
 
 
 def _columns(keys: list[str], scenarios: Iterable[Scenario]) -> list[str]:
@@ -206,11 +213,44 @@ def _cell(value: Any) -> str:
 
 
 def read_table(path: Path) -> list[dict[str, str]]:
-    """The rows of a sweep.csv (cells as text; empty for a missing value)."""
+    """The rows of a sweep.csv (cells as text; empty for a missing value).
+
+    Raises
+    ------
+    SweepError
+        The file is not a sweep table: a row without a whole run number, or not CSV text.
+    """
     if not path.exists():
         return []
-    with open(path, newline="") as fh:
-        return list(csv.DictReader(fh))
+    try:
+        text = files.read_input(path, "sweep table", MAX_TABLE_BYTES).decode("utf-8")
+        rows = list(csv.DictReader(io.StringIO(text, newline="")))
+    except InputError as exc:
+        raise SweepError(str(exc)) from None
+    except (UnicodeDecodeError, csv.Error) as exc:
+        raise SweepError(f"{path} is not a sweep table ({clip(exc)}); remove it or choose another --out") from None
+    for line, row in enumerate(rows, start=2):
+        if not str(row.get("run") or "").isdigit():
+            raise SweepError(
+                f"{path}:{line}: expected a run number in column 'run', found {shown(row.get('run'))}; "
+                "the table is damaged: remove it (the runs are made again) or choose another --out"
+            )
+    return rows
+
+
+def _read_meta(path: Path) -> dict[str, Any] | None:
+    """The sweep.json of a folder (None if there is none); a damaged one is a SweepError."""
+    if not path.exists():
+        return None
+    try:
+        meta = json.loads(files.read_input(path, "sweep record", 1 << 20))
+    except InputError as exc:
+        raise SweepError(str(exc)) from None
+    except ValueError as exc:
+        meta = exc
+    if not isinstance(meta, dict) or not isinstance(meta.get("signature"), str):
+        raise SweepError(f"{path} is not a sweep record; remove it (with sweep.csv) or choose another --out")
+    return meta
 
 
 def run_sweep(
@@ -254,6 +294,11 @@ def run_sweep(
     unknown = [v for v in variants if v not in {s.variant for s in nominal}]
     if unknown:
         raise SweepError(f"sweep.variants: no variant {', '.join(unknown)} in {scenario}")
+    too_many = sweep_problem(
+        sweep_size(spec, len(variants)), nominal[0].limits, nominal[0].n_steps, len(nominal[0].slaves)
+    )
+    if too_many:
+        raise SweepError(f"{scenario}: sweep: {too_many}")
     points = samples(spec, nominal[0])
     keys = list(spec["parameters"])
     tasks = [
@@ -268,23 +313,28 @@ def run_sweep(
         for i, s in enumerate(points)
         for j, v in enumerate(variants)
     ]
-    out.mkdir(parents=True, exist_ok=True)
+    files.make_folder(out)
     meta_path, table_path = out / "sweep.json", out / "sweep.csv"
     signature = _signature(scenario, sets, spec)
-    if meta_path.exists() and json.loads(meta_path.read_text()).get("signature") != signature:
+    meta = _read_meta(meta_path)
+    if meta is not None and meta["signature"] != signature:
         raise SweepError(f"{out} holds a different sweep (another scenario, sweep or --set); choose another --out")
-    meta_path.write_text(
+    columns = _columns(keys, nominal)
+    previous = read_table(table_path)
+    if previous and list(previous[0]) != columns:
+        raise SweepError(f"{table_path} has other columns than this sweep writes; choose another --out")
+    files.write_atomic(
+        meta_path,
         json.dumps(
             {"signature": signature, "scenario": str(scenario), "sets": sets, "sweep": spec, "runs": len(tasks)},
             indent=2,
             default=str,
-        )
+        ),
     )
-    columns = _columns(keys, nominal)
-    done = {int(r["run"]) for r in read_table(table_path) if r.get("status")}
+    done = {int(r["run"]) for r in previous if r.get("status")}
     todo = [t for t in tasks if t["run"] not in done]
     if not table_path.exists():
-        table_path.write_text(",".join(columns) + "\n")
+        files.start(table_path, _row_text(columns))
     start = time.perf_counter()
     failed = 0
     finished = 0
@@ -293,30 +343,32 @@ def run_sweep(
         if (scheduler or dask_local)
         else executors.local(run_task, todo, workers or _cores())
     )
-    with open(table_path, "a", newline="") as fh:
-        writer = csv.writer(fh)
-        try:
+    try:
+        with terminate_as_interrupt():
             for row in executor:
-                writer.writerow([_cell(row.get(c)) for c in columns])
-                fh.flush()
+                files.append(table_path, _row_text([_cell(row.get(c)) for c in columns]))
                 finished += 1
                 failed += row.get("status") not in ("completed", "terminated")
                 if progress:
                     _progress(finished, len(todo), failed, time.perf_counter() - start)
-        finally:
-            if progress and todo:
-                sys.stderr.write("\n")
+    finally:
+        executor.close()  # stops the workers now if the loop ended early (an interrupt, a write error)
+        if progress and todo:
+            sys.stderr.write("\n")
     _sort_table(table_path, columns)
     if plots:
         from orchestrator.studies.sweep_plots import plot_sweep
 
         plot_sweep(out, read_table(table_path), keys, spec)
     wall = time.perf_counter() - start
+    statuses = [r.get("status") for r in read_table(table_path)]
     return {
         "runs": len(tasks),
         "done_now": finished,
         "skipped": len(tasks) - len(todo),
         "failed_now": failed,
+        "invalid": statuses.count("invalid"),
+        "failed": sum(st not in ("completed", "terminated", "invalid") for st in statuses),
         "wall_time_s": wall,
         "runs_per_s": finished / wall if wall > 0 else math.inf,
     }
@@ -334,18 +386,25 @@ def _progress(done: int, total: int, failed: int, elapsed: float) -> None:
     sys.stderr.flush()
 
 
+def _row_text(cells: list[str]) -> bytes:
+    buffer = io.StringIO()
+    csv.writer(buffer, lineterminator="\n").writerow(cells)
+    return buffer.getvalue().encode("utf-8")
+
+
 def _sort_table(path: Path, columns: list[str]) -> None:
     """Rewrite the table in run order (rows arrive in completion order); atomic."""
     rows = sorted(read_table(path), key=lambda r: int(r["run"]))
-    tmp = path.with_suffix(".csv.tmp")
-    with open(tmp, "w", newline="") as fh:
-        writer = csv.DictWriter(fh, fieldnames=columns)
-        writer.writeheader()
-        writer.writerows(rows)
-    tmp.replace(path)
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, fieldnames=columns, lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(rows)
+    files.write_atomic(path, buffer.getvalue())
     try:
         import pyarrow.csv as pacsv
         import pyarrow.parquet as pq
     except ImportError:  # Parquet is optional
         return
-    pq.write_table(pacsv.read_csv(path), path.with_suffix(".parquet"))
+    parquet = io.BytesIO()
+    pq.write_table(pacsv.read_csv(path), parquet)
+    files.write_atomic(path.with_suffix(".parquet"), parquet.getvalue())

@@ -1,6 +1,6 @@
 # broken on purpose: tests/test_broken_scenarios.py
 # key: slaves.plant.hil.address
-# expect: expected HOST:PORT, found 'localhost'
+# expect: expected HOST:PORT with a port from 0 to 65535, found 'localhost'
 time: {start: 0.0, stop: 1.0, step: 0.001}
 slaves:
   plant:

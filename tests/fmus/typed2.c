@@ -6,6 +6,7 @@
  *   count = number of steps taken
  *   stop_time: the step that reaches it returns Discard with fmi2Terminated set
  *   fatal_time: a step that starts at or after it returns fmi2Fatal
+ *   hang_time: a step that starts at or after it never returns (spins in C, where Python cannot interrupt)
  *   call_log: a file that gets the name of every call; a call after the Fatal one is marked
  */
 #include <stdio.h>
@@ -17,7 +18,7 @@
 #define GUID "{typed2-slfm-test-0001}"
 
 enum {
-    VR_R_IN = 1, VR_R_OUT, VR_R_PAR, VR_R_FIXED, VR_STOP, VR_FATAL, /* Real */
+    VR_R_IN = 1, VR_R_OUT, VR_R_PAR, VR_R_FIXED, VR_STOP, VR_FATAL, VR_HANG, /* Real */
     VR_I_IN = 1, VR_I_OUT, VR_COUNT, VR_E_IN, VR_E_OUT,              /* Integer and Enumeration */
     VR_B_IN = 1, VR_B_OUT,                                           /* Boolean */
     VR_S_IN = 1, VR_S_OUT, VR_LOG                                    /* String */
@@ -26,7 +27,7 @@ enum {
 typedef struct {
     char name[64];
     const fmi2CallbackFunctions *cb;
-    double time, r_in, r_par, r_fixed, stop_time, fatal_time, last_time;
+    double time, r_in, r_par, r_fixed, stop_time, fatal_time, hang_time, last_time;
     int i_in, count, e_in, b_in, fatal, terminated;
     char s_in[256], s_out[256], call_log[512];
 } Instance;
@@ -40,7 +41,7 @@ static void record(Instance *c, const char *call) {
 }
 
 static void defaults(Instance *c) {
-    c->time = 0.0; c->r_in = 0.0; c->r_par = 0.5; c->r_fixed = 1.0; c->stop_time = 1e300; c->fatal_time = 1e300;
+    c->time = 0.0; c->r_in = 0.0; c->r_par = 0.5; c->r_fixed = 1.0; c->stop_time = 1e300; c->fatal_time = 1e300; c->hang_time = 1e300;
     c->last_time = 0.0; c->i_in = 0; c->count = 0; c->e_in = 1; c->b_in = 0; c->fatal = 0; c->terminated = 0;
     strcpy(c->s_in, "hello");
     strcpy(c->s_out, "hello");
@@ -110,6 +111,7 @@ fmi2Status fmi2GetReal(fmi2Component comp, const fmi2ValueReference vr[], size_t
             case VR_R_FIXED: value[i] = c->r_fixed; break;
             case VR_STOP: value[i] = c->stop_time; break;
             case VR_FATAL: value[i] = c->fatal_time; break;
+            case VR_HANG: value[i] = c->hang_time; break;
             default: return fmi2Error;
         }
     }
@@ -125,6 +127,7 @@ fmi2Status fmi2SetReal(fmi2Component comp, const fmi2ValueReference vr[], size_t
             case VR_R_FIXED: c->r_fixed = value[i]; break;
             case VR_STOP: c->stop_time = value[i]; break;
             case VR_FATAL: c->fatal_time = value[i]; break;
+            case VR_HANG: c->hang_time = value[i]; break;
             default: return fmi2Error;
         }
     }
@@ -204,6 +207,11 @@ fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real t, fmi2Real h, fmi2Boolean no
         if (c->cb && c->cb->logger)
             c->cb->logger(c->cb->componentEnvironment, c->name, fmi2Fatal, "logStatusFatal", "Typed2: fatal_time reached");
         return fmi2Fatal;
+    }
+    if (t >= c->hang_time - 1e-12) {
+        volatile int spin = 1;
+        while (spin) {
+        }
     }
     c->time = c->last_time = t + h;
     c->count += 1;

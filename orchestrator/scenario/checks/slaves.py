@@ -132,9 +132,10 @@ def _python_slave(ck: Checker, name: str, spec: dict[str, Any], model: Any) -> S
 
 
 def check_hil(ck: Checker, path: tuple, hil: dict[str, Any] | None) -> bool:
-    """Check a hil section: an address or an emulator, addresses and emulator options that exist."""
-    from orchestrator.slaves.hil.bridge import parse_address
-    from orchestrator.slaves.hil.emulator import build_parser
+    """Check a hil section: an address or an emulator, addresses that resolve (``bind`` to one of this
+    machine), a key variable that is set, and emulator options that exist and are in range."""
+    from orchestrator.slaves.hil.bridge import link_key, resolve_address
+    from orchestrator.slaves.hil.emulator import build_parser, check_options
 
     if not hil or (not hil.get("address") and hil.get("emulator") is None):
         ck.add((*path, "hil"), "a slave of type hil needs hil.address (HOST:PORT of the rig) or hil.emulator")
@@ -143,19 +144,40 @@ def check_hil(ck: Checker, path: tuple, hil: dict[str, Any] | None) -> bool:
     for key in ("address", "bind"):
         if hil.get(key):
             try:
-                parse_address(hil[key])
+                resolve_address(hil[key], local=key == "bind")
             except ValueError as exc:
                 ck.add((*path, "hil", key), str(exc))
                 ok = False
-    options = {a.dest for a in build_parser()._actions} - {"help", "listen"}
-    for key in hil.get("emulator") or {}:
-        if key not in options:
+    try:
+        link_key(hil.get("key_env"))
+    except ValueError as exc:
+        ck.add((*path, "hil", "key_env"), str(exc).removeprefix("hil.key_env: "))
+        ok = False
+    parser = build_parser()
+    actions = {a.dest: a for a in parser._actions if a.dest not in ("help", "listen", "key_env")}
+    options = parser.parse_args([])
+    for key, value in (hil.get("emulator") or {}).items():
+        where = (*path, "hil", "emulator", key)
+        action = actions.get(key)
+        if action is None:
             ck.add(
-                (*path, "hil", "emulator", key),
-                f"unknown emulator option {key!r}{did_you_mean(key, sorted(options))} "
-                f"(expected one of: {', '.join(sorted(options))})",
+                where,
+                f"unknown emulator option {key!r}{did_you_mean(key, sorted(actions))} "
+                f"(expected one of: {', '.join(sorted(actions))})",
             )
             ok = False
+            continue
+        try:
+            setattr(options, key, action.type(value) if action.type else value)
+        except (TypeError, ValueError):
+            kind = {float: "a number", int: "an integer"}.get(action.type, "a value")
+            ck.add(where, f"expected {kind}, found {found(value)}")
+            ok = False
+    problem = check_options(options) if ok else None
+    if problem:
+        option = problem.split(" ", 1)[0].split(":", 1)[0].lstrip("-").replace("-", "_")
+        ck.add((*path, "hil", "emulator", option), problem)
+        ok = False
     return ok
 
 

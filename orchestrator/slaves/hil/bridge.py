@@ -8,7 +8,12 @@ Lifecycle (ros2_control style, mapped onto the slave interface):
   both lists, a rig that does not answer within ``configure_timeout`` is an error;
 - active (``set_inputs`` / ``do_step`` / ``get_outputs``): each step sends one COMMAND; the
   newest valid MEASUREMENT is used, stale, reordered, wrong-sized or corrupt packets are counted
-  and dropped, the last value is held on a loss, round-trip time is measured from the echo;
+  and dropped, the last value is held on a loss, round-trip time is measured from the echo. A
+  measurement is accepted only if its sequence number is at most :data:`WINDOW` ahead of the last
+  one; a stream that jumps (a rig that restarted) is followed after :data:`RESYNC` consecutive
+  packets agree, never after one. With ``key_env``, every packet is authenticated (HMAC) and one
+  without a valid tag is counted and dropped before anything in it is used;
+- finish: a run that never received a measurement is a failure, not a result;
 - watchdog: ``misses`` consecutive steps without a new measurement (counted once measurements
   flow), or ``timeout`` seconds without one (from the first step), trip the bridge: it sends the
   safe command (zero) and latches it, and the run stops with a WatchdogError naming what tripped
@@ -18,6 +23,8 @@ Lifecycle (ros2_control style, mapped onto the slave interface):
 
 from __future__ import annotations
 
+import os
+import secrets
 import socket
 import subprocess
 import sys
@@ -31,7 +38,7 @@ import numpy as np
 from orchestrator import procs
 from orchestrator.engine.slave import Slave, Variable
 from orchestrator.engine.types import from_float
-from orchestrator.errors import SimulationError, WatchdogError
+from orchestrator.errors import InputError, SimulationError, WatchdogError, shown
 from orchestrator.settings import from_mapping, setting
 from orchestrator.slaves.hil import protocol as pr
 
@@ -53,14 +60,69 @@ class HILSettings:
     configure_timeout: float = setting(2.0, "seconds to wait for the rig's answer to the handshake", gt=0.0)
     watchdog: Watchdog = setting(Watchdog(), "when a silent rig trips the bridge into its safe state")
     emulator: dict[str, Any] | None = setting(None, "options of slfm hil-emulator, started on a free loopback port")
+    key_env: str | None = setting(
+        None, "environment variable holding the link's shared key: every packet is then authenticated (HMAC-SHA256)"
+    )
+
+
+WINDOW = 1024
+"""Sequence numbers a measurement may be ahead of the last accepted one (a second of losses at 1 kHz)."""
+
+RESYNC = 5
+"""Consecutive packets outside the window that must agree before the bridge follows them."""
+
+KEY_ENV_CHILD = "SLFM_HIL_KEY"
+"""The variable through which a bridge hands its key to the emulator it starts (never on a command line)."""
+
+
+def link_key(name: str | None) -> bytes | None:
+    """The key in environment variable ``name`` (None without a name).
+
+    Raises
+    ------
+    InputError
+        The variable is not set, or is shorter than 16 characters.
+    """
+    if not name:
+        return None
+    value = os.environ.get(name)
+    if value is None:
+        raise InputError(f"hil.key_env: the environment variable {name} is not set")
+    if len(value) < 16:
+        raise InputError(f"hil.key_env: the key in {name} has {len(value)} characters; at least 16 are needed")
+    return value.encode("utf-8")
 
 
 def parse_address(text: str) -> tuple[str, int]:
     """``host:port`` to a tuple; raises ValueError."""
     host, _, port = str(text).rpartition(":")
-    if not host or not port.isdigit() or not 0 <= int(port) < 65536:
-        raise ValueError(f"expected HOST:PORT, found {text!r}")
+    if not host or not port.isdigit() or len(port) > 5 or not 0 <= int(port) < 65536:
+        raise ValueError(f"expected HOST:PORT with a port from 0 to 65535, found {shown(text)}")
     return host, int(port)
+
+
+def resolve_address(text: str, local: bool = False) -> tuple[str, int]:
+    """``host:port`` resolved to an IPv4 address; ``local``: one this machine can bind to.
+
+    Raises
+    ------
+    ValueError
+        Not HOST:PORT, a host that does not resolve, or (``local``) an address not on this machine.
+    """
+    host, port = parse_address(text)
+    try:
+        address = socket.getaddrinfo(host, port, socket.AF_INET, socket.SOCK_DGRAM)[0][4][0]
+    except (OSError, UnicodeError) as exc:
+        raise ValueError(f"cannot resolve host {shown(host)}: {getattr(exc, 'strerror', None) or exc}") from None
+    if local:
+        probe = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        try:
+            probe.bind((address, 0))
+        except OSError as exc:
+            raise ValueError(f"{host} ({address}) is not an address of this machine: {exc.strerror}") from None
+        finally:
+            probe.close()
+    return address, port
 
 
 class HILSlave(Slave):
@@ -118,17 +180,33 @@ class HILSlave(Slave):
         self._tripped = False
         # gaps: sequence numbers skipped when a newer packet was accepted; late: packets that came after a
         # newer one (dropped as stale); lost = gaps - late is what never arrived.
-        self.stats = {"received": 0, "gaps": 0, "late": 0, "invalid": 0, "sent": 0, "max_missed_in_a_row": 0}
+        self.stats = {
+            "received": 0,
+            "gaps": 0,
+            "late": 0,
+            "invalid": 0,
+            "out_of_window": 0,
+            "resyncs": 0,
+            "sent": 0,
+            "max_missed_in_a_row": 0,
+        }
+        self._jump: tuple[int, int] | None = None  # (last seq, count) of packets outside the window
+        self._key = link_key(self.settings.key_env)
+        self._link: bytes | None = None  # the session key of this link once the handshake is done
         self._rtt: list[float] = []
         if values:
             self._log.append(f"{len(values)} parameter/start values are not sent to a rig: {', '.join(values)}")
         address = self.settings.address or ""
         if self.settings.emulator is not None:
             address = self._start_emulator()
-        self.rig = parse_address(address)
-        self._sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        self._sock.bind(parse_address(self.settings.bind))
-        self._sock.connect(self.rig)
+        try:
+            self.rig = resolve_address(address)
+            bind = resolve_address(self.settings.bind, local=True)
+            self._sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+            self._sock.bind(bind)
+            self._sock.connect(self.rig)  # the kernel then delivers datagrams from the rig's address only
+        except (ValueError, OSError) as exc:
+            raise SimulationError(self.name, self._t, f"cannot open the link to {address}: {exc}") from None
         self._handshake()
         self._sock.setblocking(False)
         self._last_rx_wall: float | None = None  # the silence timer starts with the first step
@@ -138,7 +216,11 @@ class HILSlave(Slave):
         args = [sys.executable, "-m", "orchestrator.slaves.hil.emulator", "--listen", "127.0.0.1:0"]
         for key, value in emu.items():
             args += [f"--{key.replace('_', '-')}", str(value)]
-        self._emulator = procs.popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        env = None
+        if self._key is not None:
+            args += ["--key-env", KEY_ENV_CHILD]
+            env = {**os.environ, KEY_ENV_CHILD: self._key.decode("utf-8")}
+        self._emulator = procs.popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
         line = self._emulator.stdout.readline()
         if not line.startswith("listening on "):
             err = self._emulator.stderr.read() if self._emulator.poll() is not None else ""
@@ -146,11 +228,12 @@ class HILSlave(Slave):
         return line.split("listening on ", 1)[1].strip()
 
     def _handshake(self) -> None:
-        hello = pr.encode(
-            pr.Packet(pr.HELLO, 0, time.perf_counter(), text=pr.signals_text(self._inputs, self._outputs))
-        )
+        session = secrets.token_hex(16) if self._key is not None else None
+        text = pr.signals_text(self._inputs, self._outputs, session)
+        hello = pr.encode(pr.Packet(pr.HELLO, 0, time.perf_counter(), text=text), self._key)
         deadline = time.perf_counter() + self.configure_timeout
         self._sock.settimeout(0.05)
+        refused = ""  # the last answer that was not a usable WELCOME
         while time.perf_counter() < deadline:
             try:
                 self._sock.send(hello)
@@ -158,13 +241,14 @@ class HILSlave(Slave):
             except (TimeoutError, ConnectionRefusedError):
                 continue
             try:
-                packet = pr.decode(data)
-            except pr.ProtocolError:
+                packet = pr.decode(data, self._key)
+                if packet.kind != pr.WELCOME:
+                    continue
+                rig_in, rig_out = pr.parse_signals(packet.text)
+            except pr.ProtocolError as exc:  # malformed, forged or unsigned: counted, and the wait goes on
                 self.stats["invalid"] += 1
+                refused = str(exc)
                 continue
-            if packet.kind != pr.WELCOME:
-                continue
-            rig_in, rig_out = pr.parse_signals(packet.text)
             missing_in = [n for n in self._inputs if n not in rig_in]
             missing_out = [n for n in self._outputs if n not in rig_out]
             if missing_in or missing_out or packet.flags & pr.FLAG_FAULT:
@@ -175,12 +259,17 @@ class HILSlave(Slave):
                     f"[{', '.join(rig_out)}] but the scenario needs inputs [{', '.join(self._inputs)}] and outputs "
                     f"[{', '.join(self._outputs)}] (missing: {', '.join(missing_in + missing_out)})",
                 )
+            if session is not None:
+                self._link = pr.session_key(self._key, session)
             self._log.append(f"handshake with {self.rig[0]}:{self.rig[1]}: in={rig_in} out={rig_out}")
             return
+        invalid = self.stats["invalid"]
+        why = f" ({invalid} invalid answers; the last: {refused})" if invalid else ""
         raise SimulationError(
             self.name,
             self._t,
-            f"the rig at {self.rig[0]}:{self.rig[1]} did not answer the handshake within {self.configure_timeout:g} s",
+            f"the rig at {self.rig[0]}:{self.rig[1]} did not answer the handshake within "
+            f"{self.configure_timeout:g} s{why}",
         )
 
     def set_inputs(self, values: Sequence[float]) -> None:
@@ -198,7 +287,7 @@ class HILSlave(Slave):
             except ConnectionRefusedError:  # the rig's port is closed (ICMP): a miss, not a crash
                 return
             try:
-                packet = pr.decode(data)
+                packet = pr.decode(data, self._link)
             except pr.ProtocolError as exc:
                 self.stats["invalid"] += 1
                 if self.stats["invalid"] <= 3:
@@ -207,11 +296,12 @@ class HILSlave(Slave):
             if packet.kind != pr.MEASUREMENT or len(packet.values) != len(self._outputs):
                 self.stats["invalid"] += 1
                 continue
-            if self._have_rx and not pr.newer(packet.seq, self._last_rx_seq):
-                self.stats["late"] += 1
+            ahead = (packet.seq - self._last_rx_seq) & 0xFFFFFFFF
+            if 0 < ahead <= WINDOW:
+                self.stats["gaps"] += ahead - 1
+                self._jump = None
+            elif not self._follow(packet.seq, ahead):
                 continue
-            if self._have_rx:
-                self.stats["gaps"] += (packet.seq - self._last_rx_seq - 1) & 0xFFFFFFFF
             self._have_rx = True
             self._last_rx_seq, self._last_rx_sent = packet.seq, packet.sent
             values = packet.values
@@ -222,6 +312,19 @@ class HILSlave(Slave):
             self._last_rx_wall = now
             if packet.echo_sent > 0.0:
                 self._rtt.append(now - packet.echo_sent)
+
+    def _follow(self, seq: int, ahead: int) -> bool:
+        """A measurement outside the window: True once :data:`RESYNC` such packets in a row agree."""
+        last, count = self._jump or (None, 0)
+        count = count + 1 if last is not None and 0 < (seq - last) & 0xFFFFFFFF <= WINDOW else 1
+        self._jump = (seq, count)
+        if count >= RESYNC:
+            self.stats["resyncs"] += 1
+            self._jump = None
+            self._log.append(f"followed the rig's sequence to {seq} after {RESYNC} packets agreed")
+            return True
+        self.stats["late" if ahead == 0 or ahead >= 0x80000000 else "out_of_window"] += 1
+        return False
 
     def get_outputs(self) -> Sequence[float]:
         self._drain()
@@ -240,7 +343,7 @@ class HILSlave(Slave):
             flags=flags,
         )
         try:
-            self._sock.send(pr.encode(packet))
+            self._sock.send(pr.encode(packet, self._link))
             self.stats["sent"] += 1
         except (ConnectionRefusedError, OSError):  # nobody listens: the watchdog decides
             pass
@@ -264,6 +367,17 @@ class HILSlave(Slave):
             )
             self.trip()
             raise WatchdogError(self.name, t, f"watchdog tripped: {why}; the safe command (zero) was sent")
+
+    def finish(self, t: float) -> None:
+        if self.stats["received"] == 0:
+            dropped = {k: self.stats[k] for k in ("invalid", "late", "out_of_window") if self.stats[k]}
+            detail = f"; dropped: {dropped}" if dropped else ""
+            raise SimulationError(
+                self.name,
+                t,
+                f"no measurement arrived from the rig during the run ({self.stats['sent']} commands sent{detail}): "
+                "the recorded outputs are start values, not measurements",
+            )
 
     def trip(self) -> None:
         """Enter the safe state: zero command, latched until the next setup."""

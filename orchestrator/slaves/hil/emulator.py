@@ -6,6 +6,11 @@ MEASUREMENT to the bridge. Fault knobs make it behave like a poor link or a fail
 latency and jitter, packet loss, reordering, corruption, sensor noise, quantization, and silence
 after a given time (it keeps reading and logging commands, so a test can see what it received).
 
+It serves one bridge at a time: while a link lasts (from its WELCOME until that bridge's BYE, or
+``--peer-timeout`` seconds without a packet from it) HELLO, BYE and COMMAND packets from any other
+address are counted and ignored. With ``--key-env`` every packet must carry a valid tag (see
+orchestrator.slaves.hil.protocol); a malformed HELLO is counted and answered by nothing.
+
 Usage: ``python -m orchestrator.slaves.hil.emulator --listen 127.0.0.1:PORT [options]`` (port 0: any
 free port; the first line printed is ``listening on HOST:PORT``).
 """
@@ -14,6 +19,7 @@ from __future__ import annotations
 
 import argparse
 import heapq
+import math
 import signal
 import socket
 import sys
@@ -22,10 +28,12 @@ from pathlib import Path
 
 import numpy as np
 
+from orchestrator import files
 from orchestrator.engine.pacing import request_fifo
 from orchestrator.engine.types import from_float, is_number
-from orchestrator.errors import SimulationError
+from orchestrator.errors import FMUDescriptionError, InputError, SimulationError, WriteError
 from orchestrator.slaves.hil import protocol as pr
+from orchestrator.slaves.hil.bridge import link_key, resolve_address
 
 
 class Emulator:
@@ -47,22 +55,31 @@ class Emulator:
         self.offered_in = [n for n, v in variables.items() if v.causality == "input" and n in numeric]
         self.offered_out = [n for n, v in variables.items() if v.causality == "output" and n in numeric]
         self.types = {n: v.type for n, v in variables.items()}
-        self.plant = open_fmu("rig", path)
+        self.key = link_key(args.key_env)
         self.rng = np.random.default_rng(args.seed)
         self.h = 1.0 / args.rate
         self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        host, port = args.listen.rsplit(":", 1)
-        self.sock.bind((host, int(port)))
+        self.sock.bind(resolve_address(args.listen, local=True))
+        self.log = None
+        if args.log:  # never through a link or onto a device: a regular file or a new one
+            files.start(Path(args.log))
+            self.log = open(args.log, "a")  # closed at the end of run()
+        self.plant = open_fmu("rig", path)
         self.peer: tuple[str, int] | None = None
+        self.link: bytes | None = None  # the session key of the link with the peer
+        self.peer_seen = 0.0
+        self.ignored = {"invalid": 0, "foreign": 0}
         self.queue: list[tuple[float, int, bytes]] = []  # (send at, order, datagram)
         self.held: bytes | None = None  # a packet kept back to be sent after the next one (reordering)
-        self.log = open(args.log, "w") if args.log else None  # closed at the end of run()
         self.running = True
 
     def _welcome(self, packet: pr.Packet, addr: tuple[str, int]) -> None:
-        want_in, want_out = pr.parse_signals(packet.text)
+        want_in, want_out, session = pr.parse_hello(packet.text)
+        if (self.key is None) != (session is None):
+            raise pr.ProtocolError("a signed HELLO without a session id")
         ok = all(n in self.offered_in for n in want_in) and all(n in self.offered_out for n in want_out)
-        if ok:  # be ready before saying so: measurements start right after the WELCOME
+        if ok and addr != self.peer:  # a new link; a repeated HELLO of this one is only answered again
+            # be ready before saying so: measurements start right after the WELCOME
             self.inputs, self.outputs = want_in, want_out
             self.plant.bind(want_in, want_out)
             self.casts = [from_float(self.types[n]) for n in want_in]
@@ -72,29 +89,51 @@ class Emulator:
             self.command = [0.0] * len(want_in)
             self.cmd_seq, self.cmd_sent, self.have_cmd = 0, 0.0, False
             self.rig_k = 0  # the plant's own time starts at the handshake
-            self.connected = time.perf_counter()  # and so does --stop-after
+            self.seq = 0  # and so do the measurements' sequence numbers
+            self.connected = time.perf_counter()  # and --stop-after
+            self.link = pr.session_key(self.key, session) if self.key is not None and session else None
         text = pr.signals_text(self.offered_in, self.offered_out)
         flags = 0 if ok else pr.FLAG_FAULT
         welcome = pr.Packet(pr.WELCOME, 0, time.perf_counter(), packet.seq, packet.sent, text=text, flags=flags)
-        self.sock.sendto(pr.encode(welcome), addr)
+        self.sock.sendto(pr.encode(welcome, self.key), addr)
         if ok:
             self.peer = addr
 
-    def _receive(self) -> None:
+    def _count(self, kind: str, why: str) -> None:
+        self.ignored[kind] += 1
+        if self.ignored[kind] <= 3:  # the first few say why; the count says how many
+            print(f"slfm hil-emulator: ignored a packet: {why}", file=sys.stderr, flush=True)
+
+    def _receive(self, now: float) -> None:
         while True:
             try:
                 data, addr = self.sock.recvfrom(pr.MAX_SIZE)
             except BlockingIOError:
-                return
-            try:
-                packet = pr.decode(data)
-            except pr.ProtocolError:
+                break
+            from_peer = self.peer is not None and addr == self.peer
+            if self.peer is not None and not from_peer:
+                self._count(
+                    "foreign", f"from {addr[0]}:{addr[1]}, while the link with {self.peer[0]}:{self.peer[1]} lasts"
+                )
                 continue
-            if packet.kind == pr.HELLO:
-                self._welcome(packet, addr)
-            elif packet.kind == pr.BYE:
-                self.running = False
-            elif packet.kind == pr.COMMAND and addr == self.peer and len(packet.values) == len(self.inputs):
+            # HELLO and WELCOME are signed with the key, the packets of a link with the link's key
+            key = self.key if len(data) > 5 and data[5] in pr.TEXT_KINDS else self.link
+            try:
+                packet = pr.decode(data, key)
+                if packet.kind == pr.HELLO:
+                    self._welcome(packet, addr)
+                    self.peer_seen = now
+                    continue
+            except pr.ProtocolError as exc:
+                self._count("invalid", str(exc))
+                continue
+            if not from_peer:
+                continue  # BYE or COMMAND without a link
+            self.peer_seen = now
+            if packet.kind == pr.BYE:
+                self.running = self.args.serve  # --serve: wait for the next bridge
+                self.peer = self.link = None
+            elif packet.kind == pr.COMMAND and len(packet.values) == len(self.inputs):
                 if self.have_cmd and not pr.newer(packet.seq, self.cmd_seq):
                     continue
                 self.command, self.cmd_seq, self.cmd_sent, self.have_cmd = (
@@ -110,6 +149,14 @@ class Emulator:
                         + "\n"
                     )
                     self.log.flush()
+        if self.peer is not None and now - self.peer_seen > self.args.peer_timeout:
+            print(
+                f"slfm hil-emulator: the link with {self.peer[0]}:{self.peer[1]} ended: "
+                f"nothing from it for {self.args.peer_timeout:g} s",
+                file=sys.stderr,
+                flush=True,
+            )
+            self.peer = self.link = None
 
     def _emit(self, data: bytes, now: float) -> None:
         """Send a measurement through the fault knobs: loss, corruption, reordering, latency, jitter."""
@@ -134,6 +181,9 @@ class Emulator:
         self._order += 1
 
     def _flush_queue(self, now: float) -> None:
+        if self.peer is None:  # the link ended: what was queued for it goes nowhere
+            self.queue.clear()
+            return
         while self.queue and self.queue[0][0] <= now:
             _, _, data = heapq.heappop(self.queue)
             try:
@@ -161,7 +211,7 @@ class Emulator:
             if deadline > now:
                 time.sleep(deadline - now)
             now = time.perf_counter()
-            self._receive()
+            self._receive(now)
             self._flush_queue(now)
             elapsed = now - self.start
             if a.duration and elapsed > a.duration:
@@ -197,7 +247,7 @@ class Emulator:
         if not (a.stop_after and now - self.connected > a.stop_after):
             self.seq += 1
             packet = pr.Packet(pr.MEASUREMENT, self.seq, now, self.cmd_seq, self.cmd_sent, t + self.h, tuple(y))
-            self._emit(pr.encode(packet), now)
+            self._emit(pr.encode(packet, self.link), now)
 
     @staticmethod
     def _angle(name: str) -> bool:
@@ -226,6 +276,14 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--duration", type=float, default=0.0, help="exit after this many seconds (0: until BYE)")
     p.add_argument("--log", help="append every received command to this CSV (time, flags, values)")
     p.add_argument("--seed", type=int, default=0, help="seed of the fault knobs")
+    p.add_argument("--key-env", help="environment variable with the link's shared key: authenticate every packet")
+    p.add_argument(
+        "--peer-timeout",
+        type=float,
+        default=2.0,
+        help="seconds without a packet from the bridge after which its link ends (default 2)",
+    )
+    p.add_argument("--serve", action="store_true", help="after a bridge's BYE, wait for the next one (default: exit)")
     p.add_argument(
         "--fifo-priority",
         type=int,
@@ -235,26 +293,54 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+_BOUNDS = {  # option: (lowest, highest, what it is); every value must also be finite
+    "rate": (1e-3, 1e5, "a rate in Hz"),
+    "latency_ms": (0.0, 1e4, "milliseconds"),
+    "jitter_ms": (0.0, 1e4, "milliseconds"),
+    "loss": (0.0, 1.0, "a probability"),
+    "reorder": (0.0, 1.0, "a probability"),
+    "corrupt": (0.0, 1.0, "a probability"),
+    "noise": (0.0, 1e6, "a standard deviation"),
+    "quantization": (0.0, 1e6, "a quantum"),
+    "stop_after": (0.0, 1e7, "seconds"),
+    "duration": (0.0, 1e7, "seconds"),
+    "peer_timeout": (1e-3, 1e5, "seconds"),
+    "fifo_priority": (0, 99, "a priority"),
+}
+
+
+def check_options(args: argparse.Namespace) -> str | None:
+    """What is wrong with the options (the first problem), or None."""
+    for name, (low, high, what) in _BOUNDS.items():
+        value = getattr(args, name)
+        if not (math.isfinite(value) and low <= value <= high):
+            return f"--{name.replace('_', '-')}: expected {what} from {low:g} to {high:g}, found {value!r}"
+    try:
+        resolve_address(args.listen, local=True)
+    except ValueError as exc:
+        return f"--listen: {exc}"
+    try:
+        link_key(args.key_env)
+    except InputError as exc:
+        return f"--key-env: {exc}"
+    return None
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point of ``slfm hil-emulator``."""
     args = build_parser().parse_args(argv)
-    for name in ("loss", "reorder", "corrupt"):
-        if not 0.0 <= getattr(args, name) <= 1.0:
-            print(f"slfm hil-emulator: --{name} must be a probability in [0, 1]", file=sys.stderr)
-            return 2
-    if not 0 <= args.fifo_priority <= 99:
-        print(f"slfm hil-emulator: --fifo-priority must be 0 to 99, not {args.fifo_priority}", file=sys.stderr)
+    problem = check_options(args)
+    if problem:
+        print(f"slfm hil-emulator: {problem}", file=sys.stderr)
         return 2
-    if args.rate <= 0:
-        print("slfm hil-emulator: --rate must be > 0", file=sys.stderr)
-        return 2
-    from orchestrator.errors import FMUDescriptionError
-
     try:
         emulator = Emulator(args)
     except (FMUDescriptionError, SimulationError, ValueError) as exc:  # the plant: missing, not an FMU, refused
         print(f"slfm hil-emulator: --plant {args.plant}: {exc}", file=sys.stderr)
         return 2
+    except WriteError as exc:
+        print(f"slfm hil-emulator: --log: {exc}", file=sys.stderr)
+        return 1
     except OSError as exc:
         print(f"slfm hil-emulator: cannot listen on {args.listen}: {exc.strerror}", file=sys.stderr)
         return 2
