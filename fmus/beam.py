@@ -8,6 +8,7 @@ physical data; fmus.presets defines the named parameter sets built on it.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, replace
 
@@ -149,10 +150,19 @@ def _boundary_matrix(beta: float, beam: Beam) -> np.ndarray:
     )
 
 
+@functools.lru_cache(maxsize=4)
+def _gauss_legendre(n: int) -> tuple[np.ndarray, np.ndarray]:
+    """Nodes and weights on [-1, 1]; computing them is an eigenproblem of size n (30 ms for 200), so once."""
+    x, w = np.polynomial.legendre.leggauss(n)
+    x.setflags(write=False)
+    w.setflags(write=False)
+    return x, w
+
+
 def _shape(beta: float, beam: Beam) -> ModalData:
     _, _, vt = np.linalg.svd(_boundary_matrix(beta, beam))
     a, b, c, d = vt[-1]
-    x, w = np.polynomial.legendre.leggauss(200)
+    x, w = _gauss_legendre(200)
     x = 0.5 * beam.l * (x + 1.0)
     w = 0.5 * beam.l * w
     bx = beta * x

@@ -11,6 +11,7 @@ tools can rebuild it elsewhere.
 from __future__ import annotations
 
 import argparse
+import functools
 import sys
 import tempfile
 import zipfile
@@ -179,9 +180,15 @@ def ensure_builtin(model: str = "SLFMPlant", n_modes: int = 2, fmi_version: int 
     -------
     Path
     """
-    spec = _spec(model, n_modes)
-    name, key = cache_key(spec, fmi_version)
+    spec, name, key = _builtin_key(model, n_modes, fmi_version)
     return native.cached(name, key, ".fmu", lambda path: build_model(spec, path, fmi_version))
+
+
+@functools.lru_cache(maxsize=32)
+def _builtin_key(model: str, n_modes: int, fmi_version: int) -> tuple[ModelSpec, str, str]:
+    """A built-in model's spec and cache key, derived once per process (each run of a sweep asks)."""
+    spec = _spec(model, n_modes)
+    return (spec, *cache_key(spec, fmi_version))
 
 
 def ensure_fmu(n_modes: int = 2) -> Path:

@@ -59,6 +59,8 @@ def scenario_path(text: str | None) -> Path:
     from orchestrator import plugins
     from orchestrator.scenario.bundled import resolve
 
+    if text is not None and not text.strip():
+        raise InputError("expected a scenario file or the name of a bundled scenario, found an empty argument")
     if text is None:
         default = plugins.registry().default_scenario
         if default is None:

@@ -193,6 +193,7 @@ int main(int argc, char **argv) {
     }
     signal(SIGINT, SIG_IGN);
     signal(SIGTERM, SIG_IGN);
+    signal(SIGXFSZ, SIG_IGN); /* past a file-size limit write() then fails with EFBIG, and the file is cut back */
     yield_to_the_simulation();
     int fd = open(argv[1], O_WRONLY | O_APPEND);
     if (fd < 0) {
@@ -220,7 +221,7 @@ int main(int argc, char **argv) {
              * there stays a readable CSV, and say why on the way out (the recorder reports it) */
             int failure = errno;
             if (kept >= 0 && ftruncate(fd, kept) != 0) perror("slfm csv sink: ftruncate");
-            fprintf(stderr, "slfm csv sink: cannot write %s: %s\n", argv[1], strerror(failure));
+            fprintf(stderr, "slfm csv sink: errno %d: cannot write %s: %s\n", failure, argv[1], strerror(failure));
             return 3;
         }
         memmove(in, (char *)in + whole, have - whole);

@@ -57,7 +57,7 @@ def main(argv: list[str]) -> int:
                     view = view[os.write(fd, view) :]
             except OSError as exc:  # cut back to the last whole row, as the C sink does
                 os.ftruncate(fd, kept)
-                print(f"slfm csv sink: cannot write {path}: {exc.strerror}", file=sys.stderr)
+                print(f"slfm csv sink: errno {exc.errno}: cannot write {path}: {exc.strerror}", file=sys.stderr)
                 return 3
     os.close(fd)
     return 0

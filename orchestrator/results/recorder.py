@@ -16,6 +16,7 @@ import csv
 import fcntl
 import io
 import os
+import re
 import struct
 import subprocess
 import tempfile
@@ -121,21 +122,22 @@ class Recorder:
         """Send every row not yet on its way to the CSV."""
         if self._end == self._sent or self.path is None:
             return
-        data = self._data[self._sent : self._end]  # a copy: the buffer stays free to grow
-        self._sent = self._end
         if self._proc is not None:
+            data = self._data[self._sent : self._end]  # a copy: the buffer stays free to grow
             try:
                 view = memoryview(data)
                 while view:
                     view = view[os.write(self._fd, view) :]
+                self._sent = self._end
                 return
             except OSError:  # the sink died: why?
                 self._sink_ended()
-        files.append(self.path, format_rows(data, self.width))
+        files.append(self.path, format_rows(self._data[self._sent : self._end], self.width))
+        self._sent = self._end
 
     def _sink_ended(self) -> None:
         """After the sink's pipe broke or closed: its failure to write is ours; any other end of it
-        (killed, no memory) leaves the formatting to this process."""
+        (killed, no memory) leaves the formatting to this process, from the last whole row on disk."""
         proc, self._proc = self._proc, None
         try:
             proc.stdin.close()
@@ -145,7 +147,12 @@ class Recorder:
         self._errors.seek(0)
         message = self._errors.read().decode(errors="replace").strip()
         if code == 3:  # it could not write the file, and cut it back to its last whole row
-            raise WriteError(self.path, message.rsplit(": ", 1)[-1] or "the CSV sink could not write it")
+            found = re.search(r"errno (\d+): cannot write .*: (.*)$", message)
+            why = files.reason(OSError(int(found[1]), found[2])) if found else "the CSV sink could not write it"
+            raise WriteError(self.path, why)
+        if code != 0:
+            on_disk = _whole_rows(self.path)
+            self._sent = min(on_disk, self.rows) * self._row_bytes
 
     def close(self) -> None:
         """Flush, then wait until the CSV is complete; safe to call twice.
@@ -161,6 +168,7 @@ class Recorder:
         finally:
             if self._proc is not None:
                 self._sink_ended()
+                self.flush()  # what a sink that ended early did not write
 
     @property
     def table(self) -> np.ndarray:
@@ -179,6 +187,23 @@ class Recorder:
     def write_mat(self, path: Path) -> None:
         """Write the recorded rows as a MATLAB file: ``time``, one variable per signal, ``signal_names``."""
         write_mat(path, self.names, self.table)
+
+
+def _whole_rows(path: Path) -> int:
+    """Cut a CSV back to its last complete line (a writer killed mid-line); the data rows it holds.
+
+    Raises
+    ------
+    WriteError
+    """
+    try:
+        with open(path, "rb+") as fh:
+            data = fh.read()
+            end = data.rfind(b"\n") + 1
+            fh.truncate(end)
+    except OSError as exc:
+        raise WriteError(path, files.reason(exc)) from None
+    return max(data.count(b"\n", 0, end) - 1, 0)
 
 
 def header_line(names: Sequence[str]) -> str:

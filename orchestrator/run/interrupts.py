@@ -113,7 +113,10 @@ class InterruptGuard:
                 continue
             except OSError:
                 return
-            received += sum(1 for b in data if b in (int(signal.SIGINT), int(signal.SIGTERM)))
+            ours = [b for b in data if b in (int(signal.SIGINT), int(signal.SIGTERM))]
+            if ours and self.signal is None:  # the main thread, stuck in C code, has not run its handler
+                self.signal = ours[0]
+            received += len(ours)
             if received >= 2 and not self._done.wait(GRACE):
                 self._hard_exit()
 

@@ -384,7 +384,7 @@ def _run_all(
             result = run_variant(scn, vdir, log, progress, guard, live)
             results.append(result)
             resolved[scn.variant] = {**scn.tree, "resolved": _resolved_extra(scn, result.plan)}
-            if result.write_error is not None:
+            if result.write_error is not None and result.status != "failed":  # a failed run says so itself
                 write_errors.append(result.write_error)
             if plots and result.ticks:
                 specs = scn.plots or default_plots(result.names)

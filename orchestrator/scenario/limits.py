@@ -47,17 +47,19 @@ def run_cost(n_steps: int, n_slaves: int, columns: int, decimation: int) -> tupl
     return seconds, rows * (columns + 1) * 8.0
 
 
-def run_problem(limits: Limits, n_steps: int, n_slaves: int, columns: int, decimation: int) -> tuple[str, str] | None:
-    """The key and the reason a run of ``n_steps`` steps recording ``columns`` signals is refused, or None."""
+def run_problem(
+    limits: Limits, n_steps: int, n_slaves: int, columns: int, decimation: int
+) -> tuple[tuple[str, ...], str] | None:
+    """The key path and the reason a run of ``n_steps`` steps recording ``columns`` signals is refused, or None."""
     seconds, record_bytes = run_cost(n_steps, n_slaves, columns, decimation)
     cost = f"estimated {_duration(seconds)} of computing and {_size(record_bytes)} of recorded rows"
     if n_steps > limits.max_steps:
-        return "time.step", (
+        return ("time", "step"), (
             f"{n_steps:.4g} steps ((stop - start) / step); a run has at most {limits.max_steps:.4g} ({cost}); "
             f"raise it with limits.max_steps (--set limits.max_steps={n_steps:.4g})"
         )
     if record_bytes > limits.max_record_mb * 1e6:
-        return "record", (
+        return ("record",), (
             f"{n_steps // max(decimation, 1) + 1:.4g} rows of {columns + 1} columns need {_size(record_bytes)} "
             f"in memory; at most {limits.max_record_mb:g} MB (limits.max_record_mb); record fewer signals, "
             "raise record.decimation or raise the limit"
@@ -94,10 +96,10 @@ def sweep_problem(runs: int, limits: Limits, n_steps: int, n_slaves: int) -> str
     )
 
 
-def count_problem(spec: dict[str, Any]) -> tuple[str, str] | None:
-    """A logspace or linspace count that is not a whole number >= 1 (key and reason), or None."""
+def count_problem(spec: dict[str, Any]) -> tuple[tuple[str, ...], str] | None:
+    """A logspace or linspace count that is not a whole number >= 1 (key path and reason), or None."""
     for key, p in (spec.get("parameters") or {}).items():
         for kind in ("logspace", "linspace"):
             if isinstance(p, dict) and p.get(kind) and (p[kind][2] != int(p[kind][2]) or p[kind][2] < 1):
-                return f"sweep.parameters.{key}.{kind}", f"expected a whole count >= 1, found {p[kind][2]:g}"
+                return ("sweep", "parameters", key, kind), f"expected a whole count >= 1, found {p[kind][2]:g}"
     return None

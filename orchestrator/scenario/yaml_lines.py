@@ -74,6 +74,23 @@ def _expanded(node: yaml.Node, memo: dict[int, int]) -> int:
     return memo[key]
 
 
+def _children(node: yaml.Node) -> list[yaml.Node]:
+    if isinstance(node, yaml.MappingNode):
+        return [value for _, value in node.value]
+    return list(node.value) if isinstance(node, yaml.SequenceNode) else []
+
+
+def _culprit(root: yaml.Node, memo: dict[int, int]) -> yaml.Node:
+    """Where an expansion past MAX_VALUES comes from: the smallest part that exceeds it on its own, else
+    the largest value of the document."""
+    node = root
+    while True:
+        big = max(_children(node), key=lambda child: memo[id(child)], default=None)
+        if big is None or memo[id(big)] <= MAX_VALUES:
+            return node if node is not root else (big or root)
+        node = big
+
+
 def _loader(file: str) -> type[yaml.SafeLoader]:
     class Loader(yaml.SafeLoader):
         depth = 0
@@ -90,9 +107,10 @@ def _loader(file: str) -> type[yaml.SafeLoader]:
 
         def compose_document(self) -> Any:
             node = super().compose_document()
-            if node is not None and (n := _expanded(node, {})) > MAX_VALUES:
+            memo: dict[int, int] = {}
+            if node is not None and (n := _expanded(node, memo)) > MAX_VALUES:
                 why = f"the document expands to {n} values (aliases used over and over); at most {MAX_VALUES}"
-                raise YAMLSyntaxError(file, 1, why)
+                raise YAMLSyntaxError(file, _line(_culprit(node, memo)), why)
             return node
 
     def integer(loader: yaml.SafeLoader, node: yaml.ScalarNode) -> int:

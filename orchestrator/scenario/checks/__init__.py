@@ -105,10 +105,10 @@ def _check_size(
         problems.append(bad_count)
         if n_steps and not bad_count:
             runs = sweep_size(sweep, len(sweep.get("variants") or [ck.variant]))
-            problems.append(("sweep", sweep_problem(runs, limits, n_steps, len(slaves))))
+            problems.append((("sweep",), sweep_problem(runs, limits, n_steps, len(slaves))))
     for problem in problems:
         if problem and problem[1]:
-            ck.add(tuple(problem[0].split(".")), problem[1])
+            ck.add(problem[0], problem[1])
 
 
 def _salvage(ck: Checker) -> dict[str, Any]:

@@ -49,6 +49,42 @@ def _problem(info: zipfile.ZipInfo) -> str | None:
     return None
 
 
+def _open(path: Path) -> zipfile.ZipFile:
+    try:
+        return zipfile.ZipFile(path)
+    except (OSError, zipfile.BadZipFile) as exc:
+        raise FMUDescriptionError(f"{path} is not a readable FMU: {exc}") from None
+
+
+def _checked_members(archive: zipfile.ZipFile, path: Path) -> list[zipfile.ZipInfo]:
+    members = archive.infolist()
+    if len(members) > MAX_MEMBERS:
+        raise FMUDescriptionError(f"{path} has {len(members)} members; at most {MAX_MEMBERS} are extracted")
+    for info in members:
+        why = _problem(info)
+        if why:
+            raise FMUDescriptionError(f"{path}: member {clip(repr(info.filename))} is {why}; refusing to extract")
+    declared = sum(info.file_size for info in members)
+    if declared > _limit():
+        raise FMUDescriptionError(
+            f"{path} declares {declared} bytes uncompressed; at most {_limit()} are extracted "
+            "(SLFM_FMU_MAX_BYTES raises the limit)"
+        )
+    return members
+
+
+def check_archive(path: str | Path) -> None:
+    """Every check :func:`extract_fmu` makes before writing anything, without writing anything.
+
+    Raises
+    ------
+    FMUDescriptionError
+    """
+    path = Path(path)
+    with _open(path) as archive:
+        _checked_members(archive, path)
+
+
 def extract_fmu(path: str | Path) -> Path:
     """Extract an FMU into a new temporary folder and return the folder.
 
@@ -59,18 +95,8 @@ def extract_fmu(path: str | Path) -> Path:
         nothing is left behind.
     """
     path = Path(path)
-    try:
-        archive = zipfile.ZipFile(path)
-    except (OSError, zipfile.BadZipFile) as exc:
-        raise FMUDescriptionError(f"{path} is not a readable FMU: {exc}") from None
-    with archive:
-        members = archive.infolist()
-        if len(members) > MAX_MEMBERS:
-            raise FMUDescriptionError(f"{path} has {len(members)} members; at most {MAX_MEMBERS} are extracted")
-        for info in members:
-            why = _problem(info)
-            if why:
-                raise FMUDescriptionError(f"{path}: member {clip(repr(info.filename))} is {why}; refusing to extract")
+    with _open(path) as archive:
+        members = _checked_members(archive, path)
         root = Path(tempfile.mkdtemp(prefix="slfm-fmu-"))
         _LIVE.add(str(root))
         try:

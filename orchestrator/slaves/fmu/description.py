@@ -9,7 +9,10 @@ Execution and clocked partitions are out of scope).
 
 from __future__ import annotations
 
+import functools
 import itertools
+import os
+import stat
 from pathlib import Path
 from typing import Any
 
@@ -18,6 +21,7 @@ from fmpy import read_model_description
 from orchestrator.engine.slave import Variable
 from orchestrator.engine.types import ALIASES, parse_start
 from orchestrator.errors import FMUDescriptionError
+from orchestrator.slaves.fmu.archive import check_archive
 
 STATUS = {0: "OK", 1: "Warning", 2: "Discard", 3: "Error", 4: "Fatal", 5: "Pending"}
 INTERFACES = ("co-simulation", "model-exchange")
@@ -54,8 +58,20 @@ def read_description(path: str | Path) -> Any:
     fmpy.model_description.ModelDescription
     """
     path = Path(path)
-    if not path.is_file():
+    try:
+        info = os.stat(path)
+    except OSError:
+        info = None
+    if info is None or not stat.S_ISREG(info.st_mode):
         raise FMUDescriptionError(f"FMU file {path} does not exist")
+    # read once per version of the file: validation, the slave and each run of a sweep all ask
+    return _read(str(path), info.st_ino, info.st_size, info.st_mtime_ns)
+
+
+@functools.lru_cache(maxsize=64)
+def _read(file: str, inode: int, size: int, mtime_ns: int) -> Any:
+    path = Path(file)
+    check_archive(path)  # an archive that could not be extracted safely is refused at validation already
     try:
         md = read_model_description(str(path), validate=False)
     except Exception as exc:  # FMPy raises several types for a broken archive or XML

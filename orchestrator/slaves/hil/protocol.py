@@ -159,7 +159,10 @@ def _names(text: str, part: str) -> list[str]:
     out = [n for n in part.split(",") if n]
     if len(out) > MAX_NAMES:
         raise ProtocolError(f"signal declaration declares {len(out)} signals; at most {MAX_NAMES}")
-    if any(len(n) > 200 or not n.replace("_", "a").replace("(", "a").replace(")", "a").isalnum() for n in out):
+    if any(
+        len(n) > 200 or not (n.isascii() and n.replace("_", "a").replace("(", "a").replace(")", "a").isalnum())
+        for n in out
+    ):
         raise ProtocolError(f"signal declaration {text[:80]!r} holds an invalid name")
     return out
 

@@ -1,0 +1,5 @@
+# broken on purpose: tests/test_broken_scenarios.py
+# key: extends
+# expect: cannot read scenario file /dev/zero: not a regular file
+extends: /dev/zero   # <- error
+time: {start: 0.0, stop: 1.0, step: 0.001}

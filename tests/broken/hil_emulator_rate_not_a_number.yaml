@@ -1,0 +1,11 @@
+# broken on purpose: tests/test_broken_scenarios.py
+# key: slaves.plant.hil.emulator.rate
+# expect: --rate: expected a rate in Hz from 0\.001 to 100000, found nan
+time: {start: 0.0, stop: 1.0, step: 0.001}
+slaves:
+  plant:
+    type: hil
+    fmu: builtin:SLFMPlant
+    hil:
+      emulator:
+        rate: .nan   # <- error

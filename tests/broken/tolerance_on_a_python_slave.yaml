@@ -1,0 +1,9 @@
+# broken on purpose: tests/test_broken_scenarios.py
+# key: slaves.c.tolerance
+# expect: has no effect on a slave of type python; only on type fmu
+time: {start: 0.0, stop: 1.0, step: 0.001}
+slaves:
+  c:
+    type: python
+    class: 'controllers.pd:JointPD'
+    tolerance: 1.0e-8   # <- error
