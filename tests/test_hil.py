@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import json
 import re
 import signal
@@ -483,7 +484,9 @@ def test_a_killed_paced_run_loses_at_most_its_last_50_ms(tmp_path):
         time.sleep(0.01)
     proc.send_signal(signal.SIGKILL)  # no handler, no cleanup: only what was streamed survives
     proc.wait(timeout=30)
-    # the rows arrive 50 at a time (they came 500 at a time before: half a second at 1 kHz)
-    assert seen[0] < 500 and all(n % 50 == 0 for n in seen), seen
+    # the rows arrive 50 at a time (they came 500 at a time before: half a second at 1 kHz); a poll
+    # may catch the sink in the middle of a write, so only counts seen twice in a row are compared
+    stable = [a for a, b in itertools.pairwise(seen) if a == b]
+    assert seen[0] < 500 and stable and all(n % 50 == 0 for n in stable), seen
     _, data = read_csv(csv_file)
     assert data.shape[0] % 50 == 0 and data.shape[0] >= seen[-1]

@@ -442,7 +442,9 @@ HUNG = {
 
 
 @pytest.mark.parametrize(
-    ("what", "sig"), [(w, s) for w in [*HUNG, "an FMU spinning in C"] for s in ("SIGINT", "SIGTERM")]
+    ("what", "sig"),
+    [(w, s) for w in [*HUNG, "an FMU spinning in C"] for s in ("SIGINT", "SIGTERM")]
+    + [("a Python slave spinning", "SIGHUP")],
 )
 def test_a_second_signal_ends_a_run_whose_slave_hangs_within_a_second(typed2, tmp_path, started, what, sig):
     if what in HUNG:

@@ -116,6 +116,7 @@ class _Stage:
     read: Callable[[_Stage, float], None]  # the master's _read or _read_checked for this slave
     numeric: list[int]  # positions of its numeric outputs (the others are strings or bytes)
     numeric_only: bool  # every output is a number: one sum checks them all
+    n_out: int  # number of bound outputs
     output_hooks: list[OutputHook] = field(default_factory=list)
 
 
@@ -257,6 +258,7 @@ class Master:
                 read=self._read if slave.EXACT_OUTPUTS and len(numeric) == len(outs) else self._read_checked,
                 numeric=numeric,
                 numeric_only=len(numeric) == len(outs),
+                n_out=len(outs),
             )
             if in_slots or not plain:  # gains, offsets, delays, conversions or recorded inputs: the general path
                 st.gather = lambda values, st=st: self._inputs(st, values)
@@ -356,31 +358,35 @@ class Master:
                 hook(t, self.values)
 
     def _read_checked(self, st: _Stage, t: float) -> None:
-        """Read a slave that does not guarantee its outputs (a Python slave): count, type, finiteness."""
+        """Read a slave that does not guarantee its outputs (a Python slave): count, type, finiteness.
+
+        The common case costs one length compare and one sum; anything else goes to :meth:`_outputs_problem`.
+        """
         outs = st.get_outputs()
         try:
-            count = len(outs)
-        except TypeError:
-            raise SimulationError(st.name, t, f"returned {shown(outs)} instead of a list of outputs") from None
-        if count != st.out_end - st.out_start:
-            bound = f"{len(st.out_names)} ({', '.join(st.out_names)})"
-            raise SimulationError(st.name, t, f"returned {count} output values for {bound}")
+            ok = len(outs) == st.n_out and _isfinite(sum(outs))
+        except TypeError:  # not a sequence, or a string or None among the values
+            ok = False
+        if not ok:
+            self._outputs_problem(st, t, outs)
         self.values[st.out_start : st.out_end] = outs
-        try:
-            finite = _isfinite(sum(outs)) if st.numeric_only else self._finite_numbers(st, outs)
-        except TypeError:  # a string or None where a number was declared
-            finite = False
-        if not finite:
-            error = self._not_finite(st, t, outs)
-            if error is not None:
-                raise error
         if st.output_hooks:
             for hook in st.output_hooks:
                 hook(t, self.values)
 
-    @staticmethod
-    def _finite_numbers(st: _Stage, outs: Sequence[Any]) -> bool:
-        return _isfinite(sum(outs[i] for i in st.numeric))
+    def _outputs_problem(self, st: _Stage, t: float, outs: Any) -> None:
+        """Raise the error for outputs that fail the quick check, or return if they are fine after all
+        (finite values whose sum overflowed; strings where strings are declared)."""
+        try:
+            count = len(outs)
+        except TypeError:
+            raise SimulationError(st.name, t, f"returned {shown(outs)} instead of a list of outputs") from None
+        if count != st.n_out:
+            bound = f"{len(st.out_names)} ({', '.join(st.out_names)})"
+            raise SimulationError(st.name, t, f"returned {count} output values for {bound}")
+        error = self._not_finite(st, t, outs)
+        if error is not None:
+            raise error
 
     @staticmethod
     def _not_finite(st: _Stage, t: float, outs: Sequence[Any]) -> SimulationError | None:
@@ -451,13 +457,15 @@ class Master:
         except StopRequested as stop:
             self._finish_tick(stop, k)
             raise
-        self._end_tick(k)
+        if self._delayed_src:
+            self._carry_delayed()
+        self.k = k + 1
 
-    def _end_tick(self, k: int) -> None:
+    def _carry_delayed(self) -> None:
+        """Delayed connections take their sources' values at the end of a tick."""
         values, delayed = self.values, self.delayed_values
         for j, src in enumerate(self._delayed_src):
             delayed[j] = values[src]
-        self.k = k + 1
 
     def _finish_tick(self, stop: StopRequested, k: int) -> None:
         """After a stop request during the step from t_k: the final point is t_{k+1} if the slave got there."""
@@ -474,7 +482,9 @@ class Master:
                     st.slave.do_step(t, st.multiple * self.h)
                 except StopRequested:  # several at once: the first one is the reason
                     pass
-        self._end_tick(k)
+        if self._delayed_src:
+            self._carry_delayed()
+        self.k = k + 1
         self.evaluate(k + 1)
 
     def run(self, n_steps: int) -> None:

@@ -1,6 +1,6 @@
-"""Ctrl-C and SIGTERM during a run: the first stops at the next tick, the second stops now.
+"""Ctrl-C, SIGTERM and SIGHUP during a run: the first stops at the next tick, the second stops now.
 
-The first SIGINT or SIGTERM sets a flag that a ``before_tick`` hook turns into KeyboardInterrupt
+The first SIGINT, SIGTERM or SIGHUP sets a flag that a ``before_tick`` hook turns into KeyboardInterrupt
 between two ticks, so no slave call or recorded row is cut in half and the run ends normally
 ("interrupted", results and metrics written). A slave that hangs never reaches the next tick, so
 a second signal raises KeyboardInterrupt at once if Python code runs (a Python slave looping or
@@ -26,7 +26,7 @@ from typing import Any
 GRACE = 1.0
 """Seconds the main thread has, after the second signal, to stop by itself."""
 
-SIGNALS = (signal.SIGINT, signal.SIGTERM)
+SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)  # SIGHUP: the terminal went away
 
 
 class InterruptGuard:
@@ -113,7 +113,7 @@ class InterruptGuard:
                 continue
             except OSError:
                 return
-            ours = [b for b in data if b in (int(signal.SIGINT), int(signal.SIGTERM))]
+            ours = [b for b in data if b in SIGNALS]
             if ours and self.signal is None:  # the main thread, stuck in C code, has not run its handler
                 self.signal = ours[0]
             received += len(ours)
@@ -166,7 +166,7 @@ def raised_in(exc: BaseException) -> str | None:
 
 @contextlib.contextmanager
 def terminate_as_interrupt() -> Iterator[None]:
-    """SIGTERM raises KeyboardInterrupt, as Ctrl-C does, while the block runs (in the main thread).
+    """SIGTERM and SIGHUP raise KeyboardInterrupt, as Ctrl-C does, while the block runs (in the main thread).
 
     For loops whose unit of work is a whole run (a sweep): stopping at once loses only the runs in
     flight, and the ``finally`` clauses that stop workers and keep the table run either way.
@@ -178,8 +178,9 @@ def terminate_as_interrupt() -> Iterator[None]:
     def handle(signum: int, frame: FrameType | None) -> None:
         raise KeyboardInterrupt(signal.Signals(signum).name)
 
-    previous = signal.signal(signal.SIGTERM, handle)
+    previous = {sig: signal.signal(sig, handle) for sig in (signal.SIGTERM, signal.SIGHUP)}
     try:
         yield
     finally:
-        signal.signal(signal.SIGTERM, previous)
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
