@@ -20,6 +20,7 @@ import sys
 import tempfile
 import threading
 import time
+import warnings
 import zipfile
 from pathlib import Path
 
@@ -251,7 +252,8 @@ def test_an_empty_scenario_argument_is_refused(capsys):
 # ---------------------------------------------------------------- FMU archives
 def _evil(typed2: Path, folder: Path, name: str, add) -> Path:
     path = folder / f"{name}.fmu"
-    with zipfile.ZipFile(typed2) as src, zipfile.ZipFile(path, "w") as dst:
+    with zipfile.ZipFile(typed2) as src, zipfile.ZipFile(path, "w") as dst, warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # zipfile warns of a repeated name: here it is the point
         for info in src.infolist():
             dst.writestr(info, src.read(info))
         add(dst)
@@ -288,6 +290,10 @@ ARCHIVES = {
         lambda zf: [_member(zf, f"resources/m{i}", b"") for i in range(archive.MAX_MEMBERS)],
         r"has 2000\d members; at most 20000 are extracted",
     ),
+    "a name twice with other contents": (
+        lambda zf: (_member(zf, "resources/twice", b"one"), _member(zf, "resources/twice", b"other")),
+        r"member 'resources/twice' appears twice with different contents",
+    ),
     "too large": (
         lambda zf: _member(zf, "resources/big", b"\0" * 200_000),
         r"declares \d+ bytes uncompressed; at most 100000",
@@ -315,6 +321,13 @@ def test_an_unsafe_fmu_archive_is_refused_before_anything_is_written(typed2, tmp
         assert re.search(message, proc.stderr) and "Traceback" not in proc.stderr, proc.stderr
     assert not SENTINEL.exists() and not (Path(tempfile.gettempdir()) / "slfm-hostile-dotdot").exists()
     assert list(scratch.iterdir()) == []  # not even an extraction folder is left behind
+
+
+def test_a_member_repeated_with_the_same_contents_is_one_member(typed2, tmp_path, capsys):
+    # some zip tools add a folder twice (an FMI 3.0 Reference-FMU does): nothing is ambiguous
+    fmu = _evil(typed2, tmp_path, "twice", lambda zf: [_member(zf, "extra/notes.txt", b"same") for _ in range(2)])
+    scenario = write(tmp_path, f"time: {{stop: 0.01, step: 0.001}}\nslaves:\n  ft: {{type: fmu, fmu: {fmu}}}\n")
+    assert run(scenario, tmp_path / "out") == 0, capsys.readouterr().err
 
 
 def test_extraction_counts_the_bytes_a_member_really_has(typed2, tmp_path, monkeypatch):

@@ -64,6 +64,7 @@ def _checked_members(archive: zipfile.ZipFile, path: Path) -> list[zipfile.ZipIn
         why = _problem(info)
         if why:
             raise FMUDescriptionError(f"{path}: member {clip(repr(info.filename))} is {why}; refusing to extract")
+    members = _unique(members, path)
     declared = sum(info.file_size for info in members)
     if declared > _limit():
         raise FMUDescriptionError(
@@ -71,6 +72,27 @@ def _checked_members(archive: zipfile.ZipFile, path: Path) -> list[zipfile.ZipIn
             "(SLFM_FMU_MAX_BYTES raises the limit)"
         )
     return members
+
+
+def _contents(info: zipfile.ZipInfo) -> tuple[int, int, bool]:
+    return info.CRC, info.file_size, info.is_dir()
+
+
+def _unique(members: list[zipfile.ZipInfo], path: Path) -> list[zipfile.ZipInfo]:
+    """Each member once: a name repeated with the same contents (some zip tools add a folder twice) is
+    one member; repeated with other contents it is ambiguous, and refused."""
+    seen: dict[str, zipfile.ZipInfo] = {}
+    for info in members:
+        first = seen.setdefault(info.filename.rstrip("/"), info)
+        if first is not info and (first.CRC, first.file_size, first.is_dir()) != (
+            info.CRC,
+            info.file_size,
+            info.is_dir(),
+        ):
+            raise FMUDescriptionError(
+                f"{path}: member {clip(repr(info.filename))} appears twice with different contents; refusing to extract"
+            )
+    return list(seen.values())
 
 
 def check_archive(path: str | Path) -> None:
