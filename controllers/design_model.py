@@ -3,7 +3,7 @@
 State psi = [theta, theta', p1, p1'], input the hub torque, outputs [theta_t, theta_c]. The
 transformation z = T psi (T built from the last row q of the inverse controllability matrix:
 T = [q; qA; qA^2; qA^3]) gives the integrator chain z1' = z2, z2' = z3, z3' = z4,
-z4' = -f . z + u of eq. (12).
+z4' = -f . z + u of eq. (4).
 
 The entries of z are tiny (T[0, 0] ~ 4e-4 for the paper's numbers), which would make the
 fractional powers |s|^gamma of the controller act very differently from the paper. Everything
@@ -54,7 +54,7 @@ class DesignModel:
     f: np.ndarray
 
     def z_desired(self, theta_d: float) -> np.ndarray:
-        """Scaled canonical set-point zbar_d = T_bar psi_d with psi_d = [theta_d, 0, 0, 0] (eq. 13)."""
+        """Scaled canonical set-point zbar_d = T_bar psi_d with psi_d = [theta_d, 0, 0, 0] (eq. 5)."""
         return self.T_bar @ np.array([theta_d, 0.0, 0.0, 0.0])
 
     def to_physical(self, zbar: np.ndarray) -> np.ndarray:
@@ -79,14 +79,15 @@ def one_mode_matrices(params: PlantParameters) -> tuple[np.ndarray, np.ndarray, 
 
 
 def design_model(params: PlantParameters) -> DesignModel:
-    """Canonical form of the first-mode model of ``params``.
+    """Canonical form of the first-mode model the controllers are designed on (``params.design_model``:
+    the plant's own, or a robust design chosen by ``model.design``).
 
     Raises
     ------
     ValueError
         If the model is not controllable (for example dphi1(0) = 1 / (J_t ... ) cancels the mode).
     """
-    A, B, C = one_mode_matrices(params)
+    A, B, C = one_mode_matrices(params.design_model)
     W = np.column_stack([B, A @ B, A @ A @ B, A @ A @ A @ B])
     if np.linalg.matrix_rank(W) < 4:
         raise ValueError("the one-mode design model is not controllable: check J_t and dphi1_0")

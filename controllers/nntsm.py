@@ -1,4 +1,4 @@
-"""The nested non-singular terminal sliding-mode controller (paper eq. 17, composite form eq. 23).
+"""The nested non-singular terminal sliding-mode controller (paper eq. 14, composite form eq. 33).
 
 Inputs are the one-mode physical state (estimates from the observer, or the plant's own states
 for a state-feedback run) and the set-point; the controller maps them to scaled canonical
@@ -16,8 +16,10 @@ from typing import Any
 
 from controllers.bounds import controller_bound
 from controllers.common import STATE_INPUTS, canonical_error, limit, prepare_model, shared_parameters
+from controllers.design_model import design_model
 from controllers.surfaces import HIGH_POWER, SurfaceGains, surfaces
 from controllers.switching import signed_pow, switch
+from fmus.uncertainty import worst_case
 from orchestrator.engine.slave import Variable
 from orchestrator.slaves.python import Param, PythonSlave
 
@@ -25,7 +27,7 @@ from orchestrator.slaves.python import Param, PythonSlave
 class NestedTerminalSMC(PythonSlave):
     """Nested non-singular terminal sliding-mode controller with fixed-time reaching."""
 
-    REPORTS = ("bounds.T_ctrl",)
+    REPORTS = ("bounds.T_ctrl", "robustness.rho_max", "robustness.rhp_zero_min")
     INPUTS = STATE_INPUTS
     OUTPUTS = (
         Variable("tau", "output", unit="N.m", feedthrough=True, description="hub torque command"),
@@ -49,7 +51,15 @@ class NestedTerminalSMC(PythonSlave):
         "p": Param(0.5, "reaching exponent, 0 < p < 1"),
         "q": Param(1.5, "reaching exponent, q > 1"),
         "eta": Param(0.05, "switching gain (scaled units rad/s^4), eta > disturbance_bound", gt=0.0),
-        "disturbance_bound": Param(0.0, "bound d of the matched disturbance in scaled units", ge=0.0),
+        "disturbance_bound": Param(
+            0.0,
+            "bound d of the matched disturbance in scaled units (N m / T00); by default the bound of the "
+            "signal connected to disturbance_input",
+            ge=0.0,
+        ),
+        "disturbance_input": Param(
+            "plant.tau_d", "slave.input where the matched disturbance torque enters (N m)", "str"
+        ),
     }
 
     @classmethod
@@ -59,14 +69,41 @@ class NestedTerminalSMC(PythonSlave):
             return problems
         problems += _gains(params).problems()
         if not 0.0 < params["p"] < 1.0:
-            problems.append(("p", f"expected 0 < p < 1 (eq. 17), found {params['p']:g}"))
+            problems.append(("p", f"expected 0 < p < 1 (eq. 14), found {params['p']:g}"))
         if not params["q"] > 1.0:
-            problems.append(("q", f"expected q > 1 (eq. 17), found {params['q']:g}"))
+            problems.append(("q", f"expected q > 1 (eq. 14), found {params['q']:g}"))
         if not params["eta"] > params["disturbance_bound"]:
             problems.append(
                 ("eta", f"expected eta > disturbance_bound = {params['disturbance_bound']:g}, found {params['eta']:g}")
             )
         return problems
+
+    @classmethod
+    def scenario_values(
+        cls, name: str, params: Mapping[str, Any], given: frozenset[str], view: Any
+    ) -> tuple[dict[str, Any], list[tuple[str, str]]]:
+        """disturbance_bound from what feeds ``disturbance_input``, and eta > it (Theorem 1), in scaled units."""
+        if "disturbance_bound" in given:
+            return {}, []
+        where = params["disturbance_input"]
+        feed = view.feed(where)
+        if feed is None:
+            return {}, []
+        scale = design_model(params["model"]).scale
+        if feed.bound is None:
+            why = (
+                f"is required: {where} is fed by {feed.source}, whose bound slfm cannot know; give the bound "
+                f"of the matched disturbance in scaled units (N m / T00, T00 = {scale:.4g})"
+            )
+            return {}, [("disturbance_bound", why)]
+        bound = feed.bound / scale
+        if params["eta"] > bound:
+            return {"disturbance_bound": bound}, []
+        why = (
+            f"expected eta > the disturbance bound {bound:.4g} (Theorem 1, scaled units: {feed.bound:.4g} N m on "
+            f"{where} from {feed.source}, divided by T00 = {scale:.4g}), found {params['eta']:g}"
+        )
+        return {"disturbance_bound": bound}, [("eta", why)]
 
     def configure(self, params: Mapping[str, Any]) -> None:
         prepare_model(self, params)
@@ -93,11 +130,15 @@ class NestedTerminalSMC(PythonSlave):
 
     def report(self) -> dict[str, dict[str, float]]:
         p = self.params
-        return {
+        out = {
             "bounds": controller_bound(
                 p["kappa1"], p["kappa2"], p["gamma1"], p["gamma2"], p["c1"], p["c2"], p["p"], p["q"]
             )
         }
+        model = p["model"]
+        if model.uncertainty:  # the flat output this design regulates, over the scenario's box of plants
+            out["robustness"] = worst_case(model, model.design_model, dict(model.uncertainty))
+        return out
 
 
 def _gains(params: Mapping[str, Any]) -> SurfaceGains:

@@ -1,4 +1,4 @@
-"""The fixed-time sliding-mode observer of eq. (18), on the one-mode model, fed by the plant's outputs.
+"""The fixed-time sliding-mode observer of eq. (24), on the one-mode model, fed by the plant's outputs.
 
 In scaled canonical coordinates (controllers.design_model):
 
@@ -69,8 +69,10 @@ class FixedTimeObserver(PythonSlave):
         Variable("z2_hat", "output"),
         Variable("z3_hat", "output"),
         Variable("z4_hat", "output"),
-        Variable("ey1", "output", unit="rad", description="output error of theta_t"),
-        Variable("ey2", "output", unit="rad", description="output error of theta_c"),
+        Variable("ey1", "output", unit="rad", feedthrough=True, description="output error of theta_t"),
+        Variable("ey2", "output", unit="rad", feedthrough=True, description="output error of theta_c"),
+        Variable("y1_hat", "output", unit="rad", description="estimated tip angle C_bar zbar (row 1)"),
+        Variable("y2_hat", "output", unit="rad", description="estimated clamped-joint angle C_bar zbar (row 2)"),
     )
     PARAMETERS = {
         "model": Param(REQUIRED, "plant parameters of the design model (from the scenario's model section)", "any"),
@@ -97,9 +99,9 @@ class FixedTimeObserver(PythonSlave):
         if problems:
             return problems
         if not 0.0 < params["mu1"] < 1.0:
-            problems.append(("mu1", f"expected 0 < mu1 < 1 (eq. 18), found {params['mu1']:g}"))
+            problems.append(("mu1", f"expected 0 < mu1 < 1 (eq. 24), found {params['mu1']:g}"))
         if not params["mu2"] > 1.0:
-            problems.append(("mu2", f"expected mu2 > 1 (eq. 18), found {params['mu2']:g}"))
+            problems.append(("mu2", f"expected mu2 > 1 (eq. 24), found {params['mu2']:g}"))
         if len(params["process_noise"]) != 4:
             problems.append(("process_noise", f"expected 4 values [q1..q4], found {params['process_noise']}"))
         if len(params["measurement_noise"]) != 2:
@@ -157,8 +159,10 @@ class FixedTimeObserver(PythonSlave):
     def output(self, t: float, u: Sequence[float]) -> Sequence[float]:
         z = self.z
         psi = [r[0] * z[0] + r[1] * z[1] + r[2] * z[2] + r[3] * z[3] for r in self._Ti]
-        ey0, ey1 = self._errors(u[0], u[1])
-        return (*psi, *z, ey0, ey1)
+        c0, c1 = self._C
+        y0_hat = c0[0] * z[0] + c0[1] * z[1] + c0[2] * z[2] + c0[3] * z[3]
+        y1_hat = c1[0] * z[0] + c1[1] * z[1] + c1[2] * z[2] + c1[3] * z[3]
+        return (*psi, *z, u[0] - y0_hat, u[1] - y1_hat, y0_hat, y1_hat)
 
     def update(self, t: float, h: float, u: Sequence[float]) -> None:
         n, mu1, mu2, clip, k1, k2 = self._injection

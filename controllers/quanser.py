@@ -52,7 +52,7 @@ class TorqueToVoltage(PythonSlave):
         rig = QuanserParameters(**{k: params[k] for k in ("R_m", "k_t", "k_m", "K_g", "eta_g", "eta_m", "B_eq")})
         self._k_tau = rig.k_tau
         self._d = rig.damping
-        self._dphi0 = params["model"].modes[0].dphi0
+        self._dphi0 = params["model"].design_model.modes[0].dphi0
         self._v_max = params["V_max"]
 
     def output(self, t: float, u: Sequence[float]) -> Sequence[float]:

@@ -36,7 +36,7 @@ SURFACES = ("joint", "tip", "canonical", "custom")
 def surface_vector(params: Mapping[str, Any]) -> np.ndarray:
     """The surface coefficients c on [theta, theta', p1, p1'] (s = c . (psi - psi_d))."""
     kind = params["surface"]
-    model = params["model"]
+    model = params["model"].design_model
     m = model.modes[0]
     if kind == "custom":
         return np.array(params["coefficients"], dtype=float)
@@ -78,14 +78,14 @@ class LinearSMC(PythonSlave):
         if len(params["coefficients"]) != 4:
             problems.append(("coefficients", f"expected 4 values, found {params['coefficients']}"))
         if not problems:
-            _, B, _ = one_mode_matrices(params["model"])
+            _, B, _ = one_mode_matrices(params["model"].design_model)
             if abs(float(surface_vector(params) @ B)) < 1e-12:
                 problems.append(("surface", "c B = 0: the torque does not act on this surface"))
         return problems
 
     def configure(self, params: Mapping[str, Any]) -> None:
         prepare_model(self, params)
-        A, B, _ = one_mode_matrices(params["model"])
+        A, B, _ = one_mode_matrices(params["model"].design_model)
         c = surface_vector(params)
         self._c = tuple(map(float, c))
         self._cA = tuple(map(float, c @ A))

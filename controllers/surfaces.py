@@ -1,9 +1,9 @@
-"""The nested non-singular terminal sliding surfaces of eq. (14) and their derivative Phi.
+"""The nested non-singular terminal sliding surfaces of eq. (11) and their derivative Phi.
 
     s0 = e,   s_{i+1} = s_i' + alpha_i s_i + kappa_i1 phi_eps(s_i) + kappa_i2 h(s_i),  i = 0, 1, 2
 
 phi_eps(x) = x (x^2 + eps^2)^((gamma1 - 1)/2) (Definition 1). The high-power term h is either
-``exact``, |x|^gamma2 sgn(x), or ``smooth``, x (x^2 + eps^2)^((gamma2 - 1)/2). Phi of eq. (17)
+``exact``, |x|^gamma2 sgn(x), or ``smooth``, x (x^2 + eps^2)^((gamma2 - 1)/2). Phi of eq. (13)
 needs the third time derivative of h(s0): it contains |s0|^(gamma2 - 3), unbounded at s0 = 0 when
 gamma2 < 3 (a singularity the paper does not mention). ``exact`` therefore requires gamma2 >= 3;
 ``smooth`` (the default) is bounded for every gamma2 > 1 and equals |x|^gamma2 sgn(x) for |x| >> eps.

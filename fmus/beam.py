@@ -93,6 +93,10 @@ class PlantParameters:
         Modal damping ratio per mode.
     source : str
         Where the numbers come from, for reports.
+    design : PlantParameters, optional
+        The controllers' design model when it is not this plant (``model.design: robust``).
+    uncertainty : tuple of (str, float)
+        Relative half-widths of the box of plants around this one (``model.uncertainty``).
     """
 
     J_t: float
@@ -100,6 +104,13 @@ class PlantParameters:
     modes: tuple[ModalData, ...]
     zeta: tuple[float, ...]
     source: str = ""
+    design: PlantParameters | None = None
+    uncertainty: tuple[tuple[str, float], ...] = ()
+
+    @property
+    def design_model(self) -> PlantParameters:
+        """What the controllers are designed on: :attr:`design`, or this plant itself."""
+        return self.design or self
 
     @property
     def n_modes(self) -> int:

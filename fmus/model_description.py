@@ -64,6 +64,16 @@ def plant_variables(params: PlantParameters) -> list[Variable]:
             "torque acting on the link: sat(tau, tau_max) + tau_d",
         ),
         Variable(
+            "tau_cmd",
+            vr["VR_TAU_CMD"],
+            "output",
+            "continuous",
+            "calculated",
+            None,
+            "N.m",
+            "limited torque command sat(tau, tau_max), without the unmeasured disturbance (an observer's input)",
+        ),
+        Variable(
             "J_t",
             vr["VR_J_T"],
             "parameter",
@@ -202,6 +212,7 @@ def plant_variables(params: PlantParameters) -> list[Variable]:
         "theta_t": states,
         "theta_c": states,
         "tau_applied": ("tau", "tau_d"),
+        "tau_cmd": ("tau",),
         "der(theta)": ("dtheta",),
         "der(dtheta)": ("tau", "tau_d"),
     }

@@ -33,6 +33,22 @@ MODEL_SPEC = Obj(
             ),
             doc="physical preset: the beam to solve (default: the paper's Table 1)",
         ),
+        "uncertainty": Field(
+            Obj(
+                {
+                    key: Field(Num(ge=0.0, lt=1.0), doc=f"relative half-width of the box in {key}")
+                    for key in ("J_t", "omega1", "zeta1", "dphi1_0", "phi1_l")
+                }
+            ),
+            doc="a box of plants around this one: the controllers report the worst zero of their flat output "
+            "over its corners (robustness.* in metrics.json and sweep.csv)",
+        ),
+        "design": Field(
+            Enum(("nominal", "robust")),
+            default="nominal",
+            doc="the controllers' design model: the plant's own, or robust: dphi1(0) raised to the box's worst "
+            "J_t dphi1(0), so that no plant in the uncertainty box gives the flat output a right-half-plane zero",
+        ),
     },
     doc="the plant model: parameters of the built-in plant FMU and design model of the controllers",
 )
@@ -48,14 +64,28 @@ class ModelValueError(ValueError):
 
 def resolve_model(values: dict[str, Any]) -> Any:
     """The plant parameters of a checked ``model:`` section (see fmus.presets.preset)."""
+    from dataclasses import replace
+
     from fmus.beam import Beam
     from fmus.presets import preset
+    from fmus.uncertainty import robust_design
 
     beam_values = values.get("beam")
     beam = Beam(**{k: v for k, v in beam_values.items() if v is not None}) if beam_values else None
     if beam is not None and values.get("preset") == "paper":
         raise ModelValueError("a beam is only used with preset: physical (the paper preset is fixed)", "beam")
-    return preset(values.get("preset") or "paper", values.get("modes") or 2, values.get("zeta") or 0.0, beam)
+    plant = preset(values.get("preset") or "paper", values.get("modes") or 2, values.get("zeta") or 0.0, beam)
+    box = {k: v for k, v in (values.get("uncertainty") or {}).items() if v}
+    if values.get("design") == "robust":
+        if not box:
+            raise ModelValueError(
+                "design: robust needs the uncertainty box to be robust to (model.uncertainty)", "design"
+            )
+        design = robust_design(plant, box)
+        factor = design.modes[0].dphi0 / plant.modes[0].dphi0
+        source = f"{plant.source}; design model robust to {box}: dphi1(0) x {factor:.4g} = {design.modes[0].dphi0:.6g}"
+        return replace(plant, design=design, uncertainty=tuple(box.items()), source=source)
+    return replace(plant, uncertainty=tuple(box.items())) if box else plant
 
 
 def _summary(model: Any) -> tuple[str, dict[str, float]]:
@@ -113,6 +143,12 @@ def _build_quanser(model: Any, fmi_version: int):
     return ensure_builtin("QuanserRFL", 2, fmi_version)
 
 
+def _classify(row: dict[str, str], scenario: Any) -> str | None:
+    from fmus.uncertainty import classify_row
+
+    return classify_row(row, scenario)
+
+
 def register(registry: Registry) -> None:
     """Register SLFMPlant, QuanserRFL and the ``model:`` section."""
     registry.add_fmu(
@@ -134,6 +170,7 @@ def register(registry: Registry) -> None:
         )
     )
     registry.set_model(ModelSection(spec=MODEL_SPEC, resolve=resolve_model, summary=_summary))
+    registry.add_classifier(_classify)
     registry.add_command("build-fmu", PluginCommand("compile a plant FMU from C", _configure_build, _run_build))
 
 

@@ -112,6 +112,17 @@ def variables(params: QuanserParameters) -> list[Variable]:
             "motor torque at the load, with back-EMF",
             depends=("V", "dtheta"),
         ),
+        Variable(
+            "tau_cmd",
+            vr["VR_TAU_CMD"],
+            "output",
+            "continuous",
+            "calculated",
+            None,
+            "N.m",
+            "torque the clamped voltage commands, k_tau sat(V, V_max), without back-EMF, friction or tau_d",
+            depends=("V",),
+        ),
     ]
     for name, key, unit, text in (
         ("theta", "VR_THETA", "rad", "servo angle"),

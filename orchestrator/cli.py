@@ -214,6 +214,12 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         f"sweep in {out}: {summary['runs']} runs, {summary['done_now']} run now, {summary['skipped']} already done, "
         f"{summary['failed_now']} failed, {summary['wall_time_s']:.1f} s ({summary['runs_per_s']:.2f} runs/s)"
     )
+    from orchestrator.studies.summary import summary_lines
+
+    if summary["rechecked"]:
+        print(f"  {summary['rechecked']} runs that did not settle were run again with sweep.recheck")
+    for line in summary_lines(summary["summary"]):
+        print(line)
     if summary["invalid"] == summary["runs"]:
         print(f"slfm sweep: every run is invalid (their errors are in {out / 'sweep.csv'})", file=sys.stderr)
         return EXIT_BAD_INPUT

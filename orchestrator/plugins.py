@@ -109,6 +109,7 @@ class Registry:
     default_scenario: str | None = None
     default_fmu: str | None = None
     commands: dict[str, PluginCommand] = field(default_factory=dict)
+    classifiers: list[Callable[[dict[str, str], Any], str | None]] = field(default_factory=list)
     loaded: list[str] = field(default_factory=list)
 
     def add_fmu(self, fmu: BuiltinFMU, default: bool = False) -> None:
@@ -125,6 +126,12 @@ class Registry:
     def add_command(self, name: str, command: PluginCommand) -> None:
         """Register a subcommand of ``slfm``."""
         self.commands[name] = command
+
+    def add_classifier(self, classify: Callable[[dict[str, str], Any], str | None]) -> None:
+        """Register a failure classifier for sweeps: ``classify(row, scenario)`` gets a sweep.csv row of a
+        run that did not settle and the nominal scenario of its variant, and names the cause it
+        recognises (for example a right-half-plane zero of the plant the row sampled), or None."""
+        self.classifiers.append(classify)
 
     def add_scenarios(self, folder: Path, default: str | None = None) -> None:
         """Register a folder of bundled scenarios (``*.yaml``); ``default`` is what ``slfm run`` runs alone."""

@@ -8,7 +8,9 @@ description: Proposed controller vs linear-surface SMCs vs joint PD, paper prese
 
 plots:
   - {name: outputs, title: "Tip and joint angle (paper Fig. 2)", signals: [plant.theta_t, plant.theta_c]}
-  - {name: sliding, title: "Sliding variable: proposed s0 = e, SMC s0 (paper Fig. 7)", signals: [controller.s0]}
+  # Fig. 7: the proposed scheme's s0 = e against the baseline's sliding variable s (each variant's
+  # own `sliding` plot gives its signal to this panel of compare_sliding.png)
+  - {name: sliding, title: "Sliding variable: proposed s0 = e, SMC s (paper Fig. 7)", signals: [controller.s0]}
   - {name: control, title: "Control input (paper Fig. 8)", signals: [controller.tau]}
 
 variants:
@@ -22,7 +24,7 @@ variants:
       parameters: {surface: joint, lam_s: 2.0, k: 0.5, lam: 5.0, switching: sign}
     plots: &smc_plots
       - {name: outputs, title: "Tip and joint angle", signals: [plant.theta_t, plant.theta_c]}
-      - {name: sliding, title: "Sliding variables", signals: [controller.s, controller.s0]}
+      - {name: sliding, title: "Sliding variable s", signals: [controller.s]}
       - {name: control, title: "Control input", signals: [controller.tau]}
   smc_canonical:
     # The best a linear surface does on this model: s on the flat-output error and its derivatives,
@@ -40,7 +42,7 @@ variants:
     connections:
       - plant.theta_t -> observer.y1
       - plant.theta_c -> observer.y2
-      - plant.tau_applied -> observer.u
+      - plant.tau_cmd -> observer.u
       - plant.theta_c -> controller.theta_c
       - theta_d -> controller.theta_d
       - controller.tau -> plant.tau

@@ -57,7 +57,7 @@ signals:
 connections:
   - plant.theta_t -> observer.y1
   - plant.theta_c -> observer.y2
-  - plant.tau_applied -> observer.u
+  - plant.tau_cmd -> observer.u
   - observer.theta_hat -> controller.theta
   - observer.dtheta_hat -> controller.dtheta
   - observer.p1_hat -> controller.p1

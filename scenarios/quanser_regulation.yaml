@@ -40,7 +40,7 @@ metrics:
   steady_window: 1.0
 
 plots:
-  - {name: outputs, title: "Servo and tip angle (paper Fig. 9a)", signals: [plant.theta_t, plant.theta_c]}
+  - {name: outputs, title: "Servo and tip angle", signals: [plant.theta_t, plant.theta_c]}
   - {name: deflection, title: "Link deflection", signals: [plant.alpha, plant.dalpha]}
-  - {name: estimates, title: "Tip measured and estimated", signals: [[plant.theta_t, observer.theta_hat]]}
-  - {name: voltage, title: "Motor voltage (paper Fig. 9b)", signals: [plant.V_applied, controller.tau]}
+  - {name: estimates, title: "Tip position, measured and estimated (paper Fig. 10a)", signals: [[plant.theta_t, observer.y1_hat]]}
+  - {name: voltage, title: "Motor voltage applied to the SRV02 (paper Fig. 10b)", signals: [plant.V_applied, controller.tau]}

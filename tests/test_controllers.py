@@ -279,7 +279,7 @@ def _observer_run(tmp_path, name, modes, initial):
     ["[0.0785, 0, 0, 0]", "[0.785, 0, 0, 0]", "[7.85, 0, 0, 0]", "[78.5, 0, 0, 0]", "[-78.5, 5.0, 0.1, -2.0]"],
 )
 def test_observer_converges_within_its_bound_from_any_initial_error(tmp_path, initial):
-    """On the design model (one mode), from 0.1x to 100x the set-point: inside T_FTSMO of eq. (20)."""
+    """On the design model (one mode), from 0.1x to 100x the set-point: inside T_FTSMO of eq. (32)."""
     m, _ = _observer_run(tmp_path, "run", 1, initial)
     t_conv, bound = m["observer"]["convergence_time"], m["bounds"]["T_ftsmo"]
     assert t_conv is not None and t_conv <= bound, (t_conv, bound)
@@ -332,7 +332,7 @@ def test_paper_comparison_reproduces_the_paper(tmp_path):
     pd_settling = v["pd"]["tip"]["settling_time"]
     assert pd_settling is None or pd_settling > tip["settling_time"]  # None: never settles
     assert v["smc"]["tip"]["overshoot_pct"] > tip["overshoot_pct"]
-    assert v["proposed"]["bounds"]["T_ftsmo"] < v["proposed"]["bounds"]["T_ctrl"]  # eq. (25)
+    assert v["proposed"]["bounds"]["T_ftsmo"] < v["proposed"]["bounds"]["T_ctrl"]  # eq. (34)
     for name in ("compare_outputs.png", "compare_control.png", "proposed/results.csv", "pd/results.mat"):
         assert (out / name).exists()
 

@@ -245,8 +245,12 @@ def test_torque_limit_and_disturbance(fmu2):
     slave.exitInitializationMode()
     slave.setReal([vr["tau"], vr["tau_d"]], [1.0, 0.01])
     assert slave.getReal([vr["tau_applied"]])[0] == pytest.approx(0.06)
+    assert slave.getReal([vr["tau_cmd"]])[0] == 0.05  # limited, without the disturbance
     slave.setReal([vr["tau"]], [-1.0])
     assert slave.getReal([vr["tau_applied"]])[0] == pytest.approx(-0.04)
+    assert slave.getReal([vr["tau_cmd"]])[0] == -0.05
+    slave.setReal([vr["tau"]], [0.02])
+    assert slave.getReal([vr["tau_cmd"]])[0] == 0.02
     slave.freeInstance()
 
 

@@ -85,14 +85,28 @@ def test_the_fmi3_description_declares_the_same_variables_plus_time(fmu2, fmu3):
 @pytest.mark.parametrize("kind", ["CoSimulation", "ModelExchange"])
 def test_fmi3_and_fmi2_builds_agree_bit_for_bit_through_fmpy(fmu2, fmu3, kind):
     signal = np.array([(0.0, 0.5, 0.0), (1.0, -0.2, 0.05)], dtype=[("time", float), ("tau", float), ("tau_d", float)])
-    out = ["theta_t", "theta_c", "tau_applied", "p1", "dp2"]
+    out = ["theta_t", "theta_c", "tau_applied", "tau_cmd", "p1", "dp2"]
     r2, r3 = (
-        simulate_fmu(f, fmi_type=kind, stop_time=2.0, output_interval=1e-3, input=signal, output=out)
+        simulate_fmu(
+            f,
+            fmi_type=kind,
+            stop_time=2.0,
+            output_interval=1e-3,
+            input=signal,
+            output=out,
+            start_values={"tau_max": 0.3},
+        )
         for f in (fmu2, fmu3)
     )
     for name in out:
         assert np.array_equal(r2[name], r3[name]), name
     assert abs(r3["theta_t"][-1]) > 0.1  # the input did move the link
+    # tau_cmd is the limited command without the disturbance: what an observer may be told
+    # (FMPy interpolates the input linearly from t = 0 to 1 and holds it after)
+    early, late = r3["time"] < 0.25, r3["time"] > 1.01
+    assert np.all(r3["tau_cmd"][early] == 0.3) and np.all(r3["tau_cmd"][late] == -0.2)
+    assert np.allclose(r3["tau_applied"][late], -0.15)
+    assert np.all(np.abs(r3["tau_cmd"]) <= 0.3) and np.max(r3["tau_applied"] - r3["tau_cmd"]) == pytest.approx(0.05)
 
 
 def test_an_fmi3_plant_runs_the_paper_scenario_like_the_fmi2_plant(tmp_path, fmu3):

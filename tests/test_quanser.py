@@ -83,6 +83,9 @@ def test_clamp_motor_torque_and_encoder(rig_fmu):
     s.setReal([vr["V"]], [25.0])
     assert s.getReal([vr["V_applied"]])[0] == 10.0
     assert s.getReal([vr["tau_motor"]])[0] == pytest.approx(RIG.k_tau * 10.0)
+    s.setReal([vr["tau_d"]], [0.5])
+    # the limited command without the disturbance (what an observer may be told)
+    assert s.getReal([vr["tau_cmd"]])[0] == pytest.approx(RIG.k_tau * 10.0)
     q = 2 * math.pi / 4096
     theta_c = s.getReal([vr["theta_c"]])[0]
     assert theta_c == pytest.approx(round(0.01 / q) * q, abs=1e-15) and abs(theta_c - 0.01) <= q / 2

@@ -133,7 +133,7 @@ def test_bench_prints_every_figure_as_json():
     # one repetition: the median of the paired quotients is that one quotient
     assert result["overhead_ratio_paired"] == result["overhead_ratio"]
     assert result["single_fmu_ratio_paired"] == result["single_fmu_ratio"]
-    assert result["steps"] == 300 and result["recorded_signals"] == 26
+    assert result["steps"] == 300 and result["recorded_signals"] == 29
     assert result["slaves"] == ["controller", "plant", "observer", "theta_d"]
 
 
@@ -151,7 +151,7 @@ def test_bench_of_another_scenario_and_of_a_missing_one(tmp_path):
     proc = slfm("bench", "--json", "--steps", "200", "--repeats", "1", "--scenario", str(scenario))
     assert proc.returncode == 0, proc.stderr
     result = json.loads(proc.stdout)
-    assert result["slaves"] == ["plant", "torque"] and result["recorded_signals"] == 11
+    assert result["slaves"] == ["plant", "torque"] and result["recorded_signals"] == 12
     assert "controller_us_per_step" not in result  # this scenario has none
     proc = slfm("bench", "--scenario", str(tmp_path / "missing.yaml"))
     assert proc.returncode == 2

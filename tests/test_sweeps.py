@@ -1,8 +1,7 @@
-"""Sweeps: a 200-run sweep, the Dask executor, resumption after an interruption, the fixed-time study."""
+"""Sweeps: a 200-run sweep, the Dask executor, resumption after an interruption (the studies: test_claims)."""
 
 from __future__ import annotations
 
-import csv
 import signal
 import subprocess
 import sys
@@ -16,7 +15,8 @@ from orchestrator.studies.sweep import SweepError, read_table, run_sweep
 
 ROOT = Path(__file__).resolve().parents[1]
 MONTE_CARLO = ROOT / "scenarios" / "robustness_montecarlo.yaml"
-SHORT = ["time.stop=0.5"]  # the sweep machinery, not the physics, is under test here
+# the sweep machinery, not the physics, is under test here: one seed, two variants, no recheck
+SHORT = ["time.stop=0.5", "sweep.seeds=[2026]", "sweep.variants=[proposed, smc_canonical]", "sweep.recheck=null"]
 COMPARE = [c for c in ("tip.ise", "tip.iae", "tip.final_error", "control.peak_abs", "control.energy", "run.ticks")]
 
 
@@ -67,6 +67,7 @@ def test_an_interrupted_sweep_resumes_with_only_the_missing_runs(tmp_path):
         "time.stop=1.0",
         "--set",
         "sweep.samples=30",
+        *(arg for pair in (("--set", x) for x in SHORT[1:]) for arg in pair),
     ]
     proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     deadline = time.monotonic() + 120
@@ -103,41 +104,6 @@ def test_failed_and_invalid_runs_are_rows_with_their_error(tmp_path):
     assert bad and all(r["status"] == "failed" for r in bad)
     assert all("parameter omega1 = -1 is invalid" in r["error"] for r in bad)
     assert all(r["status"] == "completed" for r in rows if r not in bad)
-
-
-def test_the_fixed_time_study(tmp_path):
-    out = tmp_path / "ft"
-    code = main(
-        [
-            "sweep",
-            str(ROOT / "scenarios" / "fixed_time_sweep.yaml"),
-            "--out",
-            str(out),
-            "--workers",
-            "2",
-            "--set",
-            "time.stop=8.0",
-            "--set",
-            "sweep.variants=[proposed, smc_canonical]",
-        ]
-    )
-    assert code == 0
-    assert (out / "fixed_time.png").stat().st_size > 10_000
-    with open(out / "fixed_time.csv") as fh:
-        table = list(csv.DictReader(fh))
-    series = {}
-    for r in table:
-        series.setdefault(r["series"], []).append((float(r["signals.theta_d.value"]), r["tip.abs_band_time"]))
-    assert set(series) == {f"{v}, tau_max = {t}" for v in ("proposed", "smc_canonical") for t in ("0.0", "0.5")}
-    unlimited = [float(y) for _, y in sorted(series["proposed, tau_max = 0.0"])]
-    assert len(unlimited) == 9  # four decades of initial error
-    # measured: the band time grows with the initial error (not uniform), faster for the linear SMC
-    assert unlimited[0] < unlimited[-1]
-    canonical = [y for _, y in sorted(series["smc_canonical, tau_max = 0.0"])]
-    assert all(p < float(c) for p, c in zip(unlimited, canonical) if c)
-    # under the torque limit the largest errors are not reached within the run
-    limited = dict(sorted(series["proposed, tau_max = 0.5"]))
-    assert limited[100.0] == ""
 
 
 def test_sweep_without_a_sweep_section(tmp_path, capsys):

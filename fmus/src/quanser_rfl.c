@@ -105,7 +105,7 @@ VariableKind model_variable_kind(unsigned int vr) {
     switch (vr) {
     case VR_V: case VR_TAU_D: return VAR_INPUT;
     case VR_THETA: case VR_ALPHA: case VR_DTHETA: case VR_DALPHA: return VAR_STATE;
-    case VR_THETA_T: case VR_THETA_C: case VR_V_APPLIED: case VR_TAU_MOTOR: return VAR_OUTPUT;
+    case VR_THETA_T: case VR_THETA_C: case VR_V_APPLIED: case VR_TAU_MOTOR: case VR_TAU_CMD: return VAR_OUTPUT;
     case VR_DER_THETA: case VR_DER_ALPHA: case VR_DER_DTHETA: case VR_DER_DALPHA: return VAR_DERIVATIVE;
     default: return (vr >= VR_J_EQ && vr <= VR_ENCODER_COUNTS) ? VAR_PARAMETER : VAR_UNKNOWN;
     }
@@ -161,6 +161,7 @@ int model_get_real(const ModelData *m, unsigned int vr, double *value) {
     case VR_THETA_T: *value = encoder(m, m->x[0]) + m->x[1]; return 0;
     case VR_V_APPLIED: *value = applied_voltage(m); return 0;
     case VR_TAU_MOTOR: *value = motor_torque(m); return 0;
+    case VR_TAU_CMD: *value = k_tau(m) * applied_voltage(m); return 0;
     case VR_THETA: case VR_ALPHA: case VR_DTHETA: case VR_DALPHA: *value = m->x[vr - VR_THETA]; return 0;
     case VR_DER_THETA: case VR_DER_ALPHA: case VR_DER_DTHETA: case VR_DER_DALPHA: {
         int i = (int)(vr - VR_DER_THETA);

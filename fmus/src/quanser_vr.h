@@ -10,6 +10,7 @@
 #define VR_THETA_C 4
 #define VR_V_APPLIED 5
 #define VR_TAU_MOTOR 6
+#define VR_TAU_CMD 7
 #define VR_THETA 20
 #define VR_ALPHA 21
 #define VR_DTHETA 22

@@ -6,7 +6,8 @@
  *   p_j'' + 2 zeta_j omega_j p_j' + omega_j^2 p_j = dphi_j(0) tau_a
  *   theta_t = theta + sum phi_j(l)/l p_j,   theta_c = theta + sum dphi_j(0) p_j
  *
- * with tau_a = sat(tau, tau_max) + tau_d. The model is linear, so one step with the input held
+ * with tau_a = sat(tau, tau_max) + tau_d. The output tau_cmd = sat(tau, tau_max) is what an observer
+ * may know of the input (the disturbance tau_d is not measured). The model is linear, so one step with the input held
  * is solved exactly (the double integrator in closed form, each mode by its matrix exponential);
  * no integrator error enters the co-simulation.
  *
@@ -82,21 +83,23 @@ int model_validate(const ModelData *m, char *msg, size_t msg_size) {
     return 0;
 }
 
-static double applied_torque(const ModelData *m) {
+static double limited_torque(const ModelData *m) {
     double tau = m->tau;
     if (m->tau_max > 0.0 && isfinite(m->tau_max)) {
         if (tau > m->tau_max) tau = m->tau_max;
         if (tau < -m->tau_max) tau = -m->tau_max;
     }
-    return tau + m->tau_d;
+    return tau;
 }
+
+static double applied_torque(const ModelData *m) { return limited_torque(m) + m->tau_d; }
 
 VariableKind model_variable_kind(unsigned int vr) {
     switch (vr) {
     case VR_TAU: case VR_TAU_D: return VAR_INPUT;
     case VR_J_T: case VR_L: case VR_TAU_MAX: return VAR_PARAMETER;
     case VR_THETA: case VR_DTHETA: return VAR_STATE;
-    case VR_THETA_T: case VR_THETA_C: case VR_TAU_APPLIED: return VAR_OUTPUT;
+    case VR_THETA_T: case VR_THETA_C: case VR_TAU_APPLIED: case VR_TAU_CMD: return VAR_OUTPUT;
     case VR_DER_THETA: case VR_DER_DTHETA: return VAR_DERIVATIVE;
     default: break;
     }
@@ -150,6 +153,7 @@ int model_get_real(const ModelData *m, unsigned int vr, double *value) {
         return 0;
     }
     case VR_TAU_APPLIED: *value = tau_a; return 0;
+    case VR_TAU_CMD: *value = limited_torque(m); return 0;
     case VR_DER_THETA: *value = m->dtheta; return 0;
     case VR_DER_DTHETA: *value = tau_a / m->J_t; return 0;
     default: break;

@@ -10,6 +10,7 @@
 #define VR_THETA_T 3
 #define VR_THETA_C 4
 #define VR_TAU_APPLIED 5
+#define VR_TAU_CMD 6
 #define VR_J_T 10
 #define VR_L 11
 #define VR_TAU_MAX 12

@@ -45,11 +45,16 @@ def _safe(name: str) -> str:
     return re.sub(r"[^A-Za-z0-9_.-]+", "_", name)
 
 
+def _panels(spec: Mapping[str, Any]) -> list[list[str]]:
+    return [[item] if isinstance(item, str) else list(item) for item in spec["signals"]]
+
+
 def plot_runs(
     out_dir: Path,
     runs: Mapping[str, tuple[Sequence[str], np.ndarray]],
     specs: Sequence[Mapping[str, Any]],
     references: Mapping[str, float] | None = None,
+    own_specs: Mapping[str, Sequence[Mapping[str, Any]]] | None = None,
 ) -> list[Path]:
     """Write one PNG per spec into ``out_dir``.
 
@@ -63,6 +68,10 @@ def plot_runs(
         optional ``title`` and ``ylabel``.
     references : mapping, optional
         Signal name to a constant drawn as a dashed line (set-points).
+    own_specs : mapping, optional
+        Variant name to its own specs: in a comparison, a variant with a spec of the same name (and
+        ``prefix`` removed, see the runner) draws that spec's signals in each panel, so that the
+        proposed controller's s0 and a baseline's s share the panel of one figure.
 
     Returns
     -------
@@ -71,27 +80,38 @@ def plot_runs(
     out_dir.mkdir(parents=True, exist_ok=True)
     written = []
     for spec in specs:
-        panels = [[item] if isinstance(item, str) else list(item) for item in spec["signals"]]
+        panels = _panels(spec)
+        own = {
+            variant: _panels(match)
+            for variant, candidates in (own_specs or {}).items()
+            for match in candidates
+            if match.get("name") == spec.get("compares", spec["name"]) and len(_panels(match)) == len(panels)
+        }
         fig, axes = subplots(len(panels), 1, figsize=(8, 2.2 * len(panels) + 0.8), sharex=True, squeeze=False)
-        for ax, panel in zip(axes[:, 0], panels):
-            for signal in panel:
-                for variant, (names, table) in runs.items():
-                    if signal in names and len(table):
-                        label = " ".join(
-                            x for x in (variant if len(runs) > 1 else "", signal if len(panel) > 1 else "") if x
-                        )
-                        style = "--" if panel.index(signal) else "-"
-                        ax.plot(
-                            table[:, 0],
-                            table[:, 1 + list(names).index(signal)],
-                            style,
-                            label=label or signal,
-                            linewidth=1.0,
-                        )
+        for i, (ax, panel) in enumerate(zip(axes[:, 0], panels)):
+            shown_signals: list[str] = []
+            for variant, (names, table) in runs.items():
+                variant_panel = own[variant][i] if variant in own else panel
+                for signal in variant_panel:
+                    if signal not in names or not len(table):
+                        continue
+                    several = len(variant_panel) > 1 or variant_panel != panel
+                    label = " ".join(x for x in (variant if len(runs) > 1 else "", signal if several else "") if x)
+                    style = "--" if variant_panel.index(signal) else "-"
+                    ax.plot(
+                        table[:, 0],
+                        table[:, 1 + list(names).index(signal)],
+                        style,
+                        label=label or signal,
+                        linewidth=1.0,
+                    )
+                    if signal not in shown_signals:
+                        shown_signals.append(signal)
+            for signal in shown_signals or panel:
                 if references and signal in references:
                     ax.axhline(references[signal], color="m", linestyle=":", linewidth=1.0, label="reference")
             ax.set_ylabel(spec.get("ylabel") or panel[0], fontsize=8)
-            ax.set_title(", ".join(panel), fontsize=8, loc="left")
+            ax.set_title(", ".join(shown_signals or panel), fontsize=8, loc="left")
             ax.grid(True, alpha=0.3)
             if len(runs) > 1 or len(panel) > 1 or (references and any(s in references for s in panel)):
                 ax.legend(fontsize=7, loc="best")

@@ -394,7 +394,9 @@ def _run_all(
         if plots and several and any(r.ticks for r in results):
             specs = first.plots or default_plots(results[0].names)
             runs = {r.variant: (r.names, r.table) for r in results}
-            plot_runs(out_dir, runs, [{**s, "name": f"compare_{s['name']}"} for s in specs], _references(first))
+            own = {scn.variant: scn.plots for scn in scenarios if scn.plots}
+            compare = [{**s, "name": f"compare_{s['name']}", "compares": s["name"]} for s in specs]
+            plot_runs(out_dir, runs, compare, _references(first), own)
     finally:
         _write_metrics(out_dir, first, results)
         files.write_atomic(

@@ -70,7 +70,7 @@ def run_problem(
 def sweep_size(spec: dict[str, Any], n_variants: int) -> int:
     """The number of runs of a checked sweep section, computed without making a sample."""
     if spec.get("mode", "grid") == "random":
-        return int(spec.get("samples") or 100) * n_variants
+        return int(spec.get("samples") or 100) * len(spec.get("seeds") or [0]) * n_variants
     total = 1
     for p in (spec.get("parameters") or {}).values():
         if not isinstance(p, dict):

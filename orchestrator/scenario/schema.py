@@ -220,6 +220,8 @@ class MapOf(Spec):
         where = getattr(value, "where", lambda k: origin)
         out = {}
         for k, v in value.items():
+            if v is None:  # an explicit null removes what a base file or variant set (a slave, a signal)
+                continue
             sub = f"{path}.{k}" if path else str(k)
             problem = self.key_check(k) if self.key_check else None
             if problem:

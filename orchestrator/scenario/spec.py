@@ -253,6 +253,15 @@ SWEEP = Obj(
         "mode": Field(Enum(("grid", "random")), default="grid", doc="every combination, or seeded samples"),
         "samples": Field(Num(integer=True, ge=1), default=100, doc="random mode: number of samples"),
         "seed": Field(Num(integer=True, ge=0), default=0, doc="random mode: the generator's seed"),
+        "seeds": Field(
+            ListOf(Num(integer=True, ge=0), min_len=1),
+            doc="random mode: several seeds, `samples` draws each (replaces seed); the table gets a seed column",
+        ),
+        "recheck": Field(
+            MapOf(Spec()),
+            doc="overrides (dotted keys) with which every run that did not settle is run again, for example "
+            "{time.step: 1.0e-4}: a failure that disappears is classed 'step size'",
+        ),
         "variants": Field(ListOf(Str(), min_len=1), doc="default: every variant"),
         "parameters": Field(MapOf(SWEEP_PARAMETER), required=True, doc="by dotted key, as --set names them"),
         "plots": Field(

@@ -17,7 +17,7 @@ import re
 from abc import abstractmethod
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, ClassVar
+from typing import Any, ClassVar, Protocol
 
 from orchestrator.engine.slave import Slave, Variable
 from orchestrator.errors import SlaveClassError, clip, shown
@@ -93,6 +93,34 @@ class Param:
         return None
 
 
+@dataclass(frozen=True)
+class Feed:
+    """What feeds an input, as a Python slave may learn it at validation (:meth:`PythonSlave.scenario_values`).
+
+    Attributes
+    ----------
+    source : str
+        ``slave.variable`` of the source.
+    gain, offset : float
+        The connection's gain and offset.
+    bound : float or None
+        The largest magnitude the source can take, when slfm knows it (a signal: a constant, step,
+        ramp, sine or table), gain and offset applied; None otherwise.
+    """
+
+    source: str
+    gain: float
+    offset: float
+    bound: float | None
+
+
+class ScenarioView(Protocol):
+    """The part of a scenario a Python slave may look at while it is validated."""
+
+    def feed(self, endpoint: str) -> Feed | None:
+        """What is connected to ``slave.input`` (None: nothing)."""
+
+
 def _start(v: Variable) -> Any:
     """An input's value before anything is connected to it: its start, else zero of its type."""
     if v.start is not None:
@@ -147,6 +175,23 @@ class PythonSlave(Slave):
             if problem:
                 problems.append((name, problem))
         return problems
+
+    @classmethod
+    def scenario_values(
+        cls, name: str, params: Mapping[str, Any], given: frozenset[str], view: ScenarioView
+    ) -> tuple[dict[str, Any], list[tuple[str, str]]]:
+        """Parameter values that follow from the rest of the scenario, and problems with it.
+
+        Called at validation, after the connections are known, with the complete parameter set
+        (``given``: the names the scenario gave). A derived value never replaces a given one. The
+        base derives nothing.
+
+        Returns
+        -------
+        tuple
+            ({name: value}, [(parameter, message), ...])
+        """
+        return {}, []
 
     @classmethod
     def with_defaults(cls, given: Mapping[str, Any]) -> dict[str, Any]:

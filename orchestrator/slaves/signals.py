@@ -25,6 +25,10 @@ class Constant(PythonSlave):
     OUTPUTS = _Y
     PARAMETERS = {"value": Param(REQUIRED, "the constant value")}
 
+    @classmethod
+    def bound(cls, params: Mapping[str, Any]) -> float:
+        return abs(params["value"])
+
     def configure(self, params: Mapping[str, Any]) -> None:
         self._y = (params["value"],)  # built once: no lookups per step
 
@@ -41,6 +45,10 @@ class Step(PythonSlave):
         "before": Param(0.0, "value before the step"),
         "after": Param(REQUIRED, "value from the step on"),
     }
+
+    @classmethod
+    def bound(cls, params: Mapping[str, Any]) -> float:
+        return max(abs(params["before"]), abs(params["after"]))
 
     def configure(self, params: Mapping[str, Any]) -> None:
         self._law = (params["before"], params["after"], params["time"])
@@ -62,6 +70,11 @@ class Ramp(PythonSlave):
         "offset": Param(0.0, "value before start"),
     }
 
+    @classmethod
+    def bound(cls, params: Mapping[str, Any]) -> float:
+        span = max(params["stop"] - params["start"], 0.0)
+        return abs(params["offset"]) + (abs(params["slope"]) * span if params["slope"] else 0.0)
+
     def configure(self, params: Mapping[str, Any]) -> None:
         self._law = tuple(params[k] for k in ("start", "stop", "offset", "slope"))
 
@@ -81,6 +94,10 @@ class Sine(PythonSlave):
         "offset": Param(0.0, "offset"),
         "start": Param(0.0, "start time (s)"),
     }
+
+    @classmethod
+    def bound(cls, params: Mapping[str, Any]) -> float:
+        return abs(params["offset"]) + abs(params["amplitude"])
 
     def configure(self, params: Mapping[str, Any]) -> None:
         self._law = tuple(params[k] for k in ("start", "offset", "amplitude", "frequency", "phase"))
@@ -159,6 +176,11 @@ class Table(PythonSlave):
         "interpolation": Param("linear", "linear or hold", kind="str", choices=("linear", "hold")),
         "base_dir": Param(".", "folder that 'file' is relative to (set by the scenario loader)", kind="str"),
     }
+
+    @classmethod
+    def bound(cls, params: Mapping[str, Any]) -> float:
+        _, values = read_table(Path(params["base_dir"]) / params["file"], params["column"] or None)
+        return float(np.max(np.abs(values)))
 
     def configure(self, params: Mapping[str, Any]) -> None:
         path = Path(params["base_dir"]) / params["file"]

@@ -34,12 +34,13 @@ from typing import Any
 
 import numpy as np
 
-from orchestrator import files
+from orchestrator import files, plugins
 from orchestrator.errors import InputError, Problem, ScenarioError, SweepError, clip, shown
 from orchestrator.run.interrupts import terminate_as_interrupt
 from orchestrator.scenario.files import Scenario, load_scenario
 from orchestrator.scenario.limits import sweep_problem, sweep_size
 from orchestrator.studies import executors
+from orchestrator.studies.summary import json_ready, settled, summarize
 
 METRIC_COLUMNS = [
     *(
@@ -62,6 +63,7 @@ METRIC_COLUMNS = [
     *(f"observer.{k}" for k in ("convergence_time", "rms_error")),
 ]
 RUN_COLUMNS = ["run.ticks", "run.wall_time_s"]
+RECHECK_COLUMNS = ["recheck.status", "recheck.settling_time", "recheck.error"]
 MAX_TABLE_BYTES = 1 << 30  # a sweep.csv read back to resume
 DISTRIBUTIONS = ("values", "logspace", "linspace", "uniform", "normal", "percent")
 
@@ -122,6 +124,11 @@ def _draw(key: str, spec: dict[str, Any], nominal: Any, rng: np.random.Generator
 
 def samples(spec: dict[str, Any], nominal_scenario: Scenario) -> list[dict[str, Any]]:
     """Every sample of a sweep, in a fixed order (the same on every machine and executor)."""
+    return [values for _, values in draws(spec, nominal_scenario)]
+
+
+def draws(spec: dict[str, Any], nominal_scenario: Scenario) -> list[tuple[int | None, dict[str, Any]]]:
+    """Every sample of a sweep with the seed it was drawn with (None in grid mode), in a fixed order."""
     params: dict[str, dict[str, Any]] = spec["parameters"]
     for key, p in params.items():
         given = [d for d in DISTRIBUTIONS if d in p]
@@ -138,9 +145,15 @@ def samples(spec: dict[str, Any], nominal_scenario: Scenario) -> list[dict[str, 
         out: list[dict[str, Any]] = [{}]
         for key, points in axes:
             out = [{**s, key: v} for s in out for v in points]
-        return out
-    rng = np.random.default_rng(spec.get("seed", 0))
-    return [{k: _draw(k, p, nominal_of(k), rng) for k, p in params.items()} for _ in range(spec.get("samples", 100))]
+        return [(None, s) for s in out]
+    result: list[tuple[int | None, dict[str, Any]]] = []
+    for seed in spec.get("seeds") or [spec.get("seed", 0)]:
+        rng = np.random.default_rng(seed)
+        result += [
+            (seed, {k: _draw(k, p, nominal_of(k), rng) for k, p in params.items()})
+            for _ in range(spec.get("samples", 100))
+        ]
+    return result
 
 
 def overrides(sample: dict[str, Any], spec: dict[str, Any]) -> list[str]:
@@ -167,7 +180,13 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
     from orchestrator.run.runner import simulate
     from orchestrator.scenario.assemble import make_slave
 
-    row: dict[str, Any] = {"run": task["run"], "sample": task["sample"], "variant": task["variant"], **task["values"]}
+    row: dict[str, Any] = {
+        "run": task["run"],
+        "sample": task["sample"],
+        "seed": task.get("seed"),
+        "variant": task["variant"],
+        **task["values"],
+    }
     try:
         scn = load_scenario(task["path"], task["sets"], task["variant"])[0]
         slaves = {}
@@ -198,10 +217,23 @@ def _signature(path: Path, sets: list[str], spec: dict[str, Any]) -> str:
     return hashlib.sha256(text).hexdigest()[:16]
 
 
-def _columns(keys: list[str], scenarios: Iterable[Scenario]) -> list[str]:
+def _columns(keys: list[str], scenarios: Iterable[Scenario], recheck: bool = False) -> list[str]:
     """The table's columns: run identity, swept keys, metrics, what the slaves declare they report."""
     reports = {r for scn in scenarios for cfg in scn.slaves.values() if cfg.cls for r in cfg.cls.REPORTS}
-    return ["run", "sample", "variant", "status", "error", *keys, *METRIC_COLUMNS, *sorted(reports), *RUN_COLUMNS]
+    extra = RECHECK_COLUMNS if recheck else []
+    return [
+        "run",
+        "sample",
+        "seed",
+        "variant",
+        "status",
+        "error",
+        *keys,
+        *METRIC_COLUMNS,
+        *sorted(reports),
+        *RUN_COLUMNS,
+        *extra,
+    ]
 
 
 def _cell(value: Any) -> str:
@@ -299,18 +331,19 @@ def run_sweep(
     )
     if too_many:
         raise SweepError(f"{scenario}: sweep: {too_many}")
-    points = samples(spec, nominal[0])
+    points = draws(spec, nominal[0])
     keys = list(spec["parameters"])
     tasks = [
         {
             "run": i * len(variants) + j,
             "sample": i,
+            "seed": seed,
             "variant": v,
             "values": s,
             "path": str(scenario),
             "sets": [*sets, *overrides(s, spec)],
         }
-        for i, s in enumerate(points)
+        for i, (seed, s) in enumerate(points)
         for j, v in enumerate(variants)
     ]
     files.make_folder(out)
@@ -319,7 +352,8 @@ def run_sweep(
     meta = _read_meta(meta_path)
     if meta is not None and meta["signature"] != signature:
         raise SweepError(f"{out} holds a different sweep (another scenario, sweep or --set); choose another --out")
-    columns = _columns(keys, nominal)
+    recheck = spec.get("recheck") or {}
+    columns = _columns(keys, nominal, bool(recheck))
     previous = read_table(table_path)
     if previous and list(previous[0]) != columns:
         raise SweepError(f"{table_path} has other columns than this sweep writes; choose another --out")
@@ -355,14 +389,21 @@ def run_sweep(
         executor.close()  # stops the workers now if the loop ended early (an interrupt, a write error)
         if progress and todo:
             sys.stderr.write("\n")
+    rechecked = _recheck(table_path, columns, tasks, recheck, workers, scheduler, dask_local) if recheck else 0
     _sort_table(table_path, columns)
+    rows = read_table(table_path)
+    by_variant = {scn.variant: scn for scn in nominal}
+    result = summarize(rows, by_variant, plugins.registry().classifiers)
+    files.write_atomic(out / "summary.json", json.dumps(json_ready(result), indent=2, default=str) + "\n")
     if plots:
         from orchestrator.studies.sweep_plots import plot_sweep
 
-        plot_sweep(out, read_table(table_path), keys, spec)
+        plot_sweep(out, rows, keys, spec)
     wall = time.perf_counter() - start
-    statuses = [r.get("status") for r in read_table(table_path)]
+    statuses = [r.get("status") for r in rows]
     return {
+        "summary": result,
+        "rechecked": rechecked,
         "runs": len(tasks),
         "done_now": finished,
         "skipped": len(tasks) - len(todo),
@@ -372,6 +413,51 @@ def run_sweep(
         "wall_time_s": wall,
         "runs_per_s": finished / wall if wall > 0 else math.inf,
     }
+
+
+def _recheck(
+    table_path: Path,
+    columns: list[str],
+    tasks: list[dict[str, Any]],
+    recheck: dict[str, Any],
+    workers: int | None,
+    scheduler: str | None,
+    dask_local: int | None,
+) -> int:
+    """Run every run that did not settle again with the ``recheck`` overrides; the result goes into
+    its row's recheck.* columns (rows that have one already are not run again)."""
+    rows = read_table(table_path)
+    pending = {
+        int(r["run"]) for r in rows if not settled(r) and r.get("status") != "invalid" and not r.get("recheck.status")
+    }
+    if not pending:
+        return 0
+    extra = [f"{key}={json.dumps(value)}" for key, value in recheck.items()]
+    todo = [{**t, "sets": [*t["sets"], *extra]} for t in tasks if t["run"] in pending]
+    executor = (
+        executors.dask(run_task, todo, scheduler, dask_local or 2)
+        if (scheduler or dask_local)
+        else executors.local(run_task, todo, workers or _cores())
+    )
+    results: dict[int, dict[str, Any]] = {}
+    try:
+        with terminate_as_interrupt():
+            for row in executor:
+                results[int(row["run"])] = row
+    finally:
+        executor.close()
+    for r in rows:
+        again = results.get(int(r["run"]))
+        if again is not None:
+            r["recheck.status"] = again.get("status") or ""
+            r["recheck.settling_time"] = _cell(again.get("tip.settling_time"))
+            r["recheck.error"] = again.get("error") or ""
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, fieldnames=columns, lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(rows)
+    files.write_atomic(table_path, buffer.getvalue())
+    return len(results)
 
 
 def _cores() -> int:

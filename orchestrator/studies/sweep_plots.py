@@ -14,6 +14,7 @@ from typing import Any
 
 from orchestrator import files
 from orchestrator.results.plots import save_figure, subplots
+from orchestrator.studies.summary import not_finite
 
 DEFAULT_METRICS = ("tip.settling_time", "tip.abs_band_time", "tip.overshoot_pct", "tip.ise", "control.peak_abs")
 
@@ -70,39 +71,84 @@ def plot_sweep(out: Path, rows: Sequence[dict[str, str]], keys: Sequence[str], s
     return written
 
 
+def _series_label(row: dict[str, str], groups: Sequence[str]) -> str:
+    return row["variant"] + "".join(f", {g.split('.')[-1]} = {row.get(g)}" for g in groups)
+
+
+def decade_increments(points: Sequence[tuple[float, float]]) -> list[tuple[float, float]]:
+    """(x, y(x) - y(x / 10)) for every x whose tenth is also a point with a finite y: how much one
+    more decade of initial error costs. Fixed-time behaviour shows as increments that shrink."""
+    by_x = {round(math.log10(x), 6): y for x, y in points if x > 0 and math.isfinite(y)}
+    out = []
+    for key, y in sorted(by_x.items()):
+        below = by_x.get(round(key - 1.0, 6))
+        if below is not None:
+            out.append((10.0**key, y - below))
+    return out
+
+
 def fixed_time_figure(out: Path, rows: Sequence[dict[str, str]], conf: dict[str, Any]) -> list[Path]:
-    """Time to the absolute band against |x| (log axis) per variant and group; ``bound.columns``, if
-    given, are summed per run and their largest sum drawn as a line labelled ``bound.label``."""
+    """Time to the absolute band against |x| (log axis) per variant and group, and below it the cost
+    of each further decade of |x|; runs that failed (a value blew up) are marked x at the top, runs
+    that never reached the band within the run v. ``bound.columns``, if given, are summed per run
+    (the finite ones) and each series' largest sum is drawn as a dashed line in its colour."""
     x_key, y_key = conf["x"], conf.get("y") or "tip.abs_band_time"
     groups = conf.get("group") or []
     bound_conf = conf.get("bound") or {}
-    series: dict[str, list[tuple[float, float]]] = {}
-    bounds = []
+    series: dict[str, list[tuple[float, float, str]]] = {}
+    bounds: dict[str, float] = {}
+    blew_up = True  # every failed run's error says NaN or infinity
     for r in rows:
-        label = r["variant"] + "".join(f", {g.split('.')[-1]} = {r.get(g)}" for g in groups)
-        series.setdefault(label, []).append((abs(_num(r.get(x_key))), _num(r.get(y_key))))
-        total = sum(_num(r.get(c)) for c in bound_conf.get("columns") or [])
-        if bound_conf.get("columns") and math.isfinite(total):
-            bounds.append(total)
-    fig, ax = subplots(figsize=(7.5, 4.5))
+        label = _series_label(r, groups)
+        series.setdefault(label, []).append((abs(_num(r.get(x_key))), _num(r.get(y_key)), r.get("status") or ""))
+        blew_up = blew_up and (r.get("status") in ("completed", "terminated") or not_finite(r.get("error")))
+        parts = [_num(r.get(c)) for c in bound_conf.get("columns") or []]
+        total = sum(p for p in parts if math.isfinite(p))
+        if any(math.isfinite(p) for p in parts):
+            bounds[label] = max(bounds.get(label, 0.0), total)
+    fig, (ax, inc) = subplots(2, 1, figsize=(8.5, 7.5), sharex=True, gridspec_kw={"height_ratios": [2, 1]})
+    finite_y = [y for pts in series.values() for _, y, _ in pts if math.isfinite(y)]
+    top = 1.1 * max([*finite_y, *bounds.values(), 1.0])
     table = []
-    for label, points in sorted(series.items()):
+    for number, (label, points) in enumerate(sorted(series.items())):
         points.sort()
-        ax.plot([p[0] for p in points], [p[1] for p in points], "o-", label=label, markersize=4)
-        table += [(label, x, y) for x, y in points]
+        mark = top * (1.0 - 0.025 * number)  # staggered, so that marks at the same x stay apart
+        good = [(x, y) for x, y, _ in points if math.isfinite(y)]
+        (line,) = ax.plot([p[0] for p in good], [p[1] for p in good], "o-", label=label, markersize=4)
+        failed = [x for x, y, status in points if not math.isfinite(y) and status not in ("completed", "terminated")]
+        unreached = [x for x, y, status in points if not math.isfinite(y) and status in ("completed", "terminated")]
+        if failed:
+            ax.plot(failed, [mark] * len(failed), "x", color=line.get_color(), markersize=7)
+        if unreached:
+            ax.plot(unreached, [mark] * len(unreached), "v", color=line.get_color(), markersize=6)
+        if label in bounds:
+            ax.axhline(bounds[label], color=line.get_color(), linestyle="--", linewidth=0.8)
+        steps = decade_increments(good)
+        if steps:
+            inc.plot([p[0] for p in steps], [p[1] for p in steps], "o-", color=line.get_color(), markersize=4)
+        increments = dict(steps)
+        for x, y, status in points:
+            reached = "" if math.isnan(y) else repr(y)
+            table.append((label, repr(x), reached, status, repr(increments[x]) if x in increments else ""))
+    failed_label = "failed: a value became NaN or infinite" if blew_up else "failed (the error is in sweep.csv)"
+    ax.plot([], [], "kx", label=failed_label)
+    ax.plot([], [], "kv", label="not within the run")
     if bounds:
-        bound = max(bounds)
         name = bound_conf.get("label") or " + ".join(bound_conf["columns"])
-        ax.axhline(bound, color="k", linestyle="--", linewidth=1, label=f"{name} = {bound:.3g} s")
+        ax.plot([], [], "k--", linewidth=0.8, label=name)
     ax.set_xscale("log")
-    ax.set_xlabel(f"|{x_key}| (initial error)")
-    ax.set_ylabel(f"{y_key} (s); missing: never reached")
+    ax.set_ylabel(f"{y_key} (s)")
+    ax.set_ylim(0.0, top * 1.05)
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=6.5, loc="upper left")
+    inc.axhline(0.0, color="k", linewidth=0.5)
+    inc.set_xlabel(f"|{x_key}| (initial error)")
+    inc.set_ylabel("cost of the last decade (s)", fontsize=8)
+    inc.grid(True, which="both", alpha=0.3)
     fig.tight_layout()
     png = save_figure(fig, out / "fixed_time.png", 110)
     buffer = io.StringIO()
     writer = csv.writer(buffer, lineterminator="\n")
-    writer.writerow(["series", x_key, y_key])
-    writer.writerows([(label, repr(x), "" if math.isnan(y) else repr(y)) for label, x, y in table])
+    writer.writerow(["series", x_key, y_key, "status", "increment_from_a_decade_below"])
+    writer.writerows(table)
     return [png, files.write_atomic(out / "fixed_time.csv", buffer.getvalue())]

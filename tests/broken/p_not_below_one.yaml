@@ -1,6 +1,6 @@
 # broken on purpose: tests/test_broken_scenarios.py
 # key: slaves.controller.parameters.p
-# expect: expected 0 < p < 1 \(eq. 17\), found 1.5
+# expect: expected 0 < p < 1 \(eq. 14\), found 1.5
 time: {start: 0.0, stop: 1.0, step: 0.001}
 model: {preset: paper}
 slaves:

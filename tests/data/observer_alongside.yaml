@@ -6,7 +6,7 @@ time: {stop: 6.0, step: 0.001}
 connections:
   - plant.theta_t -> observer.y1
   - plant.theta_c -> observer.y2
-  - plant.tau_applied -> observer.u
+  - plant.tau_cmd -> observer.u
   - plant.theta -> controller.theta
   - plant.dtheta -> controller.dtheta
   - plant.p1 -> controller.p1

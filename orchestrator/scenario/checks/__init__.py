@@ -14,6 +14,7 @@ from orchestrator import plugins
 from orchestrator.engine.pacing import Realtime
 from orchestrator.scenario.checks.connections import check_connections, check_order
 from orchestrator.scenario.checks.core import Checker
+from orchestrator.scenario.checks.derived import check_derived
 from orchestrator.scenario.checks.events import check_events
 from orchestrator.scenario.checks.outputs import check_metrics, check_plots, check_record
 from orchestrator.scenario.checks.signals import check_signals
@@ -47,6 +48,7 @@ def validate(file: Path, tree: LDict, variant: str, ctx: Ctx, import_code: bool 
     connections = check_connections(ck, data.get("connections") or [], slaves)
     if ck.count == n_before:
         check_order(ck, data.get("algorithm"), slaves, connections)
+        check_derived(ck, slaves, connections)
     record = check_record(ck, data.get("record") or {}, slaves)
     metrics = check_metrics(ck, data.get("metrics") or {}, slaves, record)
     plots = check_plots(ck, data.get("plots") or [], slaves, record)

@@ -71,7 +71,9 @@ class Checker:
 
     def declared(self, name: str) -> bool:
         """True if the file declares a slave or signal ``name`` (whether or not it passed its checks)."""
-        return any(isinstance(self.tree.get(k), dict) and name in self.tree[k] for k in ("slaves", "signals"))
+        return any(
+            isinstance(self.tree.get(k), dict) and self.tree[k].get(name) is not None for k in ("slaves", "signals")
+        )
 
     @property
     def count(self) -> int:

@@ -1,0 +1,53 @@
+"""Parameters of Python slaves that follow from the rest of the scenario (PythonSlave.scenario_values).
+
+Run after the connections are checked: a slave may ask what feeds one of its inputs, and how large
+that source can be (a controller derives the bound of a matched disturbance from the signal
+connected to the plant's disturbance input, and refuses a switching gain below it).
+"""
+
+from __future__ import annotations
+
+from orchestrator.engine.graph import Connection
+from orchestrator.scenario.checks.core import Checker, parse_endpoint
+from orchestrator.scenario.model import SlaveConfig
+from orchestrator.slaves.python import Feed
+
+
+class _View:
+    def __init__(self, slaves: dict[str, SlaveConfig], connections: list[Connection]) -> None:
+        self._slaves = slaves
+        self._into = {(c.dst, c.dst_var): c for c in connections}
+
+    def feed(self, endpoint: str) -> Feed | None:
+        slave, var = parse_endpoint(endpoint)
+        c = self._into.get((slave, var))
+        if c is None:
+            return None
+        return Feed(f"{c.src}.{c.src_var}", c.gain, c.offset, self._bound(c))
+
+    def _bound(self, c: Connection) -> float | None:
+        cfg = self._slaves.get(c.src)
+        bound_of = getattr(cfg.cls, "bound", None) if cfg is not None and cfg.type == "signal" else None
+        if bound_of is None:
+            return None
+        try:
+            bound = float(bound_of(cfg.cls.with_defaults(cfg.values)))
+        except (ValueError, TypeError, OSError):  # a table that cannot be read is reported by its own check
+            return None
+        out = abs(c.gain) * bound + abs(c.offset)
+        return max(out, abs(c.initial)) if c.delayed else out
+
+
+def check_derived(ck: Checker, slaves: dict[str, SlaveConfig], connections: list[Connection]) -> None:
+    """Add each Python slave's derived parameters to its configuration; record its problems."""
+    view = _View(slaves, connections)
+    for name, cfg in slaves.items():
+        if cfg.type != "python" or cfg.cls is None:
+            continue
+        given = {k: v for k, v in cfg.values.items() if k in cfg.cls.PARAMETERS}
+        derived, problems = cfg.cls.scenario_values(name, cfg.cls.with_defaults(given), frozenset(given), view)
+        for key, value in derived.items():
+            if key not in given:
+                cfg.values[key] = value
+        for key, message in problems:
+            ck.add(("slaves", name, "parameters", key), message)
