@@ -26,7 +26,7 @@ import numpy as np
 
 from controllers.common import STATE_INPUTS, canonical_error, limit, prepare_model, shared_parameters
 from controllers.design_model import design_model, one_mode_matrices
-from controllers.switching import switch
+from controllers.switching import implicit_reaching, switch
 from orchestrator.engine.slave import Variable
 from orchestrator.slaves.python import Param, PythonSlave
 
@@ -99,8 +99,12 @@ class LinearSMC(PythonSlave):
         err = (u[0] - u[4], u[1], u[2], u[3])  # psi - psi_d with psi_d = [theta_d, 0, 0, 0]
         s = c[0] * err[0] + c[1] * err[1] + c[2] * err[2] + c[3] * err[3]
         drift = cA[0] * u[0] + cA[1] * u[1] + cA[2] * u[2] + cA[3] * u[3]  # c A psi (A psi_d = 0)
-        linear = lam * s
-        sw = switch(switching, s, width, s - self._h * linear, self._h * k)
+        if switching == "implicit":  # the reaching law at the end of the step (controllers/switching.py)
+            x, sw = implicit_reaching(s, self._h, k, lam)
+            linear = lam * x
+        else:
+            linear = lam * s
+            sw = switch(switching, s, width)
         tau = -(drift + linear + k * sw) / self._cB
         return (limit(tau, tau_max), s, canonical_error(self, u)[0])
 

@@ -18,7 +18,7 @@ from controllers.nntsm import NestedTerminalSMC
 from controllers.observer import FixedTimeObserver
 from controllers.smc import LinearSMC
 from controllers.surfaces import SurfaceGains, surfaces
-from controllers.switching import signed_pow, switch
+from controllers.switching import implicit_reaching, signed_pow, switch
 from fmus.presets import preset
 from orchestrator.cli import main
 
@@ -169,8 +169,8 @@ def test_switching_functions():
     assert switch("sign", 0.3) == 1.0 and switch("sign", -1e-9) == -1.0 and switch("sign", 0.0) == 0.0
     assert switch("sat", 0.01, width=0.05) == pytest.approx(0.2) and switch("sat", 1.0, width=0.05) == 1.0
     assert switch("tanh", 0.05, width=0.05) == pytest.approx(math.tanh(1.0))
-    assert switch("implicit", 5.0, s_pred=0.002, hK=0.004) == 0.5
-    assert switch("implicit", 5.0, s_pred=-1.0, hK=0.004) == -1.0
+    with pytest.raises(ValueError, match=r"implicit switching is solved with the reaching law"):
+        switch("implicit", 1.0)
     assert signed_pow(-8.0, 1 / 3) == pytest.approx(-2.0) and signed_pow(0.0, 0.5) == 0.0
     with pytest.raises(ValueError, match=r"unknown switching function 'bang': expected one of sign, sat"):
         switch("bang", 1.0)
@@ -182,11 +182,33 @@ def test_implicit_discretization_stops_chattering():
     explicit, implicit = [0.0105], [0.0105]
     for _ in range(40):
         explicit.append(explicit[-1] - h * K * switch("sign", explicit[-1]))
-        s = implicit[-1]
-        implicit.append(s - h * K * switch("implicit", s, s_pred=s, hK=h * K))
+        x, sigma = implicit_reaching(implicit[-1], h, K)
+        assert x == implicit[-1] - h * K * sigma
+        implicit.append(x)
     assert implicit[-1] == 0.0 and all(v == 0.0 for v in implicit[10:])
     tail = np.abs(np.diff(explicit[10:]))
     assert np.all(tail == pytest.approx(h * K))  # switches every step
+
+
+def test_implicit_reaching_satisfies_its_inclusion_on_random_inputs():
+    """x + h (lam x + c1 |x|^p sgn x + c2 |x|^q sgn x) + h K sigma = s with sigma in Sgn(x)."""
+    rng = np.random.default_rng(7)
+    for _ in range(2000):
+        s = float(rng.choice([-1.0, 1.0]) * 10.0 ** rng.uniform(-8, 4))
+        h, K = 10.0 ** rng.uniform(-4, -2), float(rng.uniform(0.0, 50.0))
+        lam, c1, c2 = (float(v) for v in rng.uniform(0.0, 20.0, 3))
+        p, q = float(rng.uniform(0.1, 0.95)), float(rng.uniform(1.05, 3.0))
+        x, sigma = implicit_reaching(s, h, K, lam, c1, p, c2, q)
+        if x == 0.0:
+            assert -1.0 <= sigma <= 1.0 and abs(s) <= h * K
+        else:
+            assert sigma == math.copysign(1.0, x) and math.copysign(1.0, x) == math.copysign(1.0, s)
+        residual = x + h * (lam * x + c1 * signed_pow(x, p) + c2 * signed_pow(x, q)) + h * K * sigma - s
+        assert abs(residual) <= 1e-12 * max(abs(s), 1.0), (s, h, K, lam, c1, p, c2, q, x, residual)
+    # no switching gain: the power-law terms alone, still exact; and x never overshoots 0
+    x, sigma = implicit_reaching(1e-6, 1e-3, 0.0, 0.0, 3.0, 0.5)
+    assert 0.0 < x < 1e-6 and sigma == 1.0
+    assert x + 1e-3 * 3.0 * math.sqrt(x) == pytest.approx(1e-6, rel=1e-12)
 
 
 def test_controller_chattering_by_switching_function(tmp_path):

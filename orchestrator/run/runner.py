@@ -29,6 +29,7 @@ from orchestrator.engine.events import EventSchedule
 from orchestrator.engine.pacing import RealTimePacer
 from orchestrator.errors import SimulationError, StopRequested, WriteError
 from orchestrator.logs import run_log
+from orchestrator.results.chattering import chattering_metrics
 from orchestrator.results.metrics import StepSettings, control_metrics, observer_metrics, step_metrics
 from orchestrator.results.plots import default_plots, plot_lateness, plot_runs
 from orchestrator.results.recorder import Recorder
@@ -89,7 +90,23 @@ def compute_metrics(scn: Scenario, rec: Recorder | TypedRecorder) -> dict[str, A
         out["observer"] = observer_metrics(
             t, [rec.column(s) for s in obs["estimate"]], [rec.column(s) for s in obs["truth"]], obs["band"]
         )
+    if spec.get("chattering"):
+        out["chattering"] = {
+            name: _chattering(t, rec, c, out.get("tip"), spec["steady_window"])
+            for name, c in spec["chattering"].items()
+        }
     return out
+
+
+def _chattering(t: Any, rec: Recorder | TypedRecorder, c: dict[str, Any], tip: dict | None, window: float) -> dict:
+    """One chattering entry; its window starts when the tip settled (or ``window`` before the end)."""
+    start = c["start"]
+    if start == "settled":
+        settled_at = (tip or {}).get("settling_time", math.nan)
+        start = settled_at if math.isfinite(settled_at) else float(t[-1]) - window
+    target = c.get("target")
+    ref = rec.column(target) if isinstance(target, str) else (target if target is not None else 0.0)
+    return chattering_metrics(t, rec.column(c["signal"]), start, c["highpass"], ref, c["cycle_tolerance"])
 
 
 def simulate(scn: Scenario, slaves: dict | None = None) -> dict[str, Any]:

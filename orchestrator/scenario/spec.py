@@ -185,6 +185,26 @@ _STEP = Obj(
         "target": Field(Spec(), doc="set-point: a number or 'slave.variable' (default 0)"),
     }
 )
+CHATTERING = Obj(
+    {
+        "signal": Field(Str(), required=True, doc="'slave.variable' judged"),
+        "target": Field(Spec(), doc="subtracted before the peak-to-peak: a number or 'slave.variable' (default 0)"),
+        "start": Field(
+            Either(
+                lambda v: Enum(("settled",)) if isinstance(v, str) else Num(ge=0.0),
+                "'settled' or a time (s)",
+                (Enum(("settled",)), Num(ge=0.0)),
+            ),
+            default="settled",
+            doc="window start: 'settled' (when the tip settled; without that, the last steady_window) or a time",
+        ),
+        "highpass": Field(Num(gt=0.0), default=10.0, doc="high-pass cut-off (Hz), below the recording's Nyquist"),
+        "cycle_tolerance": Field(
+            Num(gt=0.0, lt=1.0), default=0.05, doc="limit-cycle search tolerance, a fraction of the peak-to-peak"
+        ),
+    },
+    doc="one signal's chattering over a window",
+)
 METRICS = Obj(
     {
         "tip": Field(_STEP, doc="step-response metrics of the tip"),
@@ -207,6 +227,10 @@ METRICS = Obj(
                 }
             ),
             doc="convergence of an observer",
+        ),
+        "chattering": Field(
+            _named(CHATTERING),
+            doc="chattering of any signals, by a name of your choice (definitions: docs/chattering.md)",
         ),
         **Obj.of(StepSettings).fields,
     },
@@ -286,6 +310,17 @@ SWEEP = Obj(
                             }
                         ),
                         doc="time to a band against the initial error (fixed_time.png, fixed_time.csv)",
+                    ),
+                    "scaling": Field(
+                        Obj(
+                            {
+                                "x": Field(Str(), required=True, doc="the swept key on the (log) x axis"),
+                                "group": Field(ListOf(Str()), default=[], doc="swept keys that split the series"),
+                                "fit": Field(ListOf(Str()), default=[], doc="columns drawn log-log with fitted slopes"),
+                                "plain": Field(ListOf(Str()), default=[], doc="columns drawn against log x, no fit"),
+                            }
+                        ),
+                        doc="metrics against a swept value with power-law slopes (scaling.png, scaling.csv)",
                     ),
                 }
             )

@@ -29,7 +29,8 @@ Z95 = 1.959963984540054
 Classifier = Callable[[dict[str, str], Any], str | None]
 
 
-def _number(text: str | None) -> float:
+def number(text: str | None) -> float:
+    """A sweep.csv cell as a float (NaN for an empty or non-numeric cell)."""
     try:
         return float(text) if text not in (None, "") else math.nan
     except ValueError:
@@ -43,7 +44,7 @@ def not_finite(error: str | None) -> bool:
 
 def settled(row: Mapping[str, str]) -> bool:
     """True if the row's tip settled within the run."""
-    return math.isfinite(_number(row.get("tip.settling_time")))
+    return math.isfinite(number(row.get("tip.settling_time")))
 
 
 def wilson(k: int, n: int, z: float = Z95) -> tuple[float, float]:
@@ -62,7 +63,7 @@ def failure_class(row: dict[str, str], scenario: Any, classifiers: Sequence[Clas
         return "invalid"
     if settled(row):
         return "settled"
-    if row.get("recheck.status") and math.isfinite(_number(row.get("recheck.settling_time"))):
+    if row.get("recheck.status") and math.isfinite(number(row.get("recheck.settling_time"))):
         return "step size"
     for classify in classifiers:
         label = classify(row, scenario)
@@ -70,9 +71,9 @@ def failure_class(row: dict[str, str], scenario: Any, classifiers: Sequence[Clas
             return label
     if row.get("status") not in ("completed", "terminated"):
         return "diverged" if not_finite(row.get("error")) else "failed"
-    if _number(row.get("control.saturated_fraction")) >= 0.2:
+    if number(row.get("control.saturated_fraction")) >= 0.2:
         return "torque saturation"
-    if _number(row.get("tip.overshoot_pct")) > 100.0:
+    if number(row.get("tip.overshoot_pct")) > 100.0:
         return "unstable"
     return "not settled"
 
@@ -81,7 +82,7 @@ def _counts(rows: Sequence[dict[str, str]]) -> dict[str, Any]:
     valid = [r for r in rows if r.get("status") != "invalid"]
     k = sum(settled(r) for r in valid)
     low, high = wilson(k, len(valid))
-    times = [_number(r.get("tip.settling_time")) for r in valid if settled(r)]
+    times = [number(r.get("tip.settling_time")) for r in valid if settled(r)]
     return {
         "runs": len(valid),
         "settled": k,
@@ -112,7 +113,7 @@ def summarize(
         classes = Counter(failure_class(r, scenarios.get(variant), classifiers) for r in mine)
         classes.pop("settled", None)
         entry["not_settled"] = dict(classes.most_common())
-        seeds = sorted({r["seed"] for r in mine if r.get("seed")}, key=_number)
+        seeds = sorted({r["seed"] for r in mine if r.get("seed")}, key=number)
         if len(seeds) > 1:
             entry["seeds"] = {seed: _counts([r for r in mine if r.get("seed") == seed]) for seed in seeds}
         out[variant] = entry

@@ -36,6 +36,7 @@ import numpy as np
 
 from orchestrator import files, plugins
 from orchestrator.errors import InputError, Problem, ScenarioError, SweepError, clip, shown
+from orchestrator.results.chattering import KEYS as CHATTERING_KEYS
 from orchestrator.run.interrupts import terminate_as_interrupt
 from orchestrator.scenario.files import Scenario, load_scenario
 from orchestrator.scenario.limits import sweep_problem, sweep_size
@@ -171,8 +172,15 @@ _CACHE: dict[tuple[str, str, float | None, str], Any] = {}
 between runs; replaced when broken (a sandbox whose FMU crashed)."""
 
 
-def _flatten(metrics: dict[str, Any]) -> dict[str, Any]:
-    return {f"{g}.{k}": v for g, d in metrics.items() if isinstance(d, dict) for k, v in d.items()}
+def _flatten(metrics: dict[str, Any], prefix: str = "") -> dict[str, Any]:
+    """Nested metrics groups as dotted column names (chattering.tau.tv_rate)."""
+    out: dict[str, Any] = {}
+    for key, value in metrics.items():
+        if isinstance(value, dict):
+            out.update(_flatten(value, f"{prefix}{key}."))
+        elif prefix:
+            out[f"{prefix}{key}"] = value
+    return out
 
 
 def run_task(task: dict[str, Any]) -> dict[str, Any]:
@@ -219,7 +227,10 @@ def _signature(path: Path, sets: list[str], spec: dict[str, Any]) -> str:
 
 def _columns(keys: list[str], scenarios: Iterable[Scenario], recheck: bool = False) -> list[str]:
     """The table's columns: run identity, swept keys, metrics, what the slaves declare they report."""
+    scenarios = list(scenarios)
     reports = {r for scn in scenarios for cfg in scn.slaves.values() if cfg.cls for r in cfg.cls.REPORTS}
+    names = dict.fromkeys(n for scn in scenarios for n in ((scn.metrics or {}).get("chattering") or {}))
+    chattering = [f"chattering.{n}.{k}" for n in names for k in CHATTERING_KEYS]
     extra = RECHECK_COLUMNS if recheck else []
     return [
         "run",
@@ -230,6 +241,7 @@ def _columns(keys: list[str], scenarios: Iterable[Scenario], recheck: bool = Fal
         "error",
         *keys,
         *METRIC_COLUMNS,
+        *chattering,
         *sorted(reports),
         *RUN_COLUMNS,
         *extra,

@@ -14,16 +14,10 @@ from typing import Any
 
 from orchestrator import files
 from orchestrator.results.plots import save_figure, subplots
-from orchestrator.studies.summary import not_finite
+from orchestrator.studies.scaling import scaling_figure
+from orchestrator.studies.summary import not_finite, number
 
 DEFAULT_METRICS = ("tip.settling_time", "tip.abs_band_time", "tip.overshoot_pct", "tip.ise", "control.peak_abs")
-
-
-def _num(text: str | None) -> float:
-    try:
-        return float(text) if text not in (None, "") else math.nan
-    except ValueError:
-        return math.nan
 
 
 def _safe(name: str) -> str:
@@ -39,7 +33,7 @@ def plot_sweep(out: Path, rows: Sequence[dict[str, str]], keys: Sequence[str], s
     for metric in metrics:
         fig, ax = subplots(figsize=(7, 4))
         for v in variants:
-            data = [_num(r.get(metric)) for r in rows if r["variant"] == v]
+            data = [number(r.get(metric)) for r in rows if r["variant"] == v]
             data = [d for d in data if math.isfinite(d)]
             if data:
                 ax.hist(data, bins=30, alpha=0.6, label=f"{v} ({len(data)} runs)")
@@ -53,13 +47,13 @@ def plot_sweep(out: Path, rows: Sequence[dict[str, str]], keys: Sequence[str], s
         fig.tight_layout()
         written.append(save_figure(fig, out / f"hist_{_safe(metric)}.png", 100))
 
-        numeric_keys = [k for k in keys if any(math.isfinite(_num(r.get(k))) for r in rows)]
+        numeric_keys = [k for k in keys if any(math.isfinite(number(r.get(k))) for r in rows)]
         if numeric_keys:
             fig, axes = subplots(1, len(numeric_keys), figsize=(4 * len(numeric_keys), 3.5), squeeze=False)
             for ax, key in zip(axes[0], numeric_keys):
                 for v in variants:
                     sel = [r for r in rows if r["variant"] == v]
-                    ax.scatter([_num(r.get(key)) for r in sel], [_num(r.get(metric)) for r in sel], s=8, label=v)
+                    ax.scatter([number(r.get(key)) for r in sel], [number(r.get(metric)) for r in sel], s=8, label=v)
                 ax.set_xlabel(key, fontsize=7)
                 ax.set_ylabel(metric, fontsize=7)
                 ax.grid(True, alpha=0.3)
@@ -68,6 +62,8 @@ def plot_sweep(out: Path, rows: Sequence[dict[str, str]], keys: Sequence[str], s
             written.append(save_figure(fig, out / f"scatter_{_safe(metric)}.png", 100))
     if conf.get("fixed_time"):
         written += fixed_time_figure(out, rows, conf["fixed_time"])
+    if conf.get("scaling"):
+        written += scaling_figure(out, rows, conf["scaling"])
     return written
 
 
@@ -100,9 +96,9 @@ def fixed_time_figure(out: Path, rows: Sequence[dict[str, str]], conf: dict[str,
     blew_up = True  # every failed run's error says NaN or infinity
     for r in rows:
         label = _series_label(r, groups)
-        series.setdefault(label, []).append((abs(_num(r.get(x_key))), _num(r.get(y_key)), r.get("status") or ""))
+        series.setdefault(label, []).append((abs(number(r.get(x_key))), number(r.get(y_key)), r.get("status") or ""))
         blew_up = blew_up and (r.get("status") in ("completed", "terminated") or not_finite(r.get("error")))
-        parts = [_num(r.get(c)) for c in bound_conf.get("columns") or []]
+        parts = [number(r.get(c)) for c in bound_conf.get("columns") or []]
         total = sum(p for p in parts if math.isfinite(p))
         if any(math.isfinite(p) for p in parts):
             bounds[label] = max(bounds.get(label, 0.0), total)
@@ -110,9 +106,9 @@ def fixed_time_figure(out: Path, rows: Sequence[dict[str, str]], conf: dict[str,
     finite_y = [y for pts in series.values() for _, y, _ in pts if math.isfinite(y)]
     top = 1.1 * max([*finite_y, *bounds.values(), 1.0])
     table = []
-    for number, (label, points) in enumerate(sorted(series.items())):
+    for index, (label, points) in enumerate(sorted(series.items())):
         points.sort()
-        mark = top * (1.0 - 0.025 * number)  # staggered, so that marks at the same x stay apart
+        mark = top * (1.0 - 0.025 * index)  # staggered, so that marks at the same x stay apart
         good = [(x, y) for x, y, _ in points if math.isfinite(y)]
         (line,) = ax.plot([p[0] for p in good], [p[1] for p in good], "o-", label=label, markersize=4)
         failed = [x for x, y, status in points if not math.isfinite(y) and status not in ("completed", "terminated")]

@@ -50,12 +50,13 @@ def validate(file: Path, tree: LDict, variant: str, ctx: Ctx, import_code: bool 
         check_order(ck, data.get("algorithm"), slaves, connections)
         check_derived(ck, slaves, connections)
     record = check_record(ck, data.get("record") or {}, slaves)
-    metrics = check_metrics(ck, data.get("metrics") or {}, slaves, record)
+    rec = data.get("record") or {}
+    decimation = rec.get("decimation") or 1
+    sampling = h * decimation if isinstance(h, int | float) else None
+    metrics = check_metrics(ck, data.get("metrics") or {}, slaves, record, sampling)
     plots = check_plots(ck, data.get("plots") or [], slaves, record)
     events = check_events(ck, data.get("events") or [], slaves, t0, stop)
     limits = from_mapping(Limits, data.get("limits"))
-    rec = data.get("record") or {}
-    decimation = rec.get("decimation") or 1
     _check_size(ck, limits, n_steps, slaves, record, decimation, data.get("sweep"))
     if ck.count > n_before:
         return None

@@ -34,24 +34,44 @@ def check_record(ck: Checker, record: dict[str, Any], slaves: dict[str, SlaveCon
     return out
 
 
-def check_metrics(ck: Checker, metrics: dict[str, Any], slaves: dict[str, SlaveConfig], record: list[str]) -> dict:
-    """The metrics groups with their signals resolved; every signal they need is added to ``record``."""
+def _judged(ck: Checker, spec: dict[str, Any], path: tuple, slaves: dict[str, SlaveConfig], record: list[str]) -> dict:
+    """``spec`` with its signal and target resolved; both are added to ``record``."""
+    ref = signal_ref(ck, spec["signal"], (*path, "signal"), slaves)
+    target = spec.get("target")
+    if isinstance(target, str):
+        target = signal_ref(ck, target, (*path, "target"), slaves)
+        if target and target not in record:
+            record.append(target)
+    elif target is not None and (isinstance(target, bool) or not isinstance(target, int | float)):
+        ck.add((*path, "target"), f"expected a number or 'slave.variable', found {found(target)}")
+    if ref and ref not in record:
+        record.append(ref)
+    return {**spec, "signal": ref, "target": target}
+
+
+def check_metrics(
+    ck: Checker, metrics: dict[str, Any], slaves: dict[str, SlaveConfig], record: list[str], sampling: Any = None
+) -> dict:
+    """The metrics groups with their signals resolved; every signal they need is added to ``record``.
+    ``sampling`` is the recording's period (s), which bounds a chattering high-pass cut-off."""
     out = dict(metrics)
     for group in ("tip", "joint", "control"):
-        spec = metrics.get(group)
-        if not spec:
+        if metrics.get(group):
+            out[group] = _judged(ck, metrics[group], ("metrics", group), slaves, record)
+    chattering = {}
+    for name, spec in (metrics.get("chattering") or {}).items():
+        if spec is None:
             continue
-        ref = signal_ref(ck, spec["signal"], ("metrics", group, "signal"), slaves)
-        target = spec.get("target")
-        if isinstance(target, str):
-            target = signal_ref(ck, target, ("metrics", group, "target"), slaves)
-            if target and target not in record:
-                record.append(target)
-        elif target is not None and (isinstance(target, bool) or not isinstance(target, int | float)):
-            ck.add(("metrics", group, "target"), f"expected a number or 'slave.variable', found {found(target)}")
-        if ref and ref not in record:
-            record.append(ref)
-        out[group] = {**spec, "signal": ref, "target": target}
+        chattering[name] = _judged(ck, spec, ("metrics", "chattering", name), slaves, record)
+        nyquist = 0.5 / sampling if isinstance(sampling, int | float) and sampling > 0 else None
+        if nyquist is not None and not spec["highpass"] < nyquist:
+            ck.add(
+                ("metrics", "chattering", name, "highpass"),
+                f"expected a cut-off below the recording's Nyquist frequency {nyquist:g} Hz "
+                f"(1 / (2 x time.step x record.decimation)), found {spec['highpass']:g}",
+            )
+    if chattering:
+        out["chattering"] = chattering
     obs = metrics.get("observer")
     if obs:
         if len(obs["estimate"]) != len(obs["truth"]):
