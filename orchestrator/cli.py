@@ -253,7 +253,7 @@ def cmd_export_ssp(args: argparse.Namespace) -> int:
         print(f"slfm export-ssp: --out {out}: is a folder, expected an .ssp file name", file=sys.stderr)
         return EXIT_BAD_INPUT
     try:
-        path = export_ssp(scenarios[0], out)
+        path = export_ssp(scenarios[0], out, ports=not args.components_only)
     except OSError as exc:  # a file where a folder should be, no permission, disk full
         if isinstance(exc, SlfmError):
             raise
@@ -367,6 +367,12 @@ def build_parser(with_plugins: bool = True) -> argparse.ArgumentParser:
     )
     _scenario_args(p)
     p.add_argument("--out", help="the .ssp file (default <scenario name>.ssp)")
+    p.add_argument(
+        "--components-only",
+        action="store_true",
+        help="no root-system connectors for the ports Python slaves drive (for tools such as Ecos that "
+        "read only components and the connections between them)",
+    )
     p.set_defaults(func=cmd_export_ssp)
 
     p = sub.add_parser(

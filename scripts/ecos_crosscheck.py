@@ -5,6 +5,8 @@ Usage (ecospy needs the tbb package's libraries on the loader path)::
     LD_LIBRARY_PATH="$(python -c 'import sys; print(sys.prefix)')/lib" python scripts/ecos_crosscheck.py
     ... python scripts/ecos_crosscheck.py --ssp PACKAGE.ssp    # from `slfm export-ssp`
     ... python scripts/ecos_crosscheck.py --fmi 3              # Ecos runs the FMI 3.0 build
+    ... python scripts/ecos_crosscheck.py --system PACKAGE.ssp --parameter-set NAME --stop 2 \
+            --variables link::theta_t,rig::theta --out ecos.csv   # any package, as Ecos runs it
 
 Prints the largest difference of theta_t and theta_c over a random piecewise-constant torque
 sequence and exits 0 when it is at most 1e-9 rad. With ``--ssp``, Ecos loads the package and its
@@ -12,6 +14,8 @@ parameter set for the component ``plant``, FMPy runs the package's FMU with the 
 from the package's .ssv, and a third line gives the difference from the FMU's own defaults (to
 show that the parameter set was applied). With ``--fmi 3``, Ecos runs the FMI 3.0 build of the
 plant and FMPy the FMI 2.0 build: the same physics behind two standards and two importers.
+With ``--system``, Ecos runs a whole package at h = 1 ms and writes the given variables after
+every step (time first) to ``--out``: what an SSP import is compared with.
 """
 
 from __future__ import annotations
@@ -83,6 +87,21 @@ def run_ecos(fmu: str | None, u: np.ndarray, ssp: str | None = None, parameter_s
     return out
 
 
+def run_ecos_system(ssp: str, parameter_set: str | None, stop: float, variables: list[str]) -> np.ndarray:
+    """Rows (t, variables...) after each step of Ecos running the package ``ssp``."""
+    from ecospy import EcosSimulation
+
+    steps = round(stop / H)
+    out = np.empty((steps, 1 + len(variables)))
+    with EcosSimulation(step_size=H, ssp_path=ssp) as sim:
+        sim.init(parameter_set=parameter_set)
+        for k in range(steps):
+            sim.step()
+            out[k] = [(k + 1) * H, *(sim.get_real(v) for v in variables)]
+        sim.terminate()
+    return out
+
+
 def ssp_plant(ssp: str, tmp: str) -> tuple[str, str, dict[str, float]]:
     """The package's plant FMU (extracted into tmp), its parameter set's name and values, read by FMPy."""
     from fmpy.ssp.ssd import read_ssd
@@ -107,7 +126,18 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--ssp", help="an SSP package from `slfm export-ssp` (its component 'plant')")
     parser.add_argument("--fmi", type=int, choices=(2, 3), default=2, help="FMI version of the build Ecos runs")
+    parser.add_argument("--system", help="run this SSP package as it is (with --variables, --stop, --out)")
+    parser.add_argument("--parameter-set", help="--system: the parameter set Ecos applies")
+    parser.add_argument("--stop", type=float, default=1.0, help="--system: end time (s)")
+    parser.add_argument("--variables", default="", help="--system: comma-separated element::variable names")
+    parser.add_argument("--out", help="--system: the CSV file written")
     args = parser.parse_args(argv)
+    if args.system:
+        names = [v for v in args.variables.split(",") if v]
+        rows = run_ecos_system(args.system, args.parameter_set, args.stop, names)
+        np.savetxt(args.out, rows, delimiter=",", header=",".join(["time", *names]), comments="", fmt="%.17g")
+        print(f"ecos ran {args.system}: {len(rows)} steps, {len(names)} variables -> {args.out}")
+        return 0
     u = torque_sequence()
     with tempfile.TemporaryDirectory() as tmp:
         if args.ssp:

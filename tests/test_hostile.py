@@ -371,14 +371,14 @@ def test_a_file_size_limit_mid_run_is_one_line_and_the_csv_keeps_whole_rows(tmp_
         capture_output=True,
         text=True,
         env=ENV,
-        preexec_fn=_fsize_limit(300_000),
+        preexec_fn=_fsize_limit(1_000_000),  # a few 500-row chunks of the 29-column table, not all of it
         timeout=60,
     )
     assert proc.returncode == 1, proc.stderr
     assert f"cannot write {out / 'results.csv'}: File too large (a file-size limit, ulimit -f)" in proc.stderr
     assert "Traceback" not in proc.stderr
     text = (out / "results.csv").read_text()
-    assert text.endswith("\n") and len(text) <= 300_000
+    assert text.endswith("\n") and len(text) <= 1_000_000
     _, rows = read_csv(out / "results.csv")
     assert rows.shape[0] > 100 and np.allclose(np.diff(rows[:, 0]), 0.001)  # whole rows, from t = 0, none lost
     run_status = status(out)

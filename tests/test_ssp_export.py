@@ -53,7 +53,8 @@ def test_an_fmu_the_scenario_gives_no_values_gets_no_parameter_binding(tmp_path)
 
 def test_ecos_runs_the_package_with_its_parameter_set_exactly_like_fmpy(tmp_path):
     out = tmp_path / "physical.ssp"
-    assert main(["export-ssp", str(PHYSICAL), "--out", str(out)]) == 0
+    # Ecos reads components and the connections between them only: no root-system connectors
+    assert main(["export-ssp", str(PHYSICAL), "--out", str(out), "--components-only"]) == 0
     proc = ecos_crosscheck("--ssp", str(out))
     assert proc.returncode == 0, proc.stdout + proc.stderr
     diff = float(re.search(r"max\|theta_fmpy - theta_ecos\|=(\S+) rad", proc.stdout)[1])

@@ -18,6 +18,7 @@ from xml.sax.saxutils import quoteattr
 from orchestrator import files
 from orchestrator.errors import Problem, ScenarioError
 from orchestrator.scenario.model import Scenario, SlaveConfig
+from orchestrator.scenario.ssp_import import STEP_ANNOTATION
 
 NS = (
     'xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" '
@@ -27,26 +28,48 @@ NS = (
 _KINDS = ("input", "output", "parameter")
 
 
-def _connector(name: str, kind: str, unit: str | None) -> str:
-    real = f"<ssc:Real unit={quoteattr(unit)}/>" if unit else "<ssc:Real/>"
-    return f"          <ssd:Connector name={quoteattr(name)} kind={quoteattr(kind)}>{real}</ssd:Connector>"
+def ssp_type(fmi_type: str) -> str | None:
+    """The SSP type of an FMI variable type (None: none that SSP 1.0 and this exporter share)."""
+    if fmi_type in ("Float64", "Float32"):
+        return "Real"
+    if fmi_type.startswith(("Int", "UInt")):
+        return "Integer"
+    return fmi_type if fmi_type in ("Boolean", "String") else None
 
 
-def parameter_set(name: str, values: dict[str, float]) -> str:
-    """An SSV document: one Real parameter per value, written so that it reads back exactly.
+def _connector(name: str, kind: str, unit: str | None, kind_of_value: str = "Real", indent: str = "          ") -> str:
+    attrs = f" unit={quoteattr(unit)}" if unit and kind_of_value == "Real" else ""
+    typed = f"<ssc:{kind_of_value}{attrs}/>"
+    return f"{indent}<ssd:Connector name={quoteattr(name)} kind={quoteattr(kind)}>{typed}</ssd:Connector>"
+
+
+def _text(value: object) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        return repr(value)
+    return str(value)
+
+
+def parameter_set(name: str, values: dict[str, object], types: dict[str, str] | None = None) -> str:
+    """An SSV document, one parameter per value in its own SSV type, written so that it reads back exactly.
 
     Parameters
     ----------
     name : str
         The parameter set's name (importers select sets by it).
-    values : dict of str to float
+    values : dict of str to object
+    types : dict of str to str, optional
+        SSV type by name (Real, Integer, Boolean, String); default Real.
 
     Returns
     -------
     str
     """
+    types = types or {}
     rows = "\n".join(
-        f"    <ssv:Parameter name={quoteattr(k)}><ssv:Real value={quoteattr(repr(float(v)))}/></ssv:Parameter>"
+        f"    <ssv:Parameter name={quoteattr(k)}><ssv:{types.get(k, 'Real')} "
+        f"value={quoteattr(_text(float(v) if types.get(k, 'Real') == 'Real' else v))}/></ssv:Parameter>"
         for k, v in values.items()
     )
     return (
@@ -85,7 +108,7 @@ def _units(used: dict[str, str]) -> list[str]:
     return ["  <ssd:Units>", *lines, "  </ssd:Units>"] if lines else []
 
 
-def system_structure(scn: Scenario, bound: Iterable[str] = ()) -> str:
+def system_structure(scn: Scenario, bound: Iterable[str] = (), ports: bool = True) -> str:
     """SystemStructure.ssd for the FMU slaves of ``scn``.
 
     Parameters
@@ -93,6 +116,8 @@ def system_structure(scn: Scenario, bound: Iterable[str] = ()) -> str:
     scn : Scenario
     bound : iterable of str
         The components that get a parameter binding to ``resources/<component>.ssv``.
+    ports : bool
+        Give the root system a connector for each FMU port a Python slave or signal drives or reads.
 
     Returns
     -------
@@ -108,9 +133,10 @@ def system_structure(scn: Scenario, bound: Iterable[str] = ()) -> str:
         defined = unit_definitions(cfg.fmu_file())
         connectors = []
         for var, v in cfg.variables.items():
-            if v.causality in _KINDS and v.type == "Float64" and not v.shape:
-                connectors.append(_connector(var, v.causality, v.unit if v.unit in defined else None))
-                if v.unit in defined:
+            kind_of_value = ssp_type(v.type)
+            if v.causality in _KINDS and kind_of_value and not v.shape:
+                connectors.append(_connector(var, v.causality, v.unit if v.unit in defined else None, kind_of_value))
+                if v.unit in defined and kind_of_value == "Real":
                     units[v.unit] = defined[v.unit]
         binding = (
             f'        <ssd:ParameterBindings><ssd:ParameterBinding source="resources/{name}.ssv"/>'
@@ -125,7 +151,28 @@ def system_structure(scn: Scenario, bound: Iterable[str] = ()) -> str:
             *([binding] if name in bound else []),
             "      </ssd:Component>",
         ]
-    connections = []
+    connections, outer = [], {}
+    for c in scn.connections:  # the FMU ports that Python slaves and signals drive or read
+        for slave, var, kind, other in ((c.dst, c.dst_var, "input", c.src), (c.src, c.src_var, "output", c.dst)):
+            v = fmus[slave].variables.get(var) if slave in fmus and other not in fmus else None
+            if ports and v is not None and ssp_type(v.type) and not v.shape:
+                outer[(slave, var)] = (kind, v)
+    root_connectors = []
+    for (slave, var), (kind, v) in outer.items():
+        unit = v.unit if v.unit in units else None
+        root_connectors.append(_connector(f"{slave}_{var}", kind, unit, ssp_type(v.type) or "Real", "      "))
+        ends = (
+            (
+                f"endElement={quoteattr(slave)} endConnector={quoteattr(var)}",
+                f"startConnector={quoteattr(slave + '_' + var)}",
+            )
+            if kind == "input"
+            else (
+                f"startElement={quoteattr(slave)} startConnector={quoteattr(var)}",
+                f"endConnector={quoteattr(slave + '_' + var)}",
+            )
+        )
+        connections.append(f"      <ssd:Connection {ends[1]} {ends[0]}/>")
     for c in scn.connections:
         if c.src in fmus and c.dst in fmus:
             attrs = (
@@ -142,31 +189,53 @@ def system_structure(scn: Scenario, bound: Iterable[str] = ()) -> str:
         f'<ssd:SystemStructureDescription {NS} version="1.0" name={quoteattr(scn.name)} '
         f'generationTool="slfm-cosim" description={quoteattr(description)}>',
         f"  <ssd:System name={quoteattr(scn.name)}>",
+        *(["    <ssd:Connectors>", *root_connectors, "    </ssd:Connectors>"] if root_connectors else []),
         "    <ssd:Elements>",
         *components,
         "    </ssd:Elements>",
         *(["    <ssd:Connections>", *connections, "    </ssd:Connections>"] if connections else []),
         "  </ssd:System>",
         *_units(units),
-        f'  <ssd:DefaultExperiment startTime="{scn.t0!r}" stopTime="{scn.stop!r}"/>',
+        f'  <ssd:DefaultExperiment startTime="{scn.t0!r}" stopTime="{scn.stop!r}">',
+        f'    <ssd:Annotations><ssc:Annotation type="{STEP_ANNOTATION}">'
+        f'<slfm:Experiment xmlns:slfm="urn:slfm-cosim" stepSize="{scn.h!r}"/></ssc:Annotation></ssd:Annotations>',
+        "  </ssd:DefaultExperiment>",
         "</ssd:SystemStructureDescription>",
         "",
     ]
     return "\n".join(lines)
 
 
-def _values(cfg: SlaveConfig) -> dict[str, float]:
-    """The values the scenario gives an FMU: parameters and initial values, numbers only."""
-    return {k: float(v) for k, v in cfg.values.items() if isinstance(v, int | float) and not isinstance(v, bool)}
+def _values(cfg: SlaveConfig) -> tuple[dict[str, object], dict[str, str]]:
+    """The values the scenario gives an FMU (parameters and initial values) and their SSV types.
+
+    Raises
+    ------
+    ScenarioError
+        A value of a type SSP 1.0 cannot hold (an enumeration, binary or array value).
+    """
+    values, types = {}, {}
+    for k, value in cfg.values.items():
+        v = cfg.variables.get(k)
+        kind = ssp_type(v.type) if v is not None and not v.shape else ("Real" if isinstance(value, float) else None)
+        if kind is None:
+            why = (
+                f"{k} = {value!r}: an SSP 1.0 parameter set cannot hold a {v.type if v else type(value).__name__} value"
+            )
+            raise ScenarioError([Problem(str(cfg.fmu_file()), None, k, why)])
+        values[k], types[k] = value, kind
+    return values, types
 
 
-def export_ssp(scn: Scenario, out: Path) -> Path:
+def export_ssp(scn: Scenario, out: Path, ports: bool = True) -> Path:
     """Write ``out`` (an .ssp archive) for one scenario variant.
 
     Parameters
     ----------
     scn : Scenario
     out : Path
+    ports : bool
+        Root-system connectors for the ports Python slaves drive (see :func:`system_structure`).
 
     Returns
     -------
@@ -182,13 +251,14 @@ def export_ssp(scn: Scenario, out: Path) -> Path:
         why = "no FMU slave to export (an SSP package holds FMUs; Python slaves have no SSP form)"
         raise ScenarioError([Problem(str(scn.file), None, "slaves", why)])
     set_name = f"{scn.name}.{scn.variant}"
-    values = {name: v for name, cfg in fmus.items() if (v := _values(cfg))}
+    typed = {name: _values(cfg) for name, cfg in fmus.items()}
+    values = {name: v for name, (v, _) in typed.items() if v}
     files.make_folder(out.parent)
     with files.replacing(out) as partial:  # atomic: a reader never sees half a package
         with zipfile.ZipFile(partial, "w", zipfile.ZIP_DEFLATED) as zf:
-            zf.writestr("SystemStructure.ssd", system_structure(scn, values))
+            zf.writestr("SystemStructure.ssd", system_structure(scn, values, ports))
             for name, cfg in fmus.items():
                 zf.write(cfg.fmu_file(), f"resources/{name}.fmu")
                 if name in values:
-                    zf.writestr(f"resources/{name}.ssv", parameter_set(set_name, values[name]))
+                    zf.writestr(f"resources/{name}.ssv", parameter_set(set_name, values[name], typed[name][1]))
     return out

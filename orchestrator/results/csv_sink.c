@@ -159,7 +159,9 @@ static size_t format_rows(const double *values, size_t n, size_t columns, char *
     return (size_t)(p - out);
 }
 
-static int write_all(int fd, const char *p, size_t n) {
+/* Write n bytes; on failure, *done holds how many made it to the file. */
+static int write_all(int fd, const char *p, size_t n, size_t *done) {
+    *done = 0;
     while (n) {
         ssize_t w = write(fd, p, n);
         if (w < 0) {
@@ -168,8 +170,15 @@ static int write_all(int fd, const char *p, size_t n) {
         }
         p += w;
         n -= (size_t)w;
+        *done += (size_t)w;
     }
     return 0;
+}
+
+/* The length of the whole lines at the start of text[0..n). */
+static size_t whole_lines(const char *text, size_t n) {
+    while (n && text[n - 1] != '\n') n--;
+    return n;
 }
 
 /* A woken pipe reader is first placed on its writer's CPU, where it would preempt the simulation:
@@ -216,11 +225,13 @@ int main(int argc, char **argv) {
         size_t whole = have - have % row;
         if (whole == 0) continue;
         off_t kept = lseek(fd, 0, SEEK_END);
-        if (write_all(fd, out, format_rows(in, whole / 8, columns, out))) {
-            /* a full disk or a file-size limit: cut the file back to its last whole row, so what is
-             * there stays a readable CSV, and say why on the way out (the recorder reports it) */
+        size_t done;
+        if (write_all(fd, out, format_rows(in, whole / 8, columns, out), &done)) {
+            /* a full disk or a file-size limit: cut the file back to its last whole row (every row
+             * that fitted stays), so what is there is a readable CSV, and say why on the way out */
             int failure = errno;
-            if (kept >= 0 && ftruncate(fd, kept) != 0) perror("slfm csv sink: ftruncate");
+            off_t keep = kept + (off_t)whole_lines(out, done);
+            if (kept >= 0 && ftruncate(fd, keep) != 0) perror("slfm csv sink: ftruncate");
             fprintf(stderr, "slfm csv sink: errno %d: cannot write %s: %s\n", failure, argv[1], strerror(failure));
             return 3;
         }

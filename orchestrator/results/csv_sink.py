@@ -51,12 +51,13 @@ def main(argv: list[str]) -> int:
         pending = data[whole:]
         if whole:
             kept = os.lseek(fd, 0, os.SEEK_END)
+            text = format_rows(data[:whole], columns)
+            done = 0
             try:
-                view = memoryview(format_rows(data[:whole], columns))
-                while view:
-                    view = view[os.write(fd, view) :]
-            except OSError as exc:  # cut back to the last whole row, as the C sink does
-                os.ftruncate(fd, kept)
+                while done < len(text):
+                    done += os.write(fd, text[done:])
+            except OSError as exc:  # cut back to the last whole row that fitted, as the C sink does
+                os.ftruncate(fd, kept + text.rfind(b"\n", 0, done) + 1)
                 print(f"slfm csv sink: errno {exc.errno}: cannot write {path}: {exc.strerror}", file=sys.stderr)
                 return 3
     os.close(fd)

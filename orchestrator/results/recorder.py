@@ -82,6 +82,7 @@ class Recorder:
         self._table: np.ndarray | None = None
         self._proc: subprocess.Popen | None = None
         self._fd = -1
+        self._write_failed = False
         if self.path is None:
             return
         files.start(self.path, header_line(self.names).encode())
@@ -119,8 +120,9 @@ class Recorder:
             self.flush()
 
     def flush(self) -> None:
-        """Send every row not yet on its way to the CSV."""
-        if self._end == self._sent or self.path is None:
+        """Send every row not yet on its way to the CSV (nothing more once writing it failed: rows
+        appended after the rows the failure lost would leave a gap in the table)."""
+        if self._end == self._sent or self.path is None or self._write_failed:
             return
         if self._proc is not None:
             data = self._data[self._sent : self._end]  # a copy: the buffer stays free to grow
@@ -132,7 +134,11 @@ class Recorder:
                 return
             except OSError:  # the sink died: why?
                 self._sink_ended()
-        files.append(self.path, format_rows(self._data[self._sent : self._end], self.width))
+        try:
+            files.append(self.path, format_rows(self._data[self._sent : self._end], self.width))
+        except WriteError:
+            self._write_failed = True
+            raise
         self._sent = self._end
 
     def _sink_ended(self) -> None:
@@ -149,6 +155,7 @@ class Recorder:
         if code == 3:  # it could not write the file, and cut it back to its last whole row
             found = re.search(r"errno (\d+): cannot write .*: (.*)$", message)
             why = files.reason(OSError(int(found[1]), found[2])) if found else "the CSV sink could not write it"
+            self._write_failed = True
             raise WriteError(self.path, why)
         if code != 0:
             on_disk = _whole_rows(self.path)

@@ -68,6 +68,6 @@ def copy_to(folder: Path) -> list[Path]:
     written = []
     for source_dir in plugins.registry().scenario_dirs:
         for path in sorted(source_dir.iterdir()):
-            if path.is_file() and path.suffix in (*SUFFIXES, ".csv", ".ssv", ".ssp"):
+            if path.is_file() and path.suffix in (*SUFFIXES, ".csv", ".ssv", ".ssp", ".ssd"):
                 written.append(files.write_atomic(folder / path.name, path.read_bytes()))
     return written

@@ -18,8 +18,9 @@ from orchestrator.errors import InputError, Problem, ScenarioError, YAMLSyntaxEr
 from orchestrator.scenario.checks import validate
 from orchestrator.scenario.model import Scenario
 from orchestrator.scenario.schema import Ctx, did_you_mean, found
-from orchestrator.scenario.spec import name_problem
-from orchestrator.scenario.yaml_lines import MAX_TEXT, LDict, LList, Origin, load
+from orchestrator.scenario.spec import name_problem, safe_file_name
+from orchestrator.scenario.system import expand_system
+from orchestrator.scenario.yaml_lines import MAX_TEXT, LDict, LList, Origin, load, merge
 
 __all__ = ["Scenario", "apply_override", "load_scenario", "merge", "parse_set"]
 
@@ -87,25 +88,14 @@ def apply_override(tree: LDict, dotted: str, value: Any, origin: Origin, ctx: Ct
         node.origins[last] = origin
 
 
-def merge(base: Any, child: Any) -> Any:
-    """``child`` over ``base``: mappings merge key by key (recursively), anything else is replaced."""
-    if not (isinstance(base, LDict) and isinstance(child, LDict)):
-        return child
-    out = LDict(base)
-    out.origin = child.origin
-    out.origins = dict(base.origins)
-    for key, value in child.items():
-        out[key] = merge(base[key], value) if key in base else value
-        out.origins[key] = child.origins.get(key, child.origin)
-    return out
-
-
 def _read_tree(path: Path, ctx: Ctx, chain: tuple[Path, ...] = (), cited: Origin | None = None) -> LDict | None:
     """Parse a scenario file and, recursively, the file it ``extends``; None after recording a problem.
 
     ``cited`` is where the file was named (the ``extends`` line of the file that extends it).
     """
     where, key = (cited, "extends") if cited else ((str(path), None), "")
+    if path.suffix.lower() in (".ssp", ".ssd") and not cited:
+        return _ssp_scenario(path)
     try:
         text = files.read_input(path, "scenario file", MAX_TEXT).decode("utf-8")
     except InputError as exc:
@@ -147,6 +137,20 @@ def _read_tree(path: Path, ctx: Ctx, chain: tuple[Path, ...] = (), cited: Origin
     if "variants" in tree:  # a file's own variants replace the base's, they do not merge with them
         base.pop("variants", None)
     return merge(base, tree)
+
+
+def _ssp_scenario(path: Path) -> LDict:
+    """The scenario an SSP file is on its own: its system, its experiment, every output recorded."""
+    where = (str(path), None)
+    system = LDict(ssp=path.name)
+    system.origin, system.origins = where, {"ssp": where}
+    tree = LDict(name=safe_file_name(path.stem), system=system, time=LDict(), slaves=LDict(), connections=LList())
+    tree.origin = where
+    tree.origins = {k: where for k in tree}
+    for value in tree.values():
+        if isinstance(value, LDict | LList):
+            value.origin = where
+    return tree
 
 
 def load_scenario(
@@ -218,6 +222,8 @@ def load_scenario(
         for key, value in overrides_cli:
             if not _structural(key):
                 apply_override(branch, key, copy.deepcopy(value), ("--set", None), ctx)
+        if "system" in branch and not expand_system(branch, path, ctx):
+            continue
         scenario = validate(path, branch, name, ctx, import_code)
         if scenario is not None:
             scenarios.append(scenario)

@@ -340,6 +340,24 @@ SCHEMA = Obj(
         ),
         "realtime": Field(Obj.of(Realtime)),
         "model": Field(ModelSection(), doc="the plant model, as the plugin that provides it defines it"),
+        "system": Field(
+            Obj(
+                {
+                    "ssp": Field(Str(), required=True, doc="an .ssp package or a .ssd file (relative to this file)"),
+                    "parameter_sets": Field(
+                        MapOf(Str()),
+                        default={},
+                        doc="component name to an .ssv file of the package applied after the package's own bindings",
+                    ),
+                    "fmus": Field(
+                        MapOf(Str()),
+                        default={},
+                        doc="component name to the FMU run instead of the package's (a path or builtin:NAME)",
+                    ),
+                }
+            ),
+            doc="a system from an SSP file: its FMUs become slaves, its connections connections (docs/exchange.md)",
+        ),
         "slaves": Field(_named(SLAVE), required=True, doc="the slaves by name"),
         "signals": Field(
             _named(MapOf(Spec())), default={}, doc="sources with one output y: constant, step, ramp, sine, table"

@@ -182,3 +182,16 @@ def plain(value: Any) -> Any:
     if isinstance(value, list):
         return [plain(v) for v in value]
     return value
+
+
+def merge(base: Any, child: Any) -> Any:
+    """``child`` over ``base``: mappings merge key by key (recursively), anything else is replaced."""
+    if not (isinstance(base, LDict) and isinstance(child, LDict)):
+        return child
+    out = LDict(base)
+    out.origin = child.origin
+    out.origins = dict(base.origins)
+    for key, value in child.items():
+        out[key] = merge(base[key], value) if key in base else value
+        out.origins[key] = child.origins.get(key, child.origin)
+    return out

@@ -49,11 +49,11 @@ def _problem(info: zipfile.ZipInfo) -> str | None:
     return None
 
 
-def _open(path: Path) -> zipfile.ZipFile:
+def _open(path: Path, what: str = "FMU") -> zipfile.ZipFile:
     try:
         return zipfile.ZipFile(path)
     except (OSError, zipfile.BadZipFile) as exc:
-        raise FMUDescriptionError(f"{path} is not a readable FMU: {exc}") from None
+        raise FMUDescriptionError(f"{path} is not a readable {what}: {exc}") from None
 
 
 def _checked_members(archive: zipfile.ZipFile, path: Path) -> list[zipfile.ZipInfo]:
@@ -116,8 +116,13 @@ def extract_fmu(path: str | Path) -> Path:
         The archive is unreadable, has an unsafe member (named with the reason) or exceeds a limit;
         nothing is left behind.
     """
+    return extract_archive(path)
+
+
+def extract_archive(path: str | Path, what: str = "FMU") -> Path:
+    """Extract a zip archive (an FMU, an SSP package) like :func:`extract_fmu`; ``what`` names it in messages."""
     path = Path(path)
-    with _open(path) as archive:
+    with _open(path, what) as archive:
         members = _checked_members(archive, path)
         root = Path(tempfile.mkdtemp(prefix="slfm-fmu-"))
         _LIVE.add(str(root))

@@ -1,0 +1,142 @@
+"""``system: {ssp: FILE}``: a system from an SSP file merged into a scenario before it is checked.
+
+The SSP's components are the base of ``slaves`` (the scenario's keys merge over them, so a scenario
+can override a component's parameters), its default experiment the base of ``time``, and its
+connections come before the scenario's. A scenario connection to or from ``ROOT.connector`` (ROOT:
+the SSP's root system) is rewritten to the component variables that connector reaches, with the
+transformations composed.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from orchestrator.errors import InputError
+from orchestrator.scenario.schema import Ctx, did_you_mean
+from orchestrator.scenario.yaml_lines import LDict, LList, merge
+
+_CACHE: dict[tuple[str, int, int, tuple], Any] = {}
+
+
+def _imported(path: Path, sets: dict[str, str], fmus: dict[str, str]) -> Any:
+    """read_system once per file version and choice of parameter sets and FMUs in this process."""
+    from orchestrator.scenario.ssp_import import read_system
+
+    st = path.stat()
+    key = (str(path.resolve()), st.st_mtime_ns, st.st_size, tuple(sorted(sets.items())), tuple(sorted(fmus.items())))
+    if key not in _CACHE:
+        _CACHE[key] = read_system(path, sets, fmus)
+    return _CACHE[key]
+
+
+def _merged(base: LDict, top: Any) -> Any:
+    return merge(base, top) if isinstance(top, LDict) else base if top is None else top
+
+
+def expand_system(tree: LDict, file: Path, ctx: Ctx) -> bool:
+    """Merge the SSP's slaves, connections and time into ``tree``; False after recording a problem
+    in ``ctx`` that leaves nothing worth checking further."""
+    from orchestrator.scenario.ssp_import import SSPFileError
+
+    spec = tree.get("system")
+    if not isinstance(spec, dict) or not isinstance(spec.get("ssp"), str):
+        return True  # the schema check says what is wrong with it
+    origin = spec.where("ssp") if isinstance(spec, LDict) else tree.where("system")
+    path = (file.parent / spec["ssp"]).resolve()
+    sets, fmus = spec.get("parameter_sets") or {}, dict(spec.get("fmus") or {})
+    if not all(isinstance(m, dict) and all(isinstance(v, str) for v in m.values()) for m in (sets, fmus)):
+        return True
+    for name, ref in fmus.items():  # as a scenario's own fmu: a path relative to the scenario file
+        if not ref.startswith("builtin:"):
+            fmus[name] = str((file.parent / ref).resolve())
+    try:
+        if not path.is_file():
+            raise InputError(f"{spec['ssp']}: no such file (expected an .ssp package or a .ssd file)")
+        system = _imported(path, dict(sets), fmus)
+    except SSPFileError as exc:
+        ctx.add((exc.file, exc.line), "", exc.message)
+        return False
+    except (InputError, OSError) as exc:
+        ctx.add(origin, "system.ssp", str(exc))
+        return False
+    own = tree.get("slaves")
+    if isinstance(own, dict) and system.root in own:
+        ctx.add(
+            tree.where("slaves"), f"slaves.{system.root}", "is also the name of the SSP's root system: rename the slave"
+        )
+    tree["slaves"] = _merged(system.slaves, own)
+    tree["time"] = _merged(system.time, tree.get("time"))
+    if isinstance(tree["time"], dict) and "step" not in tree["time"]:
+        ctx.add(
+            origin,
+            "time.step",
+            "is required: the SSP file's DefaultExperiment gives no communication step; add time.step to the "
+            "scenario (or --set time.step=...)",
+        )
+    connections = LList(system.connections)
+    connections.origins = list(system.connections.origins)
+    connections.origin = tree.where("connections")
+    items = tree.get("connections") or []
+    if not isinstance(items, list):
+        return True
+    for i, item in enumerate(items):
+        where = items.where(i) if isinstance(items, LList) else origin
+        for rewritten in _rewrite(item, system, ctx, where, f"connections[{i}]"):
+            connections.append(rewritten)
+            connections.origins.append(where)
+    tree["connections"] = connections
+    tree.origins["connections"] = connections.origin
+    return True
+
+
+def _ends(item: Any) -> tuple[str, str, dict] | None:
+    if isinstance(item, str) and item.count("->") == 1:
+        src, dst = (part.strip() for part in item.split("->"))
+        return src, dst, {}
+    if isinstance(item, dict) and isinstance(item.get("from"), str) and isinstance(item.get("to"), str):
+        return item["from"], item["to"], {k: v for k, v in item.items() if k not in ("from", "to")}
+    return None
+
+
+def _reached(ctx: Ctx, where: Any, key: str, end: str, kind: str, known: dict) -> Any:
+    """What the root connector named by ``end`` reaches (None after recording that it does not exist)."""
+    name = end.split(".", 1)[1]
+    if known.get(name):
+        return known[name]
+    what = (
+        "output connector {!r} fed by a component"
+        if kind == "output"
+        else "input connector {!r} that reaches a component"
+    )
+    ctx.add(where, key, f"{end}: the SSP's root system has no {what.format(name)}" + did_you_mean(name, list(known)))
+    return None
+
+
+def _rewrite(item: Any, system: Any, ctx: Ctx, where: Any, key: str) -> list[Any]:
+    """``item`` with ROOT.connector ends replaced (several items when an input fans out)."""
+    ends = _ends(item)
+    prefix = f"{system.root}."
+    if ends is None or not (ends[0].startswith(prefix) or ends[1].startswith(prefix)):
+        return [item]
+    src, dst, options = ends
+    gain, offset = float(options.get("gain", 1.0)), float(options.get("offset", 0.0))
+    if src.startswith(prefix):
+        found = _reached(ctx, where, key, src, "output", system.outputs)
+        if found is None:
+            return []
+        slave, var, g, o = found
+        src, gain, offset = f"{slave}.{var}", gain * g, gain * o + offset
+    targets = [(dst, 1.0, 0.0)]
+    if dst.startswith(prefix):
+        found = _reached(ctx, where, key, dst, "input", system.inputs)
+        if found is None:
+            return []
+        targets = [(f"{slave}.{var}", g, o) for slave, var, g, o in found]
+    out = []
+    for target, g, o in targets:
+        entry = LDict({**options, "from": src, "to": target, "gain": g * gain, "offset": g * offset + o})
+        entry.origin = where
+        entry.origins = {k: where for k in entry}
+        out.append(entry)
+    return out
