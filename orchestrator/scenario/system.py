@@ -9,6 +9,7 @@ transformations composed.
 
 from __future__ import annotations
 
+import copy
 from pathlib import Path
 from typing import Any
 
@@ -65,8 +66,9 @@ def expand_system(tree: LDict, file: Path, ctx: Ctx) -> bool:
         ctx.add(
             tree.where("slaves"), f"slaves.{system.root}", "is also the name of the SSP's root system: rename the slave"
         )
-    tree["slaves"] = _merged(system.slaves, own)
-    tree["time"] = _merged(system.time, tree.get("time"))
+    # copies: the import is cached for the process, and each variant's tree is its own to change
+    tree["slaves"] = _merged(copy.deepcopy(system.slaves), own)
+    tree["time"] = _merged(copy.deepcopy(system.time), tree.get("time"))
     if isinstance(tree["time"], dict) and "step" not in tree["time"]:
         ctx.add(
             origin,
@@ -74,7 +76,7 @@ def expand_system(tree: LDict, file: Path, ctx: Ctx) -> bool:
             "is required: the SSP file's DefaultExperiment gives no communication step; add time.step to the "
             "scenario (or --set time.step=...)",
         )
-    connections = LList(system.connections)
+    connections = LList(copy.deepcopy(list(system.connections)))
     connections.origins = list(system.connections.origins)
     connections.origin = tree.where("connections")
     items = tree.get("connections") or []

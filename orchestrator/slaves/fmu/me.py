@@ -40,13 +40,21 @@ class _Events:
     tolerance: float
     max_step: float | None
 
-    def _configure_solver(self, tolerance: float, max_step: float | None) -> None:
+    def __init__(
+        self, name: str, path: Any, logging: bool = False, tolerance: float = 1e-6, max_step: float | None = None
+    ) -> None:
+        super().__init__(name, path, logging)  # the FMU slave class that follows this mixin
         self.tolerance = tolerance
         self.max_step = max_step
         self.event_times: list[float] = []
         self._solver: Any = None
         self._discrete_inputs: list[int] = []
         self._previous_inputs: list[Any] | None = None
+
+    def setup(self, t0: float, values: Mapping[str, Any]) -> None:
+        self._previous_inputs = None
+        self.event_times = []
+        super().setup(t0, values)
 
     def _check_interface(self) -> None:
         if self._md.modelExchange is None:
@@ -176,22 +184,11 @@ class ModelExchangeSlave(_Events, FMUSlave):
     FMPY_CLASS = FMU2Model
     _exit_name, _update_name = "fmi2ExitInitializationMode", "fmi2NewDiscreteStates"
 
-    def __init__(
-        self, name: str, path: Any, logging: bool = False, tolerance: float = 1e-6, max_step: float | None = None
-    ) -> None:
-        super().__init__(name, path, logging)
-        self._configure_solver(tolerance, max_step)
-
     def _derivatives(self, fmu: Any) -> Any:
         return fmu.getDerivatives
 
     def _update(self) -> tuple:
         return self._fmu.newDiscreteStates()
-
-    def setup(self, t0: float, values: Mapping[str, Any]) -> None:
-        self._previous_inputs = None
-        self.event_times = []
-        super().setup(t0, values)
 
 
 class ModelExchange3Slave(_Events, FMU3Slave):
@@ -200,19 +197,8 @@ class ModelExchange3Slave(_Events, FMU3Slave):
     FMPY_CLASS = FMU3Model
     _exit_name, _update_name = "fmi3ExitInitializationMode", "fmi3UpdateDiscreteStates"
 
-    def __init__(
-        self, name: str, path: Any, logging: bool = False, tolerance: float = 1e-6, max_step: float | None = None
-    ) -> None:
-        super().__init__(name, path, logging)
-        self._configure_solver(tolerance, max_step)
-
     def _derivatives(self, fmu: Any) -> Any:
         return fmu.getContinuousStateDerivatives
 
     def _update(self) -> tuple:
         return self._fmu.updateDiscreteStates()
-
-    def setup(self, t0: float, values: Mapping[str, Any]) -> None:
-        self._previous_inputs = None
-        self.event_times = []
-        super().setup(t0, values)
