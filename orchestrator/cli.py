@@ -110,13 +110,14 @@ def cmd_run(args: argparse.Namespace) -> int:
         return EXIT_BAD_INPUT
     results = run_scenarios(scenarios, out, progress=not args.quiet, plots=not args.no_plots)
     print(f"results in {out}")
+    judged_by = (scenarios[0].metrics or {}).get("settled_by")
     for r in results:
-        tip = r.metrics.get("tip", {})
+        m = r.metrics.get(judged_by or "", {})
         line = f"  {r.variant:<14} {r.status:<11} {r.ticks} steps in {r.wall_time:.2f} s"
-        if tip:
+        if m:
             line += (
-                f"  tip: settling {_fmt(tip['settling_time'])} s, overshoot {_fmt(tip['overshoot_pct'])} %,"
-                f" ISE {_fmt(tip['ise'])}, IAE {_fmt(tip['iae'])}, ITSE {_fmt(tip['itse'])}, ITAE {_fmt(tip['itae'])}"
+                f"  {judged_by}: settling {_fmt(m['settling_time'])} s, overshoot {_fmt(m['overshoot_pct'])} %,"
+                f" ISE {_fmt(m['ise'])}, IAE {_fmt(m['iae'])}, ITSE {_fmt(m['itse'])}, ITAE {_fmt(m['itae'])}"
             )
         print(line)
         if r.note:

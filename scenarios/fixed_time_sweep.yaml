@@ -21,7 +21,8 @@ time: {start: 0.0, stop: 60.0, step: 0.001}
 record: {signals: [plant.theta_t, controller.tau]}
 
 metrics:
-  tip: {signal: plant.theta_t, target: theta_d}
+  step:
+    tip: {signal: plant.theta_t, target: theta_d}
   control: {signal: controller.tau}
   observer: null
   abs_band: 0.001

@@ -34,7 +34,8 @@ connections:
 record: {signals: [plant.theta_t, controller.tau, tip_sensor.y]}
 
 metrics:
-  tip: {signal: plant.theta_t, target: theta_d}
+  step:
+    tip: {signal: plant.theta_t, target: theta_d}
   control: {signal: controller.tau}
   observer: null
   chattering:

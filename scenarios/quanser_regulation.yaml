@@ -31,8 +31,9 @@ connections:
   - voltage.V -> plant.V
 
 metrics:
-  tip: {signal: plant.theta_t, target: 0.7853981633974483}
-  joint: {signal: plant.theta_c, target: 0.7853981633974483}
+  step:
+    tip: {signal: plant.theta_t, target: 0.7853981633974483}
+    joint: {signal: plant.theta_c, target: 0.7853981633974483}
   control: {signal: plant.V_applied, limit: 10.0}
   observer: null        # the rig has no modal coordinate to compare the estimate with
   band: 0.02

@@ -26,8 +26,9 @@ connections:
   - controller.tau -> bench.torque
 
 metrics:
-  tip: {signal: arm_link.theta_t, target: 0.7853981633974483}
-  joint: {signal: arm_link.theta_c, target: 0.7853981633974483}
+  step:
+    tip: {signal: arm_link.theta_t, target: 0.7853981633974483}
+    joint: {signal: arm_link.theta_c, target: 0.7853981633974483}
   observer:
     estimate: [observer.theta_hat, observer.dtheta_hat, observer.p1_hat, observer.dp1_hat]
     truth: [arm_link.theta, arm_link.dtheta, arm_link.p1, arm_link.dp1]

@@ -162,13 +162,13 @@ def test_wilson_interval():
     ],
 )
 def test_failure_classes(row, label):
-    assert failure_class(row, None) == label
+    assert failure_class(row, None, "tip") == label
 
 
 def test_a_plugin_classifier_is_asked_before_the_generic_classes():
     row = {"variant": "a", "status": "failed", "error": "output is nan"}
-    assert failure_class(row, None, [lambda r, s: "right-half-plane zero"]) == "right-half-plane zero"
-    assert failure_class(row, None, [lambda r, s: None]) == "diverged"
+    assert failure_class(row, None, "tip", [lambda r, s: "right-half-plane zero"]) == "right-half-plane zero"
+    assert failure_class(row, None, "tip", [lambda r, s: None]) == "diverged"
 
 
 def test_summary_per_variant_and_seed():
@@ -176,7 +176,7 @@ def test_summary_per_variant_and_seed():
         {"variant": "v", "seed": str(seed), "status": "completed", "tip.settling_time": t}
         for seed, t in [(1, "2.0"), (1, "4.0"), (2, ""), (2, "3.0")]
     ]
-    s = summarize(rows, {})["v"]
+    s = summarize(rows, {}, "tip")["v"]
     assert (s["runs"], s["settled"], s["fraction"], s["median_settling_time"]) == (4, 3, 0.75, 3.0)
     assert s["not_settled"] == {"not settled": 1}
     assert s["seeds"]["1"]["settled"] == 2 and s["seeds"]["2"]["settled"] == 1

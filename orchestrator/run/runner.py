@@ -76,13 +76,9 @@ def compute_metrics(scn: Scenario, rec: Recorder | TypedRecorder) -> dict[str, A
     if rec.rows < 2:
         return out
     t = rec.column("time")
-    for group in ("tip", "joint"):
-        g = spec.get(group)
-        if g:
-            target = g["target"]
-            ref = rec.column(target) if isinstance(target, str) else (target if target is not None else 0.0)
-            settings = StepSettings(spec["band"], spec["abs_band"], spec["steady_window"])
-            out[group] = step_metrics(t, rec.column(g["signal"]), ref, settings)
+    for name, g in (spec.get("step") or {}).items():
+        settings = StepSettings(spec["band"], spec["abs_band"], spec["steady_window"])
+        out[name] = step_metrics(t, rec.column(g["signal"]), _reference(rec, g), settings)
     if spec.get("control"):
         out["control"] = control_metrics(t, rec.column(spec["control"]["signal"]), spec["control"].get("limit"))
     obs = spec.get("observer")
@@ -91,22 +87,27 @@ def compute_metrics(scn: Scenario, rec: Recorder | TypedRecorder) -> dict[str, A
             t, [rec.column(s) for s in obs["estimate"]], [rec.column(s) for s in obs["truth"]], obs["band"]
         )
     if spec.get("chattering"):
+        judge = out.get(spec.get("settled_by") or "")
         out["chattering"] = {
-            name: _chattering(t, rec, c, out.get("tip"), spec["steady_window"])
-            for name, c in spec["chattering"].items()
+            name: _chattering(t, rec, c, judge, spec["steady_window"]) for name, c in spec["chattering"].items()
         }
     return out
 
 
-def _chattering(t: Any, rec: Recorder | TypedRecorder, c: dict[str, Any], tip: dict | None, window: float) -> dict:
-    """One chattering entry; its window starts when the tip settled (or ``window`` before the end)."""
+def _reference(rec: Recorder | TypedRecorder, spec: dict[str, Any]) -> Any:
+    """A metric's target: a recorded signal, a number, or 0."""
+    target = spec.get("target")
+    return rec.column(target) if isinstance(target, str) else (target if target is not None else 0.0)
+
+
+def _chattering(t: Any, rec: Recorder | TypedRecorder, c: dict[str, Any], judge: dict | None, window: float) -> dict:
+    """One chattering entry; its window starts when the settled_by metric settled (or ``window`` before
+    the end)."""
     start = c["start"]
     if start == "settled":
-        settled_at = (tip or {}).get("settling_time", math.nan)
+        settled_at = (judge or {}).get("settling_time", math.nan)
         start = settled_at if math.isfinite(settled_at) else float(t[-1]) - window
-    target = c.get("target")
-    ref = rec.column(target) if isinstance(target, str) else (target if target is not None else 0.0)
-    return chattering_metrics(t, rec.column(c["signal"]), start, c["highpass"], ref, c["cycle_tolerance"])
+    return chattering_metrics(t, rec.column(c["signal"]), start, c["highpass"], _reference(rec, c), c["cycle_tolerance"])
 
 
 def simulate(scn: Scenario, slaves: dict | None = None) -> dict[str, Any]:
@@ -318,9 +319,8 @@ def run_variant(
 
 def _references(scn: Scenario) -> dict[str, float]:
     refs = {}
-    for group in ("tip", "joint"):
-        g = (scn.metrics or {}).get(group)
-        if g and isinstance(g.get("target"), int | float):
+    for g in ((scn.metrics or {}).get("step") or {}).values():
+        if isinstance(g.get("target"), int | float):
             refs[g["signal"]] = float(g["target"])
     return refs
 

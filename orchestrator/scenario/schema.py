@@ -253,6 +253,7 @@ class Obj(Spec):
 
     fields: dict[str, Field] = field(default_factory=dict)
     doc: str = ""
+    unknown: Callable[[str, Any], str | None] | None = None  # a better message for an unknown key and its value
     expected = "a mapping"
 
     @classmethod
@@ -272,10 +273,13 @@ class Obj(Spec):
         for k in value:
             if k not in self.fields:
                 sub = f"{path}.{k}" if path else str(k)
+                hint = self.unknown(str(k), value[k]) if self.unknown else None
                 ctx.add(
                     where(k),
                     sub,
-                    f"unknown key {k!r}{did_you_mean(str(k), list(self.fields))} "
+                    f"unknown key {k!r}: {hint}"
+                    if hint
+                    else f"unknown key {k!r}{did_you_mean(str(k), list(self.fields))} "
                     f"(expected one of: {', '.join(self.fields)})",
                 )
                 bad = True

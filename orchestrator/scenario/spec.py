@@ -183,8 +183,24 @@ _STEP = Obj(
     {
         "signal": Field(Str(), required=True, doc="'slave.variable' judged"),
         "target": Field(Spec(), doc="set-point: a number or 'slave.variable' (default 0)"),
-    }
+    },
+    doc="one signal's step response: settling, bands, overshoot, integral indices",
 )
+RESERVED_METRIC_NAMES = ("control", "observer", "chattering", "run")
+"""Groups of metrics.json that a step metric's name would collide with."""
+
+
+def _step_metric_name(key: Any) -> str | None:
+    if key in RESERVED_METRIC_NAMES:
+        return f"expected a name other than {', '.join(RESERVED_METRIC_NAMES)} (groups of metrics.json), found {key!r}"
+    return name_problem(key)
+
+
+def _moved_step_metric(key: str, value: Any) -> str | None:
+    """The message for a step metric written directly under metrics (the form before they were named)."""
+    if isinstance(value, dict) and "signal" in value:
+        return f"step-response metrics are named under metrics.step: write metrics.step.{key}: {{signal: ..., target: ...}}"
+    return None
 CHATTERING = Obj(
     {
         "signal": Field(Str(), required=True, doc="'slave.variable' judged"),
@@ -196,7 +212,7 @@ CHATTERING = Obj(
                 (Enum(("settled",)), Num(ge=0.0)),
             ),
             default="settled",
-            doc="window start: 'settled' (when the tip settled; without that, the last steady_window) or a time",
+            doc="window start: 'settled' (when metrics.settled_by settled; without that, the last steady_window) or a time",
         ),
         "highpass": Field(Num(gt=0.0), default=10.0, doc="high-pass cut-off (Hz), below the recording's Nyquist"),
         "cycle_tolerance": Field(
@@ -207,8 +223,17 @@ CHATTERING = Obj(
 )
 METRICS = Obj(
     {
-        "tip": Field(_STEP, doc="step-response metrics of the tip"),
-        "joint": Field(_STEP, doc="step-response metrics of the joint"),
+        "step": Field(
+            MapOf(_STEP, key_check=_step_metric_name, key_pattern=NAME_PATTERN),
+            default={},
+            doc="step-response metrics of any signals, by a name of your choice (metrics.json and sweep.csv "
+            "use the name: NAME.settling_time)",
+        ),
+        "settled_by": Field(
+            Str(),
+            doc="the step metric whose settling time says a run settled (sweep summaries, chattering windows "
+            "that start when settled); default: the first of metrics.step",
+        ),
         "control": Field(
             Obj(
                 {
@@ -235,6 +260,7 @@ METRICS = Obj(
         **Obj.of(StepSettings).fields,
     },
     doc="what metrics.json holds (definitions: docs/results.md)",
+    unknown=_moved_step_metric,
 )
 
 PLOT = Obj(
@@ -291,12 +317,16 @@ SWEEP = Obj(
         "plots": Field(
             Obj(
                 {
-                    "metrics": Field(ListOf(Str()), doc="sweep.csv columns drawn as histograms and scatter"),
+                    "metrics": Field(
+                        ListOf(Str()),
+                        doc="sweep.csv columns drawn as histograms and scatter (default: the settled_by "
+                        "metric's settling time, band time, overshoot and ISE, and the control's peak)",
+                    ),
                     "fixed_time": Field(
                         Obj(
                             {
                                 "x": Field(Str(), required=True, doc="the swept key on the x axis"),
-                                "y": Field(Str(), default="tip.abs_band_time", doc="the column on the y axis"),
+                                "y": Field(Str(), doc="the column on the y axis (default: SETTLED_BY.abs_band_time)"),
                                 "group": Field(ListOf(Str()), default=[], doc="swept keys that split the series"),
                                 "bound": Field(
                                     Obj(

@@ -1,6 +1,8 @@
 """What the runs of a sweep say as statistics.
 
-Per variant (and per seed when there are several): how many runs settled, that fraction with its 95 %
+A run has settled when the step metric the scenario names in ``metrics.settled_by`` (by default its
+first step metric; called BY below) has a settling time. Per variant (and per seed when there are
+several): how many runs settled, that fraction with its 95 %
 confidence interval (Wilson's score interval: sound for fractions near 0 or 1, where the normal
 approximation is not), the median settling time, and why the other runs did not settle:
 
@@ -8,7 +10,7 @@ approximation is not), the median settling time, and why the other runs did not 
 - a cause a plugin recognises from the row (the paper's plant: ``right-half-plane zero``);
 - ``diverged``: a value became infinite or NaN (the run failed); ``failed``: another failure;
 - ``torque saturation``: the control was at its limit for at least a fifth of the run;
-- ``unstable``: the tip went more than the whole step past the set-point (overshoot over 100 %);
+- ``unstable``: BY went more than the whole step past its target (overshoot over 100 %);
 - ``not settled``: none of these.
 """
 
@@ -42,9 +44,9 @@ def not_finite(error: str | None) -> bool:
     return bool(_NOT_FINITE.search(error or ""))
 
 
-def settled(row: Mapping[str, str]) -> bool:
-    """True if the row's tip settled within the run."""
-    return math.isfinite(number(row.get("tip.settling_time")))
+def settled(row: Mapping[str, str], by: str) -> bool:
+    """True if the row's step metric ``by`` settled within the run."""
+    return math.isfinite(number(row.get(f"{by}.settling_time")))
 
 
 def wilson(k: int, n: int, z: float = Z95) -> tuple[float, float]:
@@ -57,11 +59,12 @@ def wilson(k: int, n: int, z: float = Z95) -> tuple[float, float]:
     return max(0.0, centre - half), min(1.0, centre + half)
 
 
-def failure_class(row: dict[str, str], scenario: Any, classifiers: Sequence[Classifier] = ()) -> str:
-    """Why a run did not settle (see the module's docstring); ``settled`` for one that did."""
+def failure_class(row: dict[str, str], scenario: Any, by: str, classifiers: Sequence[Classifier] = ()) -> str:
+    """Why a run did not settle by the step metric ``by`` (see the module's docstring); ``settled``
+    for one that did."""
     if row.get("status") == "invalid":
         return "invalid"
-    if settled(row):
+    if settled(row, by):
         return "settled"
     if row.get("recheck.status") and math.isfinite(number(row.get("recheck.settling_time"))):
         return "step size"
@@ -73,16 +76,16 @@ def failure_class(row: dict[str, str], scenario: Any, classifiers: Sequence[Clas
         return "diverged" if not_finite(row.get("error")) else "failed"
     if number(row.get("control.saturated_fraction")) >= 0.2:
         return "torque saturation"
-    if number(row.get("tip.overshoot_pct")) > 100.0:
+    if number(row.get(f"{by}.overshoot_pct")) > 100.0:
         return "unstable"
     return "not settled"
 
 
-def _counts(rows: Sequence[dict[str, str]]) -> dict[str, Any]:
+def _counts(rows: Sequence[dict[str, str]], by: str) -> dict[str, Any]:
     valid = [r for r in rows if r.get("status") != "invalid"]
-    k = sum(settled(r) for r in valid)
+    k = sum(settled(r, by) for r in valid)
     low, high = wilson(k, len(valid))
-    times = [number(r.get("tip.settling_time")) for r in valid if settled(r)]
+    times = [number(r.get(f"{by}.settling_time")) for r in valid if settled(r, by)]
     return {
         "runs": len(valid),
         "settled": k,
@@ -93,7 +96,10 @@ def _counts(rows: Sequence[dict[str, str]]) -> dict[str, Any]:
 
 
 def summarize(
-    rows: Sequence[dict[str, str]], scenarios: Mapping[str, Any], classifiers: Sequence[Classifier] = ()
+    rows: Sequence[dict[str, str]],
+    scenarios: Mapping[str, Any],
+    by: str | None,
+    classifiers: Sequence[Classifier] = (),
 ) -> dict[str, Any]:
     """Per variant: counts, the settled fraction with its 95 % interval, failure classes, and per seed.
 
@@ -103,19 +109,25 @@ def summarize(
         sweep.csv rows (text cells).
     scenarios : mapping
         Variant name to its nominal scenario (what classifiers compare a row with).
+    by : str or None
+        The step metric that decides "settled" (``metrics.settled_by``); None (a scenario without step
+        metrics): only the runs and their statuses are counted.
     classifiers : sequence of callable
         Plugin classifiers, asked in turn (see orchestrator.plugins.Registry.add_classifier).
     """
     out: dict[str, Any] = {}
     for variant in dict.fromkeys(r["variant"] for r in rows):
         mine = [r for r in rows if r["variant"] == variant]
-        entry = _counts(mine)
-        classes = Counter(failure_class(r, scenarios.get(variant), classifiers) for r in mine)
+        if by is None:
+            out[variant] = {"runs": len(mine), "statuses": dict(Counter(r.get("status") or "" for r in mine))}
+            continue
+        entry = _counts(mine, by)
+        classes = Counter(failure_class(r, scenarios.get(variant), by, classifiers) for r in mine)
         classes.pop("settled", None)
         entry["not_settled"] = dict(classes.most_common())
         seeds = sorted({r["seed"] for r in mine if r.get("seed")}, key=number)
         if len(seeds) > 1:
-            entry["seeds"] = {seed: _counts([r for r in mine if r.get("seed") == seed]) for seed in seeds}
+            entry["seeds"] = {seed: _counts([r for r in mine if r.get("seed") == seed], by) for seed in seeds}
         out[variant] = entry
     return out
 
@@ -124,6 +136,10 @@ def summary_lines(summary: Mapping[str, Any]) -> list[str]:
     """One line per variant (and seed) for the terminal."""
     lines = []
     for variant, e in summary.items():
+        if "statuses" in e:
+            counts = ", ".join(f"{n} {status}" for status, n in e["statuses"].items())
+            lines.append(f"  {variant}: {e['runs']} runs ({counts}; no step metric says which settled)")
+            continue
         low, high = e["ci95"]
         why = ", ".join(f"{n} {label}" for label, n in e["not_settled"].items())
         text = (

@@ -43,26 +43,24 @@ from orchestrator.scenario.limits import sweep_problem, sweep_size
 from orchestrator.studies import executors
 from orchestrator.studies.summary import json_ready, settled, summarize
 
-METRIC_COLUMNS = [
-    *(
-        f"tip.{k}"
-        for k in (
-            "settling_time",
-            "abs_band_time",
-            "overshoot_pct",
-            "undershoot_pct",
-            "steady_state_rms",
-            "ise",
-            "iae",
-            "itse",
-            "itae",
-            "final_error",
-        )
-    ),
-    *(f"joint.{k}" for k in ("settling_time", "abs_band_time", "overshoot_pct", "ise", "iae", "itse", "itae")),
-    *(f"control.{k}" for k in ("peak_abs", "energy", "total_variation", "saturated_fraction")),
-    *(f"observer.{k}" for k in ("convergence_time", "rms_error")),
-]
+STEP_KEYS = (
+    "settling_time",
+    "abs_band_time",
+    "overshoot_pct",
+    "undershoot_pct",
+    "steady_state_rms",
+    "ise",
+    "iae",
+    "itse",
+    "itae",
+    "final_error",
+)
+"""The columns of each step metric (NAME.KEY)."""
+GROUP_KEYS = {
+    "control": ("peak_abs", "energy", "total_variation", "saturated_fraction"),
+    "observer": ("convergence_time", "rms_error"),
+}
+"""The columns of the other metrics groups, when a scenario asks for them."""
 RUN_COLUMNS = ["run.ticks", "run.wall_time_s"]
 RECHECK_COLUMNS = ["recheck.status", "recheck.settling_time", "recheck.error"]
 MAX_TABLE_BYTES = 1 << 30  # a sweep.csv read back to resume
@@ -229,8 +227,15 @@ def _columns(keys: list[str], scenarios: Iterable[Scenario], recheck: bool = Fal
     """The table's columns: run identity, swept keys, metrics, what the slaves declare they report."""
     scenarios = list(scenarios)
     reports = {r for scn in scenarios for cfg in scn.slaves.values() if cfg.cls for r in cfg.cls.REPORTS}
-    names = dict.fromkeys(n for scn in scenarios for n in ((scn.metrics or {}).get("chattering") or {}))
-    chattering = [f"chattering.{n}.{k}" for n in names for k in CHATTERING_KEYS]
+    specs = [scn.metrics or {} for scn in scenarios]
+    steps = dict.fromkeys(n for m in specs for n in (m.get("step") or {}))
+    groups = [g for g in GROUP_KEYS if any(m.get(g) for m in specs)]
+    names = dict.fromkeys(n for m in specs for n in (m.get("chattering") or {}))
+    metric_columns = [
+        *(f"{n}.{k}" for n in steps for k in STEP_KEYS),
+        *(f"{g}.{k}" for g in groups for k in GROUP_KEYS[g]),
+        *(f"chattering.{n}.{k}" for n in names for k in CHATTERING_KEYS),
+    ]
     extra = RECHECK_COLUMNS if recheck else []
     return [
         "run",
@@ -240,8 +245,7 @@ def _columns(keys: list[str], scenarios: Iterable[Scenario], recheck: bool = Fal
         "status",
         "error",
         *keys,
-        *METRIC_COLUMNS,
-        *chattering,
+        *metric_columns,
         *sorted(reports),
         *RUN_COLUMNS,
         *extra,
@@ -365,6 +369,9 @@ def run_sweep(
     if meta is not None and meta["signature"] != signature:
         raise SweepError(f"{out} holds a different sweep (another scenario, sweep or --set); choose another --out")
     recheck = spec.get("recheck") or {}
+    judge = (nominal[0].metrics or {}).get("settled_by")
+    if recheck and judge is None:
+        raise SweepError(f"{scenario}: sweep.recheck runs again what did not settle: it needs a metric in metrics.step")
     columns = _columns(keys, nominal, bool(recheck))
     previous = read_table(table_path)
     if previous and list(previous[0]) != columns:
@@ -401,16 +408,20 @@ def run_sweep(
         executor.close()  # stops the workers now if the loop ended early (an interrupt, a write error)
         if progress and todo:
             sys.stderr.write("\n")
-    rechecked = _recheck(table_path, columns, tasks, recheck, workers, scheduler, dask_local) if recheck else 0
+    rechecked = (
+        _recheck(table_path, columns, tasks, recheck, judge, workers, scheduler, dask_local)
+        if recheck and judge
+        else 0
+    )
     _sort_table(table_path, columns)
     rows = read_table(table_path)
     by_variant = {scn.variant: scn for scn in nominal}
-    result = summarize(rows, by_variant, plugins.registry().classifiers)
+    result = summarize(rows, by_variant, judge, plugins.registry().classifiers)
     files.write_atomic(out / "summary.json", json.dumps(json_ready(result), indent=2, default=str) + "\n")
     if plots:
         from orchestrator.studies.sweep_plots import plot_sweep
 
-        plot_sweep(out, rows, keys, spec)
+        plot_sweep(out, rows, keys, spec, judge)
     wall = time.perf_counter() - start
     statuses = [r.get("status") for r in rows]
     return {
@@ -432,6 +443,7 @@ def _recheck(
     columns: list[str],
     tasks: list[dict[str, Any]],
     recheck: dict[str, Any],
+    judge: str,
     workers: int | None,
     scheduler: str | None,
     dask_local: int | None,
@@ -440,7 +452,9 @@ def _recheck(
     its row's recheck.* columns (rows that have one already are not run again)."""
     rows = read_table(table_path)
     pending = {
-        int(r["run"]) for r in rows if not settled(r) and r.get("status") != "invalid" and not r.get("recheck.status")
+        int(r["run"])
+        for r in rows
+        if not settled(r, judge) and r.get("status") != "invalid" and not r.get("recheck.status")
     }
     if not pending:
         return 0
@@ -462,7 +476,7 @@ def _recheck(
         again = results.get(int(r["run"]))
         if again is not None:
             r["recheck.status"] = again.get("status") or ""
-            r["recheck.settling_time"] = _cell(again.get("tip.settling_time"))
+            r["recheck.settling_time"] = _cell(again.get(f"{judge}.settling_time"))
             r["recheck.error"] = again.get("error") or ""
     buffer = io.StringIO()
     writer = csv.DictWriter(buffer, fieldnames=columns, lineterminator="\n")

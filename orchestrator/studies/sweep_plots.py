@@ -17,17 +17,25 @@ from orchestrator.results.plots import save_figure, subplots
 from orchestrator.studies.scaling import scaling_figure
 from orchestrator.studies.summary import not_finite, number
 
-DEFAULT_METRICS = ("tip.settling_time", "tip.abs_band_time", "tip.overshoot_pct", "tip.ise", "control.peak_abs")
+def default_metrics(by: str | None, rows: Sequence[dict[str, str]]) -> list[str]:
+    """The columns drawn when the sweep names none: the settled_by metric's times, overshoot and ISE,
+    and the control's peak, those of them the table has."""
+    wanted = [*(f"{by}.{k}" for k in ("settling_time", "abs_band_time", "overshoot_pct", "ise") if by), "control.peak_abs"]
+    return [c for c in wanted if rows and c in rows[0]]
+
 
 
 def _safe(name: str) -> str:
     return re.sub(r"[^A-Za-z0-9_.-]+", "_", name)
 
 
-def plot_sweep(out: Path, rows: Sequence[dict[str, str]], keys: Sequence[str], spec: dict[str, Any]) -> list[Path]:
-    """Write the sweep's PNGs (and fixed_time.csv) into ``out``; returns the files written."""
+def plot_sweep(
+    out: Path, rows: Sequence[dict[str, str]], keys: Sequence[str], spec: dict[str, Any], by: str | None
+) -> list[Path]:
+    """Write the sweep's PNGs (and fixed_time.csv) into ``out``; returns the files written. ``by`` is the
+    step metric that decides "settled" (the default columns and the fixed-time figure's y)."""
     conf = spec.get("plots") or {}
-    metrics = conf.get("metrics") or DEFAULT_METRICS
+    metrics = conf.get("metrics") or default_metrics(by, rows)
     variants = sorted({r["variant"] for r in rows})
     written: list[Path] = []
     for metric in metrics:
@@ -61,7 +69,7 @@ def plot_sweep(out: Path, rows: Sequence[dict[str, str]], keys: Sequence[str], s
             fig.tight_layout()
             written.append(save_figure(fig, out / f"scatter_{_safe(metric)}.png", 100))
     if conf.get("fixed_time"):
-        written += fixed_time_figure(out, rows, conf["fixed_time"])
+        written += fixed_time_figure(out, rows, conf["fixed_time"], by)
     if conf.get("scaling"):
         written += scaling_figure(out, rows, conf["scaling"])
     return written
@@ -83,12 +91,12 @@ def decade_increments(points: Sequence[tuple[float, float]]) -> list[tuple[float
     return out
 
 
-def fixed_time_figure(out: Path, rows: Sequence[dict[str, str]], conf: dict[str, Any]) -> list[Path]:
+def fixed_time_figure(out: Path, rows: Sequence[dict[str, str]], conf: dict[str, Any], by: str | None) -> list[Path]:
     """Time to the absolute band against |x| (log axis) per variant and group, and below it the cost
     of each further decade of |x|; runs that failed (a value blew up) are marked x at the top, runs
     that never reached the band within the run v. ``bound.columns``, if given, are summed per run
     (the finite ones) and each series' largest sum is drawn as a dashed line in its colour."""
-    x_key, y_key = conf["x"], conf.get("y") or "tip.abs_band_time"
+    x_key, y_key = conf["x"], conf.get("y") or f"{by}.abs_band_time"
     groups = conf.get("group") or []
     bound_conf = conf.get("bound") or {}
     series: dict[str, list[tuple[float, float, str]]] = {}

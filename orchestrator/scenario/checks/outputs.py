@@ -55,9 +55,21 @@ def check_metrics(
     """The metrics groups with their signals resolved; every signal they need is added to ``record``.
     ``sampling`` is the recording's period (s), which bounds a chattering high-pass cut-off."""
     out = dict(metrics)
-    for group in ("tip", "joint", "control"):
-        if metrics.get(group):
-            out[group] = _judged(ck, metrics[group], ("metrics", group), slaves, record)
+    step = {}
+    for name, spec in (metrics.get("step") or {}).items():
+        if spec is not INVALID:
+            step[name] = _judged(ck, spec, ("metrics", "step", name), slaves, record)
+    out["step"] = step
+    settled_by = metrics.get("settled_by")
+    if settled_by is not None and settled_by not in step:
+        ck.add(
+            ("metrics", "settled_by"),
+            f"expected the name of a step metric ({', '.join(step) or 'metrics.step is empty'}), found {found(settled_by)}",
+        )
+    elif settled_by is None and step:
+        out["settled_by"] = next(iter(step))
+    if metrics.get("control"):
+        out["control"] = _judged(ck, metrics["control"], ("metrics", "control"), slaves, record)
     chattering = {}
     for name, spec in (metrics.get("chattering") or {}).items():
         if spec is None:

@@ -215,7 +215,8 @@ class HILSlave(Slave):
         emu = self.settings.emulator or {}
         args = [sys.executable, "-m", "orchestrator.slaves.hil.emulator", "--listen", "127.0.0.1:0"]
         for key, value in emu.items():
-            args += [f"--{key.replace('_', '-')}", str(value)]
+            text = ",".join(map(str, value)) if isinstance(value, list) else str(value)
+            args += [f"--{key.replace('_', '-')}", text]
         env = None
         if self._key is not None:
             args += ["--key-env", KEY_ENV_CHILD]

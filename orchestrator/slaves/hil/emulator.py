@@ -55,6 +55,13 @@ class Emulator:
         self.offered_in = [n for n, v in variables.items() if v.causality == "input" and n in numeric]
         self.offered_out = [n for n, v in variables.items() if v.causality == "output" and n in numeric]
         self.types = {n: v.type for n, v in variables.items()}
+        self.quantized = set(_names(args.quantize))
+        unknown = sorted(self.quantized - set(self.offered_out))
+        if unknown:
+            raise ValueError(
+                f"--quantize: {', '.join(unknown)} is not a numeric output of the FMU "
+                f"(its outputs: {', '.join(self.offered_out) or 'none'})"
+            )
         self.key = link_key(args.key_env)
         self.rng = np.random.default_rng(args.seed)
         self.h = 1.0 / args.rate
@@ -243,16 +250,11 @@ class Emulator:
             y = [v + a.noise * float(self.rng.standard_normal()) for v in y]
         if a.quantization:
             q = a.quantization
-            y = [round(v / q) * q if self._angle(n) else v for v, n in zip(y, self.outputs)]
+            y = [round(v / q) * q if n in self.quantized else v for v, n in zip(y, self.outputs)]
         if not (a.stop_after and now - self.connected > a.stop_after):
             self.seq += 1
             packet = pr.Packet(pr.MEASUREMENT, self.seq, now, self.cmd_seq, self.cmd_sent, t + self.h, tuple(y))
             self._emit(pr.encode(packet, self.link), now)
-
-    @staticmethod
-    def _angle(name: str) -> bool:
-        """Encoders quantize angles, not rates."""
-        return name in ("theta", "theta_t", "theta_c")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -271,7 +273,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--reorder", type=float, default=0.0, help="probability a measurement is sent after the next")
     p.add_argument("--corrupt", type=float, default=0.0, help="probability a byte of a measurement is flipped")
     p.add_argument("--noise", type=float, default=0.0, help="standard deviation of sensor noise (signal units)")
-    p.add_argument("--quantization", type=float, default=0.0, help="angle quantum, e.g. 0.00153 rad (4096/rev)")
+    p.add_argument("--quantization", type=float, default=0.0, help="quantum of --quantize, e.g. 0.00153 rad (4096/rev)")
+    p.add_argument(
+        "--quantize",
+        default="",
+        metavar="NAMES",
+        help="outputs an encoder measures, comma-separated (quantized by --quantization; the others are not)",
+    )
     p.add_argument("--stop-after", type=float, default=0.0, help="stop answering this many seconds after the handshake")
     p.add_argument("--duration", type=float, default=0.0, help="exit after this many seconds (0: until BYE)")
     p.add_argument("--log", help="append every received command to this CSV (time, flags, values)")
@@ -309,12 +317,20 @@ _BOUNDS = {  # option: (lowest, highest, what it is); every value must also be f
 }
 
 
+def _names(text: str | list[str]) -> list[str]:
+    """Names from a comma-separated option (a list from a scenario's emulator options)."""
+    items = text if isinstance(text, list) else text.split(",")
+    return [str(n).strip() for n in items if str(n).strip()]
+
+
 def check_options(args: argparse.Namespace) -> str | None:
     """What is wrong with the options (the first problem), or None."""
     for name, (low, high, what) in _BOUNDS.items():
         value = getattr(args, name)
         if not (math.isfinite(value) and low <= value <= high):
             return f"--{name.replace('_', '-')}: expected {what} from {low:g} to {high:g}, found {value!r}"
+    if args.quantization and not _names(args.quantize):
+        return "--quantization: name the outputs it applies to with --quantize NAMES"
     try:
         resolve_address(args.listen, local=True)
     except ValueError as exc:
