@@ -5,8 +5,8 @@ nothing else)::
 
     from orchestrator import Connection, Master, Param, PythonSlave, Variable, open_fmu
 
-Layers, lowest first (tests/test_architecture.py keeps imports going down): errors, logs, native,
-plugins, settings; engine; results; slaves; scenario; run; interop; studies; cli.
+The layers and what each module does: docs/architecture.md (tests/test_architecture.py reads its
+diagram and keeps imports going down).
 """
 
 from __future__ import annotations

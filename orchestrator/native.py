@@ -4,7 +4,7 @@ Nothing is ever written into the installed package. An artifact lives in the cac
 (``$SLFM_CACHE_DIR``, else ``$XDG_CACHE_HOME/slfm``, else ``~/.cache/slfm``) under a name made of
 what goes into it::
 
-    <name>-<source digest>-<compiler digest><suffix>     e.g. SLFMPlant-fmi2-2m-3f9c0a1b2c3d-5e6f7a8b.fmu
+    <name>-<source digest>-<compiler digest><suffix>     e.g. Model-fmi2-3f9c0a1b2c3d-5e6f7a8b.fmu
 
 The source digest covers every input file and option the caller names; the compiler digest the
 compiler's identity (``cc --version``, ``-dumpmachine``) and the flags. Every environment of a user
@@ -184,7 +184,7 @@ def cached(name: str, source_digest: str, suffix: str, build: Callable[[Path], o
     Parameters
     ----------
     name : str
-        What it is (``SLFMPlant-fmi2-2m``); the first part of the file name.
+        What it is (``Model-fmi2``); the first part of the file name.
     source_digest : str
         Digest of every input (see :func:`digest`).
     suffix : str

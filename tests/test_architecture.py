@@ -9,6 +9,7 @@ function is still a cycle.
 from __future__ import annotations
 
 import ast
+import re
 import subprocess
 import sys
 import textwrap
@@ -17,18 +18,25 @@ from pathlib import Path
 from third_party_fmus import build_python_fmu
 
 ROOT = Path(__file__).resolve().parents[1]
-LAYERS = [
-    ("errors", "logs", "native", "plugins", "settings", "files", "procs"),
-    ("engine",),
-    ("results",),
-    ("slaves",),
-    ("scenario",),
-    ("run",),
-    ("interop",),
-    ("studies",),
-    ("cli", "__main__", "__init__"),
-]
 PAPER = ("fmus", "controllers", "scenarios")
+
+
+def _layers_of_the_docs() -> list[tuple[str, ...]]:
+    """The layers, lowest first, read from the diagram that opens docs/architecture.md (the one copy):
+    its first line is the chain from the top down to ``base``, whose modules stand in parentheses."""
+    text = (ROOT / "docs" / "architecture.md").read_text()
+    block = text.split("```")[1]
+    lines = block.strip().splitlines()
+    chain = [name.strip() for name in lines[0].split("─>")]
+    column = lines[1].find("(")  # the base modules stand in a column of their own under "base"
+    base = re.search(r"\(([^)]*)\)", " ".join(line[column:] for line in lines[1:]))
+    assert chain[-1] == "base" and base, "docs/architecture.md: the diagram lost its chain or its base modules"
+    modules = tuple(m.strip() for m in base.group(1).split(",") if m.strip())
+    layers = [modules, *((name,) for name in reversed(chain[:-1]))]
+    return [*layers[:-1], (*layers[-1], "__main__", "__init__")]
+
+
+LAYERS = _layers_of_the_docs()
 
 
 def _modules() -> dict[str, Path]:
@@ -198,3 +206,36 @@ def test_a_third_party_fmu_and_a_users_controller_load_nothing_of_the_paper(tmp_
         expected, u_held = expected + 0.01 * u_held, -expected
     assert abs(x - expected) < 1e-12
     assert loaded == "[]"
+
+
+PAPER_WORDS = re.compile(
+    r"\b(tip|joint|hub|theta\w*|tau_\w+|torque|flexible|manipulator|sliding|observer_states|SLFMPlant|QuanserRFL)\b",
+    re.IGNORECASE,
+)
+"""The paper's signal, metric and model names: the generic engine must not know them."""
+
+
+def _paper_words(text: str) -> list[str]:
+    return [m.group(0) for m in PAPER_WORDS.finditer(text)]
+
+
+def test_the_engine_speaks_no_word_of_the_paper():
+    hits = []
+    for path in sorted((ROOT / "orchestrator").rglob("*")):
+        if path.suffix in (".py", ".c", ".h"):
+            for number, line in enumerate(path.read_text().splitlines(), start=1):
+                for word in _paper_words(line):
+                    hits.append(f"{path.relative_to(ROOT)}:{number}: {word!r}")
+    assert not hits, "\n".join(hits)
+
+
+def test_the_word_check_sees_the_paper():
+    """The pattern itself: metric, signal and model names are found, unrelated words are not."""
+    assert _paper_words('out["tip"] = m; name in ("theta", "theta_t"); SLFMPlant; tau_max') == [
+        "tip",
+        "theta",
+        "theta_t",
+        "SLFMPlant",
+        "tau_max",
+    ]
+    assert _paper_words("multiple, tipping, jointly, observers, a rate") == []

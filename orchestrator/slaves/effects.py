@@ -5,7 +5,7 @@
   (``counts``: an encoder of that many counts per revolution, q = 2 pi / counts; or ``quantum``).
   Noise before the quantizer is an ADC's order; with no noise it is an encoder's.
 - ``Actuator``: y_k = Q(clip(u_k, y_{k-1} - r h, y_{k-1} + r h)): a rate limit r (units per
-  second) and quantization of the applied value (a torque or voltage resolution).
+  second) and quantization of the applied value (the resolution of a drive).
 
 Each passes one signal (input ``u``, output ``y``); quantization rounds to the nearest multiple of
 q. Both declare feedthrough (a delay of 0 steps passes u_k at once).

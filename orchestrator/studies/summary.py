@@ -9,7 +9,7 @@ approximation is not), the median settling time, and why the other runs did not 
 - ``step size``: it settles when run again with the sweep's ``recheck`` overrides (a smaller step);
 - a cause a plugin recognises from the row (the paper's plant: ``right-half-plane zero``);
 - ``diverged``: a value became infinite or NaN (the run failed); ``failed``: another failure;
-- ``torque saturation``: the control was at its limit for at least a fifth of the run;
+- ``control saturation``: the control was at its limit for at least a fifth of the run;
 - ``unstable``: BY went more than the whole step past its target (overshoot over 100 %);
 - ``not settled``: none of these.
 """
@@ -75,7 +75,7 @@ def failure_class(row: dict[str, str], scenario: Any, by: str, classifiers: Sequ
     if row.get("status") not in ("completed", "terminated"):
         return "diverged" if not_finite(row.get("error")) else "failed"
     if number(row.get("control.saturated_fraction")) >= 0.2:
-        return "torque saturation"
+        return "control saturation"
     if number(row.get(f"{by}.overshoot_pct")) > 100.0:
         return "unstable"
     return "not settled"

@@ -6,11 +6,11 @@ A sweep is the ``sweep:`` section of a scenario::
       mode: grid                 # or random (then ``samples`` and ``seed``)
       variants: [proposed, smc]  # default: every variant of the file
       parameters:
-        signals.theta_d.value: {logspace: [-2, 2, 9]}      # 10^-2 .. 10^2, 9 points
-        slaves.plant.parameters.tau_max: {values: [0.0, 0.5]}
-        slaves.plant.parameters.J_t: {percent: 20}         # +-20 % of the resolved nominal value
+        signals.setpoint.value: {logspace: [-2, 2, 9]}     # 10^-2 .. 10^2, 9 points
+        slaves.plant.parameters.u_max: {values: [0.0, 0.5]}
+        slaves.plant.parameters.inertia: {percent: 20}     # +-20 % of the resolved nominal value
         model.zeta: {uniform: [0.005, 0.05]}               # random mode
-        slaves.observer.parameters.initial.0: {values: [1, 10], also: [slaves.plant.initial.theta]}
+        slaves.estimator.parameters.initial.0: {values: [1, 10], also: [slaves.plant.initial.x]}
 
 Every run is the scenario with the sample applied as ``--set`` overrides, so it is validated like
 any scenario; a run that fails or whose sample is invalid is a row with its error. Rows are appended
