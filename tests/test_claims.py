@@ -155,7 +155,10 @@ def test_wilson_interval():
         ),
         ({"status": "failed", "error": "slave controller.tau failed at t = 0.009 s: output is nan"}, "diverged"),
         ({"status": "failed", "error": "fmi2DoStep returned error"}, "failed"),
-        ({"status": "completed", "control.saturated_fraction": "0.5", "tip.overshoot_pct": "500"}, "control saturation"),
+        (
+            {"status": "completed", "control.saturated_fraction": "0.5", "tip.overshoot_pct": "500"},
+            "control saturation",
+        ),
         ({"status": "completed", "control.saturated_fraction": "0.0", "tip.overshoot_pct": "150"}, "unstable"),
         ({"status": "completed", "tip.overshoot_pct": "20"}, "not settled"),
         ({"status": "completed", "recheck.status": "completed", "recheck.settling_time": ""}, "not settled"),

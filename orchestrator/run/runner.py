@@ -107,7 +107,8 @@ def _chattering(t: Any, rec: Recorder | TypedRecorder, c: dict[str, Any], judge:
     if start == "settled":
         settled_at = (judge or {}).get("settling_time", math.nan)
         start = settled_at if math.isfinite(settled_at) else float(t[-1]) - window
-    return chattering_metrics(t, rec.column(c["signal"]), start, c["highpass"], _reference(rec, c), c["cycle_tolerance"])
+    signal = rec.column(c["signal"])
+    return chattering_metrics(t, signal, start, c["highpass"], _reference(rec, c), c["cycle_tolerance"])
 
 
 def simulate(scn: Scenario, slaves: dict | None = None) -> dict[str, Any]:

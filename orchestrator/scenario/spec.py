@@ -199,8 +199,13 @@ def _step_metric_name(key: Any) -> str | None:
 def _moved_step_metric(key: str, value: Any) -> str | None:
     """The message for a step metric written directly under metrics (the form before they were named)."""
     if isinstance(value, dict) and "signal" in value:
-        return f"step-response metrics are named under metrics.step: write metrics.step.{key}: {{signal: ..., target: ...}}"
+        return (
+            f"step-response metrics are named under metrics.step: write metrics.step.{key}: "
+            "{signal: ..., target: ...}"
+        )
     return None
+
+
 CHATTERING = Obj(
     {
         "signal": Field(Str(), required=True, doc="'slave.variable' judged"),
@@ -212,7 +217,8 @@ CHATTERING = Obj(
                 (Enum(("settled",)), Num(ge=0.0)),
             ),
             default="settled",
-            doc="window start: 'settled' (when metrics.settled_by settled; without that, the last steady_window) or a time",
+            doc="window start: 'settled' (when metrics.settled_by settled; without that, the last "
+            "steady_window) or a time",
         ),
         "highpass": Field(Num(gt=0.0), default=10.0, doc="high-pass cut-off (Hz), below the recording's Nyquist"),
         "cycle_tolerance": Field(

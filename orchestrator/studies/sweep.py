@@ -409,9 +409,7 @@ def run_sweep(
         if progress and todo:
             sys.stderr.write("\n")
     rechecked = (
-        _recheck(table_path, columns, tasks, recheck, judge, workers, scheduler, dask_local)
-        if recheck and judge
-        else 0
+        _recheck(table_path, columns, tasks, recheck, judge, workers, scheduler, dask_local) if recheck and judge else 0
     )
     _sort_table(table_path, columns)
     rows = read_table(table_path)

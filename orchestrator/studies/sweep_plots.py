@@ -17,12 +17,13 @@ from orchestrator.results.plots import save_figure, subplots
 from orchestrator.studies.scaling import scaling_figure
 from orchestrator.studies.summary import not_finite, number
 
+
 def default_metrics(by: str | None, rows: Sequence[dict[str, str]]) -> list[str]:
     """The columns drawn when the sweep names none: the settled_by metric's times, overshoot and ISE,
     and the control's peak, those of them the table has."""
-    wanted = [*(f"{by}.{k}" for k in ("settling_time", "abs_band_time", "overshoot_pct", "ise") if by), "control.peak_abs"]
+    keys = ("settling_time", "abs_band_time", "overshoot_pct", "ise") if by else ()
+    wanted = [*(f"{by}.{k}" for k in keys), "control.peak_abs"]
     return [c for c in wanted if rows and c in rows[0]]
-
 
 
 def _safe(name: str) -> str:

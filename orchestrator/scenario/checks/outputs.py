@@ -64,7 +64,8 @@ def check_metrics(
     if settled_by is not None and settled_by not in step:
         ck.add(
             ("metrics", "settled_by"),
-            f"expected the name of a step metric ({', '.join(step) or 'metrics.step is empty'}), found {found(settled_by)}",
+            f"expected the name of a step metric ({', '.join(step) or 'metrics.step is empty'}), "
+            f"found {found(settled_by)}",
         )
     elif settled_by is None and step:
         out["settled_by"] = next(iter(step))
