@@ -8,7 +8,10 @@ name by a short reference:
   values a scenario's ``model:`` section gives them;
 - the ``model:`` section of a scenario file: its schema and how to turn it into the model object
   that Python slaves with a ``model`` parameter receive;
-- folders of bundled scenarios, reachable by name (``slfm run paper_regulation``).
+- folders of bundled scenarios, reachable by name (``slfm run paper_regulation``);
+- slave types (``type: NAME`` of a slave): their keys, checks and factory (:class:`SlaveType`). The
+  engine registers its own (fmu, python, hil and the signal sources) the same way, in
+  orchestrator.scenario.slave_types.
 
 Plugins are found through the ``slfm.plugins`` entry-point group (this project's own: ``fmus`` and
 ``scenarios``, see pyproject.toml) and the ``SLFM_PLUGINS`` environment variable
@@ -82,6 +85,44 @@ class ModelSection:
 
 
 @dataclass(frozen=True)
+class SlaveType:
+    """A kind of slave a scenario names with ``type: NAME``.
+
+    Attributes
+    ----------
+    name : str
+    doc : str
+        One line for the schema and listings.
+    options : mapping
+        The keys a slave of this type has beyond the common ones (``type``, ``parameters``, ``initial``,
+        ``step_multiple``): name to an ``orchestrator.scenario.schema.Field``. A key of another type is
+        refused on this one, naming the types it belongs to.
+    configure : callable
+        ``configure(checker, name, spec, model)`` -> ``SlaveConfig`` or None: checks what needs more than
+        the schema (files, classes, values), records problems on the checker, and resolves the slave's
+        variables and start values. ``spec`` is the slave's mapping checked against the schema.
+    make : callable
+        ``make(config)`` -> the :class:`~orchestrator.engine.slave.Slave` object (not yet set up).
+    reusable : bool
+        A sweep worker may keep one instance and reset it between runs (FMU instances).
+    realtime : bool
+        A scenario with a slave of this type is paced in real time unless it turns pacing off (a rig).
+    native : callable, optional
+        ``native(config)`` -> None if the native stepping engine can step this slave, else why not;
+        without it, a slave of this type always runs on the Python master.
+    """
+
+    name: str
+    doc: str
+    options: Mapping[str, Any]
+    configure: Callable[[Any, str, dict[str, Any], Any], Any]
+    make: Callable[[Any], Any]
+    reusable: bool = False
+    realtime: bool = False
+    native: Callable[[Any], str | None] | None = None
+
+
+@dataclass(frozen=True)
 class PluginCommand:
     """A subcommand of ``slfm`` that a plugin adds (``slfm build-fmu``).
 
@@ -109,6 +150,7 @@ class Registry:
     default_scenario: str | None = None
     default_fmu: str | None = None
     commands: dict[str, PluginCommand] = field(default_factory=dict)
+    slave_types: dict[str, SlaveType] = field(default_factory=dict)
     classifiers: list[Callable[[dict[str, str], Any], str | None]] = field(default_factory=list)
     loaded: list[str] = field(default_factory=list)
 
@@ -122,6 +164,10 @@ class Registry:
     def set_model(self, section: ModelSection) -> None:
         """Register the ``model:`` section."""
         self.model = section
+
+    def add_slave_type(self, kind: SlaveType) -> None:
+        """Register a slave type (a later registration with the same name replaces it)."""
+        self.slave_types[kind.name] = kind
 
     def add_command(self, name: str, command: PluginCommand) -> None:
         """Register a subcommand of ``slfm``."""

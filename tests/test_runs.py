@@ -35,7 +35,8 @@ connections:
   - torque -> plant.tau
 record: {{flush_rows: 200}}
 metrics:
-  tip: {{signal: plant.theta_t, target: 0.0}}
+  step:
+    tip: {{signal: plant.theta_t, target: 0.0}}
   control: {{signal: plant.tau}}
 """
 

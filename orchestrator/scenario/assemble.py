@@ -6,29 +6,12 @@ from orchestrator.engine.master import Master
 from orchestrator.engine.slave import Slave
 from orchestrator.errors import SimulationError, SlfmError, clip
 from orchestrator.scenario.model import Scenario, SlaveConfig
-from orchestrator.slaves.fmu import open_fmu
+from orchestrator.scenario.slave_types import slave_type
 
 
 def make_slave(cfg: SlaveConfig) -> Slave:
-    """The slave object for one configuration (not yet set up)."""
-    if cfg.type == "fmu" and cfg.sandbox_timeout is not None:
-        from orchestrator.slaves.fmu.sandbox import SandboxedFMU
-
-        return SandboxedFMU(
-            cfg.name, cfg.fmu_file(), logging=cfg.logging, timeout=cfg.sandbox_timeout, options=cfg.fmu_options
-        )
-    if cfg.type == "fmu":
-        return open_fmu(cfg.name, cfg.fmu_file(), logging=cfg.logging, **cfg.fmu_options)
-    if cfg.type == "hil":
-        from orchestrator.slaves.hil.bridge import HILSlave
-
-        hil = dict(cfg.hil or {})
-        emulator = hil.get("emulator")
-        if emulator is not None and "plant" not in emulator:  # the emulator serves the slave's own FMU
-            hil["emulator"] = {**emulator, "plant": str(cfg.fmu_file())}
-        return HILSlave(cfg.name, cfg.variables, hil)
-    assert cfg.cls is not None  # the validator guarantees a class for python slaves and signals
-    return cfg.cls(cfg.name)
+    """The slave object for one configuration (not yet set up), made by its type's factory."""
+    return slave_type(cfg.type).make(cfg)
 
 
 def make_slaves(scn: Scenario) -> dict[str, Slave]:

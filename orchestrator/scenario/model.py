@@ -15,14 +15,15 @@ from orchestrator.scenario.limits import Limits
 
 @dataclass
 class SlaveConfig:
-    """A slave as the scenario asks for it, resolved.
+    """A slave as the scenario asks for it, resolved: the keys every slave has, what implements it,
+    and ``options``, the checked keys of its own type (orchestrator.scenario.slave_types).
 
     ``fmu`` is an FMU file; ``builtin`` names a plugin's FMU instead, built (into the per-user cache)
     only when a run needs its binary, so validating a scenario never needs a compiler.
     """
 
     name: str
-    type: str  # fmu, python, hil, signal
+    type: str  # a registered slave type: fmu, python, hil, signal, or a plugin's
     variables: dict[str, Variable]
     values: dict[str, Any]
     step_multiple: int = 1
@@ -30,12 +31,27 @@ class SlaveConfig:
     builtin: str | None = None
     model: Any = None  # the scenario's resolved model section, for a built-in FMU
     cls: type[Slave] | None = None
-    logging: bool = False
-    hil: dict[str, Any] | None = None
-    sandbox_timeout: float | None = None  # set: the FMU runs in a child process
-    interface: str | None = None  # co-simulation or model-exchange (None: what the FMU offers first)
-    tolerance: float = 1e-6  # model exchange: the integrator's relative tolerance
-    max_step: float | None = None  # model exchange: its largest step
+    options: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def logging(self) -> bool:
+        """The FMU's debug logging."""
+        return bool(self.options.get("logging", False))
+
+    @property
+    def hil(self) -> dict[str, Any] | None:
+        """A bridge's link settings."""
+        return self.options.get("hil")
+
+    @property
+    def sandbox_timeout(self) -> float | None:
+        """Set when the FMU runs in a child process: seconds without an answer before it is hung."""
+        return self.options.get("sandbox_timeout") if self.options.get("sandbox") else None
+
+    @property
+    def interface(self) -> str | None:
+        """co-simulation or model-exchange (None: what the FMU offers first)."""
+        return self.options.get("interface")
 
     @property
     def is_fmu(self) -> bool:
@@ -50,7 +66,11 @@ class SlaveConfig:
     @property
     def fmu_options(self) -> dict[str, Any]:
         """How the FMU is run: its interface and, for Model Exchange, the integrator's settings."""
-        return {"interface": self.interface, "tolerance": self.tolerance, "max_step": self.max_step}
+        return {
+            "interface": self.interface,
+            "tolerance": self.options.get("tolerance", 1e-6),
+            "max_step": self.options.get("max_step"),
+        }
 
     def fmu_file(self, fmi_version: int = 2) -> Path:
         """The FMU file, building a built-in one into the cache first if needed.

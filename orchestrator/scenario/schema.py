@@ -253,7 +253,7 @@ class Obj(Spec):
 
     fields: dict[str, Field] = field(default_factory=dict)
     doc: str = ""
-    unknown: Callable[[str, Any], str | None] | None = None  # a better message for an unknown key and its value
+    unknown: Callable[[str, Any], str | None] | None = None  # the message for an unknown key and its value
     expected = "a mapping"
 
     @classmethod
@@ -277,9 +277,8 @@ class Obj(Spec):
                 ctx.add(
                     where(k),
                     sub,
-                    f"unknown key {k!r}: {hint}"
-                    if hint
-                    else f"unknown key {k!r}{did_you_mean(str(k), list(self.fields))} "
+                    hint
+                    or f"unknown key {k!r}{did_you_mean(str(k), list(self.fields))} "
                     f"(expected one of: {', '.join(self.fields)})",
                 )
                 bad = True

@@ -34,7 +34,6 @@ from orchestrator.scenario.schema import (
     found,
 )
 from orchestrator.scenario.yaml_lines import Origin
-from orchestrator.slaves.hil.bridge import HILSettings
 
 NAME_PATTERN = r"^[A-Za-z_][A-Za-z0-9_]*$"
 _NAME = re.compile(NAME_PATTERN)
@@ -114,28 +113,55 @@ TIME = Obj(
     doc="the time axis: t_k = start + k step",
 )
 
-SLAVE = Obj(
-    {
-        "type": Field(Enum(("fmu", "python", "hil")), required=True, doc="what runs it"),
-        "fmu": Field(Str(), doc="fmu, hil: an FMU file (relative to this file) or builtin:NAME"),
-        "class": Field(Str(), doc="python: package.module:Class, a subclass of PythonSlave"),
-        "parameters": Field(MapOf(Spec()), default={}, doc="parameter values by name"),
-        "initial": Field(MapOf(Spec()), default={}, doc="start values of inputs, outputs or states"),
-        "parameters_from": Field(Str(), doc="fmu: an SSP parameter set (.ssv), under explicit parameters"),
-        "step_multiple": Field(Num(integer=True, ge=1), default=1, doc="step every k communication steps"),
-        "logging": Field(Bool(), default=False, doc="fmu: the FMU's debug logging"),
-        "sandbox": Field(Bool(), default=False, doc="fmu: run the FMU in a child process (a crash is an error)"),
-        "sandbox_timeout": Field(Num(gt=0.0), default=30.0, doc="seconds without an answer before a sandbox is hung"),
-        "interface": Field(
-            Enum(("co-simulation", "model-exchange")),
-            doc="fmu: which interface runs (default: Co-Simulation if offered, else Model Exchange)",
-        ),
-        "tolerance": Field(Num(gt=0.0), default=1e-6, doc="model-exchange: relative tolerance of the integrator"),
-        "max_step": Field(Num(gt=0.0), doc="model-exchange: largest internal step of the integrator (s)"),
-        "hil": Field(Obj.of(HILSettings), doc="hil: the link to the rig"),
-    },
-    doc="one co-simulation slave",
-)
+
+class SlaveSpec(Obj):
+    """A slave's mapping: the common keys plus those of its type (orchestrator.scenario.slave_types).
+
+    ``fields`` lists the engine's own types' keys together (for the reference and JSON Schema); a
+    slave is checked against the common keys and its own type's only, and a key of another type is
+    refused by name.
+    """
+
+    def __init__(self, doc: str = "") -> None:
+        from orchestrator.scenario import slave_types
+
+        options: dict[str, Field] = {}
+        for kind in slave_types.engine_types().values():
+            options.update(kind.options)
+        kind = Field(Enum(tuple(slave_types.engine_types())), required=True, doc=slave_types.COMMON["type"].doc)
+        common = {k: f for k, f in slave_types.COMMON.items() if k != "type"}
+        super().__init__({"type": kind, **options, **common}, doc)
+
+    def check(self, value: Any, path: str, origin: Origin, ctx: Ctx) -> Any:
+        from orchestrator.scenario import slave_types
+
+        if not isinstance(value, dict):
+            return self.fail(value, path, origin, ctx)
+        where = getattr(value, "where", lambda k: origin)
+        kind = value.get("type")
+        if not isinstance(kind, str) or not kind:
+            if "type" not in value:
+                ctx.add(getattr(value, "origin", origin), f"{path}.type", "is required (what runs it)")
+            else:
+                ctx.add(where("type"), f"{path}.type", f"expected a slave type, found {found(kind)}")
+            return INVALID
+        try:
+            own = slave_types.slave_type(kind)
+        except plugins.PluginError as exc:
+            ctx.add(where("type"), f"{path}.type", str(exc))
+            return INVALID
+
+        def elsewhere(key: str, _value: Any) -> str | None:
+            owners = slave_types.owners(key)
+            if owners:
+                return f"has no effect on a slave of type {kind}; only on type {' or '.join(owners)}"
+            return None
+
+        spec = Obj({**slave_types.COMMON, **own.options}, self.doc, unknown=elsewhere)
+        return spec.check(value, path, origin, ctx)
+
+
+SLAVE = SlaveSpec(doc="one co-simulation slave")
 
 CONNECTION_OPTIONS = ("gain", "offset", "delayed", "initial", "convert", "threshold")
 CONNECTION_OBJ = Obj(
@@ -200,8 +226,8 @@ def _moved_step_metric(key: str, value: Any) -> str | None:
     """The message for a step metric written directly under metrics (the form before they were named)."""
     if isinstance(value, dict) and "signal" in value:
         return (
-            f"step-response metrics are named under metrics.step: write metrics.step.{key}: "
-            "{signal: ..., target: ...}"
+            f"unknown key {key!r}: step-response metrics are named under metrics.step: write "
+            f"metrics.step.{key}: {{signal: ..., target: ...}}"
         )
     return None
 

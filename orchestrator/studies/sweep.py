@@ -40,6 +40,7 @@ from orchestrator.results.chattering import KEYS as CHATTERING_KEYS
 from orchestrator.run.interrupts import terminate_as_interrupt
 from orchestrator.scenario.files import Scenario, load_scenario
 from orchestrator.scenario.limits import sweep_problem, sweep_size
+from orchestrator.scenario.slave_types import slave_type
 from orchestrator.studies import executors
 from orchestrator.studies.summary import json_ready, settled, summarize
 
@@ -198,7 +199,7 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
         slaves = {}
         for name, cfg in scn.slaves.items():
             key = (name, str(cfg.fmu_file()) if cfg.is_fmu else "", cfg.sandbox_timeout, repr(cfg.fmu_options))
-            if cfg.type == "fmu":
+            if slave_type(cfg.type).reusable:
                 if key not in _CACHE or _CACHE[key].broken:
                     _CACHE[key] = make_slave(cfg)
                 slaves[name] = _CACHE[key]

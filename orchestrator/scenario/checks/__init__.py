@@ -18,11 +18,11 @@ from orchestrator.scenario.checks.derived import check_derived
 from orchestrator.scenario.checks.events import check_events
 from orchestrator.scenario.checks.outputs import check_metrics, check_plots, check_record
 from orchestrator.scenario.checks.signals import check_signals
-from orchestrator.scenario.checks.slaves import check_slaves
 from orchestrator.scenario.checks.time import check_time
 from orchestrator.scenario.limits import Limits, count_problem, run_problem, sweep_problem, sweep_size
 from orchestrator.scenario.model import Scenario, SlaveConfig
 from orchestrator.scenario.schema import INVALID, Ctx
+from orchestrator.scenario.slave_types import configure, slave_type
 from orchestrator.scenario.spec import SCHEMA, safe_file_name
 from orchestrator.scenario.yaml_lines import LDict, plain
 from orchestrator.settings import from_mapping
@@ -141,10 +141,22 @@ def _model(ck: Checker, values: dict[str, Any] | None) -> tuple[Any, tuple[str, 
     return model, section.summary(model)
 
 
+def check_slaves(ck: Checker, specs: dict[str, Any], model: Any) -> dict[str, SlaveConfig]:
+    """A configuration per valid slave, by its type; problems recorded for the others."""
+    out: dict[str, SlaveConfig] = {}
+    for name, spec in specs.items():
+        if spec is not INVALID and spec is not None:
+            cfg = configure(ck, name, spec, model)
+            if cfg is not None:
+                out[name] = cfg
+    return out
+
+
 def _realtime(spec: dict[str, Any] | None, slaves: dict[str, SlaveConfig]) -> Realtime | None:
-    """The pacing settings, or None; a hil slave switches pacing on unless it is turned off."""
+    """The pacing settings, or None; a slave of a real-time type (a rig) switches pacing on unless it is
+    turned off."""
     settings = from_mapping(Realtime, spec)
     enabled = settings.enabled
     if enabled is None:
-        enabled = any(cfg.type == "hil" for cfg in slaves.values())
+        enabled = any(slave_type(cfg.type).realtime for cfg in slaves.values())
     return settings if enabled else None

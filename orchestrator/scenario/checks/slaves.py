@@ -10,52 +10,15 @@ from orchestrator.engine.types import FLOATS, RANGES
 from orchestrator.errors import FMUDescriptionError, SlaveClassError, shown
 from orchestrator.scenario.checks.core import Checker, did_you_mean, found
 from orchestrator.scenario.model import SlaveConfig
-from orchestrator.scenario.schema import INVALID
 from orchestrator.scenario.ssp import read_parameter_set
 from orchestrator.slaves.fmu import choose_interface
 from orchestrator.slaves.fmu.description import describe_fmu, flatten
 from orchestrator.slaves.python import PythonSlave, check_class_path, load_slave_class
 
-ONLY_FOR = {
-    "fmu": ("fmu", "hil"),
-    "class": ("python",),
-    "parameters_from": ("fmu", "hil"),
-    "logging": ("fmu",),
-    "sandbox": ("fmu",),
-    "sandbox_timeout": ("fmu",),
-    "interface": ("fmu",),
-    "tolerance": ("fmu",),
-    "max_step": ("fmu",),
-    "hil": ("hil",),
-}
-"""Slave keys that only some slave types use; given to another type they are refused, not ignored."""
 
-
-def check_slaves(ck: Checker, specs: dict[str, Any], model: Any) -> dict[str, SlaveConfig]:
-    """A configuration per valid slave; problems recorded for the others."""
-    out: dict[str, SlaveConfig] = {}
-    for name, spec in specs.items():
-        if spec is INVALID or spec is None:
-            continue
-        kind = spec["type"]
-        path = ("slaves", name)
-        given = ck.tree.get("slaves", {}).get(name) or {}
-        for key in given:
-            if key in ONLY_FOR and kind not in ONLY_FOR[key]:
-                kinds = " or ".join(sorted(ONLY_FOR[key]))
-                ck.add((*path, key), f"has no effect on a slave of type {kind}; only on type {kinds}")
-        cfg = _fmu_slave(ck, name, spec, model) if kind in ("fmu", "hil") else _python_slave(ck, name, spec, model)
-        if cfg is not None:
-            out[name] = cfg
-    return out
-
-
-def _fmu_slave(ck: Checker, name: str, spec: dict[str, Any], model: Any) -> SlaveConfig | None:
+def fmu_slave(ck: Checker, name: str, spec: dict[str, Any], model: Any) -> SlaveConfig | None:
+    """A slave backed by an FMU (a file or builtin:NAME): its variables and start values."""
     kind, path = spec["type"], ("slaves", name)
-    if kind == "hil":
-        # a bad hil section is reported, but the slave keeps its interface (from its fmu reference)
-        # so that connections and records are still checked against it
-        check_hil(ck, path, spec.get("hil"))
     fmu_ref = spec.get("fmu")
     if not fmu_ref:
         what = "the FMU whose interface the rig offers" if kind == "hil" else "a file or builtin:NAME"
@@ -93,16 +56,11 @@ def _fmu_slave(ck: Checker, name: str, spec: dict[str, Any], model: Any) -> Slav
         fmu=fmu_path,
         builtin=builtin,
         model=model,
-        logging=spec["logging"],
-        hil=spec.get("hil") if kind == "hil" else None,
-        sandbox_timeout=spec["sandbox_timeout"] if spec["sandbox"] and kind == "fmu" else None,
-        interface=spec.get("interface"),
-        tolerance=spec["tolerance"],
-        max_step=spec.get("max_step"),
     )
 
 
-def _python_slave(ck: Checker, name: str, spec: dict[str, Any], model: Any) -> SlaveConfig | None:
+def python_slave(ck: Checker, name: str, spec: dict[str, Any], model: Any) -> SlaveConfig | None:
+    """A slave of a PythonSlave class: the class, its checked parameters and initial inputs."""
     path = ("slaves", name)
     if not spec.get("class"):
         ck.add((*path, "type"), "a slave of type python needs a key 'class' (package.module:Class)")
