@@ -15,6 +15,7 @@ import sys
 import textwrap
 from pathlib import Path
 
+import pytest
 from third_party_fmus import build_python_fmu
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -165,6 +166,7 @@ class Integrator(Fmi2Slave):
 """
 
 
+@pytest.mark.slow
 def test_a_third_party_fmu_and_a_users_controller_load_nothing_of_the_paper(tmp_path):
     build_python_fmu(tmp_path, "pythonfmu", FMU, "Integrator")
     (tmp_path / "my_controller.py").write_text(CONTROLLER)

@@ -176,6 +176,7 @@ def test_power_fit():
     assert power_fit([1.0, 10.0, -1.0, 100.0], [1.0, 10.0, 5.0, math.nan])[2] == 2
 
 
+@pytest.mark.slow
 def test_explicit_sign_chatters_with_an_amplitude_proportional_to_h_and_implicit_does_not(tmp_path):
     out = tmp_path / "disc"
     sets = [

@@ -203,6 +203,7 @@ def _monte_carlo(out: Path, seeds: str) -> list[dict[str, str]]:
     return rows
 
 
+@pytest.mark.slow
 def test_seeds_are_independent_samples_reproducible_one_by_one(tmp_path):
     rows, alone = _monte_carlo(tmp_path / "a", "[5, 6]"), _monte_carlo(tmp_path / "b", "[6]")
     assert len(rows) == 6
@@ -226,6 +227,7 @@ def _grid(errors: list[float]) -> str:
     return f"sweep.parameters={{signals.theta_d.value: {{values: {errors}}}, time.step: {{values: [0.001]}}}}"
 
 
+@pytest.mark.slow
 def test_the_fixed_time_study(tmp_path):
     """Increments that shrink for the nested controller on its design model, a constant cost per
     decade for the linear surface, and the step size ending the run at 1e4 rad with h = 1 ms."""
@@ -250,6 +252,7 @@ def test_the_fixed_time_study(tmp_path):
     assert all(s < c for s, c in zip(steps[1:], costs[1:]))
 
 
+@pytest.mark.slow
 def test_the_step_size_is_told_apart_by_a_recheck(tmp_path):
     """The nested controller diverges at 1e4 rad with h = 1 ms, and settles at h = 0.1 ms."""
     out = tmp_path / "rc"

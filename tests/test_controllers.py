@@ -124,6 +124,7 @@ def test_first_surface_by_hand():
     assert s[1] == pytest.approx(1.0 * 0.3 + 1.0 * phi + 0.5 * high, rel=1e-14)
 
 
+@pytest.mark.slow
 def test_phi_matches_finite_differences_along_a_simulated_trajectory():
     """One-mode plant under the controller (state feedback). Inside each zero-order-hold interval the
     trajectory is smooth and known exactly, so ds3/dt = e'''' + Phi can be checked by differences."""
@@ -327,6 +328,7 @@ def test_observer_initial_error_decays_on_the_two_mode_plant(tmp_path):
 
 
 # ---------------------------------------------------------------- the paper's results
+@pytest.mark.slow
 def test_paper_comparison_reproduces_the_paper(tmp_path):
     out = tmp_path / "cmp"
     proc = subprocess.run(
@@ -359,6 +361,7 @@ def test_paper_comparison_reproduces_the_paper(tmp_path):
         assert (out / name).exists()
 
 
+@pytest.mark.slow
 def test_physical_preset_tip_reaches_the_set_point(tmp_path):
     out = tmp_path / "phys"
     assert main(["run", str(ROOT / "scenarios/physical_regulation.yaml"), "--out", str(out), "--quiet"]) == 0

@@ -75,6 +75,7 @@ def _slfm(python: Path, cwd: Path, cache: Path, *args: str, **env: str) -> subpr
     )
 
 
+@pytest.mark.slow
 def test_the_wheel_holds_every_package_and_its_data(wheel):
     names = zipfile.ZipFile(wheel).namelist()
     for init in ROOT.glob("**/__init__.py"):
@@ -90,6 +91,7 @@ def test_the_wheel_holds_every_package_and_its_data(wheel):
     assert any(n.endswith("licenses/LICENSE") for n in names)
 
 
+@pytest.mark.slow
 def test_an_installed_wheel_runs_from_any_folder_and_never_writes_into_itself(wheel, tmp_path):
     python = _venv(tmp_path / "venv", wheel)
     site = _site(python)
@@ -128,6 +130,7 @@ def test_an_installed_wheel_runs_from_any_folder_and_never_writes_into_itself(wh
     assert sorted(p.suffix for p in cache.glob("SLFMPlant-*")) == [".fmu", ".sha256"]
 
 
+@pytest.mark.slow
 def test_two_environments_of_a_user_share_one_build(wheel, tmp_path):
     cache = tmp_path / "cache"
     logs = []
@@ -161,6 +164,7 @@ def _no_compiler(cache: Path) -> dict[str, str]:
     return {**env, "PATH": "/nonexistent", "SLFM_CACHE_DIR": str(cache)}
 
 
+@pytest.mark.slow
 def test_every_bundled_scenario_validates_without_a_compiler(tmp_path):
     env = _no_compiler(tmp_path / "empty-cache")
     for name in BUNDLED:
@@ -233,6 +237,7 @@ def test_the_cache_key_follows_the_inputs(tmp_path, monkeypatch):
     assert build.cache_key(build.slfm_spec(1), 2) != first
 
 
+@pytest.mark.slow
 def test_concurrent_builders_compile_once(tmp_path):
     script = (
         "import logging, sys; logging.basicConfig(level=logging.INFO, stream=sys.stdout, format='%(message)s');"

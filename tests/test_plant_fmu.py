@@ -142,6 +142,7 @@ def test_value_references_in_xml_match_the_c_header(fmu2):
     slave.freeInstance()
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("zeta", [0.01, 1.0, 2.5])
 def test_cosimulation_equals_matrix_exponential(fmu2, zeta):
     """Random torques and random step sizes over 10 s: exact to 1e-10 rad, also critically and over-damped."""

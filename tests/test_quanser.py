@@ -57,6 +57,7 @@ def test_fmpy_validate(rig_fmu):
     assert validate_fmu(rig_fmu) == []
 
 
+@pytest.mark.slow
 def test_stepping_equals_the_matrix_exponential(rig_fmu):
     A, B = rig_matrices(RIG)
     rng = np.random.default_rng(4)
@@ -129,6 +130,7 @@ def test_torque_to_voltage_inverts_the_motor_model():
     assert v == 10.0 and tau_eff == pytest.approx(RIG.k_tau * 10.0)  # clamped: the observer is told
 
 
+@pytest.mark.slow
 def test_quanser_regulation_in_simulation_and_through_the_emulator(tmp_path):
     sim = tmp_path / "sim"
     assert (

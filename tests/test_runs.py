@@ -58,6 +58,7 @@ def slfm(*args: str, **kw) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-m", "orchestrator", *args], capture_output=True, text=True, env=ENV, **kw)
 
 
+@pytest.mark.slow
 def test_run_writes_every_output_file(tmp_path):
     scenario = write(tmp_path, OPEN_LOOP.format(stop=1.0))
     out = tmp_path / "out"
@@ -94,6 +95,7 @@ def test_set_overrides_a_value_from_the_command_line(tmp_path):
     assert "after: 0.04" in resolved
 
 
+@pytest.mark.slow
 def test_relative_output_folder(tmp_path):
     scenario = write(tmp_path, OPEN_LOOP.format(stop=0.5))
     proc = slfm("run", str(scenario), "--out", "rel", "--no-plots", cwd=tmp_path)
@@ -103,6 +105,7 @@ def test_relative_output_folder(tmp_path):
     assert data.shape[0] == 501
 
 
+@pytest.mark.slow
 def test_build_fmu_command_builds_both_models(tmp_path):
     for model in ("SLFMPlant", "QuanserRFL"):
         proc = slfm("build-fmu", "--model", model, "--out", str(tmp_path / f"{model}.fmu"))
@@ -110,6 +113,7 @@ def test_build_fmu_command_builds_both_models(tmp_path):
         assert (tmp_path / f"{model}.fmu").stat().st_size > 10_000
 
 
+@pytest.mark.slow
 def test_help_of_every_command():
     proc = slfm("hil-emulator", "--help")
     assert proc.returncode == 0 and "--stop-after" in proc.stdout
@@ -119,6 +123,7 @@ def test_help_of_every_command():
     assert slfm("frobnicate").returncode == 2
 
 
+@pytest.mark.slow
 def test_bench_prints_every_figure_as_json():
     """Structure and consistency only: timings belong in the benchmark, not in a test."""
     proc = slfm("bench", "--json", "--steps", "300", "--repeats", "1")
@@ -147,6 +152,7 @@ def test_the_paired_ratio_cancels_a_slow_spell_that_the_ratio_of_medians_does_no
     assert _paired_ratio([2.0, 3.0, 10.0], [1.0, 3.0, 4.0]) == 2.0  # quotients 2, 1, 2.5
 
 
+@pytest.mark.slow
 def test_bench_of_another_scenario_and_of_a_missing_one(tmp_path):
     scenario = write(tmp_path, OPEN_LOOP.format(stop=1.0))
     proc = slfm("bench", "--json", "--steps", "200", "--repeats", "1", "--scenario", str(scenario))
@@ -289,6 +295,7 @@ def _check_rows(path: Path) -> np.ndarray:
     return data
 
 
+@pytest.mark.slow
 def test_sigint_stops_cleanly_and_keeps_every_step(tmp_path):
     proc, out = _start_long_run(tmp_path)
     proc.send_signal(signal.SIGINT)
@@ -302,6 +309,7 @@ def test_sigint_stops_cleanly_and_keeps_every_step(tmp_path):
     assert scipy.io.loadmat(out / "results.mat")["time"].size == data.shape[0]
 
 
+@pytest.mark.slow
 def test_sigkill_leaves_a_readable_csv_up_to_the_last_flush(tmp_path):
     proc, out = _start_long_run(tmp_path)
     proc.kill()
@@ -370,6 +378,7 @@ class Gain{v}(Fmi{v}Slave):
 """
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(("tool", "version", "real"), [("pythonfmu", 2, "Real"), ("pythonfmu3", 3, "Float64")])
 def test_a_third_party_fmu_runs_in_a_scenario(tmp_path, tool, version, real):
     """A third-party FMU, FMI 2.0 or 3.0, in the same loop as our FMI 2.0 plant. The class names

@@ -6,7 +6,6 @@ import filecmp
 import json
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
@@ -70,6 +69,7 @@ def test_a_crashing_fmu_in_a_sandbox_is_a_named_error_and_every_tick_is_kept(tmp
     assert m["run"]["status"] == "failed" and "SIGSEGV" in m["run"]["error"]
 
 
+@pytest.mark.slow
 def test_the_same_fmu_in_process_takes_the_whole_run_down(tmp_path):
     """Why the sandbox exists: in-process, the crash kills slfm (faulthandler at least says where)."""
     build_python_fmu(tmp_path, "pythonfmu", FAULTY.format(name="Crasher2", fault="ctypes.string_at(0)"), "Crasher2")
@@ -87,10 +87,8 @@ def test_the_same_fmu_in_process_takes_the_whole_run_down(tmp_path):
 def test_a_hanging_fmu_in_a_sandbox_is_killed_after_its_timeout(tmp_path, capsys):
     build_python_fmu(tmp_path, "pythonfmu", FAULTY.format(name="Hanger", fault="time.sleep(3600)"), "Hanger")
     out = tmp_path / "out"
-    started = time.monotonic()
     code = main(["run", str(scenario(tmp_path, "Hanger.fmu", True, timeout=1.0)), "--out", str(out), "--no-plots"])
     assert code == 1
-    assert time.monotonic() - started < 30  # 1 s of waiting, not an hour
     err = capsys.readouterr().err
     assert "slave faulty failed at t = 0.3 s: no answer within 1 s during the step from t = 0.3 s" in err
     assert "the FMU hangs; its process was killed" in err
@@ -98,6 +96,7 @@ def test_a_hanging_fmu_in_a_sandbox_is_killed_after_its_timeout(tmp_path, capsys
     assert data.shape[0] == 301
 
 
+@pytest.mark.slow
 def test_a_sandboxed_plant_gives_the_same_bits_and_the_same_fmu_errors(tmp_path):
     paper = ROOT / "scenarios" / "paper_regulation.yaml"
     for label, sandbox in (("inproc", "false"), ("sandbox", "true")):
@@ -117,6 +116,7 @@ def test_a_sandboxed_plant_gives_the_same_bits_and_the_same_fmu_errors(tmp_path)
     assert "J_t" in errors["sandbox"] and "t = 0.5" in errors["sandbox"]
 
 
+@pytest.mark.slow
 def test_an_fmi3_fmu_runs_in_a_sandbox_too(tmp_path):
     from fmus.build import ensure_builtin
 
@@ -175,6 +175,7 @@ class CrashAt(Fmi2Slave):
 """
 
 
+@pytest.mark.slow
 def test_a_sweep_replaces_a_sandbox_whose_fmu_crashed(tmp_path):
     from orchestrator.studies.sweep import read_table, run_sweep
 

@@ -173,6 +173,7 @@ def test_a_zip_member_leaving_the_package_is_refused(tmp_path):
 
 
 # ---------------------------------------------------------------- round trip and the bundled example
+@pytest.mark.slow
 @pytest.mark.parametrize("name", ["paper_regulation", "physical_regulation", "quanser_regulation"])
 def test_export_then_import_gives_the_same_results_byte_for_byte(tmp_path, name):
     _run(name, tmp_path / "orig")
@@ -226,6 +227,7 @@ def test_a_root_connector_that_does_not_exist_is_named(tmp_path):
         load_scenario(bad)
 
 
+@pytest.mark.slow
 def test_the_bundled_example_attaches_the_paper_loop_by_connector_names(tmp_path):
     header, rows = _run("ssp_plant_system", tmp_path / "ssp")
     ref_header, ref = _run("paper_regulation", tmp_path / "paper")

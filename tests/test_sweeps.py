@@ -20,6 +20,7 @@ SHORT = ["time.stop=0.5", "sweep.seeds=[2026]", "sweep.variants=[proposed, smc_c
 COMPARE = [c for c in ("tip.ise", "tip.iae", "tip.final_error", "control.peak_abs", "control.energy", "run.ticks")]
 
 
+@pytest.mark.slow
 def test_a_200_run_sweep_completes_with_one_row_per_run(tmp_path):
     summary = run_sweep(MONTE_CARLO, tmp_path / "mc", SHORT, workers=2, progress=False, plots=True)
     rows = read_table(tmp_path / "mc" / "sweep.csv")
@@ -36,6 +37,7 @@ def test_a_200_run_sweep_completes_with_one_row_per_run(tmp_path):
     assert (tmp_path / "mc" / "hist_tip.ise.png").exists() and (tmp_path / "mc" / "scatter_tip.ise.png").exists()
 
 
+@pytest.mark.slow
 def test_dask_local_cluster_gives_the_same_table_as_local_processes(tmp_path):
     sets = [*SHORT, "sweep.samples=6"]
     run_sweep(MONTE_CARLO, tmp_path / "local", sets, workers=2, progress=False, plots=False)
@@ -50,6 +52,7 @@ def test_dask_local_cluster_gives_the_same_table_as_local_processes(tmp_path):
     assert local[0]["tip.ise"] != ""  # the compared cells are real numbers, written with repr
 
 
+@pytest.mark.slow
 def test_an_interrupted_sweep_resumes_with_only_the_missing_runs(tmp_path):
     out = tmp_path / "mc"
     args = [
@@ -89,12 +92,14 @@ def test_an_interrupted_sweep_resumes_with_only_the_missing_runs(tmp_path):
     assert all(kept[r["run"]] == r for r in after if r["run"] in kept)
 
 
+@pytest.mark.slow
 def test_a_different_sweep_into_the_same_folder_is_refused(tmp_path):
     run_sweep(MONTE_CARLO, tmp_path / "s", [*SHORT, "sweep.samples=2"], workers=1, progress=False, plots=False)
     with pytest.raises(SweepError, match=r"holds a different sweep"):
         run_sweep(MONTE_CARLO, tmp_path / "s", [*SHORT, "sweep.samples=3"], workers=1, progress=False, plots=False)
 
 
+@pytest.mark.slow
 def test_failed_and_invalid_runs_are_rows_with_their_error(tmp_path):
     # omega1 swept through 0 and negative values: the FMU refuses them at initialization
     sets = [*SHORT, "sweep.samples=4", 'sweep.parameters={"slaves.plant.parameters.omega1": {"values": [20.0, -1.0]}}']
@@ -140,6 +145,7 @@ def _rss_mb() -> float:
     return int(Path("/proc/self/statm").read_text().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2**20
 
 
+@pytest.mark.slow
 def test_hundreds_of_runs_with_the_same_slaves_do_not_grow_memory():
     """What a sweep worker does: the FMU instantiated once and reset, every run's buffers released.
     Measured: 0.49 MB of growth over 1 550 runs (scipy's Riccati solver keeps ~0.2 kB per call)."""
