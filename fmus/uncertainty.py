@@ -23,9 +23,6 @@ import numpy as np
 
 from fmus.beam import ModalData, PlantParameters
 
-BOX_KEYS = ("J_t", "omega1", "zeta1", "dphi1_0", "phi1_l")
-"""The modal data a box can vary (relative half-widths)."""
-
 
 def rho(plant: PlantParameters, design: PlantParameters) -> float:
     """(J_t dphi1(0)) of the plant over that of the design: the flat output is minimum phase iff rho <= 1."""

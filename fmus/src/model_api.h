@@ -1,8 +1,9 @@
 /*
- * Interface between the generic FMI 2.0 wrapper (fmi2_wrapper.c) and a model's physics.
+ * Interface between the generic FMU instance (fmu_instance.c) and a model's physics.
  *
- * A model file implements these functions and nothing FMI-specific; the wrapper owns the
- * call-order state machine, logging, and the mapping to the fmi2* entry points.
+ * A model file implements these functions and nothing FMI-specific. fmu_instance.c owns the
+ * call-order state machine, logging, validation and state snapshots; fmi2_wrapper.c and
+ * fmi3_wrapper.c map each standard's entry points onto it.
  */
 #ifndef MODEL_API_H
 #define MODEL_API_H

@@ -115,7 +115,6 @@ class _Stage:
     get_outputs: Callable[[], Sequence[float]]
     read: Callable[[_Stage, float], None]  # the master's _read or _read_checked for this slave
     numeric: list[int]  # positions of its numeric outputs (the others are strings or bytes)
-    numeric_only: bool  # every output is a number: one sum checks them all
     n_out: int  # number of bound outputs
     output_hooks: list[OutputHook] = field(default_factory=list)
 
@@ -169,7 +168,6 @@ class Master:
         self._layout(record)
         self.k = 0
         self.set_up: list[str] = []  # slaves whose setup succeeded, in order
-        self.stopped: StopRequested | None = None  # the request that ended the run, if one did
         self.now = [self.t0]  # the clock slaves read: t_k of the point being evaluated
 
     # ------------------------------------------------------------------ set-up
@@ -257,7 +255,6 @@ class Master:
                 get_outputs=slave.get_outputs,
                 read=self._read if slave.EXACT_OUTPUTS and len(numeric) == len(outs) else self._read_checked,
                 numeric=numeric,
-                numeric_only=len(numeric) == len(outs),
                 n_out=len(outs),
             )
             if in_slots or not plain:  # gains, offsets, delays, conversions or recorded inputs: the general path
@@ -304,7 +301,6 @@ class Master:
     def initialize(self, values: Mapping[str, Mapping[str, object]]) -> None:
         """Set up every slave with its parameter and start values and run FMI initialization."""
         self.k = 0
-        self.stopped = None
         self.delayed_values = [c.initial for c in self.delayed]
         self.set_up = []
         self.now[0] = self.t0
@@ -469,7 +465,6 @@ class Master:
 
     def _finish_tick(self, stop: StopRequested, k: int) -> None:
         """After a stop request during the step from t_k: the final point is t_{k+1} if the slave got there."""
-        self.stopped = stop
         if stop.t < self.time(k + 1) - 1e-9 * self.h:
             return  # it stopped within the step: the last consistent point is t_k, already evaluated
         after = False
@@ -507,10 +502,11 @@ class Master:
             t_end = self.time(n_steps)
             for name, slave in self.slaves.items():
                 _in_life(name, t_end, "finishing the run", slave.finish, t_end)
-        except StopRequested as stop:
-            self.stopped = stop
-            raise
-        except (SimulationError, WriteError):  # named already; a recorder that cannot write is no slave's fault
+        except (
+            StopRequested,
+            SimulationError,
+            WriteError,
+        ):  # named already; a recorder that cannot write is no slave's fault
             raise
         except Exception as exc:
             raise self._blame(exc, k) from exc

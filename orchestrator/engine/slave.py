@@ -18,8 +18,6 @@ from typing import Any, ClassVar
 
 from orchestrator.engine.types import canonical
 
-CAUSALITIES = ("input", "output", "parameter")
-
 
 @dataclass(frozen=True)
 class Variable:

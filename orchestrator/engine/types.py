@@ -49,11 +49,6 @@ def is_number(t: str) -> bool:
     return t in FLOATS or t in RANGES
 
 
-def is_integral(t: str) -> bool:
-    """Integer-valued: the integer types, Enumeration, Boolean."""
-    return t in RANGES
-
-
 def widens(src: str, dst: str) -> bool:
     """True if every value of ``src`` is a value of ``dst`` (no conversion needed)."""
     if src == dst:

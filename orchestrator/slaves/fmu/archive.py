@@ -84,11 +84,7 @@ def _unique(members: list[zipfile.ZipInfo], path: Path) -> list[zipfile.ZipInfo]
     seen: dict[str, zipfile.ZipInfo] = {}
     for info in members:
         first = seen.setdefault(info.filename.rstrip("/"), info)
-        if first is not info and (first.CRC, first.file_size, first.is_dir()) != (
-            info.CRC,
-            info.file_size,
-            info.is_dir(),
-        ):
+        if first is not info and _contents(first) != _contents(info):
             raise FMUDescriptionError(
                 f"{path}: member {clip(repr(info.filename))} appears twice with different contents; refusing to extract"
             )

@@ -219,7 +219,6 @@ class FMUSlave(Slave):
 
     def bind(self, inputs: Sequence[str], outputs: Sequence[str]) -> None:
         self._in_names = list(inputs)
-        self._out_names = list(outputs)
         if not (is_plain(self._variables, inputs) and is_plain(self._variables, outputs)):
             self._in_access, self._out_access = self._typed(inputs), self._typed(outputs)
             self.set_inputs = self._set_typed  # type: ignore[method-assign]

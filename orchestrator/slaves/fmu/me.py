@@ -67,7 +67,7 @@ class _Events:
         pass
 
     def bind(self, inputs: Sequence[str], outputs: Sequence[str]) -> None:
-        self._in_names, self._out_names = list(inputs), list(outputs)
+        self._in_names = list(inputs)
         self._in_access, self._out_access = self._typed(inputs), self._typed(outputs)
         self._discrete_inputs = [i for i, n in enumerate(inputs) if self._variables[n].variability != "continuous"]
         self.set_inputs = self._set_inputs_me  # type: ignore[method-assign]
