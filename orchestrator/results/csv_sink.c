@@ -16,9 +16,9 @@
  * integers times 10^k, and at most one integer times 10^(k+1); that one, if any, is the shortest,
  * else the integer times 10^k nearest the double. The scaled values come from a 126-bit power of
  * ten (tables csv_powers.h, computed exactly in Python) with round-to-odd, which keeps every
- * comparison with a multiple of 4 exact. tests/test_csv_sink.py checks the text against repr
- * (millions of doubles were, before it was committed); reading each value back with strtod here
- * would triple the cost (47 -> 134 ns per value).
+ * comparison with a multiple of 4 exact. tests/test_csv_sink.py checks the text against repr on
+ * every run; reading each value back with strtod here would triple the cost (134 against 47 ns per
+ * value).
  */
 #ifdef __linux__
 #define _GNU_SOURCE /* SCHED_IDLE */
@@ -182,8 +182,8 @@ static size_t whole_lines(const char *text, size_t n) {
 }
 
 /* A woken pipe reader is first placed on its writer's CPU, where it would preempt the simulation:
- * as SCHED_IDLE it runs only where nothing else wants to. Measured on the 2-core machine: the
- * paper loop's cost of streaming CSV went from 1.1-1.3 to 0-0.65 us per step (nice 10 before). */
+ * as SCHED_IDLE it runs only where nothing else wants to. Measured on the 2-core machine: streaming
+ * CSV costs the paper loop 0-0.65 us per step as SCHED_IDLE, 1.1-1.3 us at nice 10. */
 static void yield_to_the_simulation(void) {
 #ifdef __linux__
     struct sched_param none = {0};

@@ -66,7 +66,7 @@ def main(argv: list[str]) -> int:
 
 if __name__ == "__main__":
     # The file is complete and closed: skip the interpreter's clean-up, the recorder waits for it
-    # (measured: the wait at the end of a run went from ~9 ms to ~2 ms).
+    # (measured: it waits ~2 ms at the end of a run this way, ~9 ms through the interpreter's exit).
     code = main(sys.argv[1:])
     sys.stderr.flush()
     os._exit(code)
