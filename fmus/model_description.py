@@ -18,10 +18,23 @@ HEADER_FILES = ("slfm_vr.h",)
 
 
 def plant_variables(params: PlantParameters) -> list[Variable]:
-    """All variables of the FMU in modelDescription order, start values from ``params``."""
+    """All variables of the FMU in modelDescription order, start values from ``params``, each output
+    and derivative with what it depends on."""
     vr = fmi_xml.value_references(SOURCE_DIR / "slfm_vr.h")
-    n = params.n_modes
-    out: list[Variable] = [
+    out = _rigid_variables(vr, params)
+    for j in range(1, params.n_modes + 1):
+        out += _mode_variables(vr, params, j)
+    deps = _dependencies(params.n_modes)
+    # A state output depends on that state only: no direct feedthrough from the inputs.
+    return [
+        replace(v, depends=deps.get(v.name, (v.name,))) if v.causality == "output" or v.derivative_of else v
+        for v in out
+    ]
+
+
+def _rigid_variables(vr: dict[str, int], params: PlantParameters) -> list[Variable]:
+    """The inputs, the outputs, the rigid body's parameters and states."""
+    return [
         Variable("tau", vr["VR_TAU"], "input", "continuous", None, 0.0, "N.m", "hub torque command"),
         Variable(
             "tau_d",
@@ -119,94 +132,101 @@ def plant_variables(params: PlantParameters) -> list[Variable]:
             derivative_of="dtheta",
         ),
     ]
-    base, stride = vr["VR_MODE_BASE"], vr["VR_MODE_STRIDE"]
-    for j in range(1, n + 1):
-        b = base + (j - 1) * stride
-        mode, zeta = params.modes[j - 1], params.zeta[j - 1]
-        out += [
-            Variable(
-                f"p{j}",
-                b + vr["VR_MODE_P"],
-                "output",
-                "continuous",
-                "exact",
-                0.0,
-                None,
-                f"modal coordinate of flexible mode {j}",
-            ),
-            Variable(
-                f"dp{j}",
-                b + vr["VR_MODE_DP"],
-                "output",
-                "continuous",
-                "exact",
-                0.0,
-                None,
-                f"rate of the modal coordinate of mode {j}",
-            ),
-            Variable(
-                f"der(p{j})",
-                b + vr["VR_MODE_DER_P"],
-                "local",
-                "continuous",
-                "calculated",
-                None,
-                None,
-                f"derivative of p{j}",
-                derivative_of=f"p{j}",
-            ),
-            Variable(
-                f"der(dp{j})",
-                b + vr["VR_MODE_DER_DP"],
-                "local",
-                "continuous",
-                "calculated",
-                None,
-                None,
-                f"derivative of dp{j}",
-                derivative_of=f"dp{j}",
-            ),
-            Variable(
-                f"omega{j}",
-                b + vr["VR_MODE_OMEGA"],
-                "parameter",
-                "tunable",
-                "exact",
-                mode.omega,
-                "1/s",
-                f"natural frequency of mode {j} (rad/s)",
-            ),
-            Variable(
-                f"zeta{j}",
-                b + vr["VR_MODE_ZETA"],
-                "parameter",
-                "tunable",
-                "exact",
-                zeta,
-                None,
-                f"damping ratio of mode {j}",
-            ),
-            Variable(
-                f"dphi{j}_0",
-                b + vr["VR_MODE_DPHI0"],
-                "parameter",
-                "tunable",
-                "exact",
-                mode.dphi0,
-                None,
-                f"hub slope phi_{j}'(0) of the unit-mass mode shape",
-            ),
-            Variable(
-                f"phi{j}_l",
-                b + vr["VR_MODE_PHIL"],
-                "parameter",
-                "tunable",
-                "exact",
-                mode.phil,
-                None,
-                f"tip deflection phi_{j}(l) of the unit-mass mode shape",
-            ),
-        ]
+
+
+def _mode_variables(vr: dict[str, int], params: PlantParameters, j: int) -> list[Variable]:
+    """The states, derivatives and parameters of flexible mode ``j`` (from 1), at its block of value
+    references."""
+    b = vr["VR_MODE_BASE"] + (j - 1) * vr["VR_MODE_STRIDE"]
+    mode, zeta = params.modes[j - 1], params.zeta[j - 1]
+    return [
+        Variable(
+            f"p{j}",
+            b + vr["VR_MODE_P"],
+            "output",
+            "continuous",
+            "exact",
+            0.0,
+            None,
+            f"modal coordinate of flexible mode {j}",
+        ),
+        Variable(
+            f"dp{j}",
+            b + vr["VR_MODE_DP"],
+            "output",
+            "continuous",
+            "exact",
+            0.0,
+            None,
+            f"rate of the modal coordinate of mode {j}",
+        ),
+        Variable(
+            f"der(p{j})",
+            b + vr["VR_MODE_DER_P"],
+            "local",
+            "continuous",
+            "calculated",
+            None,
+            None,
+            f"derivative of p{j}",
+            derivative_of=f"p{j}",
+        ),
+        Variable(
+            f"der(dp{j})",
+            b + vr["VR_MODE_DER_DP"],
+            "local",
+            "continuous",
+            "calculated",
+            None,
+            None,
+            f"derivative of dp{j}",
+            derivative_of=f"dp{j}",
+        ),
+        Variable(
+            f"omega{j}",
+            b + vr["VR_MODE_OMEGA"],
+            "parameter",
+            "tunable",
+            "exact",
+            mode.omega,
+            "1/s",
+            f"natural frequency of mode {j} (rad/s)",
+        ),
+        Variable(
+            f"zeta{j}",
+            b + vr["VR_MODE_ZETA"],
+            "parameter",
+            "tunable",
+            "exact",
+            zeta,
+            None,
+            f"damping ratio of mode {j}",
+        ),
+        Variable(
+            f"dphi{j}_0",
+            b + vr["VR_MODE_DPHI0"],
+            "parameter",
+            "tunable",
+            "exact",
+            mode.dphi0,
+            None,
+            f"hub slope phi_{j}'(0) of the unit-mass mode shape",
+        ),
+        Variable(
+            f"phi{j}_l",
+            b + vr["VR_MODE_PHIL"],
+            "parameter",
+            "tunable",
+            "exact",
+            mode.phil,
+            None,
+            f"tip deflection phi_{j}(l) of the unit-mass mode shape",
+        ),
+    ]
+
+
+def _dependencies(n: int) -> dict[str, tuple[str, ...]]:
+    """What each calculated output and derivative depends on, for ``n`` flexible modes."""
     states = ("theta", *(f"p{j}" for j in range(1, n + 1)))
     deps: dict[str, tuple[str, ...]] = {
         "theta_t": states,
@@ -219,11 +239,7 @@ def plant_variables(params: PlantParameters) -> list[Variable]:
     for j in range(1, n + 1):
         deps[f"der(p{j})"] = (f"dp{j}",)
         deps[f"der(dp{j})"] = (f"p{j}", f"dp{j}", "tau", "tau_d")
-    # A state output depends on that state only: no direct feedthrough from the inputs.
-    return [
-        replace(v, depends=deps.get(v.name, (v.name,))) if v.causality == "output" or v.derivative_of else v
-        for v in out
-    ]
+    return deps
 
 
 def _description(params: PlantParameters) -> str:
