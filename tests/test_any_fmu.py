@@ -389,6 +389,7 @@ record: {{signals: [{record}]}}
 """
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("model", ["Typed2", "Typed3"])
 @pytest.mark.parametrize("sandbox", [False, True], ids=["in-process", "sandboxed"])
 @pytest.mark.parametrize("read", [True, False], ids=["outputs read", "outputs not read"])
@@ -429,6 +430,7 @@ def test_a_fatal_fmu_gets_no_further_call_and_the_others_end_normally(fmus, tmp_
     assert len(rows(tmp_path / "out")) == 6  # t = 0 .. 0.5 kept
 
 
+@pytest.mark.slow
 def test_twenty_fatal_runs_in_one_process_do_not_crash_it(fmus, tmp_path):
     text = FATAL.format(fmu=fmus["Typed2"], log=tmp_path / "calls.log", sandbox="")
     path = scenario(tmp_path, text)

@@ -78,6 +78,7 @@ def test_missing_scenario_file(tmp_path, capsys):
     assert "cannot read scenario file" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", ["unknown_top_key", "algebraic_loop", "yaml_syntax_error"])
 def test_broken_scenarios_through_the_command_line(name):
     path = Path(__file__).parent / "broken" / f"{name}.yaml"

@@ -105,6 +105,7 @@ def test_the_worst_corner_of_the_box_and_the_robust_design():
     assert all(rho(case, robust) <= 1.0 + 1e-12 for case in corners(PAPER, BOX))
 
 
+@pytest.mark.slow
 def test_the_robustness_report_names_the_worst_zero(tmp_path):
     out = tmp_path / "r"
     sets = ["--set", "time.stop=0.2", "--variant", "proposed"]
@@ -275,6 +276,7 @@ def _observer(tmp_path, variant: str, sets: list[str]) -> tuple[dict, Path]:
     return json.loads((out / "metrics.json").read_text())["variants"][variant], out
 
 
+@pytest.mark.slow
 def test_the_observer_started_10x_off_in_the_paper_loop_converges(tmp_path):
     m, out = _observer(tmp_path, "in_loop_10x", ["time.stop=12.0"])
     # measured 5.09 s to the 2 % band (T_FTSMO 5.52 s), the tip settles at 9.99 s
@@ -283,6 +285,7 @@ def test_the_observer_started_10x_off_in_the_paper_loop_converges(tmp_path):
     assert (out / "estimates.png").stat().st_size > 10_000
 
 
+@pytest.mark.slow
 def test_the_nonlinear_injection_does_not_meet_its_fixed_time_bound(tmp_path):
     """k1 = k2 = ||L||: T_FTSMO of eq. (32) is about 1e-4 s; measured are seconds."""
     sets = ["time.stop=6.0", "slaves.observer.parameters.initial=[78.5, 0, 0, 0]"]

@@ -65,6 +65,7 @@ def test_sequence_comparison_wraps_around():
     assert not pr.newer(0xFFFFFFFE, 2)
 
 
+@pytest.mark.slow
 @settings(max_examples=3000, deadline=None)
 @given(st.binary(max_size=200))
 def test_random_bytes_never_escape_as_anything_but_protocol_error(data):

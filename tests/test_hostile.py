@@ -226,6 +226,7 @@ def test_raising_a_limit_lets_a_long_run_validate(capsys):
     )
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("where", ["scenario", "extends", "table", "parameter set"])
 def test_a_named_pipe_is_refused_not_read(tmp_path, where):
     fifo = tmp_path / "pipe"
@@ -365,6 +366,7 @@ def _fsize_limit(limit: int):
     return apply
 
 
+@pytest.mark.slow
 def test_a_file_size_limit_mid_run_is_one_line_and_the_csv_keeps_whole_rows(tmp_path):
     out = tmp_path / "out"
     proc = subprocess.run(
@@ -550,6 +552,7 @@ def _kill_and_check_children(proc: subprocess.Popen, want: int) -> None:
     assert _alive(children) == [], f"children still running after SIGKILL of their parent: {_alive(children)}"
 
 
+@pytest.mark.slow
 def test_sigkill_of_a_sweep_leaves_no_worker_running(tmp_path):
     scenario = write(
         tmp_path,
@@ -576,6 +579,7 @@ def test_sigkill_of_a_sweep_leaves_no_worker_running(tmp_path):
     _kill_and_check_children(proc, 2)
 
 
+@pytest.mark.slow
 def test_sigkill_of_a_hil_run_leaves_no_emulator_running(tmp_path):
     proc = subprocess.Popen(
         [
@@ -838,6 +842,7 @@ def _emulator(*args: str) -> tuple[subprocess.Popen, int]:
     return proc, int(line.rsplit(":", 1)[1])
 
 
+@pytest.mark.slow
 def test_the_emulator_serves_one_bridge_and_ignores_every_other_address():
     emulator, port = _emulator("--duration", "8")
     try:
@@ -870,6 +875,7 @@ def test_the_emulator_serves_one_bridge_and_ignores_every_other_address():
     assert err.count("ignored a packet: from 127.0.0.1:") == 3, err
 
 
+@pytest.mark.slow
 def test_a_malformed_hello_does_not_kill_the_emulator():
     emulator, port = _emulator("--duration", "5")
     try:
@@ -916,6 +922,7 @@ def test_a_damaged_sweep_folder_is_a_named_error_not_a_traceback(tmp_path, capsy
     assert re.search(message, err) and "Traceback" not in err, err
 
 
+@pytest.mark.slow
 def test_a_sweep_whose_every_run_is_invalid_exits_2(tmp_path, capsys):
     scenario = write(
         tmp_path, SWEEP.replace("signals.torque.after: {values: [0.01, 0.02]}", "time.step: {values: [-1.0, 0.0]}")

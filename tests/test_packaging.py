@@ -179,6 +179,7 @@ def test_every_bundled_scenario_validates_without_a_compiler(tmp_path):
     assert not (tmp_path / "empty-cache").exists()  # nothing was built
 
 
+@pytest.mark.slow
 def test_a_run_that_needs_a_compiler_and_has_none_says_so_in_one_line(tmp_path):
     env = _no_compiler(tmp_path / "empty-cache")
     proc = subprocess.run(
@@ -206,6 +207,7 @@ def test_a_cached_build_is_used_without_a_compiler(tmp_path, monkeypatch):
     assert ensure_builtin("SLFMPlant", 1) == built
 
 
+@pytest.mark.slow
 def test_a_damaged_cached_fmu_is_detected_and_rebuilt(tmp_path, monkeypatch, caplog):
     monkeypatch.setenv("SLFM_CACHE_DIR", str(tmp_path))
     from fmus.build import ensure_builtin

@@ -95,6 +95,7 @@ def start(slave) -> None:
     slave.exitInitializationMode()
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("modes", [1, 2, 3])
 def test_fmpy_validate_passes(tmp_path, modes):
     path = build_fmu(modes, tmp_path / f"p{modes}.fmu")
@@ -335,6 +336,7 @@ def test_fmu_state_can_be_saved_and_restored(fmu2):
     slave.freeInstance()
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("version", [2, 3])
 def test_embedded_sources_rebuild_with_fmpy_and_cmake(tmp_path, version):
     """Another tool rebuilds the binary from the FMU's own sources and buildDescription.xml."""
@@ -367,6 +369,7 @@ def test_embedded_sources_rebuild_with_fmpy_and_cmake(tmp_path, version):
     np.testing.assert_array_equal(a["theta_t"], b["theta_t"])
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("version", [2, 3])
 def test_second_importer_ecos_matches_fmpy(version):
     """scripts/ecos_crosscheck.py: Ecos (ecospy from PyPI) running the FMI 2.0 or the FMI 3.0 build

@@ -56,6 +56,7 @@ def open3(path: str, log: Logged3 | None = None, token: str | None = None) -> tu
     return slave, {v.name: v.valueReference for v in desc.modelVariables}
 
 
+@pytest.mark.slow
 def test_fmpy_validates_the_fmi3_builds(tmp_path, fmu3):
     quanser = build_model(quanser_spec(), tmp_path / "QuanserRFL_fmi3.fmu", fmi_version=3)
     for path in (fmu3, str(quanser)):

@@ -88,6 +88,7 @@ def _slfm(tmp_path: Path, *args: str) -> subprocess.CompletedProcess:
     )
 
 
+@pytest.mark.slow
 def test_a_plugin_registers_a_slave_type_and_a_scenario_runs_it(tmp_path):
     (tmp_path / "leaky_plugin.py").write_text(PLUGIN)
     (tmp_path / "lag.yaml").write_text(SCENARIO)
