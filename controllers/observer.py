@@ -51,6 +51,30 @@ def linear_gain(dm: DesignModel, params: Mapping[str, Any]) -> np.ndarray:
     return P @ dm.C_bar.T @ np.linalg.inv(R)
 
 
+def discretization(
+    dm: DesignModel, L: np.ndarray, direction: np.ndarray, h_sub: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """One sub-step of the observer's linear part with v, y and the injection held, exactly.
+
+    Returns
+    -------
+    rows : ndarray (4 x 6)
+        [Ad, Gw D]: the state's and the injection's (m, a 2-vector) effect on zbar.
+    Gv : ndarray (4)
+        The scaled input's.
+    Gy : ndarray (4 x 2)
+        The measurements'.
+    """
+    F = dm.A_c - L @ dm.C_bar
+    G = np.column_stack([dm.B_c, L, np.eye(4)])
+    M = np.zeros((11, 11))
+    M[:4, :4] = F
+    M[:4, 4:] = G
+    E = expm(M * h_sub)
+    # K_i = k_i D, so the injection K1 |e|^mu1 + K2 |e|^mu2 is D m with m a 2-vector: fold Gw D.
+    return np.column_stack([E[:4, :4], E[:4, 7:] @ direction]), E[:4, 4], E[:4, 5:7]
+
+
 class FixedTimeObserver(PythonSlave):
     """Fixed-time sliding-mode observer of the first-mode canonical state."""
 
@@ -128,18 +152,9 @@ class FixedTimeObserver(PythonSlave):
 
     def _discretize(self, h_sub: float) -> None:
         """Exact sub-step of the linear part with v, y and the injection held (one matrix exponential)."""
-        dm = self.dm
-        F = dm.A_c - self.L @ dm.C_bar
-        G = np.column_stack([dm.B_c, self.L, np.eye(4)])
-        M = np.zeros((11, 11))
-        M[:4, :4] = F
-        M[:4, 4:] = G
-        E = expm(M * h_sub)
-        Ad, Gv, Gy, Gw = E[:4, :4], E[:4, 4], E[:4, 5:7], E[:4, 7:]
-        # K_i = k_i D, so the injection K1 |e|^mu1 + K2 |e|^mu2 is D m with m a 2-vector: fold Gw D.
-        GwD = Gw @ self._direction
+        rows, Gv, Gy = discretization(self.dm, self.L, self._direction, h_sub)
         # Scalar rows: for 4 states, plain floats are several times faster than numpy calls.
-        self._rows = [tuple(map(float, (*Ad[i], *GwD[i]))) for i in range(4)]
+        self._rows = [tuple(map(float, row)) for row in rows]
         self._Gv = tuple(map(float, Gv))
         self._Gy = [tuple(map(float, row)) for row in Gy]
         self._h_sub = h_sub

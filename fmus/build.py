@@ -1,4 +1,4 @@
-"""Compile the plant FMUs (SLFMPlant, QuanserRFL) from their C sources.
+"""Compile the built-in FMUs (the plants SLFMPlant, QuanserRFL and the compiled laws of fmus.compiled) from C.
 
 Usage: ``slfm build-fmu [--model M] [--modes N] [--fmi 2|3] [--out PATH]`` (default: ``<model>.fmu``
 in the current folder). Scenarios and the Python API get the same FMUs through
@@ -21,7 +21,7 @@ from pathlib import Path
 
 import fmpy
 
-from fmus import fmi_xml, quanser
+from fmus import compiled, fmi_xml, quanser
 from fmus import model_description as md
 from fmus.beam import PlantParameters
 from fmus.presets import preset
@@ -29,8 +29,9 @@ from orchestrator import files, native
 from orchestrator.errors import BuildError, CompilerNotFoundError, WriteError
 
 # Only the FMI entry points leave the shared library: two of our FMUs in one host that loads with
-# RTLD_GLOBAL must not bind each other's internal functions. No library is linked (the physics needs
-# no libm): the binary FMPy rebuilds from the embedded sources, which links none, loads anywhere.
+# RTLD_GLOBAL must not bind each other's internal functions. The plants link no library (their
+# physics needs no libm): the binary FMPy rebuilds from the embedded sources, which links none,
+# loads anywhere. The compiled laws need pow, tanh and exp: they link libm.
 FMU_FLAGS = ("-fvisibility=hidden",)
 
 
@@ -45,6 +46,7 @@ class ModelSpec:
     config: Callable[[str], str]  # model_config.h for a GUID
     label: str
     cache_name: str  # what the cached build is called (model, modes)
+    libraries: tuple[str, ...] = ()
 
 
 def slfm_spec(n_modes: int = 2, params: PlantParameters | None = None) -> ModelSpec:
@@ -79,12 +81,29 @@ def quanser_spec(params: quanser.QuanserParameters | None = None) -> ModelSpec:
     )
 
 
-BUILTINS = ("SLFMPlant", "QuanserRFL")
+def compiled_spec(name: str) -> ModelSpec:
+    """A compiled law of fmus.compiled (its parameters' start values: the twin's defaults)."""
+    law = compiled.law(name)
+    return ModelSpec(
+        name,
+        (law.source, *compiled.SHARED_SOURCES),
+        compiled.SHARED_HEADERS,
+        lambda g, v: compiled.render(name, g, v),
+        lambda g: compiled.config_header(name, g),
+        law.label,
+        name,
+        ("m",),
+    )
+
+
+BUILTINS = ("SLFMPlant", "QuanserRFL", *compiled.LAWS)
 
 
 def _spec(model: str, n_modes: int) -> ModelSpec:
     if model not in BUILTINS:
         raise ValueError(f"unknown built-in model {model!r}: expected one of {', '.join(BUILTINS)}")
+    if model in compiled.LAWS:
+        return compiled_spec(model)
     return quanser_spec() if model == "QuanserRFL" else slfm_spec(n_modes)
 
 
@@ -147,7 +166,7 @@ def build_model(spec: ModelSpec, out: Path, fmi_version: int = 2) -> Path:
         bindir.mkdir(parents=True)
         library = bindir / f"{spec.identifier}{fmpy.sharedLibraryExtension}"
         sources = [root / "sources" / f for f in source_list.split(",")]
-        native.compile_c(sources, library, include=[root / "sources"], flags=FMU_FLAGS, libraries=())
+        native.compile_c(sources, library, include=[root / "sources"], flags=FMU_FLAGS, libraries=spec.libraries)
         files.make_folder(out.parent)
         with files.replacing(out) as partial:
             with zipfile.ZipFile(partial, "w", zipfile.ZIP_DEFLATED) as zf:
@@ -163,7 +182,7 @@ def cache_key(spec: ModelSpec, fmi_version: int) -> tuple[str, str]:
     """(name, digest) of a model's cached build: everything that goes into the FMU but the binary."""
     contents, _ = _package(spec, fmi_version)
     parts = [name.encode() + b"\0" + data for name, data in sorted(contents.items())]
-    return f"{spec.cache_name}-fmi{fmi_version}", native.digest(*parts, " ".join(FMU_FLAGS))
+    return f"{spec.cache_name}-fmi{fmi_version}", native.digest(*parts, " ".join((*FMU_FLAGS, *spec.libraries)))
 
 
 def ensure_builtin(model: str = "SLFMPlant", n_modes: int = 2, fmi_version: int = 2) -> Path:
@@ -171,7 +190,8 @@ def ensure_builtin(model: str = "SLFMPlant", n_modes: int = 2, fmi_version: int 
 
     Parameters
     ----------
-    model : {"SLFMPlant", "QuanserRFL"}
+    model : str
+        One of BUILTINS.
     n_modes : int
         SLFMPlant: number of flexible modes.
     fmi_version : {2, 3}
@@ -207,7 +227,9 @@ def build_fmu(
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """The options of ``slfm build-fmu``."""
-    parser.add_argument("--model", choices=BUILTINS, default="SLFMPlant", help="which plant (default SLFMPlant)")
+    parser.add_argument(
+        "--model", choices=BUILTINS, default="SLFMPlant", help="which plant or compiled law (default SLFMPlant)"
+    )
     parser.add_argument("--modes", type=int, default=2, help="SLFMPlant: number of flexible modes (default 2)")
     parser.add_argument("--fmi", type=int, choices=fmi_xml.FMI_VERSIONS, default=2, help="FMI version (default 2)")
     parser.add_argument("--out", type=Path, help="output FMU path (default <model>[_fmi3].fmu in this folder)")
@@ -216,9 +238,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     """``slfm build-fmu`` with parsed arguments; returns the exit code."""
     try:
-        if args.model == "QuanserRFL":
-            out = args.out or Path(f"QuanserRFL{'_fmi3' if args.fmi == 3 else ''}.fmu")
-            path = build_model(quanser_spec(), out, args.fmi)
+        if args.model != "SLFMPlant":
+            out = args.out or Path(f"{args.model}{'_fmi3' if args.fmi == 3 else ''}.fmu")
+            path = build_model(_spec(args.model, args.modes), out, args.fmi)
         else:
             path = build_fmu(args.modes, args.out, fmi_version=args.fmi)
     except (CompilerNotFoundError, ValueError) as exc:

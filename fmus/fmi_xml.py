@@ -120,13 +120,16 @@ def _model_structure(variables: Sequence[Variable]) -> list[str]:
         deps = " ".join(str(idx[n]) for n in v.depends)
         return f'      <Unknown index="{idx[v.name]}" dependencies="{deps}"/>'
 
-    lines = ["  <ModelStructure>", "    <Outputs>"]
-    lines += [unknown(v) for v in variables if v.causality == "output"]
-    lines += ["    </Outputs>", "    <Derivatives>"]
-    lines += [unknown(v) for v in variables if v.derivative_of]
-    lines += ["    </Derivatives>", "    <InitialUnknowns>"]
-    lines += [f'      <Unknown index="{idx[v.name]}"/>' for v in variables if v.initial == "calculated"]
-    lines += ["    </InitialUnknowns>", "  </ModelStructure>"]
+    sections = {
+        "Outputs": [unknown(v) for v in variables if v.causality == "output"],
+        "Derivatives": [unknown(v) for v in variables if v.derivative_of],
+        "InitialUnknowns": [f'      <Unknown index="{idx[v.name]}"/>' for v in variables if v.initial == "calculated"],
+    }
+    lines = ["  <ModelStructure>"]
+    for tag, unknowns in sections.items():  # an empty section is not allowed: left out
+        if unknowns:
+            lines += [f"    <{tag}>", *unknowns, f"    </{tag}>"]
+    lines.append("  </ModelStructure>")
     return lines
 
 
@@ -148,8 +151,9 @@ def render(
     model_sources: Sequence[str],
     guid: str,
     fmi_version: int = 2,
+    model_exchange: bool = True,
 ) -> str:
-    """modelDescription.xml for Model Exchange and Co-Simulation from one shared library.
+    """modelDescription.xml for Co-Simulation (and Model Exchange) from one shared library.
 
     Parameters
     ----------
@@ -163,6 +167,8 @@ def render(
     guid : str
         FMI 2.0 guid, FMI 3.0 instantiationToken.
     fmi_version : {2, 3}
+    model_exchange : bool
+        Declare Model Exchange too (models with continuous states; a discrete-time law has none).
 
     Returns
     -------
@@ -173,15 +179,26 @@ def render(
     if any(v.vr == TIME_VR for v in variables):
         raise ValueError(f"value reference {TIME_VR} is reserved for the time variable")
     if fmi_version == 3:
-        return _render3(identifier, description, variables, guid)
-    return _render2(identifier, description, variables, sources(model_sources, 2), guid)
+        return _render3(identifier, description, variables, guid, model_exchange)
+    return _render2(identifier, description, variables, sources(model_sources, 2), guid, model_exchange)
 
 
 def _render2(
-    identifier: str, description: str, variables: Sequence[Variable], source_files: Sequence[str], guid: str
+    identifier: str,
+    description: str,
+    variables: Sequence[Variable],
+    source_files: Sequence[str],
+    guid: str,
+    model_exchange: bool,
 ) -> str:
     index = {v.name: i for i, v in enumerate(variables, start=1)}
     files = "\n".join(f'      <File name="{f}"/>' for f in source_files)
+    me = [
+        f'  <ModelExchange modelIdentifier="{identifier}" canGetAndSetFMUstate="true" '
+        'canSerializeFMUstate="true" completedIntegratorStepNotNeeded="true">',
+        f"    <SourceFiles>\n{files}\n    </SourceFiles>",
+        "  </ModelExchange>",
+    ]
     lines = [
         '<?xml version="1.0" encoding="UTF-8"?>',
         "<fmiModelDescription",
@@ -192,10 +209,7 @@ def _render2(
         '  generationTool="slfm-cosim"',
         '  variableNamingConvention="structured"',
         '  numberOfEventIndicators="0">',
-        f'  <ModelExchange modelIdentifier="{identifier}" canGetAndSetFMUstate="true" '
-        'canSerializeFMUstate="true" completedIntegratorStepNotNeeded="true">',
-        f"    <SourceFiles>\n{files}\n    </SourceFiles>",
-        "  </ModelExchange>",
+        *(me if model_exchange else []),
         f'  <CoSimulation modelIdentifier="{identifier}" canHandleVariableCommunicationStepSize="true" '
         'canGetAndSetFMUstate="true" canSerializeFMUstate="true">',
         f"    <SourceFiles>\n{files}\n    </SourceFiles>",
@@ -216,7 +230,7 @@ def _float64(v: Variable, vr: Mapping[str, int]) -> str:
     return f"    <Float64 {' '.join(_variable_attrs(v) + _value_attrs(v, vr))}/>"
 
 
-def _render3(identifier: str, description: str, variables: Sequence[Variable], token: str) -> str:
+def _render3(identifier: str, description: str, variables: Sequence[Variable], token: str, model_exchange: bool) -> str:
     # FMI 3.0 refers to variables by value reference, not by index, and lists sources only in
     # buildDescription.xml.
     vr = {v.name: v.vr for v in variables}
@@ -234,8 +248,14 @@ def _render3(identifier: str, description: str, variables: Sequence[Variable], t
         f"  description={quoteattr(description)}",
         '  generationTool="slfm-cosim"',
         '  variableNamingConvention="structured">',
-        f'  <ModelExchange modelIdentifier="{identifier}" canGetAndSetFMUState="true" '
-        'canSerializeFMUState="true" needsCompletedIntegratorStep="false"/>',
+        *(
+            [
+                f'  <ModelExchange modelIdentifier="{identifier}" canGetAndSetFMUState="true" '
+                'canSerializeFMUState="true" needsCompletedIntegratorStep="false"/>'
+            ]
+            if model_exchange
+            else []
+        ),
         f'  <CoSimulation modelIdentifier="{identifier}" canHandleVariableCommunicationStepSize="true" '
         'canGetAndSetFMUState="true" canSerializeFMUState="true" providesIntermediateUpdate="false" '
         'hasEventMode="false"/>',

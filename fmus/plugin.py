@@ -143,6 +143,32 @@ def _build_quanser(model: Any, fmi_version: int):
     return ensure_builtin("QuanserRFL", 2, fmi_version)
 
 
+@cache
+def _compiled_variables(name: str) -> dict[str, Variable]:
+    from fmus.compiled import variables
+
+    return _interface(variables(name))
+
+
+def _compiled(name: str) -> BuiltinFMU:
+    """The compiled twin of a Python slave (fmus.compiled), named like its class."""
+    from fmus.compiled import LAWS, fmu_values
+
+    def build(model: Any, fmi_version: int) -> Any:
+        from fmus.build import ensure_builtin
+
+        return ensure_builtin(name, 2, fmi_version)
+
+    return BuiltinFMU(
+        name=name,
+        description=f"{LAWS[name].label} (the parameters of {LAWS[name].twin})",
+        variables=lambda model: _compiled_variables(name),
+        build=build,
+        twin=LAWS[name].twin,
+        derive=lambda params, step: fmu_values(name, params, step),
+    )
+
+
 def _classify(row: dict[str, str], scenario: Any) -> str | None:
     from fmus.uncertainty import classify_row
 
@@ -150,7 +176,7 @@ def _classify(row: dict[str, str], scenario: Any) -> str | None:
 
 
 def register(registry: Registry) -> None:
-    """Register SLFMPlant, QuanserRFL and the ``model:`` section."""
+    """Register SLFMPlant, QuanserRFL, the compiled controllers and the ``model:`` section."""
     registry.add_fmu(
         BuiltinFMU(
             name="SLFMPlant",
@@ -169,9 +195,15 @@ def register(registry: Registry) -> None:
             build=_build_quanser,
         )
     )
+    from fmus.compiled import LAWS
+
+    for name in LAWS:
+        registry.add_fmu(_compiled(name))
     registry.set_model(ModelSection(spec=MODEL_SPEC, resolve=resolve_model, summary=_summary))
     registry.add_classifier(_classify)
-    registry.add_command("build-fmu", PluginCommand("compile a plant FMU from C", _configure_build, _run_build))
+    registry.add_command(
+        "build-fmu", PluginCommand("compile a built-in FMU (plant or controller) from C", _configure_build, _run_build)
+    )
 
 
 def _configure_build(parser: Any) -> None:

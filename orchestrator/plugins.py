@@ -56,6 +56,14 @@ class BuiltinFMU:
         ``build(model, fmi_version)`` -> Path of the FMU (built into the cache when needed).
     start_values : callable
         ``start_values(model)`` -> values the ``model:`` section gives the FMU's parameters.
+    twin : str or None
+        ``package.module:Class`` of a Python slave this FMU is the compiled twin of: a scenario gives
+        the FMU that class's parameters (checked by the class, completed with the ``model:`` section
+        and what the class derives from the scenario), and ``derive`` turns them into the FMU's own.
+    derive : callable or None
+        ``derive(params, step)`` -> the FMU's parameter values for the twin's checked parameters
+        (defaults completed) and the slave's communication step (s); raises ValueError with a
+        message for the user.
     """
 
     name: str
@@ -63,6 +71,8 @@ class BuiltinFMU:
     variables: Callable[[Any], Mapping[str, Any]]
     build: Callable[[Any, int], Path]
     start_values: Callable[[Any], dict[str, float]] = lambda model: {}
+    twin: str | None = None
+    derive: Callable[[Mapping[str, Any], float | None], dict[str, float]] | None = None
 
 
 @dataclass(frozen=True)

@@ -125,6 +125,7 @@ static int settable(VariableKind kind, ModelState state) {
     switch (kind) {
     case VAR_INPUT: return (state & SETTABLE) != 0;
     case VAR_PARAMETER: return (state & (Instantiated | InitializationMode | StepMode | EventMode)) != 0;
+    case VAR_FIXED:
     case VAR_STATE: return (state & (Instantiated | InitializationMode)) != 0;
     default: return 0;
     }

@@ -16,7 +16,8 @@
 typedef enum {
     VAR_UNKNOWN = 0,
     VAR_INPUT,
-    VAR_PARAMETER,
+    VAR_PARAMETER,  /* tunable: settable until the end and between steps */
+    VAR_FIXED,      /* fixed parameter: settable only before the end of initialization */
     VAR_STATE,      /* continuous state, settable as a start value */
     VAR_OUTPUT,     /* calculated output, never settable */
     VAR_DERIVATIVE  /* state derivative, never settable */

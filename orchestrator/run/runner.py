@@ -36,7 +36,7 @@ from orchestrator.results.recorder import Recorder
 from orchestrator.results.typed import TypedRecorder, make_recorder
 from orchestrator.run.interrupts import InterruptGuard, raised_in
 from orchestrator.run.progress import ProgressBar
-from orchestrator.scenario.assemble import build_master, start_values
+from orchestrator.scenario.assemble import build_master, start_values, twin_report
 from orchestrator.scenario.model import Scenario
 
 
@@ -166,6 +166,9 @@ def _metrics_of(scn: Scenario, rec: Recorder | TypedRecorder, master: Any) -> di
     metrics = compute_metrics(scn, rec)
     for group, values in master.reports().items():
         metrics.setdefault(group, {}).update(values)
+    for cfg in scn.slaves.values():
+        for group, values in twin_report(cfg).items():
+            metrics.setdefault(group, {}).update(values)
     return metrics
 
 

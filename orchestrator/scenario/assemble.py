@@ -14,6 +14,18 @@ def make_slave(cfg: SlaveConfig) -> Slave:
     return slave_type(cfg.type).make(cfg)
 
 
+def twin_report(cfg: SlaveConfig) -> dict[str, dict[str, float]]:
+    """What a compiled twin's Python class reports for the same parameters (design-time bounds);
+    nothing for other slaves."""
+    if cfg.twin is None:
+        return {}
+    twin = cfg.twin(cfg.name)
+    twin.params = twin.resolve_parameters(cfg.twin_values)
+    twin.configure(twin.params)
+    report: dict[str, dict[str, float]] = twin.report()
+    return report
+
+
 def make_slaves(scn: Scenario) -> dict[str, Slave]:
     """Every slave of ``scn``, made in scenario order.
 

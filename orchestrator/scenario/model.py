@@ -32,6 +32,8 @@ class SlaveConfig:
     model: Any = None  # the scenario's resolved model section, for a built-in FMU
     cls: type[Slave] | None = None
     options: dict[str, Any] = field(default_factory=dict)
+    twin: Any = None  # a compiled twin's Python slave class; its parameters in twin_values
+    twin_values: dict[str, Any] = field(default_factory=dict)
 
     @property
     def logging(self) -> bool:

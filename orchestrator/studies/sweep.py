@@ -227,7 +227,8 @@ def _signature(path: Path, sets: list[str], spec: dict[str, Any]) -> str:
 def _columns(keys: list[str], scenarios: Iterable[Scenario], recheck: bool = False) -> list[str]:
     """The table's columns: run identity, swept keys, metrics, what the slaves declare they report."""
     scenarios = list(scenarios)
-    reports = {r for scn in scenarios for cfg in scn.slaves.values() if cfg.cls for r in cfg.cls.REPORTS}
+    classes = (cfg.cls or cfg.twin for scn in scenarios for cfg in scn.slaves.values())  # a compiled twin's too
+    reports = {r for cls in classes if cls for r in cls.REPORTS}
     specs = [scn.metrics or {} for scn in scenarios]
     steps = dict.fromkeys(n for m in specs for n in (m.get("step") or {}))
     groups = [g for g in GROUP_KEYS if any(m.get(g) for m in specs)]

@@ -39,15 +39,39 @@ class _View:
 
 
 def check_derived(ck: Checker, slaves: dict[str, SlaveConfig], connections: list[Connection]) -> None:
-    """Add each Python slave's derived parameters to its configuration; record its problems."""
+    """Add each Python slave's derived parameters to its configuration; record its problems.
+
+    A compiled twin (an FMU that takes a Python class's parameters) derives them the same way, then
+    gets its FMU parameter values from them.
+    """
     view = _View(slaves, connections)
     for name, cfg in slaves.items():
-        if cfg.type != "python" or cfg.cls is None:
+        cls = cfg.cls if cfg.type == "python" else cfg.twin
+        if cls is None:
             continue
-        given = {k: v for k, v in cfg.values.items() if k in cfg.cls.PARAMETERS}
-        derived, problems = cfg.cls.scenario_values(name, cfg.cls.with_defaults(given), frozenset(given), view)
+        values = cfg.values if cfg.type == "python" else cfg.twin_values
+        given = {k: v for k, v in values.items() if k in cls.PARAMETERS}
+        derived, problems = cls.scenario_values(name, cls.with_defaults(given), frozenset(given), view)
         for key, value in derived.items():
             if key not in given:
-                cfg.values[key] = value
+                values[key] = value
         for key, message in problems:
             ck.add(("slaves", name, "parameters", key), message)
+        if cfg.twin is not None and not problems:
+            _compiled_values(ck, name, cfg)
+
+
+def _compiled_values(ck: Checker, name: str, cfg: SlaveConfig) -> None:
+    """A compiled twin's FMU parameters from its checked twin parameters (plugins.BuiltinFMU.derive)."""
+    from orchestrator import plugins
+
+    assert cfg.builtin is not None and cfg.twin is not None
+    derive = plugins.builtin_fmu(cfg.builtin).derive
+    if derive is None:
+        return
+    h = (ck.tree.get("time") or {}).get("step")
+    step = h * cfg.step_multiple if isinstance(h, int | float) else None
+    try:
+        cfg.values.update(derive(cfg.twin.with_defaults(cfg.twin_values), step))
+    except ValueError as exc:  # numpy's LinAlgError included
+        ck.add(("slaves", name, "parameters"), f"the compiled model builtin:{cfg.builtin} cannot be designed: {exc}")

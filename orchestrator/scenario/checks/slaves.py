@@ -25,6 +25,7 @@ def fmu_slave(ck: Checker, name: str, spec: dict[str, Any], model: Any) -> Slave
         ck.add((*path, "type"), f"a slave of type {kind} needs a key 'fmu' ({what})")
         return None
     builtin, fmu_path, values = None, None, {}
+    twin, twin_values = None, {}
     if fmu_ref.startswith("builtin:"):
         builtin = fmu_ref.split(":", 1)[1]
         try:
@@ -35,6 +36,20 @@ def fmu_slave(ck: Checker, name: str, spec: dict[str, Any], model: Any) -> Slave
         variables = dict(provider.variables(model))
         if model is not None:
             values.update(provider.start_values(model))
+        if provider.twin is not None:  # the twin's parameters, not the FMU's own variables
+            try:
+                twin = load_slave_class(provider.twin)
+            except SlaveClassError as exc:
+                ck.add((*path, "fmu"), str(exc))
+                return None
+            twin_values = _twin_values(ck, path, fmu_ref, twin, spec.get("parameters") or {}, model)
+            if spec.get("parameters_from"):  # its FMU values are derived from the twin's after this
+                ck.add(
+                    (*path, "parameters_from"),
+                    f"the compiled model {fmu_ref} takes {twin.__name__}'s parameters under 'parameters'; "
+                    "a parameter set of its FMU variables applies to the FMU file (slfm build-fmu) instead",
+                )
+            spec = {**spec, "parameters": None, "parameters_from": None}
     else:
         fmu_path = (ck.base / fmu_ref).resolve()
         try:
@@ -56,7 +71,30 @@ def fmu_slave(ck: Checker, name: str, spec: dict[str, Any], model: Any) -> Slave
         fmu=fmu_path,
         builtin=builtin,
         model=model,
+        twin=twin,
+        twin_values=twin_values,
     )
+
+
+def _twin_values(
+    ck: Checker, path: tuple, fmu_ref: str, cls: type[PythonSlave], given: dict[str, Any], model: Any
+) -> dict[str, Any]:
+    """Parameters of a compiled twin (``fmu_ref``) of ``cls``, checked as the class checks them."""
+    values = dict(given)
+    for key in given:
+        if key not in cls.PARAMETERS:
+            names = [k for k in cls.PARAMETERS if k != "model"]
+            ck.add(
+                (*path, "parameters", key),
+                f"the compiled model {fmu_ref} has no parameter {key!r}{did_you_mean(key, names)} "
+                f"(it takes the parameters of {cls.__name__}: {', '.join(names)})",
+            )
+            values.pop(key)
+    if "model" in cls.PARAMETERS and "model" not in values and model is not None:
+        values["model"] = model
+    for key, message in cls.check_parameters(cls.with_defaults(values)):
+        ck.add((*path, "parameters", key), message)
+    return values
 
 
 def python_slave(ck: Checker, name: str, spec: dict[str, Any], model: Any) -> SlaveConfig | None:

@@ -1,0 +1,308 @@
+"""The compiled observer and controllers (fmus/compiled.py, fmus/src/*.c) against their Python twins.
+
+Every comparison runs a bundled scenario twice, with the Python slaves and with their compiled
+twins (tests/compiled_scenarios.py), and asserts the largest difference of every recorded signal
+(tip, torque, estimates, surfaces) and the metrics.
+"""
+
+from __future__ import annotations
+
+import re
+import subprocess
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+from compiled_scenarios import SCENARIOS, compare_runs, compiled_copy
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+from fmpy.fmi3 import FMU3Slave
+
+from fmus.build import ensure_builtin
+from fmus.compiled import LAWS, fmu_values, twin_class, variables
+from orchestrator.cli import main
+
+TOLERANCE = 1e-12
+
+
+def test_paper_regulation_short_horizon_is_bit_identical(tmp_path):
+    """Fast tier: the first 0.5 s of the paper loop, every recorded signal equal to the Python slaves'."""
+    worst, a, b = compare_runs(
+        SCENARIOS / "paper_regulation.yaml",
+        compiled_copy("paper_regulation", tmp_path),
+        tmp_path,
+        "--set",
+        "time.stop=0.5",
+    )
+    assert worst == 0.0
+    assert a == b
+    assert (
+        b["variants"]["main"]["bounds"]["T_ftsmo"] > 0
+    )  # the compiled twins report their Python class's design bounds
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["paper_regulation", "paper_comparison", "quanser_regulation"])
+def test_bundled_scenarios_give_the_python_slaves_numbers(tmp_path, name):
+    """Every variant: each recorded value within 1e-12 (in fact equal) and the same metrics.json."""
+    worst, a, b = compare_runs(SCENARIOS / f"{name}.yaml", compiled_copy(name, tmp_path), tmp_path)
+    assert worst <= TOLERANCE
+    assert a == b
+
+
+@pytest.mark.slow
+def test_robust_variant_of_the_monte_carlo_study(tmp_path):
+    worst, a, b = compare_runs(
+        SCENARIOS / "robustness_montecarlo.yaml",
+        compiled_copy("robustness_montecarlo", tmp_path),
+        tmp_path,
+        "--variant",
+        "robust",
+    )
+    assert worst <= TOLERANCE
+    assert a == b
+    assert b["variants"]["robust"]["robustness"]["rho_max"] == a["variants"]["robust"]["robustness"]["rho_max"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("switching", ["sign", "sat", "tanh", "implicit"])
+@pytest.mark.parametrize("step", ["1.0e-3", "5.0e-3"])
+def test_discretization_sweep_switching_schemes(tmp_path, switching, step):
+    """The discretization sweep's grid points, both controllers (NNTSM and linear SMC), every scheme."""
+    worst, a, b = compare_runs(
+        SCENARIOS / "discretization_sweep.yaml",
+        compiled_copy("discretization_sweep", tmp_path),
+        tmp_path,
+        "--set",
+        f"slaves.controller.parameters.switching={switching}",
+        "--set",
+        f"time.step={step}",
+    )
+    assert worst <= TOLERANCE
+    assert a == b
+
+
+def test_implicit_switching_at_another_step_is_bit_identical(tmp_path):
+    """Fast tier: implicit switching (the reaching law solved in C as in Python) at h = 2 ms, 0.3 s."""
+    worst, a, b = compare_runs(
+        SCENARIOS / "paper_regulation.yaml",
+        compiled_copy("paper_regulation", tmp_path),
+        tmp_path,
+        *("--set", "slaves.controller.parameters.switching=implicit"),
+        *("--set", "time.step=0.002", "--set", "time.stop=0.3"),
+    )
+    assert worst == 0.0
+    assert a == b
+
+
+def _instance(name: str, version: int, values: dict[str, float]):
+    fmu = str(ensure_builtin(name, 2, version))
+    md = read_model_description(fmu)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    cls = FMU3Slave if version == 3 else FMU2Slave
+    slave = cls(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier=name, instanceName=name)
+    slave.instantiate()
+    if version == 2:
+        slave.setupExperiment(startTime=0.0)
+    set_real = slave.setFloat64 if version == 3 else slave.setReal
+    set_real([vr[k] for k in values], list(values.values()))
+    slave.enterInitializationMode()
+    slave.exitInitializationMode()
+    return slave, vr
+
+
+@pytest.mark.parametrize("version", [2, 3])
+def test_observer_own_discretization_is_within_1e_9_relative_of_python(version):
+    """Without h_design the C code discretizes with its own matrix exponential (Taylor series with
+    scaling and squaring) instead of scipy's (Pade). ||F h||_1 = 54 at h = 1 ms (the Kalman design
+    with q4 = 1e10 is stiff), the two exponentials differ by 2e-13 in entries up to 50, and the
+    observer carries that to ~4e-10 relative in its outputs over 2000 steps: within 1e-9, never the
+    1e-12 a run at the step it was derived for gets (bit-identical, tests above)."""
+    from controllers.observer import FixedTimeObserver
+    from fmus.presets import preset
+
+    model = preset("paper", 2)
+    params = FixedTimeObserver.with_defaults({"model": model})
+    values = fmu_values("FixedTimeObserver", params)  # no step: h_design = 0
+    assert values["h_design"] == 0.0
+    slave, vr = _instance("FixedTimeObserver", version, values)
+    py = FixedTimeObserver("obs")
+    py.set_clock([0.0])
+    py.setup(0.0, {"model": model})
+    rng = np.random.default_rng(3)
+    get = slave.getFloat64 if version == 3 else slave.getReal
+    set_ = slave.setFloat64 if version == 3 else slave.setReal
+    outs = [v.name for v in FixedTimeObserver.OUTPUTS]
+    worst = 0.0
+    h = 1e-3
+    for k in range(2000):
+        u = [0.3 * np.sin(0.01 * k) + 1e-3 * rng.standard_normal(), 0.3 * np.sin(0.01 * k), 0.05 * np.cos(0.02 * k)]
+        set_([vr["y1"], vr["y2"], vr["u"]], u)
+        got = get([vr[o] for o in outs])
+        want = py.output(k * h, u)
+        worst = max(worst, max(abs(g - w) for g, w in zip(got, want)))
+        py.update(k * h, h, u)
+        slave.doStep(k * h, h)
+    assert 0.0 < worst <= 1e-9
+
+
+@pytest.mark.parametrize("name", list(LAWS))
+@pytest.mark.parametrize("version", [2, 3])
+def test_each_fmu_validates_and_exports_only_fmi_symbols(tmp_path, name, version):
+    fmu = ensure_builtin(name, 2, version)
+    proc = subprocess.run(["fmpy", "validate", str(fmu)], capture_output=True, text=True)
+    assert proc.returncode == 0 and "No problems found" in proc.stdout, proc.stdout + proc.stderr
+    with zipfile.ZipFile(fmu) as zf:
+        names = zf.namelist()
+        zf.extractall(tmp_path)
+    assert f"sources/{LAWS[name].source}" in names and "sources/table_model.c" in names
+    (library,) = tmp_path.glob("binaries/*/*.so")
+    nm = subprocess.run(["nm", "-D", "--defined-only", str(library)], capture_output=True, text=True, check=True)
+    exported = [line.split()[-1] for line in nm.stdout.splitlines() if line.split()[1] in "TDB"]
+    prefix = f"fmi{version}"
+    assert exported and all(s.startswith(prefix) for s in exported), exported
+    md = read_model_description(str(fmu))
+    assert md.modelExchange is None and md.coSimulation is not None
+    units = {v.name: v.unit for v in md.modelVariables}
+    assert units.get("tau", units.get("theta_hat", units.get("V"))) in ("N.m", "rad", "V")
+
+
+def test_variables_match_the_python_twin_interface():
+    """Inputs and outputs of each compiled law are its twin's, with the same units and feedthrough."""
+    from fmus.plugin import _compiled_variables
+
+    for name in LAWS:
+        cls = twin_class(name)
+        declared = _compiled_variables(name)
+        for v in (*cls.INPUTS, *cls.OUTPUTS):
+            assert declared[v.name].causality == v.causality
+            assert declared[v.name].unit == v.unit, (name, v.name)
+            assert declared[v.name].feedthrough == v.feedthrough, (name, v.name)
+        assert {n for n, v in declared.items() if v.causality != "parameter"} == {
+            v.name for v in (*cls.INPUTS, *cls.OUTPUTS)
+        }
+    assert [v.name for v in variables("JointPD")][:4] == ["theta_c", "theta_d", "tau", "rate"]
+
+
+def test_unknown_parameter_of_a_compiled_model_is_named(tmp_path, capsys):
+    text = compiled_copy("paper_regulation", tmp_path).read_text()
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(text.replace("      eta: 0.05\n", "      eta: 0.05\n      etta: 1.0\n"))
+    assert main(["validate", str(bad)]) == 2
+    err = capsys.readouterr().err
+    assert re.search(
+        r"slaves\.controller\.parameters\.etta: the compiled model builtin:NestedTerminalSMC has no parameter "
+        r"'etta'; did you mean 'eta'\? \(it takes the parameters of NestedTerminalSMC: switching, width",
+        err,
+    ), err
+
+
+def test_twin_checks_apply_to_the_compiled_model(tmp_path, capsys):
+    """The Python class's own checks (Theorem 1's eta > disturbance bound, exponents) name the key."""
+    text = compiled_copy("paper_regulation", tmp_path).read_text()
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(text.replace("      p: 0.5\n", "      p: 1.5\n"))
+    assert main(["validate", str(bad)]) == 2
+    assert "slaves.controller.parameters.p: expected 0 < p < 1 (eq. 14), found 1.5" in capsys.readouterr().err
+
+
+def test_the_fmu_refuses_a_bad_value_with_the_variable_named(capfd):
+    """Other importers set the FMU's own parameters: an unknown switching code is refused by name."""
+    from fmpy.fmi1 import FMICallException
+
+    values = fmu_values("NestedTerminalSMC", {**twin_class("NestedTerminalSMC").with_defaults({}), "model": None})
+    fmu = str(ensure_builtin("NestedTerminalSMC"))
+    md = read_model_description(fmu)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier="NestedTerminalSMC", instanceName="c")
+    slave.instantiate(loggingOn=True)
+    slave.setupExperiment(startTime=0.0)
+    slave.setReal([vr[k] for k in values], list(values.values()))
+    slave.setReal([vr["switching"]], [7.0])
+    slave.enterInitializationMode()
+    with pytest.raises(FMICallException, match="fmi2ExitInitializationMode failed"):
+        slave.exitInitializationMode()
+    assert "parameter switching = 7 is invalid: expected 0 (sign), 1 (sat), 2 (tanh) or 3 (implicit)" in (
+        capfd.readouterr().out
+    )
+    with pytest.raises(FMICallException):  # a fixed parameter once running: refused too
+        slave.setReal([vr["eta"]], [1.0])
+
+
+def test_build_fmu_command_builds_a_compiled_law(tmp_path, capsys):
+    out = tmp_path / "ctrl.fmu"
+    assert main(["build-fmu", "--model", "LinearSMC", "--fmi", "3", "--out", str(out)]) == 0
+    md = read_model_description(str(out))
+    assert md.fmiVersion == "3.0" and md.coSimulation.modelIdentifier == "LinearSMC"
+    start = {v.name: v.start for v in md.modelVariables}
+    assert float(start["switching"]) == 0.0  # LinearSMC's default: sign
+    assert float(start["cB"]) != 0.0  # the joint surface on the paper's design model
+
+
+def test_scenario_bundled_with_compiled_slaves_runs(tmp_path):
+    """scenarios/paper_regulation_compiled.yaml: the paper loop with all three slaves FMUs, 1 s."""
+    out = tmp_path / "run"
+    assert (
+        main(["run", "paper_regulation_compiled", "--out", str(out), "--no-plots", "--quiet", "--set", "time.stop=1.0"])
+        == 0
+    )
+    log = (out / "run.log").read_text()
+    assert "FixedTimeObserver-fmi2" in log and "NestedTerminalSMC-fmi2" in log
+    assert Path(out / "results.csv").stat().st_size > 0
+
+
+@pytest.mark.slow
+def test_monte_carlo_sweep_table_is_the_same_with_compiled_slaves(tmp_path):
+    """robustness_montecarlo (nominal, robust, linear SMC) over two sampled plants: sweep.csv equal
+    cell for cell but the wall time."""
+    tables = []
+    for label, scenario in (
+        ("python", SCENARIOS / "robustness_montecarlo.yaml"),
+        ("compiled", compiled_copy("robustness_montecarlo", tmp_path)),
+    ):
+        out = tmp_path / label
+        args = ["sweep", str(scenario), "--out", str(out), "--no-plots", "--workers", "1"]
+        assert main([*args, "--set", "sweep.samples=2", "--set", "sweep.seeds=[11]"]) == 0
+        lines = (out / "sweep.csv").read_text().splitlines()
+        header = lines[0].split(",")
+        keep = [i for i, n in enumerate(header) if n != "run.wall_time_s"]
+        tables.append([[row.split(",")[i] for i in keep] for row in lines])
+    assert len(tables[0]) == 7 and tables[0] == tables[1]
+    robust = [row for row in tables[1] if row[3] == "robust"]
+    assert len(robust) == 2 and all(row[4] == "completed" for row in robust)
+
+
+@pytest.mark.parametrize("name", ["NestedTerminalSMC", "LinearSMC", "FixedTimeObserver", "TorqueToVoltage", "JointPD"])
+def test_fmi3_build_gives_the_fmi2_builds_bits(name):
+    """The same law behind FMI 3.0's entry points: every output equal over 300 steps of random inputs."""
+    cls = twin_class(name)
+    values = fmu_values(name, {**cls.with_defaults({}), "model": None}, 1e-3)
+    a, vr = _instance(name, 2, values)
+    b, _ = _instance(name, 3, values)
+    inputs = [vr[v.name] for v in cls.INPUTS]
+    outputs = [vr[v.name] for v in cls.OUTPUTS]
+    rng = np.random.default_rng(5)
+    for k in range(300):
+        u = list(rng.uniform(-0.5, 0.5, len(inputs)))
+        a.setReal(inputs, u)
+        b.setFloat64(inputs, u)
+        assert a.getReal(outputs) == b.getFloat64(outputs)
+        a.doStep(k * 1e-3, 1e-3)
+        b.doStep(k * 1e-3, 1e-3)
+
+
+def test_a_parameter_set_on_a_compiled_twin_is_refused_by_name(tmp_path, capsys):
+    text = compiled_copy("paper_regulation", tmp_path).read_text()
+    bad = tmp_path / "bad.yaml"
+    (tmp_path / "c.ssv").write_text("<x/>")
+    bad.write_text(
+        text.replace(
+            "    fmu: builtin:NestedTerminalSMC\n", "    fmu: builtin:NestedTerminalSMC\n    parameters_from: c.ssv\n"
+        )
+    )
+    assert main(["validate", str(bad)]) == 2
+    assert (
+        "slaves.controller.parameters_from: the compiled model builtin:NestedTerminalSMC takes NestedTerminalSMC's "
+        "parameters under 'parameters'" in capsys.readouterr().err
+    )
