@@ -65,8 +65,9 @@ record:
   signals: all
 
 metrics:
-  tip: {signal: plant.theta_t, target: 0.7853981633974483}
-  joint: {signal: plant.theta_c, target: 0.7853981633974483}
+  step:
+    tip: {signal: plant.theta_t, target: 0.7853981633974483}
+    joint: {signal: plant.theta_c, target: 0.7853981633974483}
   control: {signal: controller.tau}
   observer:
     estimate: [observer.theta_hat, observer.dtheta_hat, observer.p1_hat, observer.dp1_hat]
