@@ -306,3 +306,51 @@ def test_a_parameter_set_on_a_compiled_twin_is_refused_by_name(tmp_path, capsys)
         "slaves.controller.parameters_from: the compiled model builtin:NestedTerminalSMC takes NestedTerminalSMC's "
         "parameters under 'parameters'" in capsys.readouterr().err
     )
+
+
+@pytest.mark.parametrize("name", list(LAWS))
+def test_stepping_allocates_nothing(name):
+    """FMI 2.0 allocates through the importer's allocateMemory: counted, nothing after initialization
+    over 500 steps of setting inputs, reading every output and stepping."""
+    import ctypes
+
+    from fmpy.fmi2 import defaultCallbacks, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFunctions
+
+    libc = ctypes.CDLL(None)
+    libc.calloc.restype, libc.calloc.argtypes = ctypes.c_void_p, [ctypes.c_size_t, ctypes.c_size_t]
+    count = [0]
+
+    def allocate(n, size):
+        count[0] += 1
+        return libc.calloc(n, size)
+
+    allocator = fmi2CallbackAllocateMemoryTYPE(allocate)
+    callbacks = fmi2CallbackFunctions()
+    callbacks.logger = defaultCallbacks.logger
+    callbacks.allocateMemory = allocator
+    callbacks.freeMemory = defaultCallbacks.freeMemory
+    callbacks.stepFinished = defaultCallbacks.stepFinished
+    cls = twin_class(name)
+    values = fmu_values(name, {**cls.with_defaults({}), "model": None})  # no h_design: the observer's expm runs
+    fmu = str(ensure_builtin(name))
+    md = read_model_description(fmu)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier=name, instanceName=name)
+    slave.instantiate(callbacks=callbacks)
+    slave.setupExperiment(startTime=0.0)
+    slave.setReal([vr[k] for k in values], list(values.values()))
+    slave.enterInitializationMode()
+    slave.exitInitializationMode()
+    after_init = count[0]
+    inputs = [vr[v.name] for v in cls.INPUTS]
+    outputs = [vr[v.name] for v in cls.OUTPUTS]
+    t = 0.0
+    for k in range(500):
+        slave.setReal(inputs, [0.01 * np.sin(0.01 * k * (i + 1)) for i in range(len(inputs))])
+        assert all(np.isfinite(slave.getReal(outputs)))
+        h = 1e-3 if k < 250 else 2e-3 / 3  # a second step length: the observer discretizes again
+        slave.doStep(t, h)
+        t += h
+    assert after_init >= 3 and count[0] == after_init
+    slave.terminate()
+    slave.freeInstance()
