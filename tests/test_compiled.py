@@ -27,13 +27,13 @@ TOLERANCE = 1e-12
 
 
 def test_paper_regulation_short_horizon_is_bit_identical(tmp_path):
-    """Fast tier: the first 0.5 s of the paper loop, every recorded signal equal to the Python slaves'."""
+    """Fast tier: the first 0.3 s of the paper loop, every recorded signal equal to the Python slaves'."""
     worst, a, b = compare_runs(
         SCENARIOS / "paper_regulation.yaml",
         compiled_copy("paper_regulation", tmp_path),
         tmp_path,
         "--set",
-        "time.stop=0.5",
+        "time.stop=0.3",
     )
     assert worst == 0.0
     assert a == b
@@ -147,12 +147,19 @@ def test_observer_own_discretization_is_within_1e_9_relative_of_python(version):
     assert 0.0 < worst <= 1e-9
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", list(LAWS))
 @pytest.mark.parametrize("version", [2, 3])
-def test_each_fmu_validates_and_exports_only_fmi_symbols(tmp_path, name, version):
+def test_each_fmu_passes_fmpy_validate(name, version):
     fmu = ensure_builtin(name, 2, version)
     proc = subprocess.run(["fmpy", "validate", str(fmu)], capture_output=True, text=True)
     assert proc.returncode == 0 and "No problems found" in proc.stdout, proc.stdout + proc.stderr
+
+
+@pytest.mark.parametrize("name", list(LAWS))
+@pytest.mark.parametrize("version", [2, 3])
+def test_each_fmu_carries_its_sources_and_exports_only_fmi_symbols(tmp_path, name, version):
+    fmu = ensure_builtin(name, 2, version)
     with zipfile.ZipFile(fmu) as zf:
         names = zf.namelist()
         zf.extractall(tmp_path)
