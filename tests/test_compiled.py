@@ -43,7 +43,7 @@ def test_paper_regulation_short_horizon_is_bit_identical(tmp_path):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", ["paper_regulation", "paper_comparison", "quanser_regulation"])
+@pytest.mark.parametrize("name", ["paper_regulation", "paper_comparison", "quanser_regulation", "observer_study"])
 def test_bundled_scenarios_give_the_python_slaves_numbers(tmp_path, name):
     """Every variant: each recorded value within 1e-12 (in fact equal) and the same metrics.json."""
     worst, a, b = compare_runs(SCENARIOS / f"{name}.yaml", compiled_copy(name, tmp_path), tmp_path)
