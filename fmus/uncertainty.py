@@ -66,7 +66,7 @@ def worst_case(plant: PlantParameters, design: PlantParameters, box: dict[str, f
         rhp = [z.real for z in flat_output_zeros(case, design) if z.real > 0.0]
         if rhp:
             bad += 1
-            slowest = min(slowest, min(rhp))
+            slowest = min(slowest, float(min(rhp)))  # a float: sweep.csv writes repr
     return {"rho_max": max(rhos), "rhp_zero_min": slowest, "rhp_corners": bad / len(cases)}
 
 

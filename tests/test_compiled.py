@@ -276,6 +276,8 @@ def test_monte_carlo_sweep_table_is_the_same_with_compiled_slaves(tmp_path):
         keep = [i for i, n in enumerate(header) if n != "run.wall_time_s"]
         tables.append([[row.split(",")[i] for i in keep] for row in lines])
     assert len(tables[0]) == 7 and tables[0] == tables[1]
+    column = lines[0].split(",").index("robustness.rhp_zero_min")
+    assert {row.split(",")[column] for row in lines[1:]} == {"25.136197833197773", "inf", ""}
     robust = [row for row in tables[1] if row[3] == "robust"]
     assert len(robust) == 2 and all(row[4] == "completed" for row in robust)
 
