@@ -42,7 +42,8 @@ def fmu_slave(ck: Checker, name: str, spec: dict[str, Any], model: Any) -> Slave
             except SlaveClassError as exc:
                 ck.add((*path, "fmu"), str(exc))
                 return None
-            twin_values = _twin_values(ck, path, fmu_ref, twin, spec.get("parameters") or {}, model)
+            given = spec.get("parameters") or {}
+            twin_values = python_values(ck, (*path, "parameters"), twin, given, model, twin_of=fmu_ref)
             if spec.get("parameters_from"):  # its FMU values are derived from the twin's after this
                 ck.add(
                     (*path, "parameters_from"),
@@ -74,27 +75,6 @@ def fmu_slave(ck: Checker, name: str, spec: dict[str, Any], model: Any) -> Slave
         twin=twin,
         twin_values=twin_values,
     )
-
-
-def _twin_values(
-    ck: Checker, path: tuple, fmu_ref: str, cls: type[PythonSlave], given: dict[str, Any], model: Any
-) -> dict[str, Any]:
-    """Parameters of a compiled twin (``fmu_ref``) of ``cls``, checked as the class checks them."""
-    values = dict(given)
-    for key in given:
-        if key not in cls.PARAMETERS:
-            names = [k for k in cls.PARAMETERS if k != "model"]
-            ck.add(
-                (*path, "parameters", key),
-                f"the compiled model {fmu_ref} has no parameter {key!r}{did_you_mean(key, names)} "
-                f"(it takes the parameters of {cls.__name__}: {', '.join(names)})",
-            )
-            values.pop(key)
-    if "model" in cls.PARAMETERS and "model" not in values and model is not None:
-        values["model"] = model
-    for key, message in cls.check_parameters(cls.with_defaults(values)):
-        ck.add((*path, "parameters", key), message)
-    return values
 
 
 def python_slave(ck: Checker, name: str, spec: dict[str, Any], model: Any) -> SlaveConfig | None:
@@ -289,17 +269,28 @@ def _fmu_values(ck: Checker, path: tuple, variables: dict[str, Variable], spec: 
 
 
 def python_values(
-    ck: Checker, path: tuple, cls: type[PythonSlave], given: dict[str, Any], model: Any
+    ck: Checker, path: tuple, cls: type[PythonSlave], given: dict[str, Any], model: Any, twin_of: str = ""
 ) -> dict[str, Any]:
     """Parameters of a Python slave given at key ``path``, checked against the class.
 
     A class with a parameter named ``model`` gets the scenario's resolved ``model:`` section there
-    unless the scenario gives one.
+    unless the scenario gives one. ``twin_of``: the compiled model (``builtin:NAME``) that takes the
+    class's parameters, named in the messages instead.
     """
     values = dict(given)
     for key in given:
         if key not in cls.PARAMETERS:
-            ck.add((*path, key), f"{cls.__name__} has no parameter {key!r}{did_you_mean(key, list(cls.PARAMETERS))}")
+            if twin_of:
+                names = [k for k in cls.PARAMETERS if k != "model"]
+                ck.add(
+                    (*path, key),
+                    f"the compiled model {twin_of} has no parameter {key!r}{did_you_mean(key, names)} "
+                    f"(it takes the parameters of {cls.__name__}: {', '.join(names)})",
+                )
+            else:
+                ck.add(
+                    (*path, key), f"{cls.__name__} has no parameter {key!r}{did_you_mean(key, list(cls.PARAMETERS))}"
+                )
             values.pop(key)
     if "model" in cls.PARAMETERS and "model" not in values and model is not None:
         values["model"] = model
