@@ -1,5 +1,5 @@
 """Test FMUs this project writes itself in C (tests/fmus/*.c): every variable type, arrays, a stop
-request, a Fatal status, a Model-Exchange-only bouncing ball. Built with the FMI headers FMPy ships
+request, a Fatal status, a Model-Exchange-only bouncing ball, clocks and event mode (Clocked3). Built with the FMI headers FMPy ships
 and the project's compiler flags (warnings are errors; the test models leave parameters unused)."""
 
 from __future__ import annotations
@@ -186,7 +186,49 @@ def _ball2_xml() -> str:
 """
 
 
-MODELS = {"Typed2": (2, _typed2_xml), "Typed3": (3, _typed3_xml), "Ball2": (2, _ball2_xml)}
+def _clocked3_xml() -> str:
+    return """<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="Clocked3" instantiationToken="{clocked3-slfm-test-0001}"
+  generationTool="slfm tests" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="Clocked3" canHandleVariableCommunicationStepSize="true" hasEventMode="true"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" causality="independent" variability="continuous"/>
+    <Clock name="sample" valueReference="1" causality="input" intervalVariability="constant"
+      intervalDecimal="0.03" priority="1" description="periodic: samples u"/>
+    <Clock name="trigger" valueReference="2" causality="input" intervalVariability="triggered" priority="2"/>
+    <Clock name="alarm" valueReference="3" causality="output" intervalVariability="triggered" clocks="1"
+      description="every alarm_every-th sample tick"/>
+    <Float64 name="u" valueReference="4" causality="input" variability="continuous" start="0"/>
+    <Float64 name="held" valueReference="5" causality="output" variability="discrete" clocks="1"/>
+    <Int32 name="sample_count" valueReference="6" causality="output" variability="discrete" clocks="1"/>
+    <Int32 name="trigger_count" valueReference="7" causality="output" variability="discrete" clocks="2"/>
+    <Int32 name="mode" valueReference="8" causality="input" variability="discrete" start="0"/>
+    <Int32 name="mode_changes" valueReference="9" causality="output" variability="discrete"/>
+    <Int32 name="alarm_every" valueReference="10" causality="parameter" variability="fixed" start="4"/>
+    <Boolean name="loop_forever" valueReference="11" causality="parameter" variability="fixed" start="false"/>
+    <Float64 name="event_time" valueReference="12" causality="parameter" variability="fixed" start="1e300"/>
+    <Int32 name="events" valueReference="13" causality="output" variability="discrete"/>
+    <Float64 name="trigger_time" valueReference="14" causality="output" variability="discrete" clocks="2"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="3" dependencies="1"/>
+    <Output valueReference="5" dependencies="1 4"/>
+    <Output valueReference="6" dependencies="1"/>
+    <Output valueReference="7" dependencies="2"/>
+    <Output valueReference="9" dependencies="8"/>
+    <Output valueReference="13" dependencies=""/>
+    <Output valueReference="14" dependencies="2"/>
+  </ModelStructure>
+</fmiModelDescription>
+"""
+
+
+MODELS = {
+    "Typed2": (2, _typed2_xml),
+    "Typed3": (3, _typed3_xml),
+    "Ball2": (2, _ball2_xml),
+    "Clocked3": (3, _clocked3_xml),
+}
 
 
 def build(model: str, folder: Path) -> Path:

@@ -1,4 +1,4 @@
-"""Timed scenario events: parameter changes and sensor fault injection.
+"""Timed scenario events: parameter changes, sensor fault injection, ticks of triggered clocks.
 
 Events are ``before_tick`` hooks of the master: an event at time T takes effect at the first
 communication point t_k >= T (within half a step), before anything is evaluated at t_k. A fault
@@ -89,6 +89,10 @@ class EventSchedule:
             except ValueError as exc:
                 raise SimulationError(slave, t, f"event could not set {var} = {value!r}: {exc}", var) from None
             self.log(f"t = {t:.6g} s: set {target} = {value!r}")
+        for target in event.get("tick") or []:
+            slave, var = target.split(".", 1)
+            self.master.slaves[slave].tick_clock(var)
+            self.log(f"t = {t:.6g} s: tick {target}")
         fault = event.get("fault")
         if fault:
             slave, var = fault["target"].split(".", 1)

@@ -124,6 +124,14 @@ class Slave(ABC):
         """Change a parameter during the run (scenario events)."""
         raise ValueError(f"slave {self.name!r} does not support changing parameter {name!r} during a run")
 
+    def tick_clock(self, name: str) -> None:
+        """Tick the triggered input clock ``name`` at the current communication point (scenario events)."""
+        raise ValueError(f"slave {self.name!r} has no input clock {name!r}")
+
+    def clock_ticks(self) -> dict[str, list[float]]:
+        """The time of every tick of each of the slave's clocks in this run (FMI 3.0 clocks), by name."""
+        return {}
+
     def finish(self, t: float) -> None:
         """The run reached its last point ``t``: raise SimulationError if its result cannot be trusted
         (a hardware bridge that never received a measurement). Called before :meth:`terminate`."""

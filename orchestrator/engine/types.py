@@ -8,7 +8,9 @@ float, Float32 to Float64, an integer to an integer type whose range holds it. A
 into an integer, a number into a Boolean, a wider integer into a narrower one) needs an explicit
 conversion on the connection: ``convert: round | floor | ceil | truncate`` into an integer, or
 ``threshold: x`` (true when the value is greater than x) into a Boolean; at run time a value that
-does not fit the destination's range is an error, never a silent wrap-around.
+does not fit the destination's range is an error, never a silent wrap-around. A ``Clock`` (FMI 3.0)
+carries whether it ticked at a communication point; it connects to clocks only (and a number into a
+clock ticks it where the number is not 0: scenario signals; checks refuse other sources).
 """
 
 from __future__ import annotations
@@ -20,7 +22,7 @@ FLOATS = ("Float64", "Float32")
 SIGNED = ("Int8", "Int16", "Int32", "Int64")
 UNSIGNED = ("UInt8", "UInt16", "UInt32", "UInt64")
 INTEGERS = (*SIGNED, *UNSIGNED)
-TYPES = (*FLOATS, *INTEGERS, "Boolean", "Enumeration", "String", "Binary")
+TYPES = (*FLOATS, *INTEGERS, "Boolean", "Enumeration", "String", "Binary", "Clock")
 ALIASES = {"Real": "Float64", "Integer": "Int32"}
 CONVERSIONS = ("round", "floor", "ceil", "truncate")
 
@@ -71,6 +73,10 @@ def converter(src: str, dst: str, convert: str | None, threshold: float | None) 
     """
     if convert is not None and threshold is not None:
         raise TypeRuleError("give either convert or threshold, not both")
+    if "Clock" in (src, dst) and src != dst:
+        if src == "Clock" or not is_number(src):
+            raise TypeRuleError("a clock connects only to a clock")
+        return bool  # a number into a clock (a scenario signal): it ticks where the value is not 0
     if widens(src, dst):
         if convert is not None or threshold is not None:
             raise TypeRuleError(f"{src} into {dst} needs no conversion; remove convert/threshold")

@@ -3,7 +3,7 @@
 :func:`make_recorder` gives the fast all-float :class:`~orchestrator.results.recorder.Recorder`
 when every recorded signal is a float, and a :class:`TypedRecorder` otherwise. The typed one keeps
 each value as it came and writes it as its type: integers and enumerations as integers, Booleans
-as 1 or 0, floats with ``repr`` (exact), strings quoted as CSV needs, binaries as hexadecimal. In
+and clocks (1 where the clock ticked) as 1 or 0, floats with ``repr`` (exact), strings quoted as CSV needs, binaries as hexadecimal. In
 results.mat integers keep their width, Booleans are logical, strings and binaries (hex) are cell
 arrays. Rows are appended to results.csv every ``flush_rows`` rows from this process (no sink).
 """
@@ -37,6 +37,7 @@ _DTYPES = {
     "UInt64": np.uint64,
     "Enumeration": np.int64,
     "Boolean": np.bool_,
+    "Clock": np.bool_,
 }
 
 
@@ -56,7 +57,7 @@ def make_recorder(
 
 
 def _cell(kind: str, value: Any) -> Any:
-    if kind == "Boolean":
+    if kind in ("Boolean", "Clock"):  # a clock's column: 1 where it ticked
         return 1 if value else 0
     if kind in RANGES:
         return int(value)

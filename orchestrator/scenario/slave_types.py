@@ -36,8 +36,9 @@ FMU_OPTIONS = {
     "sandbox": Field(Bool(), default=False, doc="fmu: run the FMU in a child process (a crash is an error)"),
     "sandbox_timeout": Field(Num(gt=0.0), default=30.0, doc="seconds without an answer before a sandbox is hung"),
     "interface": Field(
-        Enum(("co-simulation", "model-exchange")),
-        doc="fmu: which interface runs (default: Co-Simulation if offered, else Model Exchange)",
+        Enum(("co-simulation", "model-exchange", "scheduled-execution")),
+        doc="fmu: which interface runs (default: Co-Simulation if offered, else Model Exchange, else "
+        "Scheduled Execution)",
     ),
     "tolerance": Field(Num(gt=0.0), default=1e-6, doc="model-exchange: relative tolerance of the integrator"),
     "max_step": Field(Num(gt=0.0), doc="model-exchange: largest internal step of the integrator (s)"),

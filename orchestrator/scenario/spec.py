@@ -183,9 +183,10 @@ EVENT = Obj(
         "time": Field(Num(), required=True, doc="when (s): the first communication point within half a step"),
         "set": Field(MapOf(Spec()), doc="parameter values to set, by 'slave.parameter'"),
         "fault": Field(Obj.of(Fault), doc="a sensor fault"),
+        "tick": Field(ListOf(Str(), min_len=1), doc="triggered input clocks that tick, by 'slave.clock'"),
         "note": Field(Str(), default="", doc="free text for the run log"),
     },
-    doc="a timed event: exactly one of set or fault",
+    doc="a timed event: exactly one of set, fault or tick",
 )
 
 RECORD = Obj(

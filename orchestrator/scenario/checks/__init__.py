@@ -12,6 +12,7 @@ from typing import Any
 
 from orchestrator import plugins
 from orchestrator.engine.pacing import Realtime
+from orchestrator.scenario.checks.clocks import check_clocks
 from orchestrator.scenario.checks.connections import check_connections, check_order
 from orchestrator.scenario.checks.core import Checker
 from orchestrator.scenario.checks.derived import check_derived
@@ -56,6 +57,7 @@ def validate(file: Path, tree: LDict, variant: str, ctx: Ctx, import_code: bool 
     metrics = check_metrics(ck, data.get("metrics") or {}, slaves, record, sampling)
     plots = check_plots(ck, data.get("plots") or [], slaves, record)
     events = check_events(ck, data.get("events") or [], slaves, t0, stop)
+    check_clocks(ck, slaves, data.get("connections") or [], connections, events, h)
     limits = from_mapping(Limits, data.get("limits"))
     _check_size(ck, limits, n_steps, slaves, record, decimation, data.get("sweep"))
     if ck.count > n_before:

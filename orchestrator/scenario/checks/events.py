@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from orchestrator.scenario.checks.clocks import check_tick_targets
 from orchestrator.scenario.checks.core import Checker, did_you_mean, parse_endpoint
 from orchestrator.scenario.checks.slaves import value_problem
 from orchestrator.scenario.model import SlaveConfig
@@ -17,9 +18,10 @@ def check_events(ck: Checker, events: list[Any], slaves: dict[str, SlaveConfig],
         path = ("events", i)
         if ev is INVALID:
             continue
-        if (ev.get("set") is None) == (ev.get("fault") is None):
-            ck.add(path, "an event needs exactly one of 'set' or 'fault'")
+        if sum(ev.get(k) is not None for k in ("set", "fault", "tick")) != 1:
+            ck.add(path, "an event needs exactly one of 'set', 'fault' or 'tick'")
             continue
+        check_tick_targets(ck, (*path, "tick"), ev.get("tick") or [], slaves)
         if isinstance(t0, float) and isinstance(stop, float) and not t0 <= ev["time"] <= stop:
             ck.add((*path, "time"), f"expected a time within [{t0:g}, {stop:g}], found {ev['time']:g}")
         for target, value in (ev.get("set") or {}).items():

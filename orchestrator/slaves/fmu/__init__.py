@@ -1,4 +1,5 @@
-"""FMUs as slaves: FMI 2.0 and 3.0 Co-Simulation, in-process or in a sandbox process."""
+"""FMUs as slaves: FMI 2.0 and 3.0 Co-Simulation (FMI 3.0 with event mode and clocks), Model Exchange,
+FMI 3.0 Scheduled Execution, in-process or in a sandbox process."""
 
 from __future__ import annotations
 
@@ -6,6 +7,7 @@ from pathlib import Path
 
 from orchestrator.errors import FMUDescriptionError
 from orchestrator.slaves.fmu.description import interfaces, read_description
+from orchestrator.slaves.fmu.events import EventFMU3Slave, ScheduledSlave
 from orchestrator.slaves.fmu.fmi2 import FMUSlave
 from orchestrator.slaves.fmu.fmi3 import FMU3Slave
 from orchestrator.slaves.fmu.me import ModelExchange3Slave, ModelExchangeSlave
@@ -43,8 +45,8 @@ def open_fmu(
     path : str or Path
     logging : bool
         The FMU's debug logging.
-    interface : {"co-simulation", "model-exchange"}, optional
-        Default: Co-Simulation when the FMU offers it, else Model Exchange.
+    interface : {"co-simulation", "model-exchange", "scheduled-execution"}, optional
+        Default: Co-Simulation when the FMU offers it, else Model Exchange, else Scheduled Execution.
     tolerance, max_step : float
         Model Exchange: the integrator's relative tolerance and largest step (s).
 
@@ -54,8 +56,13 @@ def open_fmu(
         The file is missing, not an FMU, or does not offer the interface.
     """
     kind = choose_interface(path, interface)
-    fmi3 = read_description(path).fmiVersion == "3.0"
+    md = read_description(path)
+    fmi3 = md.fmiVersion == "3.0"
     if kind == "model-exchange":
         cls = ModelExchange3Slave if fmi3 else ModelExchangeSlave
         return cls(name, path, logging, tolerance=tolerance, max_step=max_step)
+    if kind == "scheduled-execution":
+        return ScheduledSlave(name, path, logging)
+    if fmi3 and md.coSimulation.hasEventMode:
+        return EventFMU3Slave(name, path, logging)
     return FMU3Slave(name, path, logging) if fmi3 else FMUSlave(name, path, logging)

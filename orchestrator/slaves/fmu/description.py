@@ -3,8 +3,8 @@
 Every FMI 2.0 type (Real, Integer, Boolean, String, Enumeration) and every FMI 3.0 type (Float32/64,
 Int8 to UInt64, Boolean, String, Binary, Enumeration) becomes a slave variable with its FMI 3.0 type
 name; an FMI 3.0 array is declared whole (with its shape) and element by element (``y[1]``,
-``A[2,3]``: 1-based, row-major, FMI's structured names). Clocks are not exchanged (FMI 3.0 Scheduled
-Execution and clocked partitions are out of scope).
+``A[2,3]``: 1-based, row-major, FMI's structured names). An FMI 3.0 Clock is a variable of type
+``Clock`` (its interval and priority: orchestrator.slaves.fmu.clocks).
 """
 
 from __future__ import annotations
@@ -24,7 +24,7 @@ from orchestrator.errors import FMUDescriptionError
 from orchestrator.slaves.fmu.archive import check_archive
 
 STATUS = {0: "OK", 1: "Warning", 2: "Discard", 3: "Error", 4: "Fatal", 5: "Pending"}
-INTERFACES = ("co-simulation", "model-exchange")
+INTERFACES = ("co-simulation", "model-exchange", "scheduled-execution")
 EXCHANGED = ("input", "output", "parameter", "structuralParameter")
 
 
@@ -78,18 +78,17 @@ def _read(file: str, inode: int, size: int, mtime_ns: int) -> Any:
         raise FMUDescriptionError(f"{path} is not a readable FMU: {exc}") from None
     if md.fmiVersion not in ("2.0", "3.0"):
         raise FMUDescriptionError(f"{path} is FMI {md.fmiVersion}; expected FMI 2.0 or 3.0")
-    if md.coSimulation is None and md.modelExchange is None:
-        what = "only Scheduled Execution" if getattr(md, "scheduledExecution", None) else "no interface"
+    if not interfaces(md):
         raise FMUDescriptionError(
-            f"{path} offers {what}; slfm runs Co-Simulation and Model Exchange FMUs "
-            "(FMI 3.0 Scheduled Execution and clocks are not supported)"
+            f"{path} offers no interface; slfm runs Co-Simulation, Model Exchange and Scheduled Execution FMUs"
         )
     return md
 
 
 def interfaces(md: Any) -> list[str]:
     """The interfaces an FMU offers, as scenarios name them (``co-simulation``, ``model-exchange``)."""
-    return [name for name, iface in zip(INTERFACES, (md.coSimulation, md.modelExchange)) if iface is not None]
+    offered = (md.coSimulation, md.modelExchange, getattr(md, "scheduledExecution", None))
+    return [name for name, iface in zip(INTERFACES, offered) if iface is not None]
 
 
 def effective_initial(causality: str, variability: str | None, initial: str | None) -> str | None:
@@ -128,7 +127,7 @@ def slave_variables(md: Any) -> dict[str, Variable]:
         feedthrough[unknown.variable.name] = True if deps is None else any(d.name in inputs for d in deps)
     out: dict[str, Variable] = {}
     for v in md.modelVariables:
-        if v.causality not in EXCHANGED or v.type == "Clock":
+        if v.causality not in EXCHANGED:
             continue
         kind = ALIASES.get(v.type, v.type)
         unit = v.unit or (v.declaredType.unit if v.declaredType is not None else None)

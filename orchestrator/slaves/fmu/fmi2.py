@@ -152,8 +152,12 @@ class FMUSlave(Slave):
             modelIdentifier=self._identifier(),
             instanceName=self.name,
         )
-        fmu.instantiate(loggingOn=self._logging, **{self.CALLBACKS_KEYWORD: self._callbacks})
+        fmu.instantiate(loggingOn=self._logging, **{self.CALLBACKS_KEYWORD: self._callbacks}, **self._options())
         return fmu
+
+    def _options(self) -> dict[str, Any]:
+        """Further keywords of FMPY_CLASS.instantiate (FMI 3.0 event mode)."""
+        return {}
 
     def _start(self, t0: float) -> None:
         self._guard("fmi2SetupExperiment", self._fmu.setupExperiment, startTime=t0)

@@ -5,7 +5,8 @@ untyped ctypes hot path, typed calls for everything else); what differs is FMI 3
 Real, every integer width, Binary, arrays (one value reference, many values), the start time given
 when entering initialization, a number of values in every getter and setter, and fmi3DoStep's
 out-arguments, of which terminateSimulation ends the run normally at the last successful time.
-Event mode and early return are not requested; Scheduled Execution and clocks are not supported.
+An FMU with ``hasEventMode`` runs as :class:`~orchestrator.slaves.fmu.events.EventFMU3Slave` (event
+mode, early return, clocks); this class runs the others without event mode.
 """
 
 from __future__ import annotations
@@ -31,6 +32,7 @@ class FMU3Slave(FMUSlave):
         super().__init__(name, path, logging)
         self._t0 = 0.0
         flags = [ctypes.c_bool() for _ in range(3)]  # eventHandlingNeeded, terminateSimulation, earlyReturn
+        self._flags = flags
         self._terminate = flags[1]
         self._last_time = ctypes.c_double()
         self._step_args = (*self._step_args, *map(ctypes.byref, flags), ctypes.byref(self._last_time))

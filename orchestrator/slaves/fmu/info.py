@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from orchestrator.slaves.fmu.clocks import ClockInfo, read_clocks
 from orchestrator.slaves.fmu.description import EXCHANGED, effective_initial, interfaces, read_description
 
 _ORDER = ("input", "output", "parameter", "structuralParameter", "calculatedParameter", "local", "independent")
@@ -19,11 +20,19 @@ def _start(value: object) -> str:
         return text if len(text) <= 24 else text[:23] + "…"
 
 
-def _connectable(v: object) -> str:
+def _connectable(v: object, clocks: dict[str, ClockInfo]) -> str:
     """How a scenario may use the variable (why not, when it cannot)."""
     causality, kind = v.causality, v.type
     if kind == "Clock":
-        return "no: a clock (FMI 3.0 clocks are not supported)"
+        c = clocks.get(v.name)
+        if c is None:
+            return "no: a local clock"
+        what = f"clock, {c.kind()}" + (f", priority {c.priority}" if c.priority is not None else "")
+        if c.causality == "output":
+            return f"{what}: connect it to a clock, record its ticks"
+        if c.interval_variability == "triggered":
+            return f"{what}: connect a clock or signal to it, or tick it (events)"
+        return f"{what}: ticks by itself"
     if causality == "input":
         return "connect to it"
     if causality == "output":
@@ -60,7 +69,11 @@ def fmu_summary(path: str | Path) -> str:
     md = read_description(path)
     kinds = [
         f"{label} ({iface.modelIdentifier})"
-        for label, iface in (("Co-Simulation", md.coSimulation), ("Model Exchange", md.modelExchange))
+        for label, iface in (
+            ("Co-Simulation", md.coSimulation),
+            ("Model Exchange", md.modelExchange),
+            ("Scheduled Execution", getattr(md, "scheduledExecution", None)),
+        )
         if iface is not None
     ]
     token = "instantiation token" if md.fmiVersion == "3.0" else "GUID"
@@ -75,7 +88,8 @@ def fmu_summary(path: str | Path) -> str:
         step = f", step {exp.stepSize} s" if exp.stepSize else ""
         lines.append(f"  default experiment: {exp.startTime or 0} .. {exp.stopTime} s{step}")
     variables = sorted(md.modelVariables, key=lambda v: _ORDER.index(v.causality) if v.causality in _ORDER else 9)
-    exchanged = sum(1 for v in variables if v.causality in EXCHANGED and v.type != "Clock")
+    exchanged = sum(1 for v in variables if v.causality in EXCHANGED)
+    clocks = read_clocks(path) if md.fmiVersion == "3.0" else {}
     lines.append(f"  variables ({len(variables)}; {exchanged} a scenario can use; arrays also by element, name[i]):")
     header = ("name", "vr", "type", "shape", "causality", "variability", "initial", "start", "unit", "scenario")
     rows = [
@@ -89,7 +103,7 @@ def fmu_summary(path: str | Path) -> str:
             effective_initial(v.causality, v.variability, v.initial) or "-",
             _start(v.start),
             v.unit or "",
-            _connectable(v),
+            _connectable(v, clocks),
         )
         for v in variables
     ]

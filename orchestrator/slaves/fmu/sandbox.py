@@ -90,6 +90,7 @@ class SandboxedFMU(Slave):
         self._fatal = False  # the FMU returned Fatal: the child makes no further call to it
         self._typed = False  # values travel as JSON (a binding that is not all Float64)
         self._n_out = 0
+        self._final: dict[str, Any] = {}  # report and clock ticks, kept when the run ends
 
     # ------------------------------------------------------------------ the pipe
     def _died(self, what: str) -> SimulationError:
@@ -217,9 +218,20 @@ class SandboxedFMU(Slave):
     def set_parameter(self, name: str, value: float) -> None:
         self._call("set_parameter", name, value)
 
+    def tick_clock(self, name: str) -> None:
+        self._call("tick_clock", name)
+
+    def clock_ticks(self) -> dict[str, list[float]]:
+        """The child's clock ticks (JSON carries every float exactly)."""
+        if self._failed is None and self._proc is not None:
+            return self._call("clock_ticks")
+        return self._final.get("clock_ticks", {})
+
     def terminate(self) -> None:
         if self._proc is not None and self._failed is None:
             try:
+                # what the run's metrics read after close, when the child is gone
+                self._final = {"report": self._call("report"), "clock_ticks": self._call("clock_ticks")}
                 self._call("terminate")
             except (SimulationError, StopRequested, ValueError):
                 pass  # terminate must not raise for a slave that failed
@@ -237,7 +249,9 @@ class SandboxedFMU(Slave):
         self._stderr.close()
 
     def report(self) -> dict[str, dict[str, float]]:
-        return self._call("report") if self._failed is None and self._proc is not None else {}
+        if self._failed is None and self._proc is not None:
+            return self._call("report")
+        return self._final.get("report", {})
 
     def log_tail(self) -> list[str]:
         if self._failed is not None or self._proc is None:

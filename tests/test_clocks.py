@@ -1,0 +1,230 @@
+"""FMI 3.0 events and clocks: event mode in Co-Simulation, input and output clocks, Scheduled Execution.
+
+Our own clocked FMU (tests/fmus/clocked3.c) is always tested. The Modelica Reference-FMUs (Clocks,
+Stair, BouncingBall) are yardsticks built locally, not committed: set SLFM_REFERENCE_FMUS to the
+folder of their FMI 3.0 build (the .fmu files; docs/exchange.md says how to build them).
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+import textwrap
+import zipfile
+from pathlib import Path
+
+import pytest
+from native_fmus import build
+
+from orchestrator.cli import main
+from orchestrator.engine.master import Master
+from orchestrator.errors import SimulationError, StopRequested
+from orchestrator.slaves.fmu import open_fmu
+from orchestrator.slaves.fmu.clocks import read_clocks
+from orchestrator.slaves.fmu.events import MAX_EVENT_ITERATIONS, EventFMU3Slave, ScheduledSlave
+from orchestrator.slaves.fmu.info import fmu_summary
+
+REFERENCE = os.environ.get("SLFM_REFERENCE_FMUS")
+
+
+@pytest.fixture(scope="module")
+def clocked(tmp_path_factory) -> Path:
+    return build("Clocked3", tmp_path_factory.mktemp("clocked"))
+
+
+def reference_fmu(name: str) -> Path:
+    path = Path(REFERENCE or "") / f"{name}.fmu"
+    if not REFERENCE or not path.is_file():
+        pytest.skip(f"the Reference-FMUs build is absent (SLFM_REFERENCE_FMUS={REFERENCE!r} has no {name}.fmu)")
+    return path
+
+
+def run_master(slave, h: float, n: int, record: list[str], events=None, values=None, stop_ok=False) -> list[list]:
+    m = Master({"c": slave}, [], h, record=[f"c.{r}" for r in record])
+    rows: list[list] = []
+    m.after_tick.append(lambda k, t, v: rows.append([t, *(v[m.index[f"c.{r}"]] for r in record)]))
+    if events:
+        m.before_tick.append(lambda k, t: [slave.tick_clock(c) for c in events.get(k, [])])
+    m.initialize({"c": values or {}})
+    try:
+        m.run(n)
+    except StopRequested:
+        if not stop_ok:
+            raise
+    finally:
+        m.terminate()
+    return rows
+
+
+def scenario(tmp_path: Path, text: str, name: str = "clocks.yaml") -> Path:
+    path = tmp_path / name
+    path.write_text(textwrap.dedent(text))
+    return path
+
+
+# ------------------------------------------------------------------------------ our clocked FMU
+def test_the_description_gives_each_clock_its_kind_interval_and_priority(clocked):
+    clocks = read_clocks(clocked)
+    assert {n: (c.causality, c.kind(), c.priority) for n, c in clocks.items()} == {
+        "sample": ("input", "constant 0.03 s", 1),
+        "trigger": ("input", "triggered", 2),
+        "alarm": ("output", "triggered", None),
+    }
+    text = fmu_summary(clocked)
+    assert "sample" in text and "clock, constant 0.03 s, priority 1: ticks by itself" in text
+    assert "clock, triggered, priority 2: connect a clock or signal to it, or tick it (events)" in text
+
+
+def test_periodic_ticks_are_exact_and_counted_by_hand(clocked):
+    s = open_fmu("c", clocked)
+    assert isinstance(s, EventFMU3Slave)
+    h, n = 0.01, 30  # 0 .. 0.30 s: sample ticks at 0, 0.03, ..., 0.30 (11), alarm every 4th (2)
+    rows = run_master(s, h, n, ["sample_count", "held", "alarm"], values={"event_time": 0.05})
+    ticks = s.clock_ticks()
+    assert ticks["sample"] == [0.0 + k * 0.03 for k in range(11)]  # bit for bit: t0 + k interval
+    assert [r[1] for r in rows if r[0] in ticks["sample"]] == list(range(1, 12))
+    assert ticks["alarm"] == [ticks["sample"][3], ticks["sample"][7]]
+    assert [r[0] for r in rows if r[3]] == [0.0 + 9 * h, 0.0 + 21 * h]  # the alarm column: 1 where it ticked
+    assert s.report()["clocks"] == {"c.sample": 11.0, "c.trigger": 0.0, "c.alarm": 2.0, "c.events": 12.0}
+    # events: the 11 sample ticks (the first with the one after initialization) and the time event at 0.05 s
+    s.close()
+
+
+def test_triggered_ticks_come_at_the_scheduled_events_and_drive_a_connected_clock(tmp_path, clocked):
+    text = f"""
+    time: {{start: 0.0, stop: 0.3, step: 0.01}}
+    signals:
+      u: {{type: ramp, slope: 1.0, stop: 10.0}}
+      mode: {{type: step, time: 0.155, after: 2.0}}
+    slaves:
+      a: {{type: fmu, fmu: {clocked}, parameters: {{alarm_every: 2}}}}
+      b: {{type: fmu, fmu: {clocked}, parameters: {{event_time: 0.05}}}}
+    connections:
+      - u -> a.u
+      - u -> b.u
+      - a.alarm -> b.trigger
+      - {{from: mode, to: b.mode, convert: round}}
+    events:
+      - {{time: 0.1, tick: [a.trigger]}}
+      - {{time: 0.25, tick: [a.trigger, b.trigger]}}
+    record: {{signals: all}}
+    """
+    results = {}
+    for sandbox in (False, True):
+        path = scenario(tmp_path, text.replace("parameters: {event_time", f"sandbox: {str(sandbox).lower()}, "
+                                               "parameters: {event_time"))
+        out = tmp_path / f"out{sandbox}"
+        assert main(["run", str(path), "--out", str(out), "--no-plots", "--quiet"]) == 0
+        rows = list(csv.DictReader(open(out / "results.csv")))
+        results[sandbox] = (rows, json.loads((out / "metrics.json").read_text())["variants"]["main"]["clocks"])
+    rows, clocks = results[False]
+    assert results[True] == results[False]  # in-process and sandboxed identical
+    t = [float(r["time"]) for r in rows]
+    a_triggered = [t[i] for i, r in enumerate(rows) if i and r["a.trigger_count"] != rows[i - 1]["a.trigger_count"]]
+    assert a_triggered == [t[10], t[25]]  # the events' points: 0.1 and 0.25
+    alarm = [t[i] for i, r in enumerate(rows) if r["a.alarm"] == "1"]
+    assert alarm == [t[3], t[9], t[15], t[21], t[27]]  # every 2nd sample tick: 0.03, 0.09, ...
+    b_triggers = [int(r["b.trigger_count"]) for r in rows]
+    assert b_triggers[-1] == len(alarm) + 1  # a.alarm in the same point, and the event at 0.25
+    assert all(b_triggers[i] > b_triggers[i - 1] for i in (3, 9, 15, 21, 25, 27))
+    assert int(rows[-1]["b.mode_changes"]) == 1 and int(rows[-1]["b.events"]) == 1
+    assert clocks["a.sample"] == 11 and clocks["b.trigger"] == 6 and clocks["a.alarm"] == 5
+
+
+def test_an_fmu_that_iterates_forever_is_a_named_error(clocked):
+    s = open_fmu("c", clocked)
+    with pytest.raises(SimulationError, match=rf"slave c failed at t = 0 s: the event did not converge.*after {MAX_EVENT_ITERATIONS} calls"):
+        run_master(s, 0.01, 3, ["sample_count"], values={"loop_forever": True})
+    s.close()
+
+
+def test_bad_clock_connections_are_named_at_validation(tmp_path, clocked, capsys):
+    base = f"""
+    time: {{start: 0.0, stop: 0.3, step: STEP}}
+    signals:
+      pulse: {{type: constant, value: 0.0}}
+    slaves:
+      a: {{type: fmu, fmu: {clocked}}}
+      b: {{type: fmu, fmu: {clocked}}}
+    connections:
+      - pulse -> a.trigger
+    """
+    cases = {
+        "- a.alarm -> b.u": "type mismatch: a.alarm (Clock) into b.u (Float64): a clock connects only to a clock",
+        "- a.held -> b.trigger": "b.trigger is a clock: its source must be a clock or a scenario signal, "
+        "found a.held (Float64)",
+"- a.alarm -> b.sample\n  - pulse -> b.trigger": "incompatible clocks: a.alarm is triggered but b.sample "
+        "ticks on its own (constant 0.03 s)",
+        "": "input clock b.trigger (triggered) has no source",
+    }
+    for extra, message in cases.items():
+        path = scenario(tmp_path, textwrap.dedent(base).replace("STEP", "0.01") + "  " + extra + "\n")
+        assert main(["validate", str(path)]) == 2
+        assert message in capsys.readouterr().err
+    path = scenario(tmp_path, textwrap.dedent(base).replace("STEP", "0.02") + "  - pulse -> b.trigger\n")
+    assert main(["validate", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert "input clock a.sample (constant 0.03 s) misses communication points: its interval 0.03 s" in err
+    assert "is not a whole number of communication steps of 0.02 s" in err
+
+
+def test_a_tick_event_must_name_a_triggered_input_clock(tmp_path, clocked, capsys):
+    path = scenario(
+        tmp_path,
+        f"""
+        time: {{start: 0.0, stop: 0.3, step: 0.01}}
+        slaves:
+          a: {{type: fmu, fmu: {clocked}}}
+        events:
+          - {{time: 0.1, tick: [a.trigger, a.sample, a.u]}}
+        """,
+    )
+    assert main(["validate", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert "a.sample is constant 0.03 s: only a triggered clock is ticked by an event" in err
+    assert "no input clock 'a.u'" in err
+
+
+# ------------------------------------------------------------------------- the Reference-FMUs
+CLOCKS_REFERENCE = [  # Clocks' schedule (its model description), as the Reference-FMUs' own scs_synchronous gives it
+    (0, 1, 1, 0, 2), (1, 2, 2, 0, 4), (2, 3, 2, 0, 5), (3, 4, 2, 0, 6), (4, 5, 2, 1, 8),
+    (5, 6, 2, 1, 9), (6, 7, 2, 1, 10), (7, 8, 2, 1, 11), (8, 9, 3, 1, 13), (9, 10, 4, 1, 15),
+]  # fmt: skip
+
+
+def test_the_reference_fmu_clocks_runs_in_scheduled_execution():
+    s = open_fmu("c", reference_fmu("Clocks"))
+    assert isinstance(s, ScheduledSlave)
+    names = ["inClock1Ticks", "inClock2Ticks", "inClock3Ticks", "totalInClockTicks", "outClock"]
+    rows = run_master(s, 1.0, 9, names, events={0: ["inClock2"], 1: ["inClock2"], 8: ["inClock2"], 9: ["inClock2"]})
+    assert [tuple(r[:5]) for r in rows] == CLOCKS_REFERENCE
+    ticks = s.clock_ticks()
+    assert ticks["inClock1"] == [float(k) for k in range(10)]
+    assert ticks["inClock2"] == [0.0, 1.0, 8.0, 9.0] and ticks["inClock3"] == [4.0]
+    assert ticks["outClock"] == [2.0, 6.0, 9.0]  # totalInClockTicks reached 5, 10, 15
+    s.close()
+
+
+def _reference_result(fmu: Path, model: str) -> list[list[float]]:
+    with zipfile.ZipFile(fmu) as zf:
+        text = zf.read(f"extra/org.fmi-standard.fmi-ls-ref/{model}_out.csv").decode()
+    return [[float(x) for x in row] for row in list(csv.reader(io.StringIO(text)))[1:]]
+
+
+@pytest.mark.parametrize(("model", "h", "n", "names"), [("Stair", 0.2, 50, ["counter"]), ("BouncingBall", 0.01, 300, ["h", "v"])])
+def test_reference_fmus_in_event_mode_match_their_reference_results(model, h, n, names):
+    fmu = reference_fmu(model)
+    s = open_fmu("c", fmu)
+    assert isinstance(s, EventFMU3Slave)
+    rows = run_master(s, h, n, names, stop_ok=model == "Stair")  # Stair stops when its counter reaches 10
+    ref = _reference_result(fmu, model)
+    assert len(rows) == len(ref)
+    for mine, theirs in zip(rows, ref):
+        assert mine[0] == pytest.approx(theirs[0], abs=1e-12)
+        assert mine[1:] == pytest.approx(theirs[1:], abs=1e-9)
+    events = s.report()["clocks"]["c.events"] - 1  # the first is the one after initialization
+    if model == "Stair":
+        assert events == sum(1 for a, b in zip(ref, ref[1:]) if b[1] != a[1])  # the counter's steps
+    s.close()
