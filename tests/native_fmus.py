@@ -1,6 +1,7 @@
 """Test FMUs this project writes itself in C (tests/fmus/*.c): every variable type, arrays, a stop
-request, a Fatal status, a Model-Exchange-only bouncing ball, clocks and event mode (Clocked3). Built with the FMI headers FMPy ships
-and the project's compiler flags (warnings are errors; the test models leave parameters unused)."""
+request, a Fatal status, a Model-Exchange-only bouncing ball, clocks and event mode (Clocked3).
+Built with the FMI headers FMPy ships and the project's compiler flags (warnings are errors; the
+test models leave parameters unused)."""
 
 from __future__ import annotations
 

@@ -515,7 +515,7 @@ def test_slfm_info_piped_into_head_ends_quietly(fmus):
     assert "Traceback" not in proc.stderr and "BrokenPipe" not in proc.stderr, proc.stderr
 
 
-def test_scheduled_execution_only_fmus_are_refused_clearly(tmp_path, capsys):
+def test_scheduled_execution_only_fmus_are_listed_with_that_interface(tmp_path, capsys):
     fmu = tmp_path / "Clocked.fmu"
     with zipfile.ZipFile(fmu, "w") as zf:
         zf.writestr(
@@ -525,5 +525,5 @@ def test_scheduled_execution_only_fmus_are_refused_clearly(tmp_path, capsys):
             '<Float64 name="time" valueReference="0" causality="independent" variability="continuous"/>'
             "</ModelVariables><ModelStructure/></fmiModelDescription>",
         )
-    assert main(["info", str(fmu)]) == 2
-    assert "offers only Scheduled Execution; slfm runs Co-Simulation and Model Exchange FMUs" in capsys.readouterr().err
+    assert main(["info", str(fmu)]) == 0
+    assert "interfaces: Scheduled Execution (Clocked)" in capsys.readouterr().out

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import csv
 import io
+import itertools
 import json
 import os
 import textwrap
@@ -113,8 +114,10 @@ def test_triggered_ticks_come_at_the_scheduled_events_and_drive_a_connected_cloc
     """
     results = {}
     for sandbox in (False, True):
-        path = scenario(tmp_path, text.replace("parameters: {event_time", f"sandbox: {str(sandbox).lower()}, "
-                                               "parameters: {event_time"))
+        path = scenario(
+            tmp_path,
+            text.replace("parameters: {event_time", f"sandbox: {str(sandbox).lower()}, parameters: {{event_time"),
+        )
         out = tmp_path / f"out{sandbox}"
         assert main(["run", str(path), "--out", str(out), "--no-plots", "--quiet"]) == 0
         rows = list(csv.DictReader(open(out / "results.csv")))
@@ -135,7 +138,10 @@ def test_triggered_ticks_come_at_the_scheduled_events_and_drive_a_connected_cloc
 
 def test_an_fmu_that_iterates_forever_is_a_named_error(clocked):
     s = open_fmu("c", clocked)
-    with pytest.raises(SimulationError, match=rf"slave c failed at t = 0 s: the event did not converge.*after {MAX_EVENT_ITERATIONS} calls"):
+    with pytest.raises(
+        SimulationError,
+        match=rf"slave c failed at t = 0 s: the event did not converge.*after {MAX_EVENT_ITERATIONS} calls",
+    ):
         run_master(s, 0.01, 3, ["sample_count"], values={"loop_forever": True})
     s.close()
 
@@ -155,7 +161,7 @@ def test_bad_clock_connections_are_named_at_validation(tmp_path, clocked, capsys
         "- a.alarm -> b.u": "type mismatch: a.alarm (Clock) into b.u (Float64): a clock connects only to a clock",
         "- a.held -> b.trigger": "b.trigger is a clock: its source must be a clock or a scenario signal, "
         "found a.held (Float64)",
-"- a.alarm -> b.sample\n  - pulse -> b.trigger": "incompatible clocks: a.alarm is triggered but b.sample "
+        "- a.alarm -> b.sample\n  - pulse -> b.trigger": "incompatible clocks: a.alarm is triggered but b.sample "
         "ticks on its own (constant 0.03 s)",
         "": "input clock b.trigger (triggered) has no source",
     }
@@ -213,7 +219,9 @@ def _reference_result(fmu: Path, model: str) -> list[list[float]]:
     return [[float(x) for x in row] for row in list(csv.reader(io.StringIO(text)))[1:]]
 
 
-@pytest.mark.parametrize(("model", "h", "n", "names"), [("Stair", 0.2, 50, ["counter"]), ("BouncingBall", 0.01, 300, ["h", "v"])])
+@pytest.mark.parametrize(
+    ("model", "h", "n", "names"), [("Stair", 0.2, 50, ["counter"]), ("BouncingBall", 0.01, 300, ["h", "v"])]
+)
 def test_reference_fmus_in_event_mode_match_their_reference_results(model, h, n, names):
     fmu = reference_fmu(model)
     s = open_fmu("c", fmu)
@@ -226,5 +234,5 @@ def test_reference_fmus_in_event_mode_match_their_reference_results(model, h, n,
         assert mine[1:] == pytest.approx(theirs[1:], abs=1e-9)
     events = s.report()["clocks"]["c.events"] - 1  # the first is the one after initialization
     if model == "Stair":
-        assert events == sum(1 for a, b in zip(ref, ref[1:]) if b[1] != a[1])  # the counter's steps
+        assert events == sum(1 for a, b in itertools.pairwise(ref) if b[1] != a[1])  # the counter's steps
     s.close()

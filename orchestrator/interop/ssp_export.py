@@ -244,12 +244,16 @@ def export_ssp(scn: Scenario, out: Path, ports: bool = True) -> Path:
     Raises
     ------
     ScenarioError
-        The scenario has no FMU slave, so there is nothing to export.
+        The scenario has no FMU slave, so there is nothing to export; or it connects clocks.
     """
     fmus = _fmu_slaves(scn)
     if not fmus:
         why = "no FMU slave to export (an SSP package holds FMUs; Python slaves have no SSP form)"
         raise ScenarioError([Problem(str(scn.file), None, "slaves", why)])
+    clocked = [str(c) for c in scn.connections if c.dst in fmus and fmus[c.dst].variables[c.dst_var].type == "Clock"]
+    if clocked:
+        why = f"SSP 1.0 defines no clock connectors, so {', '.join(clocked)} cannot be exported"
+        raise ScenarioError([Problem(str(scn.file), None, "connections", why)])
     set_name = f"{scn.name}.{scn.variant}"
     typed = {name: _values(cfg) for name, cfg in fmus.items()}
     values = {name: v for name, (v, _) in typed.items() if v}

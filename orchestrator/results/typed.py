@@ -3,7 +3,8 @@
 :func:`make_recorder` gives the fast all-float :class:`~orchestrator.results.recorder.Recorder`
 when every recorded signal is a float, and a :class:`TypedRecorder` otherwise. The typed one keeps
 each value as it came and writes it as its type: integers and enumerations as integers, Booleans
-and clocks (1 where the clock ticked) as 1 or 0, floats with ``repr`` (exact), strings quoted as CSV needs, binaries as hexadecimal. In
+and clocks (1 where the clock ticked) as 1 or 0, floats with ``repr`` (exact), strings quoted as
+CSV needs, binaries as hexadecimal. In
 results.mat integers keep their width, Booleans are logical, strings and binaries (hex) are cell
 arrays. Rows are appended to results.csv every ``flush_rows`` rows from this process (no sink).
 """

@@ -119,7 +119,9 @@ def _same(a: float | None, b: float | None) -> bool:
 def _index(items: list[Any], c: Connection) -> int:
     """The connections entry a connection came from (the first that names both ends)."""
     for i, item in enumerate(items):
-        text = item if isinstance(item, str) else f"{item.get('from')}->{item.get('to')}" if isinstance(item, dict) else ""
+        text = (
+            item if isinstance(item, str) else f"{item.get('from')}->{item.get('to')}" if isinstance(item, dict) else ""
+        )
         if f"{c.src}.{c.src_var}" in text.replace(" ", "") and f"{c.dst}.{c.dst_var}" in text.replace(" ", ""):
             return i
     return 0

@@ -91,7 +91,7 @@ def read_clocks(path: str | Path) -> dict[str, ClockInfo]:
             interval_variability=kind,
             interval=interval,
             shift=_decimal(path, name, el, "shiftDecimal") or 0.0,
-            priority=int(el.get("priority")) if el.get("priority") is not None else None,
+            priority=int(priority) if (priority := el.get("priority")) else None,
             description=el.get("description", ""),
         )
     return out

@@ -23,9 +23,9 @@ Both keep the slave interface; what the other slaves see is in docs/exchange-sem
 
 from __future__ import annotations
 
-import ctypes
 import math
 from collections.abc import Sequence
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -44,9 +44,7 @@ from fmpy.fmi3 import (
 )
 
 from orchestrator.errors import SimulationError, StopRequested
-from orchestrator.slaves.fmu.access import TypedAccess
 from orchestrator.slaves.fmu.clocks import ClockInfo, Schedule, off_grid, ordered, read_clocks
-from orchestrator.slaves.fmu.fmi2 import FMUSlave
 from orchestrator.slaves.fmu.fmi3 import FMU3Slave
 
 MAX_EVENT_ITERATIONS = 1000
@@ -66,9 +64,7 @@ class ClockedSlave(FMU3Slave):
         self._output_clocks = [c for c in self._clock_info.values() if c.causality == "output"]
         self._schedule = Schedule(self._inputs_clocks)
         # the clocks a variable belongs to (FMI 3.0's clocks attribute)
-        self._clocked = {
-            v.name: [c.name for c in (getattr(v, "clocks", None) or [])] for v in self._md.modelVariables
-        }
+        self._clocked = {v.name: [c.name for c in (getattr(v, "clocks", None) or [])] for v in self._md.modelVariables}
         self._ticked: set[str] = set()  # output clocks that ticked since the last point
         self._events = 0
         self._stop: StopRequested | None = None
@@ -176,7 +172,9 @@ class ClockedSlave(FMU3Slave):
             return []
         vrs = (fmi3ValueReference * len(self._output_clocks))(*(c.vr for c in self._output_clocks))
         flags = (fmi3Clock * len(self._output_clocks))()
-        self._guard("fmi3GetClock of the output clocks", self._fmu.fmi3GetClock, self._fmu.component, vrs, len(vrs), flags)
+        self._guard(
+            "fmi3GetClock of the output clocks", self._fmu.fmi3GetClock, self._fmu.component, vrs, len(vrs), flags
+        )
         ticked = [c.name for c, f in zip(self._output_clocks, flags) if f]
         for name in ticked:
             self._ticked.add(name)
@@ -209,12 +207,23 @@ class EventFMU3Slave(ClockedSlave):
         self._early = bool(cs.canReturnEarlyAfterIntermediateUpdate or cs.mightReturnEarlyFromDoStep)
         self._in_event_mode = False
         self._next_event = math.inf
+        self._grid: float | None = None  # the step whose grid the periodic clocks were checked against
+
+    def _check_grid(self, t: float, h: float) -> None:
+        """Periodic input clocks whose intervals the FMU gave at run time must meet the grid too."""
+        clocks = [replace(c, interval=self._schedule.intervals[c.name]) for c in self._inputs_clocks if c.periodic]
+        for clock, why in check_grid(clocks, h):
+            raise SimulationError(
+                self.name, t, f"input clock {clock.name} ({clock.kind()}) misses communication points: {why}"
+            )
+        self._grid = h
 
     def _options(self) -> dict[str, Any]:
         return {"eventModeUsed": True, "earlyReturnAllowed": self._early}
 
     def setup(self, t0: float, values: Any) -> None:
         self._stop = None
+        self._grid = None
         self._in_event_mode = False
         self._next_event = math.inf
         self._ticked.clear()
@@ -279,6 +288,8 @@ class EventFMU3Slave(ClockedSlave):
         self._in_event_mode = False
 
     def do_step(self, t: float, h: float) -> None:
+        if self._grid is None or self._grid != h:
+            self._check_grid(t, h)
         if self._in_event_mode:  # no set_inputs came at this point (nothing bound): leave Event Mode here
             self._point(t, [], False)
         self._ticked.clear()

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 from orchestrator.slaves.fmu.clocks import ClockInfo, read_clocks
 from orchestrator.slaves.fmu.description import EXCHANGED, effective_initial, interfaces, read_description
@@ -20,7 +21,7 @@ def _start(value: object) -> str:
         return text if len(text) <= 24 else text[:23] + "…"
 
 
-def _connectable(v: object, clocks: dict[str, ClockInfo]) -> str:
+def _connectable(v: Any, clocks: dict[str, ClockInfo]) -> str:
     """How a scenario may use the variable (why not, when it cannot)."""
     causality, kind = v.causality, v.type
     if kind == "Clock":
