@@ -236,3 +236,34 @@ def test_reference_fmus_in_event_mode_match_their_reference_results(model, h, n,
     if model == "Stair":
         assert events == sum(1 for a, b in itertools.pairwise(ref) if b[1] != a[1])  # the counter's steps
     s.close()
+
+
+def test_a_second_run_of_the_same_slave_ticks_the_same(clocked):
+    """Sweeps reuse a slave: reset, and the clocks start again from t0."""
+    s = open_fmu("c", clocked)
+    first = run_master(s, 0.01, 12, ["sample_count", "alarm"], events={5: ["trigger"]})
+    ticks = s.clock_ticks()
+    second = run_master(s, 0.01, 12, ["sample_count", "alarm"], events={5: ["trigger"]})
+    assert second == first and s.clock_ticks() == ticks
+    assert ticks["trigger"] == [pytest.approx(0.05, abs=1e-15)] and len(ticks["sample"]) == 5
+    s.close()
+
+
+def test_export_ssp_refuses_clock_connections(tmp_path, clocked, capsys):
+    path = scenario(
+        tmp_path,
+        f"""
+        time: {{start: 0.0, stop: 0.3, step: 0.01}}
+        slaves:
+          a: {{type: fmu, fmu: {clocked}, parameters: {{alarm_every: 2}}}}
+          b: {{type: fmu, fmu: {clocked}}}
+        connections:
+          - a.alarm -> b.trigger
+        events:
+          - {{time: 0.1, tick: [a.trigger]}}
+        """,
+    )
+    assert main(["export-ssp", str(path), "--out", str(tmp_path / "x.ssp")]) == 2
+    err = capsys.readouterr().err
+    assert "SSP 1.0 defines no clock connectors, so a.alarm -> b.trigger cannot be exported" in err
+    assert not (tmp_path / "x.ssp").exists()
