@@ -26,6 +26,7 @@ from orchestrator.slaves.fmu import open_fmu
 from orchestrator.slaves.fmu.clocks import read_clocks
 from orchestrator.slaves.fmu.events import MAX_EVENT_ITERATIONS, EventFMU3Slave, ScheduledSlave
 from orchestrator.slaves.fmu.info import fmu_summary
+from orchestrator.slaves.fmu.sandbox import SandboxedFMU
 
 REFERENCE = os.environ.get("SLFM_REFERENCE_FMUS")
 
@@ -93,6 +94,7 @@ def test_periodic_ticks_are_exact_and_counted_by_hand(clocked):
     s.close()
 
 
+@pytest.mark.slow
 def test_triggered_ticks_come_at_the_scheduled_events_and_drive_a_connected_clock(tmp_path, clocked):
     text = f"""
     time: {{start: 0.0, stop: 0.3, step: 0.01}}
@@ -134,6 +136,20 @@ def test_triggered_ticks_come_at_the_scheduled_events_and_drive_a_connected_cloc
     assert all(b_triggers[i] > b_triggers[i - 1] for i in (3, 9, 15, 21, 25, 27))
     assert int(rows[-1]["b.mode_changes"]) == 1 and int(rows[-1]["b.events"]) == 1
     assert clocks["a.sample"] == 11 and clocks["b.trigger"] == 6 and clocks["a.alarm"] == 5
+
+
+def test_a_sandboxed_clocked_fmu_ticks_exactly_as_in_process(clocked):
+    names = ["sample_count", "held", "alarm", "trigger_count", "trigger_time", "events"]
+    events = {4: ["trigger"], 17: ["trigger"]}
+    runs = []
+    for slave in (open_fmu("c", clocked), SandboxedFMU("c", clocked)):
+        rows = run_master(slave, 0.01, 20, names, events=events, values={"event_time": 0.07, "alarm_every": 3})
+        runs.append((rows, slave.clock_ticks(), slave.report()))
+        slave.close()
+    assert runs[1] == runs[0]
+    rows, ticks, report = runs[0]
+    assert ticks["trigger"] == [rows[4][0], rows[17][0]] and ticks["alarm"] == [0.0 + 2 * 0.03, 0.0 + 5 * 0.03]
+    assert report["clocks"]["c.events"] == 7 + 2 + 1  # 7 sample ticks, 2 triggers, the time event
 
 
 def test_an_fmu_that_iterates_forever_is_a_named_error(clocked):

@@ -14,8 +14,9 @@ Both keep the slave interface; what the other slaves see is in docs/exchange-sem
 - Co-Simulation: the FMU is instantiated with ``eventModeUsed`` (and ``earlyReturnAllowed`` when it can
   return early). An event the FMU asks for in a step (``eventHandlingNeeded``, or an early return at
   an event) is handled at once in Event Mode, and the step goes on to the communication point; a
-  point where a discrete-time input changes, an input clock ticks or the FMU's ``nextEventTime`` is
-  reached is an event too: inputs are set in Event Mode, ``fmi3UpdateDiscreteStates`` runs until
+  point where a discrete-time input changes or an input clock ticks is an event too (the FMU's
+  ``nextEventTime`` is its own to report from ``fmi3DoStep``; it is kept for error messages and
+  :meth:`EventFMU3Slave.next_event_time`): inputs are set in Event Mode, ``fmi3UpdateDiscreteStates`` runs until
   nothing more is needed (at most :data:`MAX_EVENT_ITERATIONS` times) and Step Mode follows.
 - Scheduled Execution: ``fmi3ActivateModelPartition`` for each tick, at the tick's time; ticks
   between communication points (a countdown clock) are activated in ``do_step`` at their own time.
@@ -221,6 +222,10 @@ class EventFMU3Slave(ClockedSlave):
     def _options(self) -> dict[str, Any]:
         return {"eventModeUsed": True, "earlyReturnAllowed": self._early}
 
+    def next_event_time(self) -> float:
+        """The time of the FMU's next time event, as its last event said (inf: none announced)."""
+        return self._next_event
+
     def setup(self, t0: float, values: Any) -> None:
         self._stop = None
         self._grid = None
@@ -241,8 +246,7 @@ class EventFMU3Slave(ClockedSlave):
         if self._stop is not None:  # the final point after a stop request: no further event
             return
         due = self._schedule.due(t)
-        event = self._in_event_mode or bool(due) or changed or t >= self._next_event - 1e-12 * max(1.0, abs(t))
-        if not event:
+        if not (self._in_event_mode or due or changed):
             if data:
                 self._guard("setting the inputs", self._in_access.write, data, variable=", ".join(self._in_names))
             return
