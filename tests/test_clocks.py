@@ -283,3 +283,30 @@ def test_export_ssp_refuses_clock_connections(tmp_path, clocked, capsys):
     err = capsys.readouterr().err
     assert "SSP 1.0 defines no clock connectors, so a.alarm -> b.trigger cannot be exported" in err
     assert not (tmp_path / "x.ssp").exists()
+
+
+def test_ssp_import_refuses_a_connector_on_a_clock(tmp_path, clocked, capsys):
+    (tmp_path / "Clocked3.fmu").write_bytes(clocked.read_bytes())
+    ssd = tmp_path / "SystemStructure.ssd"
+    ssd.write_text(
+        '<?xml version="1.0" encoding="UTF-8"?>\n'
+        '<ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" '
+        'xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" version="1.0" name="clocked">\n'
+        '  <ssd:System name="root">\n'
+        "    <ssd:Elements>\n"
+        '      <ssd:Component name="a" type="application/x-fmu-sharedlibrary" source="Clocked3.fmu">\n'
+        "        <ssd:Connectors>\n"
+        '          <ssd:Connector name="u" kind="input"><ssc:Real/></ssd:Connector>\n'
+        '          <ssd:Connector name="alarm" kind="output"><ssc:Real/></ssd:Connector>\n'
+        "        </ssd:Connectors>\n"
+        "      </ssd:Component>\n"
+        "    </ssd:Elements>\n"
+        "  </ssd:System>\n"
+        "</ssd:SystemStructureDescription>\n"
+    )
+    assert main(["validate", str(ssd)]) == 2
+    err = capsys.readouterr().err
+    assert (
+        "SystemStructure.ssd:8: connector 'alarm' of 'a' is an FMI 3.0 clock (triggered): SSP 1.0 defines no clock"
+        in err
+    )

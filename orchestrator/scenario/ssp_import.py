@@ -23,8 +23,9 @@ from dataclasses import dataclass, field
 from pathlib import Path, PurePosixPath
 from typing import Any
 
-from orchestrator.errors import SSPError, clip
+from orchestrator.errors import FMUDescriptionError, SSPError, clip
 from orchestrator.scenario.yaml_lines import LDict, LList
+from orchestrator.slaves.fmu.clocks import read_clocks
 
 NS = {
     "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
@@ -426,6 +427,8 @@ def _flatten(reader: _Reader, doc: Any, root: Element, file: str) -> Imported:
             entry.origins["interface"] = entry.origin
         slaves[name] = entry
         slaves.origins[name] = entry.origin
+    for path, comp in components.items():
+        _refuse_clocks(comp, reader.replacements.get(_slave_name(path, file, None)) or comp.source, path, file)
     slave_of = {path: _slave_name(path, file, None) for path in components}
     inputs: dict[str, list[tuple[str, str, float, float]]] = {}
     outputs: dict[str, tuple[str, str, float, float]] = {}
@@ -616,3 +619,21 @@ def _assign(entry: LDict, comp: Element, var: str, value: Any, origin: tuple[str
         raise SSPFileError(origin[0], origin[1], f"parameter {var!r} = {value!r}: expected a finite number")
     section[var] = value
     section.origins[var] = origin
+
+
+def _refuse_clocks(comp: Element, fmu: Any, path: tuple, file: str) -> None:
+    """SSP 1.0 has no clock connectors: a connector naming an FMI 3.0 clock of the FMU is refused."""
+    if not str(fmu).endswith(".fmu"):
+        return  # a built-in replacement: no clocks
+    try:
+        clocks = read_clocks(fmu)
+    except FMUDescriptionError:
+        return  # an unreadable FMU is reported where the slave is checked
+    for name, connector in comp.connectors.items():
+        if name in clocks:
+            raise SSPFileError(
+                file,
+                connector.line,
+                f"connector {name!r} of {'.'.join(path[1:])!r} is an FMI 3.0 clock ({clocks[name].kind()}): "
+                "SSP 1.0 defines no clock connectors",
+            )
