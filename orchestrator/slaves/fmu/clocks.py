@@ -4,8 +4,8 @@ FMPy reads a Clock variable's causality and ``intervalVariability`` but not its 
 priority; those come from the XML here. Intervals:
 
 - ``constant``: ``intervalDecimal`` (and ``shiftDecimal``) of the description; the slave ticks it;
-- ``fixed``, ``tunable``, ``changing``: the FMU's ``fmi3GetIntervalDecimal`` after initialization
-  (and after each event for ``tunable`` and ``changing``), ``intervalDecimal`` when it gives none;
+- ``fixed``, ``tunable``, ``changing``: the FMU's ``fmi3GetIntervalDecimal`` once, after
+  initialization (``intervalDecimal`` when it reports no change); a later change is not followed;
 - ``countdown``: the FMU announces each tick in an event (``fmi3GetIntervalDecimal`` qualifier changed):
   the next tick is the event's time plus the interval;
 - ``triggered``: ticks when its source says so (a clock connection, a scenario signal, a ``tick`` event).
