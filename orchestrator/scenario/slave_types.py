@@ -17,17 +17,18 @@ from orchestrator import plugins
 from orchestrator.engine.slave import Slave
 from orchestrator.errors import InputError
 from orchestrator.scenario.schema import Bool, Enum, Field, MapOf, Num, Obj, Spec, Str, did_you_mean, found
+from orchestrator.slaves.dcp.master import DCPSettings
 from orchestrator.slaves.hil.bridge import HILSettings
 
 COMMON = {
-    "type": Field(Str(), required=True, doc="what runs it: fmu, python, hil, or a type a plugin registers"),
+    "type": Field(Str(), required=True, doc="what runs it: fmu, python, hil, dcp, or a type a plugin registers"),
     "parameters": Field(MapOf(Spec()), default={}, doc="parameter values by name"),
     "initial": Field(MapOf(Spec()), default={}, doc="start values of inputs, outputs or states"),
     "step_multiple": Field(Num(integer=True, ge=1), default=1, doc="step every k communication steps"),
 }
 """The keys every slave has, whatever its type."""
 
-_FMU_FILE = Field(Str(), doc="fmu, hil: an FMU file (relative to this file) or builtin:NAME")
+_FMU_FILE = Field(Str(), doc="fmu, hil, dcp: an FMU file (relative to this file) or builtin:NAME")
 _PARAMETERS_FROM = Field(Str(), doc="fmu: an SSP parameter set (.ssv), under explicit parameters")
 FMU_OPTIONS = {
     "fmu": _FMU_FILE,
@@ -48,6 +49,10 @@ HIL_OPTIONS = {
     "fmu": _FMU_FILE,
     "parameters_from": _PARAMETERS_FROM,
     "hil": Field(Obj.of(HILSettings), doc="hil: the link to the rig"),
+}
+DCP_OPTIONS = {
+    "fmu": _FMU_FILE,
+    "dcp": Field(Obj.of(DCPSettings), doc="dcp: the link to a DCP 1.0 slave over UDP/IPv4"),
 }
 
 
@@ -70,6 +75,13 @@ def _configure_hil(ck: Any, name: str, spec: dict[str, Any], model: Any) -> Any:
     # that connections and records are still checked against it
     check_hil(ck, ("slaves", name), spec.get("hil"))
     return fmu_slave(ck, name, spec, model)
+
+
+def _configure_dcp(ck: Any, name: str, spec: dict[str, Any], model: Any) -> Any:
+    from orchestrator.scenario.checks.dcp import check_dcp_slave
+    from orchestrator.scenario.checks.slaves import check_hil, fmu_slave
+
+    return check_dcp_slave(ck, name, spec, model, fmu_slave, check_hil)
 
 
 def _no_configure(ck: Any, name: str, spec: dict[str, Any], model: Any) -> Any:
@@ -96,6 +108,13 @@ def _make_hil(cfg: Any) -> Slave:
     if emulator is not None and "plant" not in emulator:  # the emulator serves the slave's own FMU
         hil["emulator"] = {**emulator, "plant": str(cfg.fmu_file())}
     return HILSlave(cfg.name, cfg.variables, hil)
+
+
+def _make_dcp(cfg: Any) -> Slave:
+    from orchestrator.slaves.dcp.master import make_master
+
+    dcp = cfg.options.get("dcp") or {}
+    return make_master(cfg.name, cfg.variables, dcp, str(cfg.fmu_file()) if dcp.get("emulator") is not None else None)
 
 
 def _make_class(cfg: Any) -> Slave:
@@ -131,6 +150,16 @@ def register(registry: plugins.Registry) -> None:
             _configure_hil,
             _make_hil,
             realtime=True,
+        )
+    )
+    registry.add_slave_type(
+        plugins.SlaveType(
+            "dcp",
+            "a DCP 1.0 slave over UDP/IPv4 (a rig, a tool, or our own in front of an FMU), from its .dcpx",
+            DCP_OPTIONS,
+            _configure_dcp,
+            _make_dcp,
+            realtime=True,  # SRT; a slave in NRT is stepped in lock-step, unpaced
         )
     )
     registry.add_slave_type(

@@ -15,6 +15,7 @@ from orchestrator.engine.pacing import Realtime
 from orchestrator.scenario.checks.clocks import check_clocks
 from orchestrator.scenario.checks.connections import check_connections, check_order
 from orchestrator.scenario.checks.core import Checker
+from orchestrator.scenario.checks.dcp import check_dcp_step
 from orchestrator.scenario.checks.derived import check_derived
 from orchestrator.scenario.checks.events import check_events
 from orchestrator.scenario.checks.outputs import check_metrics, check_plots, check_record
@@ -45,6 +46,7 @@ def validate(file: Path, tree: LDict, variant: str, ctx: Ctx, import_code: bool 
     n_steps = check_time(ck, t0, stop, h)
     model, summary = _model(ck, data.get("model"))
     slaves = check_slaves(ck, data.get("slaves") or {}, model)
+    check_dcp_step(ck, slaves, h)
     check_signals(ck, data.get("signals") or {}, slaves)
     connections = check_connections(ck, data.get("connections") or [], slaves)
     if ck.count == n_before:
@@ -154,11 +156,16 @@ def check_slaves(ck: Checker, specs: dict[str, Any], model: Any) -> dict[str, Sl
     return out
 
 
+def _lock_step(cfg: SlaveConfig) -> bool:
+    """A DCP slave in NRT: a rig's type, stepped in lock-step rather than in real time."""
+    return cfg.type == "dcp" and (cfg.options.get("dcp") or {}).get("mode") == "NRT"
+
+
 def _realtime(spec: dict[str, Any] | None, slaves: dict[str, SlaveConfig]) -> Realtime | None:
     """The pacing settings, or None; a slave of a real-time type (a rig) switches pacing on unless it is
     turned off."""
     settings = from_mapping(Realtime, spec)
     enabled = settings.enabled
     if enabled is None:
-        enabled = any(slave_type(cfg.type).realtime for cfg in slaves.values())
+        enabled = any(slave_type(cfg.type).realtime and not _lock_step(cfg) for cfg in slaves.values())
     return settings if enabled else None

@@ -107,44 +107,45 @@ def python_slave(ck: Checker, name: str, spec: dict[str, Any], model: Any) -> Sl
     )
 
 
-def check_hil(ck: Checker, path: tuple, hil: dict[str, Any] | None) -> bool:
-    """Check a hil section: an address or an emulator, addresses that resolve (``bind`` to one of this
-    machine), a key variable that is set, and emulator options that exist and are in range."""
+def check_hil(ck: Checker, path: tuple, hil: dict[str, Any] | None, key: str = "hil") -> bool:
+    """Check a hil section (or the dcp section, ``key``): an address or an emulator, addresses that resolve
+    (``bind`` to one of this machine), a key variable that is set, and emulator options that exist and
+    are in range."""
     from orchestrator.slaves.hil.bridge import link_key, resolve_address
-    from orchestrator.slaves.hil.emulator import build_parser, check_options
+    from orchestrator.slaves.hil.rig import build_parser, check_options
 
     if not hil or (not hil.get("address") and hil.get("emulator") is None):
-        ck.add((*path, "hil"), "a slave of type hil needs hil.address (HOST:PORT of the rig) or hil.emulator")
+        ck.add((*path, key), f"a slave of type {key} needs {key}.address (HOST:PORT of the rig) or {key}.emulator")
         return False
     ok = True
-    for key in ("address", "bind"):
-        if hil.get(key):
+    for field in ("address", "bind"):
+        if hil.get(field):
             try:
-                resolve_address(hil[key], local=key == "bind")
+                resolve_address(hil[field], local=field == "bind")
             except ValueError as exc:
-                ck.add((*path, "hil", key), str(exc))
+                ck.add((*path, key, field), str(exc))
                 ok = False
     try:
         link_key(hil.get("key_env"))
     except ValueError as exc:
-        ck.add((*path, "hil", "key_env"), str(exc).removeprefix("hil.key_env: "))
+        ck.add((*path, key, "key_env"), str(exc).removeprefix("hil.key_env: "))
         ok = False
     parser = build_parser()
-    actions = {a.dest: a for a in parser._actions if a.dest not in ("help", "listen", "key_env")}
+    actions = {a.dest: a for a in parser._actions if a.dest not in ("help", "listen", "key_env", "protocol", "dcpx")}
     options = parser.parse_args([])
-    for key, value in (hil.get("emulator") or {}).items():
-        where = (*path, "hil", "emulator", key)
-        action = actions.get(key)
+    for option_name, value in (hil.get("emulator") or {}).items():
+        where = (*path, key, "emulator", option_name)
+        action = actions.get(option_name)
         if action is None:
             ck.add(
                 where,
-                f"unknown emulator option {key!r}{did_you_mean(key, sorted(actions))} "
+                f"unknown emulator option {option_name!r}{did_you_mean(option_name, sorted(actions))} "
                 f"(expected one of: {', '.join(sorted(actions))})",
             )
             ok = False
             continue
         try:
-            setattr(options, key, action.type(value) if action.type else value)
+            setattr(options, option_name, action.type(value) if action.type else value)
         except (TypeError, ValueError):
             kind = {float: "a number", int: "an integer"}.get(action.type, "a value")
             ck.add(where, f"expected {kind}, found {found(value)}")
@@ -152,7 +153,7 @@ def check_hil(ck: Checker, path: tuple, hil: dict[str, Any] | None) -> bool:
     problem = check_options(options) if ok else None
     if problem:
         option = problem.split(" ", 1)[0].split(":", 1)[0].lstrip("-").replace("-", "_")
-        ck.add((*path, "hil", "emulator", option), problem)
+        ck.add((*path, key, "emulator", option), problem)
         ok = False
     return ok
 

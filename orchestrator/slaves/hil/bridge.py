@@ -25,7 +25,6 @@ from __future__ import annotations
 
 import os
 import secrets
-import socket
 import subprocess
 import sys
 import time
@@ -38,9 +37,13 @@ import numpy as np
 from orchestrator import procs
 from orchestrator.engine.slave import Slave, Variable
 from orchestrator.engine.types import from_float
-from orchestrator.errors import InputError, SimulationError, WatchdogError, shown
+from orchestrator.errors import InputError, SimulationError, WatchdogError
 from orchestrator.settings import from_mapping, setting
 from orchestrator.slaves.hil import protocol as pr
+from orchestrator.slaves.hil.transport import UdpLink, parse_address, resolve_address
+from orchestrator.slaves.hil.watchdog import Liveness
+
+__all__ = ["HILSettings", "HILSlave", "Watchdog", "link_key", "parse_address", "resolve_address"]
 
 
 @dataclass(frozen=True)
@@ -93,38 +96,6 @@ def link_key(name: str | None) -> bytes | None:
     return value.encode("utf-8")
 
 
-def parse_address(text: str) -> tuple[str, int]:
-    """``host:port`` to a tuple; raises ValueError."""
-    host, _, port = str(text).rpartition(":")
-    if not host or not port.isdigit() or len(port) > 5 or not 0 <= int(port) < 65536:
-        raise ValueError(f"expected HOST:PORT with a port from 0 to 65535, found {shown(text)}")
-    return host, int(port)
-
-
-def resolve_address(text: str, local: bool = False) -> tuple[str, int]:
-    """``host:port`` resolved to an IPv4 address; ``local``: one this machine can bind to.
-
-    Raises
-    ------
-    ValueError
-        Not HOST:PORT, a host that does not resolve, or (``local``) an address not on this machine.
-    """
-    host, port = parse_address(text)
-    try:
-        address = socket.getaddrinfo(host, port, socket.AF_INET, socket.SOCK_DGRAM)[0][4][0]
-    except (OSError, UnicodeError) as exc:
-        raise ValueError(f"cannot resolve host {shown(host)}: {getattr(exc, 'strerror', None) or exc}") from None
-    if local:
-        probe = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        try:
-            probe.bind((address, 0))
-        except OSError as exc:
-            raise ValueError(f"{host} ({address}) is not an address of this machine: {exc.strerror}") from None
-        finally:
-            probe.close()
-    return address, port
-
-
 class HILSlave(Slave):
     """A rig (or its emulator) behind the UDP protocol, standing in for a plant slave.
 
@@ -146,7 +117,7 @@ class HILSlave(Slave):
         self.misses_limit = self.settings.watchdog.misses
         self.timeout = self.settings.watchdog.timeout
         self.configure_timeout = self.settings.configure_timeout
-        self._sock: socket.socket | None = None
+        self._sock: UdpLink | None = None
         self._emulator: subprocess.Popen | None = None
         self._inputs: list[str] = []
         self._outputs: list[str] = []
@@ -176,7 +147,6 @@ class HILSlave(Slave):
         self._command = [0.0] * len(self._inputs)
         self._y = [self._variables[n].start or 0.0 for n in self._outputs]
         self._fresh = False
-        self._misses = 0
         self._tripped = False
         # gaps: sequence numbers skipped when a newer packet was accepted; late: packets that came after a
         # newer one (dropped as stale); lost = gaps - late is what never arrived.
@@ -200,16 +170,12 @@ class HILSlave(Slave):
         if self.settings.emulator is not None:
             address = self._start_emulator()
         try:
-            self.rig = resolve_address(address)
-            bind = resolve_address(self.settings.bind, local=True)
-            self._sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-            self._sock.bind(bind)
-            self._sock.connect(self.rig)  # the kernel then delivers datagrams from the rig's address only
+            self._sock = UdpLink(address, self.settings.bind)
         except (ValueError, OSError) as exc:
             raise SimulationError(self.name, self._t, f"cannot open the link to {address}: {exc}") from None
+        self.rig = self._sock.peer
         self._handshake()
-        self._sock.setblocking(False)
-        self._last_rx_wall: float | None = None  # the silence timer starts with the first step
+        self._liveness = Liveness(self.misses_limit, self.timeout)
 
     def _start_emulator(self) -> str:
         emu = self.settings.emulator or {}
@@ -233,13 +199,11 @@ class HILSlave(Slave):
         text = pr.signals_text(self._inputs, self._outputs, session)
         hello = pr.encode(pr.Packet(pr.HELLO, 0, time.perf_counter(), text=text), self._key)
         deadline = time.perf_counter() + self.configure_timeout
-        self._sock.settimeout(0.05)
         refused = ""  # the last answer that was not a usable WELCOME
         while time.perf_counter() < deadline:
-            try:
-                self._sock.send(hello)
-                data = self._sock.recv(pr.MAX_SIZE)
-            except (TimeoutError, ConnectionRefusedError):
+            self._sock.send(hello)
+            data = self._sock.wait(pr.MAX_SIZE, 0.05)
+            if data is None:
                 continue
             try:
                 packet = pr.decode(data, self._key)
@@ -281,11 +245,8 @@ class HILSlave(Slave):
         """Read every waiting datagram; keep the newest valid measurement."""
         sock = self._sock
         while True:
-            try:
-                data = sock.recv(pr.MAX_SIZE)
-            except (BlockingIOError, InterruptedError):
-                return
-            except ConnectionRefusedError:  # the rig's port is closed (ICMP): a miss, not a crash
+            data = sock.receive(pr.MAX_SIZE)
+            if data is None:  # nothing waiting, or the rig's port is closed (ICMP): a miss, not a crash
                 return
             try:
                 packet = pr.decode(data, self._link)
@@ -310,7 +271,7 @@ class HILSlave(Slave):
             self._fresh = True
             self.stats["received"] += 1
             now = time.perf_counter()
-            self._last_rx_wall = now
+            self._liveness.received(now)
             if packet.echo_sent > 0.0:
                 self._rtt.append(now - packet.echo_sent)
 
@@ -343,29 +304,17 @@ class HILSlave(Slave):
             tuple(values),
             flags=flags,
         )
-        try:
-            self._sock.send(pr.encode(packet, self._link))
+        if self._sock.send(pr.encode(packet, self._link)):  # nobody listens: the watchdog decides
             self.stats["sent"] += 1
-        except (ConnectionRefusedError, OSError):  # nobody listens: the watchdog decides
-            pass
 
     def do_step(self, t: float, h: float) -> None:
         self._t = t
         self._send(self._command)
         # Consecutive misses count once measurements flow; before the first, the timeout alone applies.
-        self._misses = 0 if (self._fresh or not self._have_rx) else self._misses + 1
-        self.stats["max_missed_in_a_row"] = max(self.stats["max_missed_in_a_row"], self._misses)
+        why = self._liveness.step(self._fresh, self._have_rx, time.perf_counter())
+        self.stats["max_missed_in_a_row"] = self._liveness.max_missed
         self._fresh = False
-        now = time.perf_counter()
-        if self._last_rx_wall is None:
-            self._last_rx_wall = now
-        silent = now - self._last_rx_wall
-        if self._misses >= self.misses_limit or silent > self.timeout:
-            why = (
-                f"{self._misses} consecutive steps without a measurement (limit {self.misses_limit})"
-                if self._misses >= self.misses_limit
-                else f"no measurement for {silent * 1e3:.1f} ms (limit {self.timeout * 1e3:g} ms)"
-            )
+        if why:
             self.trip()
             raise WatchdogError(self.name, t, f"watchdog tripped: {why}; the safe command (zero) was sent")
 
