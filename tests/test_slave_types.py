@@ -124,17 +124,18 @@ def test_an_unknown_type_lists_the_registered_ones(tmp_path):
     (tmp_path / "typo.yaml").write_text(SCENARIO.replace("type: leaky", "type: leeky"))
     proc = _slfm(tmp_path, "validate", "typo.yaml")
     assert proc.returncode == 2
-    assert "slaves.lag.type: expected one of fmu, python, hil, leaky, found str 'leeky'; did you mean 'leaky'?" in (
+    assert "slaves.lag.type: expected one of fmu, python, hil, dcp, leaky, found str 'leeky'; did you mean 'leaky'?" in (
         proc.stderr
     )
 
 
 def test_the_engines_own_types_are_records_like_a_plugins():
     types = slave_types.engine_types()
-    assert list(types) == ["fmu", "python", "hil"]
+    assert list(types) == ["fmu", "python", "hil", "dcp"]
     assert all(isinstance(t, plugins.SlaveType) for t in types.values())
     assert types["fmu"].reusable and not types["python"].reusable and types["hil"].realtime
     assert set(types["hil"].options) == {"fmu", "parameters_from", "hil"}
+    assert types["dcp"].realtime and set(types["dcp"].options) == {"fmu", "dcp"}
     assert slave_types.slave_type("signal").make is not None
     with pytest.raises(
         plugins.PluginError, match=r"expected one of fmu, python, hil.*found str 'fmx'; did you mean 'fmu'"
