@@ -124,8 +124,9 @@ def test_an_unknown_type_lists_the_registered_ones(tmp_path):
     (tmp_path / "typo.yaml").write_text(SCENARIO.replace("type: leaky", "type: leeky"))
     proc = _slfm(tmp_path, "validate", "typo.yaml")
     assert proc.returncode == 2
-    assert "slaves.lag.type: expected one of fmu, python, hil, dcp, leaky, found str 'leeky'; did you mean 'leaky'?" in (
-        proc.stderr
+    assert (
+        "slaves.lag.type: expected one of fmu, python, hil, dcp, leaky, found str 'leeky'; did you mean 'leaky'?"
+        in (proc.stderr)
     )
 
 
