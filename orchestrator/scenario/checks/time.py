@@ -7,7 +7,7 @@ from orchestrator.scenario.checks.core import Checker
 
 def check_time(ck: Checker, t0: float | None, stop: float | None, h: float | None) -> int:
     """The number of communication steps, or 0 after recording a problem."""
-    if not all(isinstance(x, float) for x in (t0, stop, h)):
+    if not (isinstance(t0, float) and isinstance(stop, float) and isinstance(h, float)):
         return 0
     if stop <= t0:
         ck.add(("time", "stop"), f"expected a stop time after start = {t0:g}, found {stop:g}")

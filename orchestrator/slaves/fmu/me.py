@@ -34,16 +34,23 @@ class _HeldInputs:
         """Inputs are set by the master at communication points."""
 
 
-class _Events:
-    """Event handling shared by the FMI 2.0 and 3.0 Model Exchange slaves."""
+class _Events(FMUSlave):
+    """Event handling shared by the FMI 2.0 and 3.0 Model Exchange slaves.
+
+    Listed before the FMU slave class in each subclass's bases, so that its methods come first.
+    """
 
     tolerance: float
     max_step: float | None
+    _exit_name: str
+    _update_name: str
+    _time: float  # the FMU's time, set from exit_initialization on
+    _next_event: float
 
     def __init__(
         self, name: str, path: Any, logging: bool = False, tolerance: float = 1e-6, max_step: float | None = None
     ) -> None:
-        super().__init__(name, path, logging)  # the FMU slave class that follows this mixin
+        super().__init__(name, path, logging)  # the FMU slave class that follows this one in the subclass
         self.tolerance = tolerance
         self.max_step = max_step
         self.event_times: list[float] = []
@@ -65,6 +72,14 @@ class _Events:
 
     def _bind_hot_path(self, fmu: Any) -> None:  # no fmi*DoStep: values go through the typed calls
         pass
+
+    def _derivatives(self, fmu: Any) -> Any:
+        """The FMU's call that fills the state derivatives."""
+        raise NotImplementedError
+
+    def _update(self) -> tuple:
+        """One event-iteration update of the discrete states."""
+        raise NotImplementedError
 
     def bind(self, inputs: Sequence[str], outputs: Sequence[str]) -> None:
         self._in_names = list(inputs)
