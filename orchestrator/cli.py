@@ -17,6 +17,7 @@ from collections.abc import Callable, Sequence
 from datetime import datetime
 from importlib import metadata
 from pathlib import Path
+from typing import TypeVar
 
 from orchestrator import files
 from orchestrator.errors import InputError, SlfmError, WriteError, shown
@@ -435,7 +436,11 @@ def _exit_code(exc: BaseException) -> int:
     return EXIT_FAILED
 
 
-def _guarded(command: str, run: Callable[[], int]) -> int:
+_T = TypeVar("_T")
+
+
+def _guarded(command: str, run: Callable[[], _T]) -> _T | int:
+    """What ``run`` returns, or the exit code after printing why it failed."""
     try:
         return run()
     except SlfmError as exc:  # what slfm reports on purpose: one named message, no traceback

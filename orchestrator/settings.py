@@ -46,7 +46,7 @@ def from_mapping(cls: type, values: dict[str, Any] | None) -> Any:
     hints = field_types(cls)
     for f in dataclasses.fields(cls):
         inner = hints[f.name]
-        if dataclasses.is_dataclass(inner) and isinstance(values.get(f.name), dict):
+        if isinstance(inner, type) and dataclasses.is_dataclass(inner) and isinstance(values.get(f.name), dict):
             values[f.name] = from_mapping(inner, values[f.name])
         elif f.name in values and values[f.name] is None and f.default is not dataclasses.MISSING:
             values[f.name] = f.default

@@ -18,10 +18,11 @@ docs/exchange-semantics.md has the timing diagram.
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, TypedDict
 
 from orchestrator.engine.graph import Connection, evaluation_order
 from orchestrator.engine.slave import Slave, Variable
@@ -60,6 +61,17 @@ def bound_outputs(
     return outputs
 
 
+class ExchangePlan(TypedDict):
+    """What :func:`exchange_plan` returns (its docstring says what each entry means)."""
+
+    algorithm: str
+    step: float
+    read_first: list[str]
+    evaluation_order: list[str]
+    step_multiples: dict[str, int]
+    delayed: list[str]
+
+
 def exchange_plan(
     variables: Mapping[str, Mapping[str, Variable]],
     connections: Sequence[Connection],
@@ -67,7 +79,7 @@ def exchange_plan(
     multiples: Mapping[str, int],
     algorithm: str = "gauss-seidel",
     record: Sequence[str] = (),
-) -> dict[str, object]:
+) -> ExchangePlan:
     """What a master for these slaves would do at each tick, from their declared variables alone.
 
     Returns
@@ -181,11 +193,11 @@ class Master:
                 inputs[c.dst].append(c.dst_var)
         recorded_inputs: dict[str, list[str]] = {n: [] for n in self.slaves}
         for name in record:
-            slave, var = name.split(".", 1)
-            if variables[slave][var].causality == "input" and var not in recorded_inputs[slave]:
-                recorded_inputs[slave].append(var)
-                if var not in inputs[slave]:
-                    inputs[slave].append(var)
+            owner, var = name.split(".", 1)
+            if variables[owner][var].causality == "input" and var not in recorded_inputs[owner]:
+                recorded_inputs[owner].append(var)
+                if var not in inputs[owner]:
+                    inputs[owner].append(var)
         # Slots follow the record list where they can (slaves by first recorded variable, a slave's
         # variables in record order, unrecorded ones after), so the recorder copies one slice.
         rank = {name: i for i, name in enumerate(record)}
@@ -194,8 +206,8 @@ class Master:
             return rank.get(f"{n}.{v}", len(rank))
 
         for n in self.slaves:
-            recorded_inputs[n].sort(key=lambda v, n=n: first(n, v))
-            outputs[n].sort(key=lambda v, n=n: first(n, v))
+            recorded_inputs[n].sort(key=functools.partial(first, n))
+            outputs[n].sort(key=functools.partial(first, n))
         blocks = sorted(self.order, key=lambda n: min((first(n, v) for v in outputs[n]), default=len(rank)))
         # Only recorded inputs get a slot: an input is otherwise just a copy of its source.
         self.index: dict[str, int] = {}
@@ -204,7 +216,7 @@ class Master:
             for v in (*recorded_inputs[n], *outputs[n]):
                 self.index[f"{n}.{v}"] = slot
                 slot += 1
-        self.values: list[float] = [0.0] * slot
+        self.values: list[Any] = [0.0] * slot  # numbers, and the strings or bytes of such outputs
         for n, names in recorded_inputs.items():  # an unconnected input shows its start value
             declared = self.slaves[n].variables()
             for v in names:
@@ -218,14 +230,14 @@ class Master:
             declared = slave.variables()
             sources = []
             for v in inputs[n]:
-                c = by_dst.get((n, v))
-                if c is None:  # recorded but unconnected input: keeps its start value
+                to_v = by_dst.get((n, v))
+                if to_v is None:  # recorded but unconnected input: keeps its start value
                     continue
-                conv = c.converter(variables[c.src][c.src_var].type, declared[v].type)
-                if c.delayed:
-                    sources.append((self.delayed.index(c), c.gain, c.offset, True, conv))
+                conv = to_v.converter(variables[to_v.src][to_v.src_var].type, declared[v].type)
+                if to_v.delayed:
+                    sources.append((self.delayed.index(to_v), to_v.gain, to_v.offset, True, conv))
                 else:
-                    sources.append((self.index[f"{c.src}.{c.src_var}"], c.gain, c.offset, False, conv))
+                    sources.append((self.index[f"{to_v.src}.{to_v.src_var}"], to_v.gain, to_v.offset, False, conv))
             connected = [v for v in inputs[n] if (n, v) in by_dst]
             in_slots = [(i, self.index[f"{n}.{v}"]) for i, v in enumerate(connected) if v in recorded_inputs[n]]
             plain = all(g == 1.0 and o == 0.0 and not d and f is None for _, g, o, d, f in sources)
@@ -258,7 +270,7 @@ class Master:
                 n_out=len(outs),
             )
             if in_slots or not plain:  # gains, offsets, delays, conversions or recorded inputs: the general path
-                st.gather = lambda values, st=st: self._inputs(st, values)
+                st.gather = functools.partial(self._inputs, st)
         self._sequence = [self._stages[n] for n in self.order]
         self._pre_read = [st for st in self._sequence if st.pre_read]
         self._decimated = any(st.multiple != 1 for st in self._sequence)
@@ -279,7 +291,7 @@ class Master:
                 out.setdefault(group, {}).update(values)
         return out
 
-    def describe(self) -> dict[str, object]:
+    def describe(self) -> ExchangePlan:
         """The derived exchange plan: what is read first, the evaluation order, multiples, delays."""
         return exchange_plan(
             {n: s.variables() for n, s in self.slaves.items()},

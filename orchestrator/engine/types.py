@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from typing import Any
 
 FLOATS = ("Float64", "Float32")
 SIGNED = ("Int8", "Int16", "Int32", "Int64")
@@ -86,13 +87,24 @@ def converter(src: str, dst: str, convert: str | None, threshold: float | None) 
     if dst == "Boolean":
         if threshold is None:
             raise TypeRuleError(f"{src} into Boolean narrows: add threshold: x (true when the value is > x)")
-        return lambda v, x=float(threshold): v > x
+        x = float(threshold)
+
+        def above(v: Any) -> bool:
+            return v > x
+
+        return above
     if convert is None:
         hint = "convert: round (or floor, ceil, truncate)"
         raise TypeRuleError(f"{src} into {dst} narrows: add {hint} to the connection")
     if threshold is not None:
         raise TypeRuleError(f"threshold only converts into Boolean, not {dst}")
-    to_int = {"round": _round_half_away, "floor": math.floor, "ceil": math.ceil, "truncate": math.trunc}[convert]
+    rounding: dict[str, Callable[[Any], int]] = {
+        "round": _round_half_away,
+        "floor": math.floor,
+        "ceil": math.ceil,
+        "truncate": math.trunc,
+    }
+    to_int = rounding[convert]
     lo, hi = RANGES[dst]
 
     def convert_value(v: object) -> int:

@@ -12,10 +12,12 @@ Usage: ``python -m orchestrator.results.csv_sink FILE COLUMNS`` (the header is a
 
 from __future__ import annotations
 
+import io
 import os
 import signal
 import struct
 import sys
+from typing import cast
 
 
 def format_rows(data: bytes, columns: int) -> bytes:
@@ -40,7 +42,7 @@ def main(argv: list[str]) -> int:
     except OSError as exc:  # the recorder sees the closed pipe and formats in-process instead
         print(f"slfm csv sink: cannot open {path}: {exc.strerror}", file=sys.stderr)
         return 1
-    stdin = sys.stdin.buffer
+    stdin = cast(io.BufferedReader, sys.stdin.buffer)  # the pipe from the recorder: buffered, so read1
     pending = b""
     while True:
         data = stdin.read1(1 << 20)

@@ -146,7 +146,8 @@ def _slave_of(frames: list[FrameType]) -> str | None:
 
 def hung_in() -> str:
     """What the main thread is executing, as ``slave NAME`` when it is inside a slave's method."""
-    frame = sys._current_frames().get(threading.main_thread().ident)
+    ident = threading.main_thread().ident  # set once a thread has started: always, for the main one
+    frame = sys._current_frames().get(ident) if ident is not None else None
     frames = []
     while frame is not None:
         frames.append(frame)

@@ -77,8 +77,8 @@ def sweep_size(spec: dict[str, Any], n_variants: int) -> int:
             continue
         if p.get("values") is not None:
             total *= len(p["values"])
-        elif p.get("logspace") or p.get("linspace"):
-            total *= max(int((p.get("logspace") or p.get("linspace"))[2]), 1)
+        elif space := p.get("logspace") or p.get("linspace"):
+            total *= max(int(space[2]), 1)
         elif p.get("percent") is not None:
             total *= 3
     return total * n_variants

@@ -346,7 +346,7 @@ def _json_value(value: Any) -> bool:
 
 def _spec_of(hint: Any, meta: Any) -> Spec:
     """The check of one settings field, from its type and its :func:`~orchestrator.settings.setting` bounds."""
-    if dataclasses.is_dataclass(hint):
+    if isinstance(hint, type) and dataclasses.is_dataclass(hint):
         return Obj.of(hint)
     if hint is bool:
         return Bool()
@@ -366,7 +366,7 @@ def _obj_of(cls: type, doc: str = "") -> Obj:
     for f in dataclasses.fields(cls):
         required = f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING
         default = None if required or f.default is dataclasses.MISSING else f.default
-        if dataclasses.is_dataclass(default):  # the checked tree stays plain data
+        if dataclasses.is_dataclass(default) and not isinstance(default, type):  # the checked tree stays plain data
             default = dataclasses.asdict(default)
         fields[f.name] = Field(
             _spec_of(types_[f.name], f.metadata), required=required, default=default, doc=f.metadata.get("doc", "")

@@ -409,7 +409,7 @@ def _flatten(reader: _Reader, doc: Any, root: Element, file: str) -> Imported:
 
     slaves, connections = LDict(), LList()
     slaves.origin = connections.origin = _origin(file, root.line)
-    names = {}
+    names: dict[str, tuple[str, ...]] = {}
     for path, comp in components.items():
         name = _slave_name(path, file, comp.line)
         if name in names:

@@ -11,21 +11,32 @@ from __future__ import annotations
 
 import copy
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from orchestrator.errors import InputError
 from orchestrator.scenario.schema import Ctx, did_you_mean
 from orchestrator.scenario.yaml_lines import LDict, LList, merge
 
-_CACHE: dict[tuple[str, int, int, tuple], Any] = {}
+if TYPE_CHECKING:
+    from orchestrator.scenario.ssp_import import Imported
+
+# (resolved path, mtime in ns, size, parameter sets chosen, FMUs chosen)
+_Key = tuple[str, int, int, tuple[tuple[str, str], ...], tuple[tuple[str, str], ...]]
+_CACHE: dict[_Key, Imported] = {}
 
 
-def _imported(path: Path, sets: dict[str, str], fmus: dict[str, str]) -> Any:
+def _imported(path: Path, sets: dict[str, str], fmus: dict[str, str]) -> Imported:
     """read_system once per file version and choice of parameter sets and FMUs in this process."""
     from orchestrator.scenario.ssp_import import read_system
 
     st = path.stat()
-    key = (str(path.resolve()), st.st_mtime_ns, st.st_size, tuple(sorted(sets.items())), tuple(sorted(fmus.items())))
+    key: _Key = (
+        str(path.resolve()),
+        st.st_mtime_ns,
+        st.st_size,
+        tuple(sorted(sets.items())),
+        tuple(sorted(fmus.items())),
+    )
     if key not in _CACHE:
         _CACHE[key] = read_system(path, sets, fmus)
     return _CACHE[key]

@@ -149,7 +149,8 @@ def read_table(path: Path, column: str | None = None) -> tuple[np.ndarray, np.nd
         if column is None:
             raise TableError(f"table {path} has one column ({names}); expected time and a column of values")
         raise TableError(f"table {path} has no column {shown(column)} (columns: {names})")
-    times, values = [], []
+    times: list[float] = []
+    values: list[float] = []
     for lineno, row in enumerate(rows[1:], start=2):
         try:
             t, v = float(row[0]), float(row[col])

@@ -77,6 +77,7 @@ class SandboxedFMU(Slave):
             stdout=subprocess.PIPE,
             stderr=self._stderr,
         )
+        assert self._proc.stdin is not None and self._proc.stdout is not None  # both are pipes
         self._tx = self._proc.stdin.fileno()
         self._rx = FrameReader(self._proc.stdout.fileno())
         self._out = bytearray()  # frames not yet written: inputs and steps wait for the next request

@@ -18,6 +18,7 @@ import select
 import struct
 import sys
 import time
+from collections.abc import Sequence
 from typing import Any, BinaryIO
 
 FRAME_HEAD = struct.Struct("<cI")
@@ -112,6 +113,7 @@ class _Stepper:
         self.binary_in = [variables[n].type == "Binary" for n in inputs]
 
     def inputs(self, payload: bytes) -> None:
+        values: Sequence[Any]
         if self.typed:
             values = [bytes.fromhex(v) if b else v for v, b in zip(json.loads(payload), self.binary_in)]
         else:
