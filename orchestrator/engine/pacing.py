@@ -17,6 +17,7 @@ import gc
 import os
 import time
 from dataclasses import dataclass, replace
+from typing import Any
 
 import numpy as np
 from threadpoolctl import threadpool_limits
@@ -86,7 +87,7 @@ class RealTimePacer:
         Fields of :class:`Realtime` to change from ``settings``.
     """
 
-    def __init__(self, h: float, n_steps: int, settings: Realtime | None = None, **changes: object) -> None:
+    def __init__(self, h: float, n_steps: int, settings: Realtime | None = None, **changes: Any) -> None:
         s = replace(settings or Realtime(), **changes)
         self.settings = s
         self.h = h

@@ -138,7 +138,7 @@ def parse_start(t: str, text: str | None) -> object:
     return text
 
 
-def from_float(t: str) -> Callable[[float], object] | None:
+def from_float(t: str) -> Callable[[float], int] | None:
     """How a number that travelled as float64 (the HIL protocol) becomes a value of type ``t`` again."""
     if t == "Boolean":
         return lambda v: v != 0.0

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import builtins
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -30,7 +31,7 @@ class SlaveConfig:
     fmu: Path | None = None
     builtin: str | None = None
     model: Any = None  # the scenario's resolved model section, for a built-in FMU
-    cls: type[Slave] | None = None
+    cls: builtins.type[Slave] | None = None  # builtins: the field `type` hides the builtin here
     options: dict[str, Any] = field(default_factory=dict)
     twin: Any = None  # a compiled twin's Python slave class; its parameters in twin_values
     twin_values: dict[str, Any] = field(default_factory=dict)

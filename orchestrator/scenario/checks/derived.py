@@ -20,14 +20,16 @@ class _View:
 
     def feed(self, endpoint: str) -> Feed | None:
         slave, var = parse_endpoint(endpoint)
-        c = self._into.get((slave, var))
+        c = self._into.get((slave, var)) if var is not None else None
         if c is None:
             return None
         return Feed(f"{c.src}.{c.src_var}", c.gain, c.offset, self._bound(c))
 
     def _bound(self, c: Connection) -> float | None:
         cfg = self._slaves.get(c.src)
-        bound_of = getattr(cfg.cls, "bound", None) if cfg is not None and cfg.type == "signal" else None
+        if cfg is None or cfg.type != "signal" or cfg.cls is None:
+            return None
+        bound_of = getattr(cfg.cls, "bound", None)
         if bound_of is None:
             return None
         try:

@@ -143,10 +143,12 @@ def check_hil(ck: Checker, path: tuple, hil: dict[str, Any] | None) -> bool:
             )
             ok = False
             continue
+        convert = action.type
         try:
-            setattr(options, key, action.type(value) if action.type else value)
+            setattr(options, key, convert(value) if callable(convert) else value)
         except (TypeError, ValueError):
-            kind = {float: "a number", int: "an integer"}.get(action.type, "a value")
+            kinds: dict[object, str] = {float: "a number", int: "an integer"}
+            kind = kinds.get(convert, "a value")
             ck.add(where, f"expected {kind}, found {found(value)}")
             ok = False
     problem = check_options(options) if ok else None

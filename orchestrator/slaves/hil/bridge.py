@@ -111,7 +111,7 @@ def resolve_address(text: str, local: bool = False) -> tuple[str, int]:
     """
     host, port = parse_address(text)
     try:
-        address = socket.getaddrinfo(host, port, socket.AF_INET, socket.SOCK_DGRAM)[0][4][0]
+        address = str(socket.getaddrinfo(host, port, socket.AF_INET, socket.SOCK_DGRAM)[0][4][0])  # IPv4: a str
     except (OSError, UnicodeError) as exc:
         raise ValueError(f"cannot resolve host {shown(host)}: {getattr(exc, 'strerror', None) or exc}") from None
     if local:
@@ -174,7 +174,7 @@ class HILSlave(Slave):
         self._last_rx_sent = 0.0
         self._have_rx = False
         self._command = [0.0] * len(self._inputs)
-        self._y = [self._variables[n].start or 0.0 for n in self._outputs]
+        self._y: list[Any] = [self._variables[n].start or 0.0 for n in self._outputs]
         self._fresh = False
         self._misses = 0
         self._tripped = False
@@ -221,10 +221,13 @@ class HILSlave(Slave):
         if self._key is not None:
             args += ["--key-env", KEY_ENV_CHILD]
             env = {**os.environ, KEY_ENV_CHILD: self._key.decode("utf-8")}
-        self._emulator = procs.popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
-        line = self._emulator.stdout.readline()
+        self._emulator = emulator = procs.popen(
+            args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env
+        )
+        assert emulator.stdout is not None and emulator.stderr is not None  # both are pipes
+        line = emulator.stdout.readline()
         if not line.startswith("listening on "):
-            err = self._emulator.stderr.read() if self._emulator.poll() is not None else ""
+            err = emulator.stderr.read() if emulator.poll() is not None else ""
             raise SimulationError(self.name, self._t, f"the HIL emulator did not start: {line.strip()} {err.strip()}")
         return line.split("listening on ", 1)[1].strip()
 
@@ -233,12 +236,14 @@ class HILSlave(Slave):
         text = pr.signals_text(self._inputs, self._outputs, session)
         hello = pr.encode(pr.Packet(pr.HELLO, 0, time.perf_counter(), text=text), self._key)
         deadline = time.perf_counter() + self.configure_timeout
-        self._sock.settimeout(0.05)
+        sock = self._sock
+        assert sock is not None  # opened by setup before the handshake
+        sock.settimeout(0.05)
         refused = ""  # the last answer that was not a usable WELCOME
         while time.perf_counter() < deadline:
             try:
-                self._sock.send(hello)
-                data = self._sock.recv(pr.MAX_SIZE)
+                sock.send(hello)
+                data = sock.recv(pr.MAX_SIZE)
             except (TimeoutError, ConnectionRefusedError):
                 continue
             try:
@@ -260,7 +265,7 @@ class HILSlave(Slave):
                     f"[{', '.join(rig_out)}] but the scenario needs inputs [{', '.join(self._inputs)}] and outputs "
                     f"[{', '.join(self._outputs)}] (missing: {', '.join(missing_in + missing_out)})",
                 )
-            if session is not None:
+            if session is not None and self._key is not None:  # a session exactly when there is a key
                 self._link = pr.session_key(self._key, session)
             self._log.append(f"handshake with {self.rig[0]}:{self.rig[1]}: in={rig_in} out={rig_out}")
             return
@@ -280,6 +285,7 @@ class HILSlave(Slave):
     def _drain(self) -> None:
         """Read every waiting datagram; keep the newest valid measurement."""
         sock = self._sock
+        assert sock is not None  # open from setup to close
         while True:
             try:
                 data = sock.recv(pr.MAX_SIZE)
@@ -343,8 +349,10 @@ class HILSlave(Slave):
             tuple(values),
             flags=flags,
         )
+        sock = self._sock
+        assert sock is not None  # open from setup to close
         try:
-            self._sock.send(pr.encode(packet, self._link))
+            sock.send(pr.encode(packet, self._link))
             self.stats["sent"] += 1
         except (ConnectionRefusedError, OSError):  # nobody listens: the watchdog decides
             pass
