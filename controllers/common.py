@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from controllers.design_model import design_model
+from controllers.design_model import DesignModel, design_model
 from controllers.switching import SWITCHING
 from orchestrator.engine.slave import Variable
 from orchestrator.slaves.python import REQUIRED, Param, PythonSlave
@@ -19,7 +19,17 @@ STATE_INPUTS = (
 )
 
 
-def canonical_error(ctrl: PythonSlave, u: Sequence[float]) -> tuple[float, float, float, float]:
+class DesignedController(PythonSlave):
+    """A state-feedback controller with its design model's scaled transformation (see :func:`prepare_model`)."""
+
+    dm: DesignModel
+    _T_rows: list[tuple[float, ...]]  # rows of T_bar
+    _zd_col: tuple[float, ...]  # T_bar's first column: zbar_d = theta_d times it
+    _f: tuple[float, ...]
+    _scale: float
+
+
+def canonical_error(ctrl: DesignedController, u: Sequence[float]) -> tuple[float, float, float, float]:
     """e = zbar - zbar_d (rad, rad/s, rad/s^2, rad/s^3) from the state inputs of a controller."""
     r0, r1, r2, r3 = ctrl._T_rows
     c0, c1, c2, c3 = ctrl._zd_col
@@ -32,7 +42,7 @@ def canonical_error(ctrl: PythonSlave, u: Sequence[float]) -> tuple[float, float
     )
 
 
-def prepare_model(ctrl: PythonSlave, params: Mapping[str, Any]) -> None:
+def prepare_model(ctrl: DesignedController, params: Mapping[str, Any]) -> None:
     """Cache the design model's scaled transformation on a controller (shared by NNTSM and SMC)."""
     dm = design_model(params["model"])
     ctrl.dm = dm

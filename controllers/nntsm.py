@@ -15,16 +15,23 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from controllers.bounds import controller_bound
-from controllers.common import STATE_INPUTS, canonical_error, limit, prepare_model, shared_parameters
+from controllers.common import (
+    STATE_INPUTS,
+    DesignedController,
+    canonical_error,
+    limit,
+    prepare_model,
+    shared_parameters,
+)
 from controllers.design_model import design_model
 from controllers.surfaces import HIGH_POWER, SurfaceGains, surfaces
 from controllers.switching import implicit_reaching, signed_pow, switch
 from fmus.uncertainty import worst_case
 from orchestrator.engine.slave import Variable
-from orchestrator.slaves.python import Param, PythonSlave
+from orchestrator.slaves.python import Param
 
 
-class NestedTerminalSMC(PythonSlave):
+class NestedTerminalSMC(DesignedController):
     """Nested non-singular terminal sliding-mode controller with fixed-time reaching."""
 
     REPORTS = ("bounds.T_ctrl", "robustness.rho_max", "robustness.rhp_zero_min")

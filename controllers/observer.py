@@ -146,7 +146,7 @@ class FixedTimeObserver(PythonSlave):
         self._direction = direction
         self._C = [tuple(map(float, row)) for row in dm.C_bar]
         self._Ti = [tuple(map(float, row)) for row in np.linalg.inv(dm.T_bar)]
-        self._h_sub = None
+        self._h_sub: float | None = None
         # The injection's constants as one tuple: no dictionary lookups in update().
         self._injection = tuple(params[k] for k in ("substeps", "mu1", "mu2", "e_clip", "k1", "k2"))
 

@@ -39,7 +39,7 @@ class JointPD(PythonSlave):
         self._law = tuple(params[k] for k in ("kp", "kd", "tau_f", "tau_max"))  # no lookups per step
 
     def initialize(self, t0: float) -> None:
-        self._x = None  # filter state, set from the first measurement so the rate starts at zero
+        self._x: float | None = None  # filter state, set from the first measurement so the rate starts at zero
 
     def output(self, t: float, u: Sequence[float]) -> Sequence[float]:
         kp, kd, tau_f, tau_max = self._law

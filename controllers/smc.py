@@ -24,11 +24,18 @@ from typing import Any
 
 import numpy as np
 
-from controllers.common import STATE_INPUTS, canonical_error, limit, prepare_model, shared_parameters
+from controllers.common import (
+    STATE_INPUTS,
+    DesignedController,
+    canonical_error,
+    limit,
+    prepare_model,
+    shared_parameters,
+)
 from controllers.design_model import design_model, one_mode_matrices
 from controllers.switching import implicit_reaching, switch
 from orchestrator.engine.slave import Variable
-from orchestrator.slaves.python import Param, PythonSlave
+from orchestrator.slaves.python import Param
 
 SURFACES = ("joint", "tip", "canonical", "custom")
 
@@ -49,7 +56,7 @@ def surface_vector(params: Mapping[str, Any]) -> np.ndarray:
     return c[::-1] @ dm.T_bar  # the surface on zbar - zbar_d, mapped back to psi
 
 
-class LinearSMC(PythonSlave):
+class LinearSMC(DesignedController):
     """Sliding-mode control on a linear surface s = c . (psi - psi_d)."""
 
     INPUTS = STATE_INPUTS
