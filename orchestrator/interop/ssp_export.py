@@ -11,8 +11,9 @@ in the system's description, and their connections to the FMUs are left for the 
 from __future__ import annotations
 
 import zipfile
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from pathlib import Path
+from typing import Any
 from xml.sax.saxutils import quoteattr
 
 from orchestrator import files
@@ -51,7 +52,7 @@ def _text(value: object) -> str:
     return str(value)
 
 
-def parameter_set(name: str, values: dict[str, object], types: dict[str, str] | None = None) -> str:
+def parameter_set(name: str, values: Mapping[str, Any], types: dict[str, str] | None = None) -> str:
     """An SSV document, one parameter per value in its own SSV type, written so that it reads back exactly.
 
     Parameters
@@ -154,9 +155,9 @@ def system_structure(scn: Scenario, bound: Iterable[str] = (), ports: bool = Tru
     connections, outer = [], {}
     for c in scn.connections:  # the FMU ports that Python slaves and signals drive or read
         for slave, var, kind, other in ((c.dst, c.dst_var, "input", c.src), (c.src, c.src_var, "output", c.dst)):
-            v = fmus[slave].variables.get(var) if slave in fmus and other not in fmus else None
-            if ports and v is not None and ssp_type(v.type) and not v.shape:
-                outer[(slave, var)] = (kind, v)
+            port = fmus[slave].variables.get(var) if slave in fmus and other not in fmus else None
+            if ports and port is not None and ssp_type(port.type) and not port.shape:
+                outer[(slave, var)] = (kind, port)
     root_connectors = []
     for (slave, var), (kind, v) in outer.items():
         unit = v.unit if v.unit in units else None

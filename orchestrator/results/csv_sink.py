@@ -20,7 +20,7 @@ import sys
 from typing import cast
 
 
-def format_rows(data: bytes, columns: int) -> bytes:
+def format_rows(data: bytes | bytearray, columns: int) -> bytes:
     """CSV lines for whole rows of little-endian float64 (``repr``: the shortest exact text)."""
     fmt = ",".join(["%r"] * columns) + "\n"
     return "".join([fmt % row for row in struct.iter_unpack(f"<{columns}d", data)]).encode()

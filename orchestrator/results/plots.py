@@ -14,9 +14,12 @@ from matplotlib.figure import Figure
 from orchestrator import files
 
 
-def subplots(*grid: int, figsize: tuple[float, float], **kw: object) -> tuple[Figure, object]:
+def subplots(*grid: int, figsize: tuple[float, float], **kw: Any) -> tuple[Figure, Any]:
     """A figure and its axes, like pyplot.subplots but without pyplot's global state: nothing picks a
-    backend at import and no figure outlives its function (a PNG needs only the figure)."""
+    backend at import and no figure outlives its function (a PNG needs only the figure).
+
+    The axes are one Axes or an array of them, as ``grid`` and ``squeeze`` make them.
+    """
     fig = Figure(figsize=figsize)
     return fig, fig.subplots(*grid, **kw)
 

@@ -89,13 +89,14 @@ class Recorder:
         if sink:
             self._errors = tempfile.TemporaryFile()  # the sink's reason, should it fail to write
             try:
-                self._proc = subprocess.Popen(
+                self._proc = proc = subprocess.Popen(
                     sink_command(self.path.resolve(), self.width),
                     stdin=subprocess.PIPE,
                     stderr=self._errors,
                     cwd=str(Path(__file__).resolve().parents[2]),
                 )
-                self._fd = self._proc.stdin.fileno()
+                assert proc.stdin is not None  # a pipe
+                self._fd = proc.stdin.fileno()
                 try:
                     fcntl.fcntl(self._fd, _F_SETPIPE_SZ, 1 << 20)
                 except OSError:  # a smaller pipe only means the loop may wait for the sink
@@ -145,6 +146,7 @@ class Recorder:
         """After the sink's pipe broke or closed: its failure to write is ours; any other end of it
         (killed, no memory) leaves the formatting to this process, from the last whole row on disk."""
         proc, self._proc = self._proc, None
+        assert proc is not None and proc.stdin is not None and self.path is not None  # only while the sink runs
         try:
             proc.stdin.close()
         except OSError:
@@ -238,7 +240,8 @@ def write_mat(path: Path, names: Sequence[str], table: np.ndarray) -> None:
 def save_mat(path: Path, variables: dict[str, object]) -> None:
     """A MATLAB file written whole or not at all (a full disk leaves no half file to misread)."""
     buffer = io.BytesIO()
-    scipy.io.savemat(buffer, variables, do_compression=True, oned_as="column")
+    # scipy-stubs name only paths, but savemat writes to any binary file object (its docs say so)
+    scipy.io.savemat(buffer, variables, do_compression=True, oned_as="column")  # type: ignore[arg-type]
     files.write_atomic(path, buffer.getvalue())
 
 

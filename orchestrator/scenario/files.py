@@ -189,11 +189,11 @@ def load_scenario(
     for key, _ in overrides_cli:
         if _structural(key):
             ctx.add(("--set", None), key, _STRUCTURAL)
-    variants = tree.pop("variants", None) or {}
+    variants = tree.pop("variants", None) or LDict()
     variants_origin = tree.origins.pop("variants", (str(path), None))
-    if not isinstance(variants, dict):
+    if not isinstance(variants, LDict):  # every mapping the loader makes is one
         ctx.add(variants_origin, "variants", f"expected a mapping of variant names, found {found(variants)}")
-        variants = {}
+        variants = LDict()
     names = list(variants) or ["main"]
     if variant is not None:
         if variant not in names:

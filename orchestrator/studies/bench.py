@@ -112,6 +112,7 @@ def _closed_loop(scn: Scenario, steps: int, repeats: int, tmp: Path) -> tuple[di
     )
     closed, hand_us = statistics.median(loops["closed"]), statistics.median(loops["hand"])
     master, rec = prepare(True)
+    assert rec is not None  # prepare(True) records
     ticks: list[int] = []
     master.before_tick.append(lambda k, t: ticks.append(time.perf_counter_ns()))
     master.run(steps)

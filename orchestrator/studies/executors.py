@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import multiprocessing
 import os
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Generator, Iterator
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from contextlib import contextmanager
 from typing import Any
@@ -35,11 +35,15 @@ def _worker_environment() -> Iterator[None]:
                 os.environ[key] = value
 
 
-def local(run: Callable[[Any], Any], tasks: list[Any], workers: int) -> Iterator[Any]:
+def local(run: Callable[[Any], Any], tasks: list[Any], workers: int) -> Generator[Any, None, None]:
     """``run(task)`` for every task on ``workers`` spawned processes, results as they finish."""
     ctx = multiprocessing.get_context("spawn")
-    pool_args = {"initializer": procs.worker_setup, "initargs": (os.getpid(),)}  # no orphan after a SIGKILL
-    with _worker_environment(), ProcessPoolExecutor(max_workers=workers, mp_context=ctx, **pool_args) as pool:
+    with (
+        _worker_environment(),
+        ProcessPoolExecutor(  # the initializer: no orphan after a SIGKILL
+            max_workers=workers, mp_context=ctx, initializer=procs.worker_setup, initargs=(os.getpid(),)
+        ) as pool,
+    ):
         pending = {pool.submit(run, t) for t in tasks}
         try:
             while pending:
@@ -55,7 +59,9 @@ def local(run: Callable[[Any], Any], tasks: list[Any], workers: int) -> Iterator
             raise
 
 
-def dask(run: Callable[[Any], Any], tasks: list[Any], scheduler: str | None, n_local: int | None) -> Iterator[Any]:
+def dask(
+    run: Callable[[Any], Any], tasks: list[Any], scheduler: str | None, n_local: int | None
+) -> Generator[Any, None, None]:
     """``run(task)`` for every task on a Dask scheduler, or on a local Dask cluster of ``n_local`` workers."""
     try:
         from distributed import Client, LocalCluster, as_completed

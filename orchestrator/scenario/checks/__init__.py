@@ -60,8 +60,8 @@ def validate(file: Path, tree: LDict, variant: str, ctx: Ctx, import_code: bool 
     check_clocks(ck, slaves, data.get("connections") or [], connections, events, h)
     limits = from_mapping(Limits, data.get("limits"))
     _check_size(ck, limits, n_steps, slaves, record, decimation, data.get("sweep"))
-    if ck.count > n_before:
-        return None
+    if ck.count > n_before or not (isinstance(stop, float) and isinstance(h, float)):
+        return None  # the schema made every valid time a float
     realtime = _realtime(data.get("realtime"), slaves)
     # A paced run has time to spare: stream every 50 ms, so a crash or SIGKILL loses at most that
     # much (500 rows would be half a second at 1 kHz). Unpaced runs keep the cheaper 500.
@@ -104,6 +104,7 @@ def _check_size(
     sweep: dict[str, Any] | None,
 ) -> None:
     """A run and a sweep within ``limits`` (see orchestrator.scenario.limits)."""
+    problems: list[tuple[tuple[str, ...], str | None] | None]
     problems = [run_problem(limits, n_steps, len(slaves), len(record), decimation)] if n_steps else []
     if sweep:
         bad_count = count_problem(sweep)
