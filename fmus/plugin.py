@@ -8,6 +8,7 @@ built-in FMU or has a ``model:`` section.
 from __future__ import annotations
 
 from functools import cache
+from pathlib import Path
 from typing import Any
 
 from fmus.presets import PRESETS
@@ -131,13 +132,13 @@ def _modes(model: Any) -> int:
     return model.n_modes if model is not None else 2
 
 
-def _build_slfm(model: Any, fmi_version: int):
+def _build_slfm(model: Any, fmi_version: int) -> Path:
     from fmus.build import ensure_builtin
 
     return ensure_builtin("SLFMPlant", _modes(model), fmi_version)
 
 
-def _build_quanser(model: Any, fmi_version: int):
+def _build_quanser(model: Any, fmi_version: int) -> Path:
     from fmus.build import ensure_builtin
 
     return ensure_builtin("QuanserRFL", 2, fmi_version)

@@ -17,11 +17,15 @@ from collections.abc import Callable, Sequence
 from datetime import datetime
 from importlib import metadata
 from pathlib import Path
-from typing import TypeVar
+from typing import TYPE_CHECKING, TypeVar
 
 from orchestrator import files
 from orchestrator.errors import InputError, SlfmError, WriteError, shown
 from orchestrator.files import reason as files_reason
+
+if TYPE_CHECKING:  # the commands import what they need when they run: `slfm --help` stays quick
+    from orchestrator.engine.graph import Connection
+    from orchestrator.scenario.model import Scenario
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_INTERRUPTED = 0, 1, 2, 130
 
@@ -70,7 +74,7 @@ def scenario_path(text: str | None) -> Path:
     return resolve(text)
 
 
-def _load(args: argparse.Namespace):
+def _load(args: argparse.Namespace) -> list[Scenario]:
     from orchestrator.scenario.files import load_scenario
 
     import_code = not getattr(args, "no_import", False)
@@ -144,7 +148,7 @@ def cmd_validate(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-def _connection_note(scn, c) -> str:
+def _connection_note(scn: Scenario, c: Connection) -> str:
     src = scn.slaves[c.src].variables[c.src_var]
     extra = []
     if c.gain != 1.0 or c.offset != 0.0:

@@ -584,7 +584,13 @@ def _bind(
 
 
 def _targets(
-    owner, name, components, systems, edges, file, line
+    owner: Element,
+    name: str,
+    components: dict[tuple[str, ...], Element],
+    systems: dict[tuple[str, ...], Element],
+    edges: dict[tuple, list[tuple[tuple, tuple[float, float], int | None]]],
+    file: str,
+    line: int | None,
 ) -> list[tuple[tuple[str, ...], str, tuple[float, float]]]:
     """The component variables a hierarchical ``name`` of ``owner`` stands for."""
     if not owner.is_system:

@@ -27,6 +27,7 @@ import numpy as np
 
 from orchestrator.engine.graph import Connection
 from orchestrator.engine.master import Master
+from orchestrator.engine.slave import Slave
 from orchestrator.results.recorder import Recorder
 from orchestrator.scenario.assemble import build_master, make_slave, start_values
 from orchestrator.scenario.files import Scenario, load_scenario
@@ -128,7 +129,7 @@ def _closed_loop(scn: Scenario, steps: int, repeats: int, tmp: Path) -> tuple[di
         slave = st.slave
         inputs = [[0.1 * (i + 1)] * len(st.sources) for i in range(8)]
 
-        def replay(_: Any, slave=slave, inputs=inputs) -> None:
+        def replay(_: Any, slave: Slave = slave, inputs: list[list[float]] = inputs) -> None:
             for k in range(steps):
                 slave.set_inputs(inputs[k & 7])
                 slave.get_outputs()

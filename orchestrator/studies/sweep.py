@@ -28,7 +28,7 @@ import math
 import os
 import sys
 import time
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from pathlib import Path
 from typing import Any
 
@@ -137,7 +137,7 @@ def draws(spec: dict[str, Any], nominal_scenario: Scenario) -> list[tuple[int | 
                 f"sweep.parameters.{key}: expected exactly one of {', '.join(DISTRIBUTIONS)}, found {given}"
             )
 
-    def nominal_of(key: str):
+    def nominal_of(key: str) -> Callable[[], float]:
         return lambda: _nominal(nominal_scenario, key)
 
     if spec.get("mode", "grid") == "grid":
