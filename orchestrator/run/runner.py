@@ -19,7 +19,7 @@ import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal, TypedDict
 
 import numpy as np
 import yaml
@@ -39,13 +39,39 @@ from orchestrator.run.progress import ProgressBar
 from orchestrator.scenario.assemble import build_master, start_values, twin_report
 from orchestrator.scenario.model import Scenario
 
+RunState = Literal["completed", "terminated", "failed", "interrupted"]  # terminated: a slave ended the run
+
+
+class _RunStatusKeys(TypedDict):
+    status: RunState
+    error: str | None
+    ticks: int
+
+
+class RunStatus(_RunStatusKeys, total=False):
+    """How a variant's run ended: ``run`` in its metrics (metrics.json, a sweep row's ``run.*``).
+
+    Every run has ``status``, ``error`` and ``ticks``; the others are there when the run got as far.
+    """
+
+    note: str | None  # terminated: by whom, when, why
+    simulated_time_s: float
+    wall_time_s: float
+    realtime_factor: float
+    us_per_step: float
+
+
+def _status(status: RunState, error: str | None, note: str | None, ticks: int, wall_time_s: float) -> RunStatus:
+    """The status of an in-memory run (:func:`simulate`) or of one that failed to start."""
+    return {"status": status, "error": error, "note": note, "ticks": ticks, "wall_time_s": wall_time_s}
+
 
 @dataclass
 class RunResult:
     """What one variant's run produced."""
 
     variant: str
-    status: str  # completed, terminated (a slave ended the run), failed, interrupted
+    status: RunState
     error: str | None
     ticks: int
     wall_time: float
@@ -130,12 +156,14 @@ def simulate(scn: Scenario, slaves: dict | None = None) -> dict[str, Any]:
     try:
         master = build_master(scn, slaves)
     except SimulationError as exc:
-        return {"run": {"status": "failed", "error": str(exc), "note": None, "ticks": 0, "wall_time_s": 0.0}}
+        return {"run": _status("failed", str(exc), None, 0, 0.0)}
     rec = make_recorder(
         None, scn.record, [master.index[n] for n in scn.record], master.types(scn.record), scn.n_steps, scn.decimation
     )
     master.after_tick.append(rec)
-    status, error, note = "completed", None, None
+    status: RunState = "completed"
+    error: str | None = None
+    note: str | None = None
     start = time.perf_counter()
     try:
         master.initialize(start_values(scn))
@@ -150,7 +178,7 @@ def simulate(scn: Scenario, slaves: dict | None = None) -> dict[str, Any]:
             master.close()
     metrics = _metrics_of(scn, rec, master)
     wall = time.perf_counter() - start
-    metrics["run"] = {"status": status, "error": error, "note": note, "ticks": master.k, "wall_time_s": wall}
+    metrics["run"] = _status(status, error, note, master.k, wall)
     return metrics
 
 
@@ -174,7 +202,7 @@ def _metrics_of(scn: Scenario, rec: Recorder | TypedRecorder, master: Any) -> di
 
 def _failed_to_start(scn: Scenario, error: str, log: logging.Logger) -> RunResult:
     log.error("[%s] %s", scn.variant, error)
-    run = {"status": "failed", "error": error, "note": None, "ticks": 0, "wall_time_s": 0.0}
+    run = _status("failed", error, None, 0, 0.0)
     table = np.zeros((0, len(scn.record) + 1))
     return RunResult(scn.variant, "failed", error, 0, 0.0, list(scn.record), table, {"run": run})
 
@@ -233,7 +261,10 @@ def run_variant(
     bar = ProgressBar(scn.n_steps, scn.variant) if progress else None
     if bar:
         master.after_tick.append(bar)
-    status, error, note, write_error = "completed", None, None, None
+    status: RunState = "completed"
+    error: str | None = None
+    note: str | None = None
+    write_error: WriteError | None = None
     own_guard = guard is None
     guard = guard or InterruptGuard()
     master.before_tick.append(guard)
@@ -292,7 +323,7 @@ def run_variant(
         except WriteError as exc:
             write_error = write_error or exc
     sim_time = master.time(master.k) - scn.t0
-    metrics["run"] = {
+    run: RunStatus = {
         "status": status,
         "error": error,
         "note": note,
@@ -302,6 +333,7 @@ def run_variant(
         "realtime_factor": sim_time / wall if wall > 0 else math.inf,
         "us_per_step": 1e6 * wall / max(master.k, 1),
     }
+    metrics["run"] = run
     if write_error is not None and str(write_error) != error:
         log.error("[%s] %s", scn.variant, write_error)
     log.info("[%s] %s: %d ticks in %.3f s wall", scn.variant, status, master.k, wall)
@@ -363,7 +395,8 @@ def run_scenarios(
         if live.scn is not None and live.rec is not None:
             live.rec.close()
             metrics = _metrics_of(live.scn, live.rec, live.master)
-            metrics["run"] = {"status": "interrupted", "error": f"interrupted: {reason}", "ticks": live.master.k}
+            run: RunStatus = {"status": "interrupted", "error": f"interrupted: {reason}", "ticks": live.master.k}
+            metrics["run"] = run
             done.append(
                 RunResult(live.scn.variant, "interrupted", reason, live.master.k, 0.0, [], np.zeros(0), metrics)
             )

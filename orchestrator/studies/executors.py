@@ -13,10 +13,13 @@ import os
 from collections.abc import Callable, Generator, Iterator
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from contextlib import contextmanager
-from typing import Any
+from typing import TypeVar
 
 from orchestrator import procs
 from orchestrator.errors import SweepError
+
+_Task = TypeVar("_Task")
+_Row = TypeVar("_Row")
 
 WORKER_ENV = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
 
@@ -35,7 +38,7 @@ def _worker_environment() -> Iterator[None]:
                 os.environ[key] = value
 
 
-def local(run: Callable[[Any], Any], tasks: list[Any], workers: int) -> Generator[Any, None, None]:
+def local(run: Callable[[_Task], _Row], tasks: list[_Task], workers: int) -> Generator[_Row, None, None]:
     """``run(task)`` for every task on ``workers`` spawned processes, results as they finish."""
     ctx = multiprocessing.get_context("spawn")
     with (
@@ -60,8 +63,8 @@ def local(run: Callable[[Any], Any], tasks: list[Any], workers: int) -> Generato
 
 
 def dask(
-    run: Callable[[Any], Any], tasks: list[Any], scheduler: str | None, n_local: int | None
-) -> Generator[Any, None, None]:
+    run: Callable[[_Task], _Row], tasks: list[_Task], scheduler: str | None, n_local: int | None
+) -> Generator[_Row, None, None]:
     """``run(task)`` for every task on a Dask scheduler, or on a local Dask cluster of ``n_local`` workers."""
     try:
         from distributed import Client, LocalCluster, as_completed

@@ -29,6 +29,7 @@ import os
 import sys
 import time
 from collections.abc import Callable, Iterable
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -182,20 +183,33 @@ def _flatten(metrics: dict[str, Any], prefix: str = "") -> dict[str, Any]:
     return out
 
 
-def run_task(task: dict[str, Any]) -> dict[str, Any]:
+@dataclass(frozen=True)
+class SweepTask:
+    """One run of a sweep: a sample for one variant, sent to a worker process or a Dask worker."""
+
+    run: int  # the row: sample * number of variants + the variant's position
+    sample: int
+    seed: int | None  # what the sample was drawn with (None in grid mode)
+    variant: str
+    values: dict[str, Any]  # the sample: swept key -> value
+    path: str  # the scenario file
+    sets: list[str]  # --set overrides: the command line's, then the sample's (then a recheck's)
+
+
+def run_task(task: SweepTask) -> dict[str, Any]:
     """Run one sample of one variant; never raises: problems become the row's error."""
     from orchestrator.run.runner import simulate
     from orchestrator.scenario.assemble import make_slave
 
     row: dict[str, Any] = {
-        "run": task["run"],
-        "sample": task["sample"],
-        "seed": task.get("seed"),
-        "variant": task["variant"],
-        **task["values"],
+        "run": task.run,
+        "sample": task.sample,
+        "seed": task.seed,
+        "variant": task.variant,
+        **task.values,
     }
     try:
-        scn = load_scenario(task["path"], task["sets"], task["variant"])[0]
+        scn = load_scenario(task.path, task.sets, task.variant)[0]
         slaves = {}
         for name, cfg in scn.slaves.items():
             key = (name, str(cfg.fmu_file()) if cfg.is_fmu else "", cfg.sandbox_timeout, repr(cfg.fmu_options))
@@ -352,15 +366,15 @@ def run_sweep(
     points = draws(spec, nominal[0])
     keys = list(spec["parameters"])
     tasks = [
-        {
-            "run": i * len(variants) + j,
-            "sample": i,
-            "seed": seed,
-            "variant": v,
-            "values": s,
-            "path": str(scenario),
-            "sets": [*sets, *overrides(s, spec)],
-        }
+        SweepTask(
+            run=i * len(variants) + j,
+            sample=i,
+            seed=seed,
+            variant=v,
+            values=s,
+            path=str(scenario),
+            sets=[*sets, *overrides(s, spec)],
+        )
         for i, (seed, s) in enumerate(points)
         for j, v in enumerate(variants)
     ]
@@ -387,7 +401,7 @@ def run_sweep(
         ),
     )
     done = {int(r["run"]) for r in previous if r.get("status")}
-    todo = [t for t in tasks if t["run"] not in done]
+    todo = [t for t in tasks if t.run not in done]
     if not table_path.exists():
         files.start(table_path, _row_text(columns))
     start = time.perf_counter()
@@ -441,7 +455,7 @@ def run_sweep(
 def _recheck(
     table_path: Path,
     columns: list[str],
-    tasks: list[dict[str, Any]],
+    tasks: list[SweepTask],
     recheck: dict[str, Any],
     judge: str,
     workers: int | None,
@@ -459,7 +473,7 @@ def _recheck(
     if not pending:
         return 0
     extra = [f"{key}={json.dumps(value)}" for key, value in recheck.items()]
-    todo = [{**t, "sets": [*t["sets"], *extra]} for t in tasks if t["run"] in pending]
+    todo = [replace(t, sets=[*t.sets, *extra]) for t in tasks if t.run in pending]
     executor = (
         executors.dask(run_task, todo, scheduler, dask_local or 2)
         if (scheduler or dask_local)
