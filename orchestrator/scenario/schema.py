@@ -76,7 +76,10 @@ def did_you_mean(word: str, options: list[str]) -> str:
 class Spec:
     """Base: accept anything."""
 
-    expected = "any value"
+    @property
+    def expected(self) -> str:
+        """What a value must be, for messages (a class attribute in checks whose text is fixed)."""
+        return "any value"
 
     def check(self, value: Any, path: str, origin: Origin, ctx: Ctx) -> Any:
         """Normalised ``value``, or :data:`INVALID` after recording why."""
@@ -101,7 +104,7 @@ class Num(Spec):
     integer: bool = False
 
     @property
-    def expected(self) -> str:  # type: ignore[override]
+    def expected(self) -> str:
         what = "an integer" if self.integer else "a number"
         bounds = [f"> {self.gt:g}" if self.gt is not None else "", f">= {self.ge:g}" if self.ge is not None else ""]
         bounds.append(f"< {self.lt:g}" if self.lt is not None else "")
@@ -164,7 +167,7 @@ class Enum(Spec):
     choices: tuple[str, ...]
 
     @property
-    def expected(self) -> str:  # type: ignore[override]
+    def expected(self) -> str:
         return "one of " + ", ".join(self.choices)
 
     def check(self, value: Any, path: str, origin: Origin, ctx: Ctx) -> Any:
@@ -186,7 +189,7 @@ class ListOf(Spec):
     min_len: int = 0
 
     @property
-    def expected(self) -> str:  # type: ignore[override]
+    def expected(self) -> str:
         return "a list" + (f" of at least {self.min_len} items" if self.min_len else "")
 
     def check(self, value: Any, path: str, origin: Origin, ctx: Ctx) -> Any:
@@ -324,7 +327,7 @@ class Either(Spec):
     alternatives: tuple[Spec, ...] = ()  # what pick can return, for the JSON Schema
 
     @property
-    def expected(self) -> str:  # type: ignore[override]
+    def expected(self) -> str:
         return self.expected_text
 
     def check(self, value: Any, path: str, origin: Origin, ctx: Ctx) -> Any:
