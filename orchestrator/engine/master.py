@@ -230,14 +230,14 @@ class Master:
             declared = slave.variables()
             sources = []
             for v in inputs[n]:
-                to_v = by_dst.get((n, v))
-                if to_v is None:  # recorded but unconnected input: keeps its start value
+                if (n, v) not in by_dst:  # recorded but unconnected input: keeps its start value
                     continue
-                conv = to_v.converter(variables[to_v.src][to_v.src_var].type, declared[v].type)
-                if to_v.delayed:
-                    sources.append((self.delayed.index(to_v), to_v.gain, to_v.offset, True, conv))
+                c = by_dst[(n, v)]
+                conv = c.converter(variables[c.src][c.src_var].type, declared[v].type)
+                if c.delayed:
+                    sources.append((self.delayed.index(c), c.gain, c.offset, True, conv))
                 else:
-                    sources.append((self.index[f"{to_v.src}.{to_v.src_var}"], to_v.gain, to_v.offset, False, conv))
+                    sources.append((self.index[f"{c.src}.{c.src_var}"], c.gain, c.offset, False, conv))
             connected = [v for v in inputs[n] if (n, v) in by_dst]
             in_slots = [(i, self.index[f"{n}.{v}"]) for i, v in enumerate(connected) if v in recorded_inputs[n]]
             plain = all(g == 1.0 and o == 0.0 and not d and f is None for _, g, o, d, f in sources)
