@@ -128,9 +128,9 @@ class SlaveSpec(Obj):
         options: dict[str, Field] = {}
         for kind in slave_types.engine_types().values():
             options.update(kind.options)
-        kind = Field(Enum(tuple(slave_types.engine_types())), required=True, doc=slave_types.COMMON["type"].doc)
+        type_field = Field(Enum(tuple(slave_types.engine_types())), required=True, doc=slave_types.COMMON["type"].doc)
         common = {k: f for k, f in slave_types.COMMON.items() if k != "type"}
-        super().__init__({"type": kind, **options, **common}, doc)
+        super().__init__({"type": type_field, **options, **common}, doc)
 
     def check(self, value: Any, path: str, origin: Origin, ctx: Ctx) -> Any:
         from orchestrator.scenario import slave_types

@@ -10,7 +10,7 @@ from __future__ import annotations
 from orchestrator.engine.graph import Connection
 from orchestrator.scenario.checks.core import Checker, parse_endpoint
 from orchestrator.scenario.model import SlaveConfig
-from orchestrator.slaves.python import Feed
+from orchestrator.slaves.python import Feed, PythonSlave
 
 
 class _View:
@@ -27,7 +27,7 @@ class _View:
 
     def _bound(self, c: Connection) -> float | None:
         cfg = self._slaves.get(c.src)
-        if cfg is None or cfg.type != "signal" or cfg.cls is None:
+        if cfg is None or cfg.type != "signal" or cfg.cls is None or not issubclass(cfg.cls, PythonSlave):
             return None
         bound_of = getattr(cfg.cls, "bound", None)
         if bound_of is None:
@@ -49,7 +49,7 @@ def check_derived(ck: Checker, slaves: dict[str, SlaveConfig], connections: list
     view = _View(slaves, connections)
     for name, cfg in slaves.items():
         cls = cfg.cls if cfg.type == "python" else cfg.twin
-        if cls is None:
+        if cls is None or not issubclass(cls, PythonSlave):
             continue
         values = cfg.values if cfg.type == "python" else cfg.twin_values
         given = {k: v for k, v in values.items() if k in cls.PARAMETERS}
