@@ -8,6 +8,7 @@ connected to the plant's disturbance input, and refuses a switching gain below i
 from __future__ import annotations
 
 from orchestrator.engine.graph import Connection
+from orchestrator.engine.slave import Slave
 from orchestrator.scenario.checks.core import Checker, parse_endpoint
 from orchestrator.scenario.model import SlaveConfig
 from orchestrator.slaves.python import Feed, PythonSlave
@@ -48,7 +49,7 @@ def check_derived(ck: Checker, slaves: dict[str, SlaveConfig], connections: list
     """
     view = _View(slaves, connections)
     for name, cfg in slaves.items():
-        cls = cfg.cls if cfg.type == "python" else cfg.twin
+        cls: type[Slave] | None = cfg.cls if cfg.type == "python" else cfg.twin
         if cls is None or not issubclass(cls, PythonSlave):
             continue
         values = cfg.values if cfg.type == "python" else cfg.twin_values
