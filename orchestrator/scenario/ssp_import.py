@@ -409,7 +409,7 @@ def _flatten(reader: _Reader, doc: Any, root: Element, file: str) -> Imported:
 
     slaves, connections = LDict(), LList()
     slaves.origin = connections.origin = _origin(file, root.line)
-    names = {}
+    names: dict[str, tuple[str, ...]] = {}
     for path, comp in components.items():
         name = _slave_name(path, file, comp.line)
         if name in names:
@@ -584,7 +584,13 @@ def _bind(
 
 
 def _targets(
-    owner, name, components, systems, edges, file, line
+    owner: Element,
+    name: str,
+    components: dict[tuple[str, ...], Element],
+    systems: dict[tuple[str, ...], Element],
+    edges: dict[tuple, list[tuple[tuple, tuple[float, float], int | None]]],
+    file: str,
+    line: int | None,
 ) -> list[tuple[tuple[str, ...], str, tuple[float, float]]]:
     """The component variables a hierarchical ``name`` of ``owner`` stands for."""
     if not owner.is_system:

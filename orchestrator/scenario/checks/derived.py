@@ -8,9 +8,10 @@ connected to the plant's disturbance input, and refuses a switching gain below i
 from __future__ import annotations
 
 from orchestrator.engine.graph import Connection
+from orchestrator.engine.slave import Slave
 from orchestrator.scenario.checks.core import Checker, parse_endpoint
 from orchestrator.scenario.model import SlaveConfig
-from orchestrator.slaves.python import Feed
+from orchestrator.slaves.python import Feed, PythonSlave
 
 
 class _View:
@@ -20,14 +21,16 @@ class _View:
 
     def feed(self, endpoint: str) -> Feed | None:
         slave, var = parse_endpoint(endpoint)
-        c = self._into.get((slave, var))
+        c = self._into.get((slave, var)) if var is not None else None
         if c is None:
             return None
         return Feed(f"{c.src}.{c.src_var}", c.gain, c.offset, self._bound(c))
 
     def _bound(self, c: Connection) -> float | None:
         cfg = self._slaves.get(c.src)
-        bound_of = getattr(cfg.cls, "bound", None) if cfg is not None and cfg.type == "signal" else None
+        if cfg is None or cfg.type != "signal" or cfg.cls is None or not issubclass(cfg.cls, PythonSlave):
+            return None
+        bound_of = getattr(cfg.cls, "bound", None)
         if bound_of is None:
             return None
         try:
@@ -46,8 +49,8 @@ def check_derived(ck: Checker, slaves: dict[str, SlaveConfig], connections: list
     """
     view = _View(slaves, connections)
     for name, cfg in slaves.items():
-        cls = cfg.cls if cfg.type == "python" else cfg.twin
-        if cls is None:
+        cls: type[Slave] | None = cfg.cls if cfg.type == "python" else cfg.twin
+        if cls is None or not issubclass(cls, PythonSlave):
             continue
         values = cfg.values if cfg.type == "python" else cfg.twin_values
         given = {k: v for k, v in values.items() if k in cls.PARAMETERS}

@@ -233,6 +233,10 @@ class DCPSlave(Slave):
         assert self._link is not None
         return self._link.send(dp.encode(pdu))
 
+    def _received(self) -> dp.Pdu | None:
+        """The answer to the request awaited, once _pump has received it."""
+        return self._answer
+
     def _request(self, kind: int, timeout: float | None = None, **fields: int | bytes) -> dp.Pdu:
         """Send one request and wait for its answer; raise DCPError on RSP_nack or silence."""
         with self._lock:
@@ -244,7 +248,7 @@ class DCPSlave(Slave):
         resend = kind == dp.STC_REGISTER  # only registration repeats (every other request has a new id)
         self._send(pdu)
         next_send = time.perf_counter() + 0.05
-        while self._answer is None:
+        while (answer := self._received()) is None:
             now = time.perf_counter()
             if now >= deadline:
                 raise DCPError(
@@ -257,7 +261,6 @@ class DCPSlave(Slave):
                 self._send(pdu)
                 next_send = now + 0.05
             self._pump(min(deadline, next_send if resend else deadline) - now)
-        answer = self._answer
         self._awaiting = -1
         if answer.type == dp.RSP_NACK:
             raise DCPError(
