@@ -25,7 +25,7 @@ from controllers.common import (
 )
 from controllers.design_model import design_model
 from controllers.surfaces import HIGH_POWER, SurfaceGains, surfaces
-from controllers.switching import implicit_reaching, signed_pow, switch
+from controllers.switching import implicit_reaching_law, signed_pow, switch
 from fmus.uncertainty import worst_case
 from orchestrator.engine.slave import Variable
 from orchestrator.slaves.python import Param
@@ -128,8 +128,7 @@ class NestedTerminalSMC(DesignedController):
         # zbar4' = -f . zbar + v and e = zbar - zbar_d with f0 = f1 = 0, so -f . zbar = -f . e here.
         fbar = -(f[0] * (e[0] + self._zd_col[0] * u[4]) + f[1] * e[1] + f[2] * e[2] + f[3] * e[3])
         if switching == "implicit":  # the reaching law at the end of the step (controllers/switching.py)
-            x, sw = implicit_reaching(s3, self._h, eta, 0.0, c1, p, c2, q)
-            reach = c1 * signed_pow(x, p) + c2 * signed_pow(x, q)
+            _, sw, reach = implicit_reaching_law(s3, self._h, eta, 0.0, c1, p, c2, q)
         else:
             reach = c1 * signed_pow(s3, p) + c2 * signed_pow(s3, q)
             sw = switch(switching, s3, width)

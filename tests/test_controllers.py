@@ -6,6 +6,7 @@ import json
 import math
 import subprocess
 import sys
+from decimal import Decimal, localcontext
 from pathlib import Path
 
 import numpy as np
@@ -18,7 +19,14 @@ from controllers.nntsm import NestedTerminalSMC
 from controllers.observer import FixedTimeObserver
 from controllers.smc import LinearSMC
 from controllers.surfaces import SurfaceGains, surfaces
-from controllers.switching import implicit_reaching, signed_pow, switch
+from controllers.switching import (
+    SwitchingInputError,
+    SwitchingOverflowError,
+    implicit_reaching,
+    implicit_reaching_law,
+    signed_pow,
+    switch,
+)
 from fmus.presets import preset
 from orchestrator.cli import main
 
@@ -210,6 +218,70 @@ def test_implicit_reaching_satisfies_its_inclusion_on_random_inputs():
     x, sigma = implicit_reaching(1e-6, 1e-3, 0.0, 0.0, 3.0, 0.5)
     assert 0.0 < x < 1e-6 and sigma == 1.0
     assert x + 1e-3 * 3.0 * math.sqrt(x) == pytest.approx(1e-6, rel=1e-12)
+
+
+def _decimal_residual(x: float, power: float, s: float, h: float, K: float, lam: float, c1, p, c2, q):
+    """The inclusion's residual at x and the power terms' error, both relative, in 60-digit decimals."""
+    with localcontext() as ctx:
+        ctx.prec = 60
+        X, D = Decimal(abs(x)), Decimal
+        r = D(abs(s)) - D(h) * D(K)
+        terms = D(c1) * X ** D(p) + D(c2) * X ** D(q) if X > 0 else D(0)
+        residual = X * (1 + D(h) * D(lam)) + D(h) * terms - r
+        power_error = abs(D(abs(power)) - terms) / terms if X > 0 else D(0)
+        return float(abs(residual) / D(abs(s))), float(power_error)
+
+
+def test_implicit_reaching_is_exact_on_the_extreme_corner():
+    """Roots from 1e-300 to 1e300: small p with h c1 >> |s| (roots far below 1e-55), huge s with q = 3."""
+    rng = np.random.default_rng(24)
+    worst_residual = worst_power = 0.0
+    for _ in range(1000):
+        s = float(rng.choice([-1.0, 1.0]) * 10.0 ** rng.uniform(-300, 300))
+        h, K = 10.0 ** rng.uniform(-6, 0), float(rng.uniform(0.0, 50.0) * 10.0 ** rng.uniform(-300, 0))
+        lam, c1, c2 = (float(10.0**v) for v in rng.uniform(-3, 6, 3))
+        p, q = float(rng.uniform(0.01, 0.99)), float(rng.uniform(1.01, 3.0))
+        try:
+            x, sigma, power = implicit_reaching_law(s, h, K, lam, c1, p, c2, q)
+        except SwitchingOverflowError:  # c2 |x|^q itself beyond a double: checked below
+            continue
+        if abs(s) <= h * K:
+            assert x == 0.0 and -1.0 <= sigma <= 1.0
+            continue
+        assert sigma == math.copysign(1.0, s) and math.copysign(1.0, power) == sigma
+        if abs(x) < sys.float_info.min:  # the root is a subnormal or below: the power terms carry the equation
+            assert h * abs(power) + abs(x) * (1.0 + h * lam) == pytest.approx(abs(s) - h * K, rel=1e-15)
+            continue
+        assert math.copysign(1.0, x) == sigma
+        residual, power_error = _decimal_residual(x, power, s, h, K, lam, c1, p, c2, q)
+        worst_residual, worst_power = max(worst_residual, residual), max(worst_power, power_error)
+    assert worst_residual <= 1e-14 and worst_power <= 1e-14, (worst_residual, worst_power)
+    # the corner that used to stop at the iteration cap: root 2.5e-301 from s = 1e-7, h c1 = 1e3, p = 0.1
+    x, _, power = implicit_reaching_law(1e-7, 1e-3, 0.0, 0.0, 1e6, 0.1)
+    assert x == pytest.approx((1e-10) ** 10, rel=1e-13) and power == pytest.approx(1e-4, rel=1e-15)
+    x, sigma = implicit_reaching(-1e300, 1e-3, 1.0, 0.0, 1.0, 0.5, 1.0, 3.0)
+    assert x == pytest.approx(-1e101, rel=1e-14) and sigma == -1.0
+
+
+@pytest.mark.parametrize(
+    ("args", "error", "match"),
+    [
+        ((math.nan, 1e-3, 1.0), SwitchingInputError, r"implicit switching: s = nan: expected a finite number"),
+        ((math.inf, 1e-3, 1.0), SwitchingInputError, r"s = inf: expected a finite number"),
+        ((1.0, 0.0, 1.0), SwitchingInputError, r"h = 0\.0: expected a finite number > 0"),
+        ((1.0, 1e-3, -1.0), SwitchingInputError, r"K = -1\.0: expected a finite number >= 0"),
+        ((1.0, 1e-3, 1.0, 0.0, math.nan), SwitchingInputError, r"c1 = nan: expected a finite number >= 0"),
+        ((1.0, 1e-3, 1.0, 0.0, 1.0, 0.0), SwitchingInputError, r"p = 0\.0: expected a finite number > 0"),
+        (
+            (1e308, 1e-6, 0.0, 0.0, 1.0, 0.5, 1e6, 3.0),
+            SwitchingOverflowError,
+            r"the reaching law at \|x\| = 4\.64159e\+102 is e\^723\.0\d*, beyond the largest double",
+        ),
+    ],
+)
+def test_implicit_reaching_names_nan_and_overflow(args, error, match):
+    with pytest.raises(error, match=match):
+        implicit_reaching_law(*args)
 
 
 def test_controller_chattering_by_switching_function(tmp_path):
