@@ -18,7 +18,7 @@ description: Time to a 1 mrad tip band from 1e-2 to 1e5 rad, with true states an
 
 time: {start: 0.0, stop: 60.0, step: 0.001}
 
-record: {signals: [plant.theta_t, controller.tau]}
+record: {signals: [plant.theta_t, controller.tau, controller.s3]}
 
 metrics:
   step:
@@ -28,6 +28,11 @@ metrics:
   abs_band: 0.001
   band: 0.02
   steady_window: 1.0
+  # The steady state the 1 mrad band cannot see: RMS, peak-to-peak and a sustained cycle over the last 10 s.
+  chattering: &steady
+    tip: {signal: plant.theta_t, target: theta_d, start: 50.0, highpass: 1.0}
+    torque: {signal: controller.tau, start: 50.0, highpass: 1.0}
+    surface: {signal: controller.s3, start: 50.0, highpass: 1.0}
 
 plots: []
 
@@ -54,6 +59,8 @@ variants:
       type: python
       class: controllers.smc:LinearSMC
       parameters: {surface: canonical, poles: [-2.0, -2.5, -3.0], k: 0.5, lam: 5.0, switching: sign}
+    record: {signals: [plant.theta_t, controller.tau, controller.s]}
+    metrics.chattering.surface.signal: controller.s
 
 sweep:
   mode: grid

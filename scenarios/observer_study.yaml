@@ -17,6 +17,15 @@ description: Observer convergence from 0.1x to 1e10x initial estimation error, l
 
 time: {start: 0.0, stop: 15.0, step: 0.001}
 
+# The steady state over the last 5 s: RMS, peak-to-peak and a sustained cycle of the tip, the torque,
+# the sliding variable and the estimate of mode 1 (docs/chattering.md).
+metrics:
+  chattering:
+    tip: {signal: plant.theta_t, target: 0.7853981633974483, start: 10.0, highpass: 1.0}
+    torque: {signal: controller.tau, start: 10.0, highpass: 1.0}
+    surface: {signal: controller.s3, start: 10.0, highpass: 1.0}
+    p1_hat: {signal: observer.p1_hat, start: 10.0, highpass: 1.0}
+
 variants:
   in_loop_10x:
     slaves.observer.parameters.initial: [7.853981633974483, 0.0, 0.0, 0.0]

@@ -75,6 +75,24 @@ def test_the_window_the_target_and_short_or_resting_signals():
     assert cycle_period(np.tile([0.0, 1.0, 1.0, 0.5, -1.0], 100), 1e-9) == 5
 
 
+def test_a_sustained_cycle_is_found_with_its_frequency_and_a_decaying_one_or_noise_is_not():
+    t = np.arange(0, 10.0, H)
+    cycle = chattering_metrics(t, 100.0 + 4e-5 * np.sin(2 * math.pi * 9.5 * t), 5.0, 1.0, target=100.0)
+    assert cycle["cycle_hz"] == pytest.approx(9.5, rel=1e-4) and cycle["cycle_amplitude"] == pytest.approx(
+        4e-5, rel=1e-3
+    )
+    assert cycle["rms"] == pytest.approx(4e-5 / math.sqrt(2), rel=1e-3) and cycle["ptp"] == pytest.approx(
+        8e-5, rel=1e-4
+    )
+    decay = chattering_metrics(t, 4e-5 * np.exp(-t) * np.sin(2 * math.pi * 9.5 * t), 5.0, 1.0)
+    assert math.isnan(decay["cycle_hz"]) and math.isnan(decay["cycle_amplitude"]) and decay["rms"] > 0.0
+    noise = chattering_metrics(t, np.random.default_rng(3).normal(0.0, 1.0, len(t)), 5.0, 1.0)
+    assert math.isnan(noise["cycle_hz"]) and noise["rms"] == pytest.approx(1.0, rel=0.03)
+    # a cycle of a billionth of the signal's size is its rounding, not a cycle
+    rounding = chattering_metrics(t, 100.0 + 1e-8 * np.sin(2 * math.pi * 9.5 * t), 5.0, 1.0, target=100.0)
+    assert math.isnan(rounding["cycle_hz"]) and rounding["ptp"] == pytest.approx(2e-8, rel=1e-3)
+
+
 def test_a_cut_off_above_nyquist_is_refused():
     with pytest.raises(ValueError, match=r"high-pass cut-off 600 Hz: expected 0 < cut-off < 500 Hz \(Nyquist\)"):
         highpass(np.zeros(100), H, 600.0)

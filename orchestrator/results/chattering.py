@@ -11,7 +11,14 @@
   window: the smallest p >= 2 with which the high-passed part repeats, |x_k - x_{k-p}| <=
   ``cycle_tolerance`` x its peak-to-peak over the last samples (NaN when there is none, or at
   rest); the high-pass keeps a slow drift from passing for a cycle;
-- ``ptp``: peak-to-peak of y (minus its target, when one is given) over the window.
+- ``ptp``, ``rms``: peak-to-peak and RMS of y minus its target (when one is given) over the window,
+  the steady state a band time cannot see;
+- ``cycle_hz``, ``cycle_amplitude``: a sustained limit cycle of any period: the frequency of the
+  high-passed part (from its upward zero crossings) when that part does not decay over the window (half its
+  peak-to-peak over the last quarter of the window is at least ``SUSTAINED`` of that over the first
+  quarter, and the line carries at least half the part's RMS times sqrt 2, so it is one oscillation,
+  not noise); NaN when there is none. ``cycle_amplitude`` is half the peak-to-peak of the high-passed
+  part over the last quarter. A cycle below ``ROUNDING`` times the largest |y| is not reported.
 """
 
 from __future__ import annotations
@@ -31,6 +38,9 @@ KEYS = (
     "dominant_amplitude",
     "cycle_samples",
     "ptp",
+    "rms",
+    "cycle_hz",
+    "cycle_amplitude",
 )
 """What each chattering entry of metrics.json holds (and its sweep.csv columns)."""
 
@@ -42,6 +52,32 @@ EDGE_PERIODS = 2.0
 
 CYCLE_TAIL = 1024
 """Samples at the end of the window searched for a limit cycle (periods up to a quarter of it)."""
+
+
+ROUNDING = 1e-9
+"""A cycle below this fraction of the signal's largest value is rounding, not a cycle (1e-9 of 100 rad is 1e-7)."""
+
+SUSTAINED = 0.7
+"""A cycle whose last-quarter amplitude is below this fraction of its first-quarter one is a decay."""
+
+
+def sustained_cycle(x: np.ndarray, dt: float, cutoff: float, floor: float = 0.0) -> tuple[float, float]:
+    """Frequency (Hz) and amplitude of a sustained oscillation of the high-passed ``x``; NaNs if none
+    or if its amplitude is not above ``floor`` (the signal's rounding)."""
+    quarter = len(x) // 4
+    if quarter < MIN_SAMPLES:
+        return math.nan, math.nan
+    first, last = 0.5 * float(np.ptp(x[:quarter])), 0.5 * float(np.ptp(x[-quarter:]))
+    _, line = dominant_line(x, dt, cutoff)
+    rms = float(np.sqrt(np.mean(x**2)))
+    if not (last > floor and last >= SUSTAINED * first and line >= 0.5 * math.sqrt(2.0) * rms):
+        return math.nan, math.nan
+    # the period from the upward zero crossings (interpolated), finer than the spectrum's 1 / window
+    k = np.flatnonzero((x[:-1] < 0.0) & (x[1:] >= 0.0))
+    if len(k) < 3:
+        return math.nan, math.nan
+    crossings = (k + x[k] / (x[k] - x[k + 1])) * dt
+    return float((len(k) - 1) / (crossings[-1] - crossings[0])), last
 
 
 def _nan(start: float) -> dict[str, float]:
@@ -128,6 +164,8 @@ def chattering_metrics(
     edge = math.ceil(EDGE_PERIODS / (cutoff * dt))
     hp = highpass(yw, dt, cutoff)[edge : len(yw) - edge]
     freq, amp = dominant_line(yw, dt, cutoff)
+    floor = ROUNDING * float(np.max(np.abs(yw)))
+    cycle_hz, cycle_amplitude = sustained_cycle(hp, dt, cutoff, floor) if len(hp) >= MIN_SAMPLES else (math.nan,) * 2
     return {
         "window_start": float(tw[0]),
         "tv_rate": float(np.sum(np.abs(np.diff(yw)))) / duration,
@@ -137,4 +175,7 @@ def chattering_metrics(
         "dominant_amplitude": amp,
         "cycle_samples": cycle_period(hp, cycle_tolerance) if len(hp) >= MIN_SAMPLES else math.nan,
         "ptp": float(np.ptp(error)),
+        "rms": float(np.sqrt(np.mean(error**2))),
+        "cycle_hz": cycle_hz,
+        "cycle_amplitude": cycle_amplitude,
     }

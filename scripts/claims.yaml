@@ -1,0 +1,2421 @@
+# The numbers README.md and docs/ publish from runs, each with the command that makes it
+# (scripts/claims.py). A claim is one line of a document with {} where its numbers go; each value
+# names its command (from), where the number is (key: in metrics.json or, with file:, another JSON
+# file; column: and where: one row of sweep.csv; signal: and reduce: a recorded signal of a
+# one-variant run; minus: a second number subtracted; percent_of: relative to a printed reference)
+# and how it is printed (format: a Python format spec; exponents print as 1.2e-5; nan: the text of a
+# missing value; below: B prints '< B' for rounding noise; minus_sign: unicode for U+2212).
+commands:
+  paper_comparison:
+    run: scenarios/paper_comparison.yaml
+    speed: fast
+  observer_10x:
+    run: scenarios/observer_study.yaml
+    variant: in_loop_10x
+    speed: fast
+  physical:
+    run: scenarios/physical_regulation.yaml
+    speed: fast
+  observer_sweep:
+    sweep: scenarios/observer_study.yaml
+    speed: slow
+  fixed_time:
+    sweep: scenarios/fixed_time_sweep.yaml
+    speed: slow
+  reference:
+    script: scripts/continuous_reference.py
+    output: reference.json
+    speed: slow
+  ft_observer_100:
+    run: scenarios/fixed_time_sweep.yaml
+    variant: plant_observer
+    set:
+    - signals.theta_d.value=100.0
+    - record.signals=all
+    speed: fast
+  ft_states_100:
+    run: scenarios/fixed_time_sweep.yaml
+    variant: plant_states
+    set:
+    - signals.theta_d.value=100.0
+    - record.signals=all
+    speed: fast
+  cycle_width:
+    run: scenarios/fixed_time_sweep.yaml
+    variant: plant_observer
+    set:
+    - signals.theta_d.value=100.0
+    - slaves.controller.parameters.width=0.2
+    speed: fast
+  cycle_implicit:
+    run: scenarios/fixed_time_sweep.yaml
+    variant: plant_observer
+    set:
+    - signals.theta_d.value=100.0
+    - slaves.controller.parameters.switching=implicit
+    speed: fast
+  cycle_one_mode:
+    run: scenarios/fixed_time_sweep.yaml
+    variant: plant_observer
+    set:
+    - signals.theta_d.value=100.0
+    - model.modes=1
+    speed: fast
+  cycle_zeta:
+    run: scenarios/fixed_time_sweep.yaml
+    variant: plant_observer
+    set:
+    - signals.theta_d.value=100.0
+    - model.zeta=0.05
+    speed: fast
+  cycle_p:
+    run: scenarios/fixed_time_sweep.yaml
+    variant: plant_observer
+    set:
+    - signals.theta_d.value=100.0
+    - slaves.controller.parameters.p=0.9
+    speed: fast
+  damping:
+    sweep: scenarios/damping_sweep.yaml
+    speed: slow
+  discretization:
+    sweep: scenarios/discretization_sweep.yaml
+    speed: slow
+
+claims:
+- doc: README.md
+  text: '| tip settling time | {} s | 2.66 s |'
+  values:
+  - from: paper_comparison
+    key: variants.proposed.tip.settling_time
+    format: .3f
+- doc: README.md
+  text: '| tip ISE / IAE | {} / {} | 0.651 / 1.165 |'
+  values:
+  - from: paper_comparison
+    key: variants.proposed.tip.ise
+    format: .3f
+  - from: paper_comparison
+    key: variants.proposed.tip.iae
+    format: .3f
+- doc: README.md
+  text: '| tip ITSE / ITAE | {} / {} | 0.462 / 1.088 |'
+  values:
+  - from: paper_comparison
+    key: variants.proposed.tip.itse
+    format: .3f
+  - from: paper_comparison
+    key: variants.proposed.tip.itae
+    format: .3f
+- doc: docs/results.md
+  text: '| proposed (NNTSM + FTSMO) | **{}** / 2.66 | {} / 3.567 | {} / 2.978e-4 | {} / < 2 |'
+  values:
+  - from: paper_comparison
+    key: variants.proposed.tip.settling_time
+    format: .3f
+  - from: paper_comparison
+    key: variants.proposed.joint.settling_time
+    format: .3f
+  - from: paper_comparison
+    key: variants.proposed.tip.steady_state_rms
+    format: .2g
+    below: 1.0e-12
+  - from: paper_comparison
+    key: variants.proposed.tip.overshoot_pct
+    format: .3f
+- doc: docs/results.md
+  text: '| SMC, joint surface (stand-in for FOSMC) | {} / 3.88 | {} / 6.4 | {} / 3.4e-3 | {} / > 40 |'
+  values:
+  - from: paper_comparison
+    key: variants.smc.tip.settling_time
+    format: .3f
+    nan: —
+  - from: paper_comparison
+    key: variants.smc.joint.settling_time
+    format: .3f
+    nan: —
+  - from: paper_comparison
+    key: variants.smc.tip.steady_state_rms
+    format: '#.3g'
+  - from: paper_comparison
+    key: variants.smc.tip.overshoot_pct
+    format: '#.3g'
+- doc: docs/results.md
+  text: '| SMC, canonical surface (best linear surface) | {} / – | {} / – | {} / – | {} / – |'
+  values:
+  - from: paper_comparison
+    key: variants.smc_canonical.tip.settling_time
+    format: .3f
+  - from: paper_comparison
+    key: variants.smc_canonical.joint.settling_time
+    format: .3f
+  - from: paper_comparison
+    key: variants.smc_canonical.tip.steady_state_rms
+    format: .2g
+  - from: paper_comparison
+    key: variants.smc_canonical.tip.overshoot_pct
+    format: .3f
+- doc: docs/results.md
+  text: '| joint PD | {} / 6.1 | {} / 5.4 | {} / 1.03e-3 | {} / – |'
+  values:
+  - from: paper_comparison
+    key: variants.pd.tip.settling_time
+    format: .3f
+  - from: paper_comparison
+    key: variants.pd.joint.settling_time
+    format: .3f
+  - from: paper_comparison
+    key: variants.pd.tip.steady_state_rms
+    format: .2g
+  - from: paper_comparison
+    key: variants.pd.tip.overshoot_pct
+    format: '#.3g'
+- doc: docs/results.md
+  text: '| proposed | {} / 0.651 ({} %) | {} / 1.165 ({} %) | {} / 0.462 ({} %) | {} / 1.088 ({} %) |'
+  values:
+  - from: paper_comparison
+    key: variants.proposed.tip.ise
+    format: .3f
+  - from: paper_comparison
+    key: variants.proposed.tip.ise
+    format: +.1f
+    percent_of: 0.651
+    minus_sign: unicode
+  - from: paper_comparison
+    key: variants.proposed.tip.iae
+    format: .3f
+  - from: paper_comparison
+    key: variants.proposed.tip.iae
+    format: +.1f
+    percent_of: 1.165
+    minus_sign: unicode
+  - from: paper_comparison
+    key: variants.proposed.tip.itse
+    format: .3f
+  - from: paper_comparison
+    key: variants.proposed.tip.itse
+    format: +.1f
+    percent_of: 0.462
+    minus_sign: unicode
+  - from: paper_comparison
+    key: variants.proposed.tip.itae
+    format: .3f
+  - from: paper_comparison
+    key: variants.proposed.tip.itae
+    format: +.1f
+    percent_of: 1.088
+    minus_sign: unicode
+- doc: docs/results.md
+  text: '| SMC, joint surface | {} / 0.305 | {} / 0.659 | {} / 0.146 | {} / 0.497 |'
+  values:
+  - from: paper_comparison
+    key: variants.smc.tip.ise
+    format: '#.4g'
+  - from: paper_comparison
+    key: variants.smc.tip.iae
+    format: '#.4g'
+  - from: paper_comparison
+    key: variants.smc.tip.itse
+    format: '#.4g'
+  - from: paper_comparison
+    key: variants.smc.tip.itae
+    format: '#.4g'
+- doc: docs/results.md
+  text: '| SMC, canonical surface | {} / – | {} / – | {} / – | {} / – |'
+  values:
+  - from: paper_comparison
+    key: variants.smc_canonical.tip.ise
+    format: .3f
+  - from: paper_comparison
+    key: variants.smc_canonical.tip.iae
+    format: .3f
+  - from: paper_comparison
+    key: variants.smc_canonical.tip.itse
+    format: .3f
+  - from: paper_comparison
+    key: variants.smc_canonical.tip.itae
+    format: .3f
+- doc: docs/results.md
+  text: '| joint PD | {} / 0.357 | {} / 1.053 | {} / 0.236 | {} / 3.082 |'
+  values:
+  - from: paper_comparison
+    key: variants.pd.tip.ise
+    format: .3f
+  - from: paper_comparison
+    key: variants.pd.tip.iae
+    format: .3f
+  - from: paper_comparison
+    key: variants.pd.tip.itse
+    format: .3f
+  - from: paper_comparison
+    key: variants.pd.tip.itae
+    format: .3f
+- doc: docs/results.md
+  text: 'Joint angle, proposed controller (ours / paper): ISE {} / 1.308, IAE {} / 1.464,'
+  values:
+  - from: paper_comparison
+    key: variants.proposed.joint.ise
+    format: .3f
+  - from: paper_comparison
+    key: variants.proposed.joint.iae
+    format: .3f
+- doc: docs/results.md
+  text: ITSE {} / 1.100, ITAE {} / 1.685. Peak torque {} N m; total variation of the torque
+  values:
+  - from: paper_comparison
+    key: variants.proposed.joint.itse
+    format: .3f
+  - from: paper_comparison
+    key: variants.proposed.joint.itae
+    format: .3f
+  - from: paper_comparison
+    key: variants.proposed.control.peak_abs
+    format: .3f
+- doc: docs/results.md
+  text: (chattering measure) {} N m against {} for the joint-surface SMC with `sign`.
+  values:
+  - from: paper_comparison
+    key: variants.proposed.control.total_variation
+    format: .3f
+  - from: paper_comparison
+    key: variants.smc.control.total_variation
+    format: '#.3g'
+- doc: docs/results.md
+  text: 'is non-minimum phase): tip settles in {} s with the same gains.'
+  values:
+  - from: physical
+    key: variants.main.tip.settling_time
+    format: '#.3g'
+- doc: docs/sweeps.md
+  text: '| design model, continuous time (Radau) | {} | {} | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: reference
+    file: reference.json
+    key:
+    - points
+    - '0.01'
+    - abs_band_time
+    format: '#.4g'
+  - from: reference
+    file: reference.json
+    key:
+    - points
+    - '0.1'
+    - abs_band_time
+    format: '#.4g'
+  - from: reference
+    file: reference.json
+    key:
+    - points
+    - '1'
+    - abs_band_time
+    format: '#.4g'
+  - from: reference
+    file: reference.json
+    key:
+    - points
+    - '10'
+    - abs_band_time
+    format: '#.4g'
+  - from: reference
+    file: reference.json
+    key:
+    - points
+    - '100'
+    - abs_band_time
+    format: '#.4g'
+  - from: reference
+    file: reference.json
+    key:
+    - points
+    - '1000'
+    - abs_band_time
+    format: '#.4g'
+  - from: reference
+    file: reference.json
+    key:
+    - points
+    - '10000'
+    - abs_band_time
+    format: '#.4g'
+  - from: reference
+    file: reference.json
+    key:
+    - points
+    - '31622.8'
+    - abs_band_time
+    format: '#.4g'
+  - from: reference
+    file: reference.json
+    key:
+    - points
+    - '100000'
+    - abs_band_time
+    format: '#.4g'
+- doc: docs/sweeps.md
+  text: '| design_states, h = 0.1 ms | {} | {} | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 0.01
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 0.1
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 1.0
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 10.0
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 100.0
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 1000.0
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 10000.0
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 31622.776601683792
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 100000.0
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+- doc: docs/sweeps.md
+  text: '| design_states, h = 1 ms | {} | {} | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 0.01
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 0.1
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 1.0
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 10.0
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 100.0
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 1000.0
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 10000.0
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 31622.776601683792
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 100000.0
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+- doc: docs/sweeps.md
+  text: '| plant_states, h = 0.1 ms | {} | {} | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_states
+      signals.theta_d.value: 0.01
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_states
+      signals.theta_d.value: 0.1
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_states
+      signals.theta_d.value: 1.0
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_states
+      signals.theta_d.value: 10.0
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_states
+      signals.theta_d.value: 100.0
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_states
+      signals.theta_d.value: 1000.0
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_states
+      signals.theta_d.value: 10000.0
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_states
+      signals.theta_d.value: 31622.776601683792
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_states
+      signals.theta_d.value: 100000.0
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+- doc: docs/sweeps.md
+  text: '| plant_states, h = 1 ms | {} | {} | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_states
+      signals.theta_d.value: 0.01
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_states
+      signals.theta_d.value: 0.1
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_states
+      signals.theta_d.value: 1.0
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_states
+      signals.theta_d.value: 10.0
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_states
+      signals.theta_d.value: 100.0
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_states
+      signals.theta_d.value: 1000.0
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_states
+      signals.theta_d.value: 10000.0
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_states
+      signals.theta_d.value: 31622.776601683792
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_states
+      signals.theta_d.value: 100000.0
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+- doc: docs/sweeps.md
+  text: '| plant_observer, h = 0.1 ms | {} | {} | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 0.01
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 0.1
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 1.0
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 10.0
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 100.0
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 1000.0
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 10000.0
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 31622.776601683792
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 100000.0
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+- doc: docs/sweeps.md
+  text: '| plant_observer, h = 1 ms | {} | {} | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 0.01
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 0.1
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 1.0
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 10.0
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 100.0
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 1000.0
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 10000.0
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 31622.776601683792
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 100000.0
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+- doc: docs/sweeps.md
+  text: '| smc_design_states, h = 0.1 ms | {} | {} | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: smc_design_states
+      signals.theta_d.value: 0.01
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: smc_design_states
+      signals.theta_d.value: 0.1
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: smc_design_states
+      signals.theta_d.value: 1.0
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: smc_design_states
+      signals.theta_d.value: 10.0
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: smc_design_states
+      signals.theta_d.value: 100.0
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: smc_design_states
+      signals.theta_d.value: 1000.0
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: smc_design_states
+      signals.theta_d.value: 10000.0
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: smc_design_states
+      signals.theta_d.value: 31622.776601683792
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: smc_design_states
+      signals.theta_d.value: 100000.0
+      time.step: 0.0001
+    format: '#.4g'
+    nan: NaN
+- doc: docs/sweeps.md
+  text: '| smc_design_states, h = 1 ms | {} | {} | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: smc_design_states
+      signals.theta_d.value: 0.01
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: smc_design_states
+      signals.theta_d.value: 0.1
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: smc_design_states
+      signals.theta_d.value: 1.0
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: smc_design_states
+      signals.theta_d.value: 10.0
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: smc_design_states
+      signals.theta_d.value: 100.0
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: smc_design_states
+      signals.theta_d.value: 1000.0
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: smc_design_states
+      signals.theta_d.value: 10000.0
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: smc_design_states
+      signals.theta_d.value: 31622.776601683792
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: smc_design_states
+      signals.theta_d.value: 100000.0
+      time.step: 0.001
+    format: '#.4g'
+    nan: NaN
+- doc: docs/sweeps.md
+  text: '| design model, continuous time | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: reference
+    file: reference.json
+    key:
+    - increments
+    - '0.1'
+    format: .2f
+  - from: reference
+    file: reference.json
+    key:
+    - increments
+    - '1'
+    format: .2f
+  - from: reference
+    file: reference.json
+    key:
+    - increments
+    - '10'
+    format: .2f
+  - from: reference
+    file: reference.json
+    key:
+    - increments
+    - '100'
+    format: .2f
+  - from: reference
+    file: reference.json
+    key:
+    - increments
+    - '1000'
+    format: .2f
+  - from: reference
+    file: reference.json
+    key:
+    - increments
+    - '10000'
+    format: .2f
+  - from: reference
+    file: reference.json
+    key:
+    - increments
+    - '100000'
+    format: .2g
+- doc: docs/sweeps.md
+  text: '| design_states | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 0.1
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus_sign: unicode
+    minus:
+      where:
+        variant: design_states
+        signals.theta_d.value: 0.01
+        time.step: 0.0001
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 1.0
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus_sign: unicode
+    minus:
+      where:
+        variant: design_states
+        signals.theta_d.value: 0.1
+        time.step: 0.0001
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 10.0
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus_sign: unicode
+    minus:
+      where:
+        variant: design_states
+        signals.theta_d.value: 1.0
+        time.step: 0.0001
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 100.0
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus_sign: unicode
+    minus:
+      where:
+        variant: design_states
+        signals.theta_d.value: 10.0
+        time.step: 0.0001
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 1000.0
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus_sign: unicode
+    minus:
+      where:
+        variant: design_states
+        signals.theta_d.value: 100.0
+        time.step: 0.0001
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 10000.0
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus_sign: unicode
+    minus:
+      where:
+        variant: design_states
+        signals.theta_d.value: 1000.0
+        time.step: 0.0001
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 100000.0
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus_sign: unicode
+    minus:
+      where:
+        variant: design_states
+        signals.theta_d.value: 10000.0
+        time.step: 0.0001
+- doc: docs/sweeps.md
+  text: '| plant_states | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_states
+      signals.theta_d.value: 0.1
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus_sign: unicode
+    minus:
+      where:
+        variant: plant_states
+        signals.theta_d.value: 0.01
+        time.step: 0.0001
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_states
+      signals.theta_d.value: 1.0
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus_sign: unicode
+    minus:
+      where:
+        variant: plant_states
+        signals.theta_d.value: 0.1
+        time.step: 0.0001
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_states
+      signals.theta_d.value: 10.0
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus_sign: unicode
+    minus:
+      where:
+        variant: plant_states
+        signals.theta_d.value: 1.0
+        time.step: 0.0001
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_states
+      signals.theta_d.value: 100.0
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus_sign: unicode
+    minus:
+      where:
+        variant: plant_states
+        signals.theta_d.value: 10.0
+        time.step: 0.0001
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_states
+      signals.theta_d.value: 1000.0
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus_sign: unicode
+    minus:
+      where:
+        variant: plant_states
+        signals.theta_d.value: 100.0
+        time.step: 0.0001
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_states
+      signals.theta_d.value: 10000.0
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus_sign: unicode
+    minus:
+      where:
+        variant: plant_states
+        signals.theta_d.value: 1000.0
+        time.step: 0.0001
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_states
+      signals.theta_d.value: 100000.0
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus_sign: unicode
+    minus:
+      where:
+        variant: plant_states
+        signals.theta_d.value: 10000.0
+        time.step: 0.0001
+- doc: docs/sweeps.md
+  text: '| plant_observer | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 0.1
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus_sign: unicode
+    minus:
+      where:
+        variant: plant_observer
+        signals.theta_d.value: 0.01
+        time.step: 0.0001
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 1.0
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus_sign: unicode
+    minus:
+      where:
+        variant: plant_observer
+        signals.theta_d.value: 0.1
+        time.step: 0.0001
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 10.0
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus_sign: unicode
+    minus:
+      where:
+        variant: plant_observer
+        signals.theta_d.value: 1.0
+        time.step: 0.0001
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 100.0
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus_sign: unicode
+    minus:
+      where:
+        variant: plant_observer
+        signals.theta_d.value: 10.0
+        time.step: 0.0001
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 1000.0
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus_sign: unicode
+    minus:
+      where:
+        variant: plant_observer
+        signals.theta_d.value: 100.0
+        time.step: 0.0001
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 10000.0
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus_sign: unicode
+    minus:
+      where:
+        variant: plant_observer
+        signals.theta_d.value: 1000.0
+        time.step: 0.0001
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 100000.0
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus_sign: unicode
+    minus:
+      where:
+        variant: plant_observer
+        signals.theta_d.value: 10000.0
+        time.step: 0.0001
+- doc: docs/sweeps.md
+  text: '| smc_design_states | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: smc_design_states
+      signals.theta_d.value: 0.1
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus_sign: unicode
+    minus:
+      where:
+        variant: smc_design_states
+        signals.theta_d.value: 0.01
+        time.step: 0.0001
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: smc_design_states
+      signals.theta_d.value: 1.0
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus_sign: unicode
+    minus:
+      where:
+        variant: smc_design_states
+        signals.theta_d.value: 0.1
+        time.step: 0.0001
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: smc_design_states
+      signals.theta_d.value: 10.0
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus_sign: unicode
+    minus:
+      where:
+        variant: smc_design_states
+        signals.theta_d.value: 1.0
+        time.step: 0.0001
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: smc_design_states
+      signals.theta_d.value: 100.0
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus_sign: unicode
+    minus:
+      where:
+        variant: smc_design_states
+        signals.theta_d.value: 10.0
+        time.step: 0.0001
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: smc_design_states
+      signals.theta_d.value: 1000.0
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus_sign: unicode
+    minus:
+      where:
+        variant: smc_design_states
+        signals.theta_d.value: 100.0
+        time.step: 0.0001
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: smc_design_states
+      signals.theta_d.value: 10000.0
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus_sign: unicode
+    minus:
+      where:
+        variant: smc_design_states
+        signals.theta_d.value: 1000.0
+        time.step: 0.0001
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: smc_design_states
+      signals.theta_d.value: 100000.0
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus_sign: unicode
+    minus:
+      where:
+        variant: smc_design_states
+        signals.theta_d.value: 10000.0
+        time.step: 0.0001
+- doc: docs/sweeps.md
+  text: 'The continuous-time loop goes on: the decade ending at 1e6 rad costs {} s, and the time from'
+  values:
+  - from: reference
+    file: reference.json
+    key:
+    - increments
+    - 1e+06
+    format: .2g
+- doc: docs/sweeps.md
+  text: '1e8, 1e12 and 1e20 rad is {}, {} and {} s: **the asymptote is {} s**.'
+  values:
+  - from: reference
+    file: reference.json
+    key:
+    - points
+    - 1e+08
+    - abs_band_time
+    format: '#.4g'
+  - from: reference
+    file: reference.json
+    key:
+    - points
+    - 1e+12
+    - abs_band_time
+    format: '#.4g'
+  - from: reference
+    file: reference.json
+    key:
+    - points
+    - 1e+20
+    - abs_band_time
+    format: '#.4g'
+  - from: reference
+    file: reference.json
+    key: asymptote
+    format: '#.4g'
+- doc: docs/sweeps.md
+  text: '  10 rad costs about half the one before ({}, {}, {}, {}, {} s) and the time levels off at'
+  values:
+  - from: reference
+    file: reference.json
+    key:
+    - increments
+    - '100'
+    format: .2f
+  - from: reference
+    file: reference.json
+    key:
+    - increments
+    - '1000'
+    format: .2f
+  - from: reference
+    file: reference.json
+    key:
+    - increments
+    - '10000'
+    format: .2f
+  - from: reference
+    file: reference.json
+    key:
+    - increments
+    - '100000'
+    format: .2g
+  - from: reference
+    file: reference.json
+    key:
+    - increments
+    - 1e+06
+    format: .2g
+- doc: docs/sweeps.md
+  text: '  {} s, far below the paper''s bound T_ctrl = 32.2 s. The fixed-step increments ({}, {},'
+  values:
+  - from: reference
+    file: reference.json
+    key: asymptote
+    format: '#.4g'
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 100.0
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus:
+      where:
+        variant: design_states
+        signals.theta_d.value: 10.0
+        time.step: 0.0001
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 1000.0
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus:
+      where:
+        variant: design_states
+        signals.theta_d.value: 100.0
+        time.step: 0.0001
+- doc: docs/sweeps.md
+  text: '  {} s at h = 0.1 ms) are larger by what the step adds: at 1e4 rad the 0.1 ms step costs {} s'
+  values:
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 10000.0
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus:
+      where:
+        variant: design_states
+        signals.theta_d.value: 1000.0
+        time.step: 0.0001
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 10000.0
+      time.step: 0.0001
+    format: .2f
+    nan: NaN
+    minus:
+      from: reference
+      file: reference.json
+      key:
+      - points
+      - '10000'
+      - abs_band_time
+- doc: docs/sweeps.md
+  text: '  over the continuous loop, the 1 ms step {} s at 100 rad and {} s at 1e3. Below 10 rad the'
+  values:
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 100.0
+      time.step: 0.001
+    format: .2f
+    nan: NaN
+    minus:
+      from: reference
+      file: reference.json
+      key:
+      - points
+      - '100'
+      - abs_band_time
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: design_states
+      signals.theta_d.value: 1000.0
+      time.step: 0.001
+    format: .2f
+    nan: NaN
+    minus:
+      from: reference
+      file: reference.json
+      key:
+      - points
+      - '1000'
+      - abs_band_time
+- doc: docs/sweeps.md
+  text: '  | from 100 rad (s) | {} | {} | {} | {} |'
+  values:
+  - from: damping
+    column: tip.abs_band_time
+    where:
+      signals.theta_d.value: 100.0
+      slaves.plant.parameters.zeta2: 0.005
+    format: '#.4g'
+  - from: damping
+    column: tip.abs_band_time
+    where:
+      signals.theta_d.value: 100.0
+      slaves.plant.parameters.zeta2: 0.01
+    format: '#.4g'
+  - from: damping
+    column: tip.abs_band_time
+    where:
+      signals.theta_d.value: 100.0
+      slaves.plant.parameters.zeta2: 0.02
+    format: '#.4g'
+  - from: damping
+    column: tip.abs_band_time
+    where:
+      signals.theta_d.value: 100.0
+      slaves.plant.parameters.zeta2: 0.04
+    format: '#.4g'
+- doc: docs/sweeps.md
+  text: '  | from 1e3 rad (s) | {} | {} | {} | {} |'
+  values:
+  - from: damping
+    column: tip.abs_band_time
+    where:
+      signals.theta_d.value: 1000.0
+      slaves.plant.parameters.zeta2: 0.005
+    format: '#.4g'
+  - from: damping
+    column: tip.abs_band_time
+    where:
+      signals.theta_d.value: 1000.0
+      slaves.plant.parameters.zeta2: 0.01
+    format: '#.4g'
+  - from: damping
+    column: tip.abs_band_time
+    where:
+      signals.theta_d.value: 1000.0
+      slaves.plant.parameters.zeta2: 0.02
+    format: '#.4g'
+  - from: damping
+    column: tip.abs_band_time
+    where:
+      signals.theta_d.value: 1000.0
+      slaves.plant.parameters.zeta2: 0.04
+    format: '#.4g'
+- doc: docs/sweeps.md
+  text: '  | cost of the decade × ζ2 / 0.01 (s) | {} | {} | {} | {} |'
+  values:
+  - from: damping
+    column: tip.abs_band_time
+    where:
+      signals.theta_d.value: 1000.0
+      slaves.plant.parameters.zeta2: 0.005
+    format: '#.3g'
+    scale: 0.5
+    minus:
+      where:
+        signals.theta_d.value: 100.0
+        slaves.plant.parameters.zeta2: 0.005
+  - from: damping
+    column: tip.abs_band_time
+    where:
+      signals.theta_d.value: 1000.0
+      slaves.plant.parameters.zeta2: 0.01
+    format: '#.3g'
+    scale: 1.0
+    minus:
+      where:
+        signals.theta_d.value: 100.0
+        slaves.plant.parameters.zeta2: 0.01
+  - from: damping
+    column: tip.abs_band_time
+    where:
+      signals.theta_d.value: 1000.0
+      slaves.plant.parameters.zeta2: 0.02
+    format: '#.3g'
+    scale: 2.0
+    minus:
+      where:
+        signals.theta_d.value: 100.0
+        slaves.plant.parameters.zeta2: 0.02
+  - from: damping
+    column: tip.abs_band_time
+    where:
+      signals.theta_d.value: 1000.0
+      slaves.plant.parameters.zeta2: 0.04
+    format: '#.3g'
+    scale: 4.0
+    minus:
+      where:
+        signals.theta_d.value: 100.0
+        slaves.plant.parameters.zeta2: 0.04
+- doc: docs/sweeps.md
+  text: '  is {} with the observer and {} with true states'
+  values:
+  - from: ft_observer_100
+    signal: plant.p2
+    reduce: max_abs_from
+    time: 3.0
+    format: .2g
+  - from: ft_states_100
+    signal: plant.p2
+    reduce: max_abs_from
+    time: 3.0
+    format: .2g
+- doc: docs/sweeps.md
+  text: '  the torque and s3 oscillate at {} Hz with peak-to-peak {} rad, {} N m and {} (|s3| up to'
+  values:
+  - from: ft_observer_100
+    key: variants.plant_observer.chattering.tip.cycle_hz
+    format: '#.3g'
+  - from: ft_observer_100
+    key: variants.plant_observer.chattering.tip.ptp
+    format: .2g
+  - from: ft_observer_100
+    key: variants.plant_observer.chattering.torque.ptp
+    format: .2g
+  - from: ft_observer_100
+    key: variants.plant_observer.chattering.surface.ptp
+    format: .2g
+- doc: docs/sweeps.md
+  text: '  {}, beyond the 0.05 boundary layer). Its cause, one change at a time from 100 rad at'
+  values:
+  - from: ft_observer_100
+    key: variants.plant_observer.chattering.surface.cycle_amplitude
+    format: .2g
+- doc: docs/sweeps.md
+  text: '  h = 1 ms: it remains with a boundary layer of 0.2 ({} Hz) and with implicit switching'
+  values:
+  - from: cycle_width
+    key: variants.plant_observer.chattering.tip.cycle_hz
+    format: '#.3g'
+- doc: docs/sweeps.md
+  text: '  ({} Hz), so it is not the switching; it disappears without mode 2 (`model.modes: 1`,'
+  values:
+  - from: cycle_implicit
+    key: variants.plant_observer.chattering.tip.cycle_hz
+    format: '#.3g'
+- doc: docs/sweeps.md
+  text: '  tip peak-to-peak {} rad), with true states instead of the observer ({} rad), with a 0.1 ms'
+  values:
+  - from: cycle_one_mode
+    key: variants.plant_observer.chattering.tip.ptp
+    format: .2g
+  - from: ft_states_100
+    key: variants.plant_states.chattering.tip.ptp
+    format: .2g
+- doc: docs/sweeps.md
+  text: '  step ({} rad), with ζ2 = 0.05 ({} rad) and with p = 0.9 instead of 0.5 in the reaching'
+  values:
+  - from: fixed_time
+    column: chattering.tip.ptp
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 100.0
+      time.step: 0.0001
+    format: .2g
+    nan: NaN
+  - from: cycle_zeta
+    key: variants.plant_observer.chattering.tip.ptp
+    format: .2g
+- doc: docs/sweeps.md
+  text: '  law ({} rad), and it is not entered from 31.6 rad ({} rad). It is a cycle of the'
+  values:
+  - from: cycle_p
+    key: variants.plant_observer.chattering.tip.ptp
+    format: .2g
+  - from: fixed_time
+    column: chattering.tip.ptp
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 31.622776601683793
+      time.step: 0.001
+    format: .2g
+    nan: NaN
+- doc: docs/sweeps.md
+  text: '| plant_observer, tip peak-to-peak | {} | {} | {} | {} | {} |'
+  values:
+  - from: fixed_time
+    column: chattering.tip.ptp
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 10.0
+      time.step: 0.001
+    format: .2g
+    nan: NaN
+  - from: fixed_time
+    column: chattering.tip.ptp
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 31.622776601683793
+      time.step: 0.001
+    format: .2g
+    nan: NaN
+  - from: fixed_time
+    column: chattering.tip.ptp
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 100.0
+      time.step: 0.001
+    format: .2g
+    nan: NaN
+  - from: fixed_time
+    column: chattering.tip.ptp
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 316.22776601683796
+      time.step: 0.001
+    format: .2g
+    nan: NaN
+  - from: fixed_time
+    column: chattering.tip.ptp
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 1000.0
+      time.step: 0.001
+    format: .2g
+    nan: NaN
+- doc: docs/sweeps.md
+  text: '| plant_observer, cycle | {} | {} | {} | {} | {} |'
+  values:
+  - from: fixed_time
+    column: chattering.tip.cycle_hz
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 10.0
+      time.step: 0.001
+    format: '#.3g'
+    nan: —
+  - from: fixed_time
+    column: chattering.tip.cycle_hz
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 31.622776601683793
+      time.step: 0.001
+    format: '#.3g'
+    nan: —
+  - from: fixed_time
+    column: chattering.tip.cycle_hz
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 100.0
+      time.step: 0.001
+    format: '#.3g'
+    nan: —
+  - from: fixed_time
+    column: chattering.tip.cycle_hz
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 316.22776601683796
+      time.step: 0.001
+    format: '#.3g'
+    nan: —
+  - from: fixed_time
+    column: chattering.tip.cycle_hz
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 1000.0
+      time.step: 0.001
+    format: '#.3g'
+    nan: —
+- doc: docs/sweeps.md
+  text: '| plant_states, tip peak-to-peak | {} | {} | {} | {} | {} |'
+  values:
+  - from: fixed_time
+    column: chattering.tip.ptp
+    where:
+      variant: plant_states
+      signals.theta_d.value: 10.0
+      time.step: 0.001
+    format: .2g
+    nan: NaN
+  - from: fixed_time
+    column: chattering.tip.ptp
+    where:
+      variant: plant_states
+      signals.theta_d.value: 31.622776601683793
+      time.step: 0.001
+    format: .2g
+    nan: NaN
+  - from: fixed_time
+    column: chattering.tip.ptp
+    where:
+      variant: plant_states
+      signals.theta_d.value: 100.0
+      time.step: 0.001
+    format: .2g
+    nan: NaN
+  - from: fixed_time
+    column: chattering.tip.ptp
+    where:
+      variant: plant_states
+      signals.theta_d.value: 316.22776601683796
+      time.step: 0.001
+    format: .2g
+    nan: NaN
+  - from: fixed_time
+    column: chattering.tip.ptp
+    where:
+      variant: plant_states
+      signals.theta_d.value: 1000.0
+      time.step: 0.001
+    format: .2g
+    nan: NaN
+- doc: docs/sweeps.md
+  text: the estimates reach the 2 % band after {} s (T_FTSMO {} s) and the tip settles (2 % band)
+  values:
+  - from: observer_10x
+    key: variants.in_loop_10x.observer.convergence_time
+    format: .3f
+  - from: observer_10x
+    key: variants.in_loop_10x.bounds.T_ftsmo
+    format: '#.3g'
+- doc: docs/sweeps.md
+  text: 'at {} s (`estimates.png`: the paper''s Fig. 4 with a real initial error). The controller does not'
+  values:
+  - from: observer_10x
+    key: variants.in_loop_10x.tip.settling_time
+    format: .3f
+- doc: docs/sweeps.md
+  text: estimates at once, with torques up to {} N m (the paper scenario has no torque limit), the hub
+  values:
+  - from: observer_10x
+    key: variants.in_loop_10x.control.peak_abs
+    format: .2g
+- doc: docs/sweeps.md
+  text: swings between {} and {} rad and the (linear) model's tip between {} and {} rad
+  values:
+  - from: observer_10x
+    signal: plant.theta
+    reduce: min
+    format: '#.3g'
+    minus_sign: unicode
+  - from: observer_10x
+    signal: plant.theta
+    reduce: max
+    format: '#.3g'
+    minus_sign: unicode
+  - from: observer_10x
+    signal: plant.theta_t
+    reduce: min
+    format: '#.3g'
+    minus_sign: unicode
+  - from: observer_10x
+    signal: plant.theta_t
+    reduce: max
+    format: '#.3g'
+    minus_sign: unicode
+- doc: docs/sweeps.md
+  text: '{} Hz with peak-to-peak {} rad (torque {} N m, s3 {}), the second mode''s limit'
+  values:
+  - from: observer_10x
+    key: variants.in_loop_10x.chattering.tip.cycle_hz
+    format: '#.3g'
+  - from: observer_10x
+    key: variants.in_loop_10x.chattering.tip.ptp
+    format: .2g
+  - from: observer_10x
+    key: variants.in_loop_10x.chattering.torque.ptp
+    format: .2g
+  - from: observer_10x
+    key: variants.in_loop_10x.chattering.surface.ptp
+    format: .2g
+- doc: README.md
+  text: '  (Radau), the controller levels off at {} s (each decade above 10 rad costs about half the one'
+  values:
+  - from: reference
+    file: reference.json
+    key: asymptote
+    format: '#.4g'
+- doc: README.md
+  text: '  before: {}, {}, {}, {}, {} s); fixed steps add their own cost, and every fixed-step run'
+  values:
+  - from: reference
+    file: reference.json
+    key:
+    - increments
+    - '100'
+    format: .2f
+  - from: reference
+    file: reference.json
+    key:
+    - increments
+    - '1000'
+    format: .2f
+  - from: reference
+    file: reference.json
+    key:
+    - increments
+    - '10000'
+    format: .2f
+  - from: reference
+    file: reference.json
+    key:
+    - increments
+    - '100000'
+    format: .2g
+  - from: reference
+    file: reference.json
+    key:
+    - increments
+    - 1e+06
+    format: .2g
+- doc: README.md
+  text: '  damps mode 2 and stays within {} s up to 3.16e4 rad at h = 0.1 ms, without steadily shrinking'
+  values:
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      time.step: 0.0001
+    reduce: max
+    format: '#.3g'
+- doc: README.md
+  text: '  increments. From 100 rad at h = 1 ms it ends in a sustained {} Hz limit cycle (tip'
+  values:
+  - from: ft_observer_100
+    key: variants.plant_observer.chattering.tip.cycle_hz
+    format: '#.3g'
+- doc: README.md
+  text: '  peak-to-peak {} rad) that the band does not see. A linear SMC costs a constant 1.2 s per decade.'
+  values:
+  - from: ft_observer_100
+    key: variants.plant_observer.chattering.tip.ptp
+    format: .2g
+- doc: docs/chattering.md
+  text: '| proposed, sign | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0001
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0002
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0005
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.001
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.002
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.005
+    format: .2e
+- doc: docs/chattering.md
+  text: '| proposed, implicit | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.0001
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.0002
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.0005
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.001
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.002
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.005
+    format: .2e
+- doc: docs/chattering.md
+  text: '| SMC, sign | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0001
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0002
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0005
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.001
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.002
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.005
+    format: .2e
+- doc: docs/chattering.md
+  text: '| SMC, implicit | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.0001
+    format: .1e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.0002
+    format: .1e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.0005
+    format: .1e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.001
+    format: .1e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.002
+    format: .1e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.005
+    format: .1e
+- doc: docs/chattering.md
+  text: '  {} to {} decades below sign''s for the proposed controller (a factor {} at 0.1 ms, {} at'
+  values:
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.005
+    format: '#.2g'
+    divide:
+      where:
+        variant: proposed
+        slaves.controller.parameters.switching: implicit
+        time.step: 0.005
+    log10: true
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0001
+    format: '#.2g'
+    divide:
+      where:
+        variant: proposed
+        slaves.controller.parameters.switching: implicit
+        time.step: 0.0001
+    log10: true
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0001
+    format: .0f
+    divide:
+      where:
+        variant: proposed
+        slaves.controller.parameters.switching: implicit
+        time.step: 0.0001
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.005
+    format: .0f
+    divide:
+      where:
+        variant: proposed
+        slaves.controller.parameters.switching: implicit
+        time.step: 0.005
+- doc: docs/chattering.md
+  text: '  5 ms) and {} to {} decades for the SMC.'
+  values:
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.005
+    format: '#.2g'
+    divide:
+      where:
+        variant: smc_canonical
+        slaves.controller.parameters.switching: implicit
+        time.step: 0.005
+    log10: true
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0001
+    format: '#.2g'
+    divide:
+      where:
+        variant: smc_canonical
+        slaves.controller.parameters.switching: implicit
+        time.step: 0.0001
+    log10: true
+- doc: README.md
+  text: '  switching lowers it by {} to {} decades for the proposed controller and {} to {} for the SMC, and'
+  values:
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.005
+    format: '#.2g'
+    divide:
+      where:
+        variant: proposed
+        slaves.controller.parameters.switching: implicit
+        time.step: 0.005
+    log10: true
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0001
+    format: '#.2g'
+    divide:
+      where:
+        variant: proposed
+        slaves.controller.parameters.switching: implicit
+        time.step: 0.0001
+    log10: true
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.005
+    format: '#.2g'
+    divide:
+      where:
+        variant: smc_canonical
+        slaves.controller.parameters.switching: implicit
+        time.step: 0.005
+    log10: true
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0001
+    format: '#.2g'
+    divide:
+      where:
+        variant: smc_canonical
+        slaves.controller.parameters.switching: implicit
+        time.step: 0.0001
+    log10: true
+- doc: docs/sweeps.md
+  text: '| default gains, k1 = k2 = 1 | {} | {} | {} | {} | {} | {} | **{}** | 5.52 |'
+  values:
+  - from: observer_sweep
+    column: observer.convergence_time
+    where:
+      variant: alongside_linear
+      slaves.observer.parameters.initial.0: 785.0
+    format: '#.4g'
+  - from: observer_sweep
+    column: observer.convergence_time
+    where:
+      variant: alongside_linear
+      slaves.observer.parameters.initial.0: 7854.0
+    format: '#.4g'
+  - from: observer_sweep
+    column: observer.convergence_time
+    where:
+      variant: alongside_linear
+      slaves.observer.parameters.initial.0: 78540.0
+    format: '#.4g'
+  - from: observer_sweep
+    column: observer.convergence_time
+    where:
+      variant: alongside_linear
+      slaves.observer.parameters.initial.0: 785400.0
+    format: '#.4g'
+  - from: observer_sweep
+    column: observer.convergence_time
+    where:
+      variant: alongside_linear
+      slaves.observer.parameters.initial.0: 7854000.0
+    format: '#.4g'
+  - from: observer_sweep
+    column: observer.convergence_time
+    where:
+      variant: alongside_linear
+      slaves.observer.parameters.initial.0: 78540000.0
+    format: '#.4g'
+  - from: observer_sweep
+    column: observer.convergence_time
+    where:
+      variant: alongside_linear
+      slaves.observer.parameters.initial.0: 785400000.0
+    format: '#.4g'
+- doc: docs/sweeps.md
+  text: '| k1 = k2 = ‖L‖ = 5.15e4 (20 sub-steps) | {} to {} | {} | {} | {} | {} | {} | {} | **1.07e-4** |'
+  values:
+  - from: observer_sweep
+    column: observer.convergence_time
+    where:
+      variant: alongside_nonlinear
+      slaves.observer.parameters.initial.0:
+        max: 785.0
+    reduce: min
+    format: .3f
+  - from: observer_sweep
+    column: observer.convergence_time
+    where:
+      variant: alongside_nonlinear
+      slaves.observer.parameters.initial.0:
+        max: 785.0
+    reduce: max
+    format: .3f
+  - from: observer_sweep
+    column: observer.convergence_time
+    where:
+      variant: alongside_nonlinear
+      slaves.observer.parameters.initial.0: 7854.0
+    format: '#.4g'
+  - from: observer_sweep
+    column: observer.convergence_time
+    where:
+      variant: alongside_nonlinear
+      slaves.observer.parameters.initial.0: 78540.0
+    format: '#.4g'
+  - from: observer_sweep
+    column: observer.convergence_time
+    where:
+      variant: alongside_nonlinear
+      slaves.observer.parameters.initial.0: 785400.0
+    format: '#.4g'
+  - from: observer_sweep
+    column: observer.convergence_time
+    where:
+      variant: alongside_nonlinear
+      slaves.observer.parameters.initial.0: 7854000.0
+    format: '#.4g'
+  - from: observer_sweep
+    column: observer.convergence_time
+    where:
+      variant: alongside_nonlinear
+      slaves.observer.parameters.initial.0: 78540000.0
+    format: '#.4g'
+  - from: observer_sweep
+    column: observer.convergence_time
+    where:
+      variant: alongside_nonlinear
+      slaves.observer.parameters.initial.0: 785400000.0
+    format: '#.4g'
