@@ -143,6 +143,11 @@ def band_time(
         ``abs_band_time`` (s; NaN if the tip is outside the band at ``stop``), ``steps`` (accepted
         Radau steps), ``final_tip_error`` (rad).
     """
+    if params["high_power"] != "smooth":
+        raise ValueError(
+            f"high_power: the continuous-time reference integrates the smooth high-power term, found "
+            f"{params['high_power']!r}"
+        )
     gains = SurfaceGains(
         alpha=tuple(params["alpha"]),
         kappa1=tuple(params["kappa1"]),
@@ -159,44 +164,46 @@ def band_time(
     tip_row = np.asarray(dm.C_bar[0], dtype=float)
     # two phases: reaching (s3 -> 0, where |s3|^p is not Lipschitz: stopped at |s3| = SLIDING), then
     # sliding with s3 = 0, a smooth system
-    pieces, start, s_start, steps = [], 0.0, surfaces_from_error(e0, gains), 0
+    pieces: list[tuple[np.ndarray, Any]] = []
+    start, s_start, steps = 0.0, surfaces_from_error(e0, gains), 0
     for events in (_sliding, None):
         if events is not None and abs(s_start[3]) <= SLIDING:
             continue
         if events is None:
             s_start = np.array([*s_start[:3], 0.0])
-        sol = solve_ivp(
-            _rhs,
-            (start, stop),
-            s_start,
-            method="Radau",
-            jac=_jac,
-            rtol=rtol,
-            atol=1e-6 * band,
-            dense_output=True,
-            events=events,
-            args=(gains, law),
-        )
+        options: dict[str, Any] = {
+            "method": "Radau",
+            "jac": _jac,
+            "rtol": rtol,
+            "atol": 1e-6 * band,
+            "dense_output": True,
+            "events": events,
+            "args": (gains, law),
+        }
+        sol = solve_ivp(_rhs, (start, stop), s_start, **options)
         if sol.status == -1:
             raise RuntimeError(f"Radau failed from {initial_error:g} rad: {sol.message}")
-        pieces.append(sol)
+        dense = sol.sol
+        if dense is None:  # dense_output=True always gives one
+            raise RuntimeError("Radau returned no dense output")
+        pieces.append((sol.t, dense))
         steps += len(sol.t) - 1
         start, s_start = float(sol.t[-1]), sol.y[:, -1]
         if start >= stop:
             break
 
     def tip_at(x: float) -> float:
-        sol = next(p for p in pieces if x <= p.t[-1]) if x <= pieces[-1].t[-1] else pieces[-1]
-        return float(tip_row @ error_from_surfaces(sol.sol(x), gains))
+        dense = next((f for ts, f in pieces if x <= ts[-1]), pieces[-1][1])
+        return float(tip_row @ error_from_surfaces(dense(x), gains))
 
     # the last exit from the band, on the solver's steps and a 1 ms grid of the dense output
     grid = np.arange(0.0, stop, 1e-3)
     t_parts, tip_parts, lo_t = [], [], 0.0
-    for p in pieces:
-        tp = np.union1d(p.t, grid[(grid >= lo_t) & (grid <= p.t[-1])])
+    for ts, dense in pieces:
+        tp = np.union1d(ts, grid[(grid >= lo_t) & (grid <= ts[-1])])
         t_parts.append(tp)
-        tip_parts.append(tip_row @ error_from_surfaces(p.sol(tp), gains))
-        lo_t = float(p.t[-1])
+        tip_parts.append(tip_row @ error_from_surfaces(dense(tp), gains))
+        lo_t = float(ts[-1])
     t, tip = np.concatenate(t_parts), np.concatenate(tip_parts)
     outside = np.flatnonzero(np.abs(tip) > band)
     if len(outside) and outside[-1] == len(t) - 1:

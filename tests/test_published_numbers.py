@@ -1,0 +1,179 @@
+"""Every published number re-made by its command (scripts/claims.py, scripts/claims.yaml), and the
+continuous-time reference of the fixed-time study (controllers/reference.py)."""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from controllers.reference import band_time, error_from_surfaces, surfaces_from_error
+from controllers.surfaces import SurfaceGains, surfaces
+from orchestrator.scenario.files import load_scenario
+
+ROOT = Path(__file__).resolve().parents[1]
+SPEC = importlib.util.spec_from_file_location("claims", ROOT / "scripts" / "claims.py")
+claims = importlib.util.module_from_spec(SPEC)
+sys.modules["claims"] = claims
+SPEC.loader.exec_module(claims)
+
+
+def _design_params() -> dict:
+    (scenario,) = load_scenario(ROOT / "scenarios" / "fixed_time_sweep.yaml", [], variant="design_states")
+    return scenario.slaves["controller"].values
+
+
+# ---------------------------------------------------------------- the claims script
+def test_numbers_print_as_the_documents_print_them():
+    assert claims.render(1.2345e-5, {"format": ".2e"}) == "1.23e-5"
+    assert claims.render(31622.8, {"format": ".3g"}) == "3.16e4"
+    assert claims.render(2.02, {"format": "#.4g"}) == "2.020"
+    assert claims.render(-0.51, {"format": ".2f", "minus_sign": "unicode"}) == "−0.51"
+    assert claims.render(math.nan, {"nan": "—"}) == "—" and claims.render(math.nan, {}) == "NaN"
+    assert claims.render(1.6e-14, {"format": ".2g", "below": 1e-12}) == "< 1e-12"
+
+
+def test_every_claim_names_a_line_its_document_has():
+    commands, registered = claims.load_registry()
+    assert len(registered) >= 60
+    for claim in registered:
+        text = (ROOT / claim["doc"]).read_text(encoding="utf-8")
+        assert claims._pattern(claim["text"]).search(text), (claim["doc"], claim["text"])
+        assert claims._sources(claim) <= set(commands)
+
+
+def test_a_registry_mistake_is_named(tmp_path):
+    bad = tmp_path / "claims.yaml"
+    bad.write_text(
+        "commands:\n  a: {run: x.yaml, speed: fast}\n"
+        "claims:\n  - {doc: README.md, text: '{} {}', values: [{from: a}]}\n"
+    )
+    with pytest.raises(claims.ClaimsError, match=r"claims\[0\]: 2 places \{\} in text but 1 values"):
+        claims.load_registry(bad)
+    bad.write_text(
+        "commands:\n  a: {run: x.yaml, speed: fast}\nclaims:\n  - {doc: README.md, text: '{}', values: [{from: b}]}\n"
+    )
+    with pytest.raises(claims.ClaimsError, match=r"claims\[0\]\.values\[0\]: from: expected one of a, found b"):
+        claims.load_registry(bad)
+    bad.write_text("commands:\n  a: {run: x.yaml, speed: soon}\nclaims: []\n")
+    with pytest.raises(claims.ClaimsError, match=r"commands\.a: expected one of run:, sweep: .* speed: fast or slow"):
+        claims.load_registry(bad)
+
+
+def test_values_come_from_the_row_the_column_and_the_arithmetic_named(tmp_path):
+    out = tmp_path / "s"
+    out.mkdir()
+    (out / "sweep.csv").write_text(
+        "run,variant,x,t\n0,a,1.0,2.5\n1,a,10.0,4.0\n2,b,1.0,7.0\n2,b,1.0,7.0\n3,b,10.0,\n", encoding="utf-8"
+    )
+    (out / "summary.json").write_text(json.dumps({"v": {"n.1": 3}}), encoding="utf-8")
+    outs, cache = {"s": out}, {}
+
+    def value(**spec):
+        return claims.measure({"from": "s", **spec}, outs, cache)
+
+    assert value(column="t", where={"variant": "a", "x": 10.0}) == 4.0
+    assert value(column="t", where={"variant": "a", "x": 10.0}, minus={"where": {"variant": "a", "x": 1.0}}) == 1.5
+    assert value(column="t", where={"variant": "b", "x": 1.0}, divide={"where": {"variant": "a", "x": 1.0}}) == 2.8
+    assert value(column="t", where={"x": {"max": 1.0}}, reduce="max") == 7.0  # run 2 held twice: once
+    assert value(column="t", where={"variant": "b"}, reduce="count") == 1.0
+    assert math.isnan(value(column="t", where={"variant": "b", "x": 10.0}))
+    assert value(file="summary.json", key=["v", "n.1"]) == 3.0
+    with pytest.raises(claims.ClaimsError, match=r"2 rows match \{'x': 1\.0\}, expected one"):
+        value(column="t", where={"x": 1.0})
+    with pytest.raises(claims.ClaimsError, match=r"no key 'v\.m' \(stops at 'm'\)"):
+        value(file="summary.json", key="v.m")
+
+
+def test_the_fast_claims_reproduce(tmp_path):
+    done = subprocess.run(
+        [sys.executable, "scripts/claims.py", "--check", "--fast", "--runs", str(tmp_path)],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert " 0 slow;" in done.stdout and ", 0 do not" in done.stdout, done.stdout
+
+
+@pytest.mark.slow
+def test_every_claim_reproduces(tmp_path):
+    """The long studies too (about an hour on one core)."""
+    done = subprocess.run(
+        [sys.executable, "scripts/claims.py", "--check", "--runs", str(tmp_path)],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert done.returncode == 0, done.stdout + done.stderr
+
+
+# ---------------------------------------------------------------- the continuous-time reference
+def test_the_reference_surfaces_are_the_controllers_and_invert():
+    params = _design_params()
+    gains = SurfaceGains(
+        alpha=tuple(params["alpha"]),
+        kappa1=tuple(params["kappa1"]),
+        kappa2=tuple(params["kappa2"]),
+        gamma1=params["gamma1"],
+        gamma2=params["gamma2"],
+        eps=params["eps"],
+        high_power=params["high_power"],
+    )
+    rng = np.random.default_rng(24)
+    for _ in range(200):
+        e = rng.normal(0.0, 1.0, 4) * 10.0 ** rng.uniform(-3, 3)
+        s = surfaces_from_error(e, gains)
+        assert s == pytest.approx(surfaces(tuple(e), gains)[0], rel=1e-10, abs=1e-12)
+        assert error_from_surfaces(s, gains) == pytest.approx(e, rel=1e-8, abs=1e-9 * np.max(np.abs(e)))
+
+
+def test_the_reference_agrees_with_a_fixed_step_run_where_the_step_does_not_matter(tmp_path):
+    from orchestrator.cli import main
+
+    reference = band_time(_design_params(), 0.01, stop=5.0)
+    out = tmp_path / "run"
+    rc = main(
+        [
+            "run",
+            str(ROOT / "scenarios" / "fixed_time_sweep.yaml"),
+            "--variant",
+            "design_states",
+            "--set",
+            "signals.theta_d.value=0.01",
+            "--set",
+            "time.stop=5.0",
+            "--no-plots",
+            "--quiet",
+            "--out",
+            str(out),
+        ]
+    )
+    assert rc == 0
+    fixed = json.loads((out / "metrics.json").read_text())["variants"]["design_states"]["tip"]["abs_band_time"]
+    # measured: 1.1607 s in continuous time, 1.162 s at h = 1 ms
+    assert reference["abs_band_time"] == pytest.approx(1.1607, abs=5e-4)
+    assert abs(fixed - reference["abs_band_time"]) < 2e-3
+    assert abs(reference["final_tip_error"]) < 1e-12
+
+
+def test_the_reference_refuses_the_exact_high_power_term():
+    params = {**_design_params(), "high_power": "exact"}
+    with pytest.raises(ValueError, match=r"high_power: the continuous-time reference integrates the smooth"):
+        band_time(params, 1.0)
+
+
+@pytest.mark.slow
+def test_the_reference_levels_off():
+    """From 1e8 and 1e20 rad the time differs by less than 3 ms: the asymptote (5.765 s)."""
+    params = _design_params()
+    far, farther = band_time(params, 1e8)["abs_band_time"], band_time(params, 1e20)["abs_band_time"]
+    assert 5.7 < far < farther < far + 3e-3
