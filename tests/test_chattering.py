@@ -228,3 +228,24 @@ def test_explicit_sign_chatters_with_an_amplitude_proportional_to_h_and_implicit
         math.log10(ratio) / math.log10(5)
     )
     assert (out / "scaling.png").stat().st_size > 10_000
+
+
+@pytest.mark.slow
+def test_the_observer_loop_ends_in_a_limit_cycle_from_100_rad_at_1_ms(tmp_path):
+    """The 9.5 Hz cycle of the fixed-time study (docs/sweeps.md): sustained, with |s3| beyond the
+    0.05 boundary layer; gone without the second mode."""
+    base = [
+        "run", str(ROOT / "scenarios" / "fixed_time_sweep.yaml"), "--variant", "plant_observer",
+        "--set", "signals.theta_d.value=100", "--no-plots", "--quiet",
+    ]  # fmt: skip
+    found = {}
+    for name, extra in (("two_modes", []), ("one_mode", ["--set", "model.modes=1"])):
+        assert main([*base, *extra, "--out", str(tmp_path / name)]) == 0
+        metrics = json.loads((tmp_path / name / "metrics.json").read_text())
+        found[name] = metrics["variants"]["plant_observer"]["chattering"]
+    cycle = found["two_modes"]
+    # measured: 9.51 Hz, tip peak-to-peak 8.1e-5 rad, s3 amplitude 0.080
+    assert cycle["tip"]["cycle_hz"] == pytest.approx(9.5, abs=0.1)
+    assert cycle["surface"]["cycle_hz"] == pytest.approx(cycle["tip"]["cycle_hz"], rel=1e-3)
+    assert cycle["surface"]["cycle_amplitude"] > 0.05 and cycle["tip"]["ptp"] > 1e-5
+    assert found["one_mode"]["tip"]["ptp"] < 1e-9 and found["one_mode"]["tip"]["cycle_hz"] is None  # NaN: JSON null

@@ -279,7 +279,7 @@ def _observer(tmp_path, variant: str, sets: list[str]) -> tuple[dict, Path]:
 @pytest.mark.slow
 def test_the_observer_started_10x_off_in_the_paper_loop_converges(tmp_path):
     m, out = _observer(tmp_path, "in_loop_10x", ["time.stop=12.0"])
-    # measured 5.09 s to the 2 % band (T_FTSMO 5.52 s), the tip settles at 9.99 s
+    # measured 5.09 s to the 2 % band (T_FTSMO 5.52 s), the tip settles at 9.59 s (15 s run)
     assert 3.0 < m["observer"]["convergence_time"] < m["bounds"]["T_ftsmo"]
     assert m["tip"]["settling_time"] is not None
     assert (out / "estimates.png").stat().st_size > 10_000
