@@ -1721,9 +1721,11 @@ claims:
   - from: cycle_one_mode
     key: variants.plant_observer.chattering.tip.ptp
     format: .2g
+    below: 1.0e-09
   - from: ft_states_100
     key: variants.plant_states.chattering.tip.ptp
     format: .2g
+    below: 1.0e-09
 - doc: docs/sweeps.md
   text: '  step ({} rad), with ζ2 = 0.05 ({} rad) and with p = 0.9 instead of 0.5 in the reaching'
   values:
@@ -1735,15 +1737,18 @@ claims:
       time.step: 0.0001
     format: .2g
     nan: NaN
+    below: 1.0e-09
   - from: cycle_zeta
     key: variants.plant_observer.chattering.tip.ptp
     format: .2g
+    below: 1.0e-09
 - doc: docs/sweeps.md
   text: '  law ({} rad), and it is not entered from 31.6 rad ({} rad). It is a cycle of the'
   values:
   - from: cycle_p
     key: variants.plant_observer.chattering.tip.ptp
     format: .2g
+    below: 1.0e-09
   - from: fixed_time
     column: chattering.tip.ptp
     where:
@@ -1752,6 +1757,7 @@ claims:
       time.step: 0.001
     format: .2g
     nan: NaN
+    below: 1.0e-09
 - doc: docs/sweeps.md
   text: '| plant_observer, tip peak-to-peak | {} | {} | {} | {} | {} |'
   values:
@@ -1763,6 +1769,7 @@ claims:
       time.step: 0.001
     format: .2g
     nan: NaN
+    below: 1.0e-09
   - from: fixed_time
     column: chattering.tip.ptp
     where:
@@ -1771,6 +1778,7 @@ claims:
       time.step: 0.001
     format: .2g
     nan: NaN
+    below: 1.0e-09
   - from: fixed_time
     column: chattering.tip.ptp
     where:
@@ -1779,6 +1787,7 @@ claims:
       time.step: 0.001
     format: .2g
     nan: NaN
+    below: 1.0e-09
   - from: fixed_time
     column: chattering.tip.ptp
     where:
@@ -1787,6 +1796,7 @@ claims:
       time.step: 0.001
     format: .2g
     nan: NaN
+    below: 1.0e-09
   - from: fixed_time
     column: chattering.tip.ptp
     where:
@@ -1795,6 +1805,7 @@ claims:
       time.step: 0.001
     format: .2g
     nan: NaN
+    below: 1.0e-09
 - doc: docs/sweeps.md
   text: '| plant_observer, cycle | {} | {} | {} | {} | {} |'
   values:
@@ -1849,6 +1860,7 @@ claims:
       time.step: 0.001
     format: .2g
     nan: NaN
+    below: 1.0e-09
   - from: fixed_time
     column: chattering.tip.ptp
     where:
@@ -1857,6 +1869,7 @@ claims:
       time.step: 0.001
     format: .2g
     nan: NaN
+    below: 1.0e-09
   - from: fixed_time
     column: chattering.tip.ptp
     where:
@@ -1865,6 +1878,7 @@ claims:
       time.step: 0.001
     format: .2g
     nan: NaN
+    below: 1.0e-09
   - from: fixed_time
     column: chattering.tip.ptp
     where:
@@ -1873,6 +1887,7 @@ claims:
       time.step: 0.001
     format: .2g
     nan: NaN
+    below: 1.0e-09
   - from: fixed_time
     column: chattering.tip.ptp
     where:
@@ -1881,6 +1896,7 @@ claims:
       time.step: 0.001
     format: .2g
     nan: NaN
+    below: 1.0e-09
 - doc: docs/sweeps.md
   text: the estimates reach the 2 % band after {} s (T_FTSMO {} s) and the tip settles (2 % band)
   values:
@@ -2419,3 +2435,13 @@ claims:
       variant: alongside_nonlinear
       slaves.observer.parameters.initial.0: 785400000.0
     format: '#.4g'
+- doc: docs/sweeps.md
+  text: '  stays within {} s up to 3.16e4 rad at h = 0.1 ms, but its increments do not shrink steadily'
+  values:
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      time.step: 0.0001
+    reduce: max
+    format: '#.3g'
