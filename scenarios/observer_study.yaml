@@ -4,7 +4,7 @@
 # - in_loop_10x: the paper's loop with the observer started 10x the set-point off in theta
 #   (estimates.png is Fig. 4 with a real initial error; metrics.json has the convergence time);
 # - alongside_linear: the observer beside a state-feedback loop (the controller gets the plant's own
-#   states, so the plant's motion does not depend on the observer), with the paper's gains: the
+#   states, so the plant's motion does not depend on the observer), with the default gains: the
 #   nonlinear injection K_i = k_i L / ||L|| is then 1.9e-5 L, and the observer is in effect linear;
 # - alongside_nonlinear: the same with k1 = k2 = ||L|| = 5.1e4, where the nonlinear injection
 #   dominates as Theorem 2 asks (sub-steps keep its explicit hold stable).
