@@ -59,6 +59,35 @@ def _check(name: str, value: float, low: float, strict: bool) -> None:
         raise SwitchingInputError(f"implicit switching: {name} = {value!r}: expected {expected}")
 
 
+def _bracketed_newton(r: float, h: float, lam: float, c1: float, p: float, c2: float, q: float) -> float | None:
+    """The root x > 0 of x (1 + h lam) + h c1 x^p + h c2 x^q = r by Newton inside a bracket, or None
+    where it does not converge to 1e-14 of r (roots far below 1e-55, powers beyond a double)."""
+    a, hc1, hc2 = 1.0 + h * lam, h * c1, h * c2
+    lo, hi = 0.0, r / a
+    x = hi
+    try:
+        for _ in range(200):
+            g = a * x + hc1 * x**p + hc2 * x**q - r
+            if g > 0.0:
+                hi = x
+            else:
+                lo = x
+            slope = a + (hc1 * p * x ** (p - 1.0) if x > 0.0 else math.inf) + hc2 * q * x ** (q - 1.0)
+            b = x - g / slope
+            if not lo < b < hi:  # Newton left the bracket: bisect
+                b = 0.5 * (lo + hi)
+            if abs(b - x) <= 1e-15 * max(x, 1e-300) or hi - lo <= 1e-15 * hi:
+                x = b
+                break
+            x = b
+        else:
+            return None
+        residual = a * x + hc1 * x**p + hc2 * x**q - r
+    except (OverflowError, ZeroDivisionError):
+        return None
+    return x if x > 0.0 and abs(residual) <= 1e-14 * r else None
+
+
 def _log_root(log_r: float, terms: tuple[tuple[float, float], ...]) -> float:
     """The y with sum(b_i exp(e_i y)) = exp(log_r), every b_i > 0 and e_i > 0, given as (ln b_i, e_i).
 
@@ -91,8 +120,9 @@ def implicit_reaching_law(
 
     Solves x + h (lam x + c1 |x|^p sgn x + c2 |x|^q sgn x) + h K sigma = s with sigma in Sgn(x)
     (sigma = sgn x if x != 0, any value of [-1, 1] if x = 0). The left side is strictly increasing in
-    x, so the solution is unique; it is found in ln |x| (:func:`_log_root`), relative error a few ulp
-    for every root a double holds, 1e-300 as well as 1e300.
+    x, so the solution is unique. Newton inside a bracket finds it where it converges to 1e-14 of s
+    (the compiled twin does the same); elsewhere (roots far below 1e-55, powers beyond a double) it
+    is found in ln |x| (:func:`_log_root`), to a few ulp for every root a double holds.
 
     Parameters
     ----------
@@ -134,6 +164,15 @@ def implicit_reaching_law(
         return 0.0, (s / hK if hK > 0.0 else 0.0), 0.0
     # x > 0 solves a x + h c1 x^p + h c2 x^q = r; r > 0, and a >= 1 keeps the problem well posed.
     r = abs(s) - hK
+    x = _bracketed_newton(r, h, lam, c1, p, c2, q)
+    if x is not None:  # the common case, computed as the compiled twin computes it (fmus/src/sliding.c)
+        xs = math.copysign(x, s)
+        try:
+            power = c1 * signed_pow(xs, p) + c2 * signed_pow(xs, q)
+        except OverflowError:
+            power = math.inf
+        if math.isfinite(power):
+            return xs, math.copysign(1.0, s), power
     hlam = h * lam
     log_h = math.log(h)
     terms = [(math.log1p(hlam) if math.isfinite(hlam) else log_h + math.log(lam), 1.0)]
