@@ -196,7 +196,10 @@ def measure(spec: dict[str, Any], outs: dict[str, Path], cache: dict[Path, Any])
         name = spec.get("file", "metrics.json")
         data = cache.setdefault(out / name, json.loads((out / name).read_text(encoding="utf-8")))
         path = spec["key"] if isinstance(spec["key"], list) else spec["key"].split(".")
-        for part in path:  # a dotted key, or a list of keys for names that hold dots
+        for part in path:  # a dotted key, or a list of keys for names that hold dots; a number indexes a list
+            if isinstance(data, list) and str(part).isdigit() and int(part) < len(data):
+                data = data[int(part)]
+                continue
             if not isinstance(data, dict) or part not in data:
                 raise ClaimsError(f"{out / name}: no key {spec['key']!r} (stops at {part!r})")
             data = data[part]

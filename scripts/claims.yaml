@@ -81,6 +81,13 @@ commands:
   discretization:
     sweep: scenarios/discretization_sweep.yaml
     speed: slow
+  robust_seed21:
+    sweep: scenarios/robustness_montecarlo.yaml
+    set:
+    - sweep.variants=[robust]
+    - sweep.seeds=[21]
+    - sweep.samples=250
+    speed: slow
 
 claims:
 - doc: README.md
@@ -2445,3 +2452,29 @@ claims:
       time.step: 0.0001
     reduce: max
     format: '#.3g'
+- doc: docs/sweeps.md
+  text: '  (Wilson interval 98.7 to 100 %), not a guarantee beyond it; on another seed (21, 250 plants) it settles {} of {}'
+  values:
+  - from: robust_seed21
+    file: summary.json
+    key: robust.settled
+    format: .0f
+    scale: 1.0
+  - from: robust_seed21
+    file: summary.json
+    key: robust.runs
+    format: .0f
+    scale: 1.0
+- doc: docs/sweeps.md
+  text: '  ({} to {} %, Wilson);'
+  values:
+  - from: robust_seed21
+    file: summary.json
+    key: robust.ci95.0
+    format: .1f
+    scale: 100.0
+  - from: robust_seed21
+    file: summary.json
+    key: robust.ci95.1
+    format: .1f
+    scale: 100.0
