@@ -91,6 +91,7 @@ def test_values_come_from_the_row_the_column_and_the_arithmetic_named(tmp_path):
         value(file="summary.json", key="v.m")
 
 
+@pytest.mark.slow
 def test_the_fast_claims_reproduce(tmp_path):
     done = subprocess.run(
         [sys.executable, "scripts/claims.py", "--check", "--fast", "--runs", str(tmp_path)],
@@ -104,8 +105,9 @@ def test_the_fast_claims_reproduce(tmp_path):
 
 
 @pytest.mark.slow
+@pytest.mark.study
 def test_every_claim_reproduces(tmp_path):
-    """The long studies too (about an hour on one core)."""
+    """The long studies too (about an hour on one core): ``pytest -m study``."""
     done = subprocess.run(
         [sys.executable, "scripts/claims.py", "--check", "--runs", str(tmp_path)],
         cwd=ROOT,
