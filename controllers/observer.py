@@ -30,7 +30,6 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
-from scipy.linalg import expm, solve_continuous_are
 
 from controllers.bounds import observer_bound
 from controllers.design_model import DesignModel, design_model
@@ -47,6 +46,8 @@ def linear_gain(dm: DesignModel, params: Mapping[str, Any]) -> np.ndarray:
         return place_poles(dm.A_c.T, dm.C_bar.T, np.array(params["poles"], dtype=float)).gain_matrix.T
     Q = np.diag(np.array(params["process_noise"], dtype=float))
     R = np.diag(np.array(params["measurement_noise"], dtype=float))
+    from scipy.linalg import solve_continuous_are  # SciPy's start-up only where a gain is designed
+
     P = solve_continuous_are(dm.A_c.T, dm.C_bar.T, Q, R)
     return P @ dm.C_bar.T @ np.linalg.inv(R)
 
@@ -65,6 +66,8 @@ def discretization(
     Gy : ndarray (4 x 2)
         The measurements'.
     """
+    from scipy.linalg import expm  # SciPy's start-up only where the observer is discretized
+
     F = dm.A_c - L @ dm.C_bar
     G = np.column_stack([dm.B_c, L, np.eye(4)])
     M = np.zeros((11, 11))

@@ -10,10 +10,13 @@ from __future__ import annotations
 
 import functools
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING
 
-import numpy as np
-from scipy.optimize import brentq
+if TYPE_CHECKING:  # NumPy is imported where a beam is solved: loading the plugin needs none of it
+    import numpy as np
+
 
 __all__ = [
     "PAPER_BEAM",
@@ -141,6 +144,8 @@ def _boundary_matrix(beta: float, beam: Beam) -> np.ndarray:
     Each row is divided by the power of beta its derivative brings, and the tip rows by cosh(beta l),
     so the determinant stays of order one while its roots are unchanged.
     """
+    import numpy as np
+
     bl = beta * beam.l
     s, c = math.sin(bl), math.cos(bl)
     sh, ch = math.sinh(bl), math.cosh(bl)
@@ -164,6 +169,8 @@ def _boundary_matrix(beta: float, beam: Beam) -> np.ndarray:
 @functools.lru_cache(maxsize=4)
 def _gauss_legendre(n: int) -> tuple[np.ndarray, np.ndarray]:
     """Nodes and weights on [-1, 1]; computing them is an eigenproblem of size n (30 ms for 200), so once."""
+    import numpy as np
+
     x, w = np.polynomial.legendre.leggauss(n)
     x.setflags(write=False)
     w.setflags(write=False)
@@ -171,6 +178,8 @@ def _gauss_legendre(n: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _shape(beta: float, beam: Beam) -> ModalData:
+    import numpy as np
+
     _, _, vt = np.linalg.svd(_boundary_matrix(beta, beam))
     a, b, c, d = vt[-1]
     x, w = _gauss_legendre(200)
@@ -190,6 +199,22 @@ def _shape(beta: float, beam: Beam) -> ModalData:
     return ModalData(omega=float(omega), dphi0=float(dphi_0 * scale), phil=float(phi_l * scale))
 
 
+def _bisect(f: Callable[[float], float], a: float, b: float, fa: float) -> float:
+    """The root of ``f`` in [a, b] (f(a) = fa and f(b) of opposite signs), halved until a and b are
+    neighbouring floats (some 55 halvings of a grid cell, one determinant each; no SciPy to import)."""
+    while True:
+        mid = 0.5 * (a + b)
+        if not a < mid < b:
+            return a if abs(fa) <= abs(f(b)) else b
+        fm = f(mid)
+        if fm == 0.0:
+            return mid
+        if (fm < 0.0) == (fa < 0.0):
+            a, fa = mid, fm
+        else:
+            b = mid
+
+
 def solve_modes(beam: Beam, n_modes: int) -> list[ModalData]:
     """Solve the pinned-free eigenproblem for the lowest flexible modes.
 
@@ -205,6 +230,8 @@ def solve_modes(beam: Beam, n_modes: int) -> list[ModalData]:
     list of ModalData
         Lowest first, unit modal mass, positive dphi(0).
     """
+    import numpy as np
+
     beam.check()
     if not isinstance(n_modes, int) or n_modes < 1:
         raise ValueError(f"n_modes = {n_modes!r} is invalid: expected an integer >= 1")
@@ -220,7 +247,7 @@ def solve_modes(beam: Beam, n_modes: int) -> list[ModalData]:
         nxt = beta + step
         fn = det(nxt)
         if f == 0.0 or f * fn < 0.0:
-            root = beta if f == 0.0 else brentq(det, beta, nxt, xtol=1e-14, rtol=1e-15)
+            root = beta if f == 0.0 else _bisect(det, beta, nxt, f)
             modes.append(_shape(root, beam))
         beta, f = nxt, fn
     return modes

@@ -74,11 +74,12 @@ def scenario_path(text: str | None) -> Path:
     return resolve(text)
 
 
-def _load(args: argparse.Namespace) -> list[Scenario]:
+def _load(args: argparse.Namespace, order: bool = True) -> list[Scenario]:
     from orchestrator.scenario.files import load_scenario
 
     import_code = not getattr(args, "no_import", False)
-    return load_scenario(scenario_path(args.scenario), args.set or [], getattr(args, "variant", None), import_code)
+    scenario = scenario_path(args.scenario)
+    return load_scenario(scenario, args.set or [], getattr(args, "variant", None), import_code, order)
 
 
 def _make_out(out: Path, command: str) -> bool:
@@ -148,13 +149,15 @@ def cmd_validate(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-def _connection_note(scn: Scenario, c: Connection) -> str:
+def _connection_note(scn: Scenario, c: Connection, as_jacobi: list[str]) -> str:
     src = scn.slaves[c.src].variables[c.src_var]
     extra = []
     if c.gain != 1.0 or c.offset != 0.0:
         extra.append(f"x {c.gain:g} + {c.offset:g}")
     if c.delayed:
         extra.append(f"delayed one step, initial {c.initial:g}")
+    elif str(c) in as_jacobi:
+        extra.append("one step late (Jacobi: a loop of outputs that declare no dependencies)")
     elif scn.algorithm == "jacobi" and src.feedthrough:
         extra.append("one step late (Jacobi, feedthrough source)")
     elif src.feedthrough:
@@ -198,7 +201,7 @@ def cmd_info(args: argparse.Namespace) -> int:
             print(f"  {name} steps every {m} communication steps ({m * scn.h:g} s)")
         print("  connections:")
         for c in scn.connections:
-            print(f"    {c}   [{_connection_note(scn, c)}]")
+            print(f"    {c}   [{_connection_note(scn, c, list(plan['as_jacobi']))}]")  # type: ignore[call-overload]
         print(f"  delayed signals: {', '.join(plan['delayed']) or 'none'}")
         print(f"  recorded: {len(scn.record)} signals every {scn.decimation} step(s)")
     return EXIT_OK
@@ -253,7 +256,7 @@ def check_scheduler(text: str) -> None:
 def cmd_export_ssp(args: argparse.Namespace) -> int:
     from orchestrator.interop.ssp_export import export_ssp
 
-    scenarios = _load(args)
+    scenarios = _load(args, order=False)  # SSP carries no algorithm: a loop is the importer's to solve
     out = Path(args.out) if args.out else Path(f"{scenarios[0].name}.ssp")
     if out.is_dir():
         print(f"slfm export-ssp: --out {out}: is a folder, expected an .ssp file name", file=sys.stderr)
@@ -326,13 +329,21 @@ def _scenario_args(p: argparse.ArgumentParser, optional: bool = False) -> None:
 CORE = ("run", "validate", "info", "export-ssp", "sweep", "scenarios", "schema", "bench", "hil-emulator")
 
 
-def build_parser(with_plugins: bool = True) -> argparse.ArgumentParser:
+def build_parser(
+    with_plugins: bool = True, command: str | None = None, listed: dict[str, str] | None = None
+) -> argparse.ArgumentParser:
     """The argument parser of ``slfm`` (also used to document the commands).
 
     Parameters
     ----------
     with_plugins : bool
         Add the commands installed plugins register (loads the plugins).
+    command : str, optional
+        Only this plugin command gets its options (the others are listed by name and help): what
+        a command's options import is paid by that command alone. None: every one gets them.
+    listed : dict of str to str, optional
+        Without the plugins: their commands as their metadata declares them (name to plugin), listed
+        for ``--help`` without loading anything.
     """
     parser = argparse.ArgumentParser(
         prog="slfm",
@@ -424,13 +435,16 @@ def build_parser(with_plugins: bool = True) -> argparse.ArgumentParser:
     # Listed for --help only: main() hands every argument after 'hil-emulator' to the emulator itself.
     sub.add_parser("hil-emulator", help="run an FMU in real time behind the HIL protocol", add_help=False)
 
+    for name, ref in (listed or {}).items() if not with_plugins else ():
+        sub.add_parser(name, help=f"a plugin's command ({ref}): slfm {name} --help shows it")
     if with_plugins:
         from orchestrator import plugins
 
-        for name, command in plugins.registry().commands.items():
-            p = sub.add_parser(name, help=command.help, description=command.help)
-            command.configure(p)
-            p.set_defaults(func=command.run)
+        for name, plugin in plugins.registry().commands.items():
+            p = sub.add_parser(name, help=plugin.help, description=plugin.help)
+            if command is None or command == name:
+                plugin.configure(p)
+            p.set_defaults(func=plugin.run)
     return parser
 
 
@@ -479,9 +493,21 @@ def main(argv: Sequence[str] | None = None) -> int:
         from orchestrator.slaves.hil.emulator import main as emulator_main
 
         return _guarded("hil-emulator", lambda: emulator_main(argv[1:]))
-    # A core command does not need the plugins' commands, so it does not load them to parse.
-    with_plugins = not (argv[:1] and argv[0] in CORE)
-    parser = _guarded("", lambda: build_parser(with_plugins)) if with_plugins else build_parser(False)
+    # A core command does not need the plugins' commands, so it does not load them to parse; nor
+    # does --version, nor --help when the plugins' metadata names their commands. A plugin's
+    # command loads them, and configures only its own options.
+    wanted = next((a for a in argv if not a.startswith("-")), "")  # the command (none for --help)
+    listed = None
+    if not wanted and argv[:1] != ["--version"]:
+        from orchestrator import plugins
+
+        listed = plugins.listed_commands()
+    with_plugins = not (wanted in CORE or argv[:1] == ["--version"] or listed is not None)
+    parser: argparse.ArgumentParser | int
+    if with_plugins:
+        parser = _guarded("", lambda: build_parser(True, wanted))  # type: ignore[arg-type, return-value]
+    else:
+        parser = build_parser(False, listed=listed)
     if isinstance(parser, int):
         return parser
     args = parser.parse_args(argv)

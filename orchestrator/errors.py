@@ -87,7 +87,8 @@ class AlgebraicLoopError(InputError):
         path = ", ".join(str(c) for c in cycle)
         super().__init__(
             f"algebraic loop: {path}; every output in it depends directly on its slave's inputs. "
-            "Declare one of these connections delayed (with an initial value) to break it"
+            "Declare one of these connections delayed (with an initial value) to break it, or run every "
+            "connection one step late with --set algorithm=jacobi"
         )
 
 

@@ -24,6 +24,26 @@ from pathlib import Path
 from orchestrator.errors import InputError, WriteError
 
 MAX_INPUT_BYTES = 16 << 20  # a scenario, table or parameter set larger than 16 MiB is refused
+MAX_PATH_CHARS = 4096  # Linux's PATH_MAX
+MAX_NAME_CHARS = 255  # one file or folder name (NAME_MAX)
+SHOWN_PATH_CHARS = 160  # a longer path is named by its first characters and its length
+
+
+def named(path: object) -> str:
+    """A path as messages name it: whole, or (when long) its first characters and its length."""
+    text = str(path)
+    return text if len(text) <= SHOWN_PATH_CHARS else f"{text[:60]}… ({len(text)} characters)"
+
+
+def path_problem(path: object) -> str | None:
+    """Why ``path`` cannot name a file on this system (too long, or a part too long), or None."""
+    text = str(path)
+    if len(text) > MAX_PATH_CHARS:
+        return f"{named(text)}: a path is at most {MAX_PATH_CHARS} characters"
+    longest = max((len(part.encode("utf-8", "replace")) for part in text.split("/")), default=0)
+    if longest > MAX_NAME_CHARS:
+        return f"{named(text)}: has a file or folder name of {longest} bytes (at most {MAX_NAME_CHARS})"
+    return None
 
 
 def reason(exc: OSError) -> str:
@@ -49,21 +69,25 @@ def read_input(path: Path, what: str = "file", limit: int = MAX_INPUT_BYTES) -> 
     OSError
         Never: every failure is an InputError.
     """
+    too_long = path_problem(path)
+    if too_long:
+        raise InputError(f"cannot read {what} {too_long}")
+    shown = named(path)
     try:
         info = os.stat(path)
     except OSError as exc:
-        raise InputError(f"cannot read {what} {path}: {reason(exc)}") from None
+        raise InputError(f"cannot read {what} {shown}: {reason(exc)}") from None
     if not stat.S_ISREG(info.st_mode):
-        raise InputError(f"cannot read {what} {path}: not a regular file (a folder, pipe or device)")
+        raise InputError(f"cannot read {what} {shown}: not a regular file (a folder, pipe or device)")
     if info.st_size > limit:
-        raise InputError(f"{what} {path} has {info.st_size} bytes; at most {limit} are read")
+        raise InputError(f"{what} {shown} has {info.st_size} bytes; at most {limit} are read")
     try:
         with open(path, "rb") as fh:
             data = fh.read(limit + 1)
     except OSError as exc:
-        raise InputError(f"cannot read {what} {path}: {reason(exc)}") from None
+        raise InputError(f"cannot read {what} {shown}: {reason(exc)}") from None
     if len(data) > limit:
-        raise InputError(f"{what} {path} grew past {limit} bytes while it was read")
+        raise InputError(f"{what} {shown} grew past {limit} bytes while it was read")
     return data
 
 

@@ -197,6 +197,21 @@ class Registry:
 
 
 _REGISTRY: Registry | None = None
+COMMANDS = "slfm.commands"
+"""The entry-point group that names the commands a plugin adds (value: the plugin that adds it)."""
+
+
+def listed_commands() -> dict[str, str] | None:
+    """The commands installed plugins declare, name to plugin, read from their metadata alone
+    (nothing is imported); None when that cannot tell them all (plugins named by SLFM_PLUGINS, or a
+    plugin whose installed metadata predates the group): then only loading the plugins can."""
+    if os.environ.get("SLFM_PLUGINS", "").strip():
+        return None
+    declared = {ep.name: ep.value for ep in metadata.entry_points(group=COMMANDS)}
+    plugins = {ep.value for ep in metadata.entry_points(group=GROUP)}
+    if not declared and plugins:
+        return None
+    return declared
 
 
 def _entry_points() -> list[tuple[str, Callable[[Registry], None] | str]]:

@@ -1,5 +1,6 @@
 """Test FMUs this project writes itself in C (tests/fmus/*.c): every variable type, arrays, a stop
-request, a Fatal status, a Model-Exchange-only bouncing ball, clocks and event mode (Clocked3).
+request, a Fatal status, a Model-Exchange-only bouncing ball, clocks and event mode (Clocked3), an FMU
+without declared dependencies (Lag2).
 Built with the FMI headers FMPy ships and the project's compiler flags (warnings are errors; the
 test models leave parameters unused)."""
 
@@ -224,11 +225,43 @@ def _clocked3_xml() -> str:
 """
 
 
+def _lag2_xml() -> str:
+    """Lag2 as exporters that declare no dependencies write it: every output then depends on every
+    input (FMI 2.0, 3.3.3); Modelica-style names with dots."""
+    rows = [
+        ("u", 1, "input", "continuous", ' start="0"'),
+        ("aux.u", 2, "input", "continuous", ' start="0"'),
+        ("y", 3, "output", "continuous", ""),
+        ("aux.y", 4, "output", "continuous", ""),
+        ("Spring_Joint.k", 5, "parameter", "tunable", ' start="1"'),
+        ("x0", 6, "parameter", "fixed", ' start="0"'),
+        ("discard_time", 7, "parameter", "fixed", ' start="1e300"'),
+    ]
+    variables = "\n".join(
+        f'    <ScalarVariable name="{name}" valueReference="{vr}" causality="{causality}" '
+        f'variability="{variability}"><Real{start}/></ScalarVariable>'
+        for name, vr, causality, variability, start in rows
+    )
+    return f"""<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Lag2" guid="{{lag2-slfm-test-0001}}" generationTool="slfm tests"
+  variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="Lag2" canHandleVariableCommunicationStepSize="true"/>
+  <ModelVariables>
+{variables}
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs><Unknown index="3"/><Unknown index="4"/></Outputs>
+  </ModelStructure>
+</fmiModelDescription>
+"""
+
+
 MODELS = {
     "Typed2": (2, _typed2_xml),
     "Typed3": (3, _typed3_xml),
     "Ball2": (2, _ball2_xml),
     "Clocked3": (3, _clocked3_xml),
+    "Lag2": (2, _lag2_xml),
 }
 
 

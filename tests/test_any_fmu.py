@@ -453,17 +453,18 @@ def test_a_step_discarded_without_a_stop_request_is_a_failure():
     from orchestrator.slaves.fmu.fmi2 import FMUSlave
 
     class Discarding(FMUSlave):
-        def __init__(self) -> None:  # only what _step_failed needs
+        def __init__(self, answer: int) -> None:  # only what _step_failed needs
             self.name, self._t, self._log, self._fatal = "x", 0.0, [], False
+            self._md = type("MD", (), {"generationTool": "a tool"})()
+            self._answer = answer
 
-            class _Fmu:
-                def getBooleanStatus(self, kind: int) -> bool:
-                    return False
-
-            self._fmu = _Fmu()
+        def _terminated_status(self) -> tuple[int, bool]:
+            return self._answer, self._answer == 2  # a flag set beside a Discard answer confirms nothing
 
     with pytest.raises(SimulationError, match=r"could not complete the step and did not ask to terminate; it returned"):
-        Discarding()._step_failed(2, 0.5, 0.1)
+        Discarding(0)._step_failed(2, 0.5, 0.1)
+    with pytest.raises(SimulationError, match=r"did not confirm a stop request \(fmi2GetBooleanStatus\(fmi2Term"):
+        Discarding(2)._step_failed(2, 0.5, 0.1)
 
 
 # ---------------------------------------------------------------------------------------- our FMUs

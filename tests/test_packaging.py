@@ -88,6 +88,7 @@ def test_the_wheel_holds_every_package_and_its_data(wheel):
     entry_points = next(n for n in names if n.endswith("entry_points.txt"))
     text = zipfile.ZipFile(wheel).read(entry_points).decode()
     assert "[slfm.plugins]" in text and "fmus.plugin:register" in text and "slfm = orchestrator.cli:main" in text
+    assert "[slfm.commands]" in text and "build-fmu = fmus.plugin:register" in text  # --help lists it unloaded
     assert any(n.endswith("licenses/LICENSE") for n in names)
 
 
@@ -109,6 +110,12 @@ def test_an_installed_wheel_runs_from_any_folder_and_never_writes_into_itself(wh
 
     proc = _slfm(python, work, cache, "--version")
     assert proc.returncode == 0 and proc.stdout.strip() == "slfm 0.1.0"
+    proc = _slfm(python, work, cache, "--help")  # the installed metadata names build-fmu: no plugin loaded
+    assert (
+        proc.returncode == 0
+        and "build-fmu" in proc.stdout
+        and "a plugin's command (fmus.plugin:register)" in proc.stdout
+    )
     proc = _slfm(python, work, cache, "run", "paper_regulation", "--out", "out", "--no-plots", "--quiet")
     assert proc.returncode == 0, proc.stderr
     tip = json.loads((work / "out" / "metrics.json").read_text())["variants"]["main"]["tip"]

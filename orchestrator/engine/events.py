@@ -83,7 +83,7 @@ class EventSchedule:
         for target, value in (event.get("set") or {}).items():
             slave, var = target.split(".", 1)
             try:
-                self.master.slaves[slave].set_parameter(var, value)
+                self.master.set_value(slave, var, value)
             except SimulationError:
                 raise
             except ValueError as exc:

@@ -6,6 +6,12 @@ would see A's output from before A's inputs were updated. Outputs without feedth
 already valid at t (they come from A's previous step), so they impose no order. A cycle of such
 constraints is an algebraic loop: it has no consistent evaluation order unless one connection in
 it is declared delayed (it then carries its source's value from the previous communication point).
+
+An FMU output without a dependency list (FMI 2.0 then says it may depend on every input) is assumed
+to have feedthrough, but a loop that exists only through such assumptions is no contradiction: the
+loop's connections from those outputs are run as Jacobi runs them (the consumer gets the value the
+source held before its inputs were set at this point) and every other connection keeps the order
+(docs/exchange-semantics.md).
 """
 
 from __future__ import annotations
@@ -62,10 +68,84 @@ def ordering_edges(
     return [c for c in connections if not c.delayed and variables[c.src][c.src_var].feedthrough]
 
 
+def _loops(names: list[str], edges: list[Connection]) -> dict[str, int]:
+    """The slaves on a cycle of ``edges``, each with the number of its loop (its strongly connected
+    component; a slave feeding itself is a loop of one)."""
+    succ: dict[str, list[str]] = {n: [] for n in names}
+    for c in edges:
+        succ[c.src].append(c.dst)
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    stack: list[str] = []
+    on: set[str] = set()
+    out: dict[str, int] = {}
+    for root in names:  # Tarjan's algorithm without recursion: a long chain must not hit the limit
+        if root in index:
+            continue
+        index[root] = low[root] = len(index)
+        stack.append(root)
+        on.add(root)
+        work = [(root, iter(succ[root]))]
+        while work:
+            node, children = work[-1]
+            child = next(children, None)
+            if child is None:
+                work.pop()
+                if work:
+                    low[work[-1][0]] = min(low[work[-1][0]], low[node])
+                if low[node] == index[node]:
+                    component: list[str] = []
+                    while not component or component[-1] != node:
+                        component.append(stack.pop())
+                        on.discard(component[-1])
+                    if len(component) > 1 or node in succ[node]:
+                        number = len(set(out.values()))
+                        out.update(dict.fromkeys(component, number))
+            elif child not in index:
+                index[child] = low[child] = len(index)
+                stack.append(child)
+                on.add(child)
+                work.append((child, iter(succ[child])))
+            elif child in on:
+                low[node] = min(low[node], index[child])
+    return out
+
+
+def loop_breaks(
+    names: list[str], variables: Mapping[str, Mapping[str, Variable]], connections: Iterable[Connection]
+) -> list[Connection]:
+    """The connections Gauss-Seidel runs as Jacobi: inside a loop, from an output whose feedthrough is
+    only assumed (an FMU that declares no dependencies for it)."""
+    edges = ordering_edges(variables, connections)
+    loops = _loops(names, edges)
+    return [
+        c
+        for c in edges
+        if c.src in loops and loops[c.src] == loops.get(c.dst) and not variables[c.src][c.src_var].dependencies_declared
+    ]
+
+
+def plan_order(
+    names: list[str], variables: Mapping[str, Mapping[str, Variable]], connections: Iterable[Connection]
+) -> tuple[list[str], list[Connection]]:
+    """The Gauss-Seidel order and the connections run as Jacobi to get it (see :func:`loop_breaks`).
+
+    Raises
+    ------
+    AlgebraicLoopError
+        A loop remains through declared feedthrough.
+    """
+    connections = list(connections)
+    broken = loop_breaks(names, variables, connections)
+    kept = [c for c in connections if c not in broken] if broken else connections
+    return evaluation_order(names, variables, kept), broken
+
+
 def evaluation_order(
     names: list[str], variables: Mapping[str, Mapping[str, Variable]], connections: Iterable[Connection]
 ) -> list[str]:
-    """Order in which slaves are evaluated at a communication point (Gauss-Seidel).
+    """Order in which slaves are evaluated at a communication point (Gauss-Seidel), every
+    connection kept (:func:`plan_order` first runs loops of assumed feedthrough as Jacobi).
 
     Parameters
     ----------

@@ -13,6 +13,9 @@ Time is ``t_k = t0 + k h`` from the integer tick k, never accumulated. At each t
 
 A slave with step multiple m is active at ticks that are multiples of m and holds its outputs in
 between. A delayed connection carries its source's value from tick k - 1 (its initial value at k = 0).
+Under Gauss-Seidel, a loop made only of FMU outputs without declared dependencies is run as Jacobi
+runs it (orchestrator.engine.graph.loop_breaks): those connections carry the value their source held
+at the start of the tick, before its inputs were set.
 docs/exchange-semantics.md has the timing diagram.
 """
 
@@ -24,7 +27,7 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any, TypedDict
 
-from orchestrator.engine.graph import Connection, evaluation_order
+from orchestrator.engine.graph import Connection, plan_order
 from orchestrator.engine.slave import Slave, Variable
 from orchestrator.engine.slots import slot_getter
 from orchestrator.engine.types import is_number
@@ -87,13 +90,15 @@ def exchange_plan(
     dict
         ``algorithm``, ``step``, ``read_first`` (slaves whose outputs without feedthrough are read
         before anything is set), ``evaluation_order``, ``step_multiples`` (those other than 1) and
-        ``delayed`` (each delayed connection with its initial value).
+        ``delayed`` (each delayed connection with its initial value) and ``as_jacobi`` (the
+        connections of loops of undeclared dependencies, run as Jacobi runs them).
     """
     names = list(variables)
     gauss_seidel = algorithm == "gauss-seidel"
-    order = evaluation_order(names, variables, connections) if gauss_seidel else names
+    order, broken = plan_order(names, variables, connections) if gauss_seidel else (names, [])
     outputs = bound_outputs(variables, connections, record)
-    read_first = [n for n in order if any(not variables[n][v].feedthrough for v in outputs[n])]
+    sources = {c.src for c in broken}
+    read_first = [n for n in order if n in sources or any(not variables[n][v].feedthrough for v in outputs[n])]
     return {
         "algorithm": algorithm,
         "step": h,
@@ -101,6 +106,7 @@ def exchange_plan(
         "evaluation_order": order,
         "step_multiples": {n: m for n, m in multiples.items() if m != 1},
         "delayed": [f"{c} (initial {c.initial!r})" for c in connections if c.delayed],
+        "as_jacobi": [str(c) for c in broken],
     }
 
 
@@ -172,7 +178,10 @@ class Master:
         self.multiples = {n: int((multiples or {}).get(n, 1)) for n in self.slaves}
         variables = {n: s.variables() for n, s in self.slaves.items()}
         names = list(self.slaves)
-        self.order = evaluation_order(names, variables, self.connections) if algorithm == "gauss-seidel" else names
+        if algorithm == "gauss-seidel":
+            self.order, self.as_jacobi = plan_order(names, variables, self.connections)
+        else:
+            self.order, self.as_jacobi = names, []
         self.delayed = [c for c in self.connections if c.delayed]
         self.before_tick: list[Callable[[int, float], None]] = []
         self.after_tick: list[Callable[[int, float, list], None]] = []
@@ -216,11 +225,25 @@ class Master:
             for v in (*recorded_inputs[n], *outputs[n]):
                 self.index[f"{n}.{v}"] = slot
                 slot += 1
-        self.values: list[Any] = [0.0] * slot  # numbers, and the strings or bytes of such outputs
-        for n, names in recorded_inputs.items():  # an unconnected input shows its start value
+        # A connection run as Jacobi reads its own slot, copied from the source's after the first reads.
+        self._snapshots: list[tuple[int, int]] = []
+        snapshot_of: dict[Connection, int] = {}
+        for c in self.as_jacobi:
+            snapshot_of[c] = slot
+            self._snapshots.append((slot, self.index[f"{c.src}.{c.src_var}"]))
+            slot += 1
+        self.values: list[Any] = [0.0] * slot  # numbers, and strings or bytes of typed slaves
+        # A recorded input nothing is connected to shows what it was set to: its start value until
+        # initialize() gives it a value and an event changes it (set_value).
+        connected_inputs = {(c.dst, c.dst_var) for c in self.connections}
+        self._unconnected: dict[str, int] = {}
+        self._starts: dict[int, Any] = {}
+        for n, names in recorded_inputs.items():
             declared = self.slaves[n].variables()
             for v in names:
-                self.values[self.index[f"{n}.{v}"]] = declared[v].start or 0.0
+                if (n, v) not in connected_inputs:
+                    at = self._unconnected[f"{n}.{v}"] = self.index[f"{n}.{v}"]
+                    self._starts[at] = self.values[at] = declared[v].start or 0.0
         self.delayed_values = [c.initial for c in self.delayed]
         self._delayed_src = [self.index[f"{c.src}.{c.src_var}"] for c in self.delayed]
         by_dst = {(c.dst, c.dst_var): c for c in self.connections}
@@ -237,7 +260,8 @@ class Master:
                 if c.delayed:
                     sources.append((self.delayed.index(c), c.gain, c.offset, True, conv))
                 else:
-                    sources.append((self.index[f"{c.src}.{c.src_var}"], c.gain, c.offset, False, conv))
+                    at = snapshot_of.get(c, self.index[f"{c.src}.{c.src_var}"])
+                    sources.append((at, c.gain, c.offset, False, conv))
             connected = [v for v in inputs[n] if (n, v) in by_dst]
             in_slots = [(i, self.index[f"{n}.{v}"]) for i, v in enumerate(connected) if v in recorded_inputs[n]]
             plain = all(g == 1.0 and o == 0.0 and not d and f is None for _, g, o, d, f in sources)
@@ -260,7 +284,7 @@ class Master:
                 out_start=start,
                 out_end=start + len(outs),
                 out_names=outs,
-                pre_read=not all(feedthrough),
+                pre_read=not all(feedthrough) or any(c.src == n for c in self.as_jacobi),
                 post_read=any(feedthrough),
                 gather=slot_getter(plain_sources),
                 set_inputs=slave.set_inputs,
@@ -310,8 +334,20 @@ class Master:
         """Undo :meth:`add_output_hook`."""
         self._stages[slave].output_hooks.remove(hook)
 
+    def set_value(self, slave: str, name: str, value: Any) -> None:
+        """Change a parameter or an unconnected input during the run (scenario events); a recorded
+        input shows the new value from this point on."""
+        self.slaves[slave].set_parameter(name, value)
+        at = self._unconnected.get(f"{slave}.{name}")
+        if at is not None:
+            self.values[at] = value
+
     def initialize(self, values: Mapping[str, Mapping[str, object]]) -> None:
         """Set up every slave with its parameter and start values and run FMI initialization."""
+        for name, at in self._unconnected.items():  # recorded as set, or as declared when nothing sets it
+            slave, var = name.split(".", 1)
+            given = values.get(slave, {})
+            self.values[at] = given[var] if var in given else self._starts[at]
         self.k = 0
         self.delayed_values = [c.initial for c in self.delayed]
         self.set_up = []
@@ -421,6 +457,8 @@ class Master:
         if self.algorithm == "gauss-seidel" and not self._decimated:
             for st in self._pre_read:
                 st.read(st, t)
+            for at, src in self._snapshots:
+                values[at] = values[src]
             for st in self._sequence:
                 st.set_inputs(st.gather(values))
                 if st.post_read:
@@ -429,6 +467,8 @@ class Master:
             for st in self._pre_read:
                 if k % st.multiple == 0:
                     st.read(st, t)
+            for at, src in self._snapshots:
+                values[at] = values[src]
             for st in self._sequence:
                 if k % st.multiple == 0:
                     st.set_inputs(st.gather(values))

@@ -40,6 +40,9 @@ class Variable:
     feedthrough : bool
         Outputs only: True if the value at t depends on the inputs set at the same t.
         Decides the evaluation order; an output that is False may be read before its inputs are set.
+    dependencies_declared : bool
+        Outputs only: False when ``feedthrough`` is assumed, not declared (an FMU output without a
+        dependency list); a loop made only of such outputs is run as Jacobi runs it.
     description : str
         Free text for ``slfm info`` and error messages.
     variability : str, optional
@@ -59,6 +62,7 @@ class Variable:
     type: str = "Float64"
     start: object = None
     feedthrough: bool = False
+    dependencies_declared: bool = True
     description: str = ""
     variability: str | None = None
     initial: str | None = None

@@ -199,7 +199,8 @@ def system_structure(scn: Scenario, bound: Iterable[str] = (), ports: bool = Tru
         *_units(units),
         f'  <ssd:DefaultExperiment startTime="{scn.t0!r}" stopTime="{scn.stop!r}">',
         f'    <ssd:Annotations><ssc:Annotation type="{STEP_ANNOTATION}">'
-        f'<slfm:Experiment xmlns:slfm="urn:slfm-cosim" stepSize="{scn.h!r}"/></ssc:Annotation></ssd:Annotations>',
+        f'<slfm:Experiment xmlns:slfm="urn:slfm-cosim" stepSize="{scn.h!r}" algorithm="{scn.algorithm}"/>'
+        "</ssc:Annotation></ssd:Annotations>",
         "  </ssd:DefaultExperiment>",
         "</ssd:SystemStructureDescription>",
         "",

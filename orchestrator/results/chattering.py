@@ -27,7 +27,6 @@ import math
 from typing import Any
 
 import numpy as np
-from scipy.signal import butter, sosfiltfilt
 
 KEYS = (
     "window_start",
@@ -95,6 +94,8 @@ def highpass(y: np.ndarray, dt: float, cutoff: float) -> np.ndarray:
     nyquist = 0.5 / dt
     if not 0.0 < cutoff < nyquist:
         raise ValueError(f"high-pass cut-off {cutoff:g} Hz: expected 0 < cut-off < {nyquist:g} Hz (Nyquist)")
+    from scipy.signal import butter, sosfiltfilt  # here: SciPy's start-up only for a high-pass
+
     sos = butter(4, cutoff, btype="highpass", fs=1.0 / dt, output="sos")
     x = y - np.mean(y)
     return sosfiltfilt(sos, x, padtype="even", padlen=min(len(x) - 1, math.ceil(4.0 / (cutoff * dt))))

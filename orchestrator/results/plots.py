@@ -6,10 +6,12 @@ import io
 import re
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-from matplotlib.figure import Figure
+
+if TYPE_CHECKING:  # Matplotlib is imported by the first figure: a run without plots needs none of it
+    from matplotlib.figure import Figure
 
 from orchestrator import files
 
@@ -20,6 +22,8 @@ def subplots(*grid: int, figsize: tuple[float, float], **kw: Any) -> tuple[Figur
 
     The axes are one Axes or an array of them, as ``grid`` and ``squeeze`` make them.
     """
+    from matplotlib.figure import Figure
+
     fig = Figure(figsize=figsize)
     return fig, fig.subplots(*grid, **kw)
 

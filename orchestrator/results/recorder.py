@@ -20,11 +20,11 @@ import re
 import struct
 import subprocess
 import tempfile
+import zlib
 from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
-import scipy.io
 
 from orchestrator import files
 from orchestrator.engine.slots import slot_getter
@@ -239,10 +239,59 @@ def write_mat(path: Path, names: Sequence[str], table: np.ndarray) -> None:
 
 def save_mat(path: Path, variables: dict[str, object]) -> None:
     """A MATLAB file written whole or not at all (a full disk leaves no half file to misread)."""
-    buffer = io.BytesIO()
-    # scipy-stubs name only paths, but savemat writes to any binary file object (its docs say so)
-    scipy.io.savemat(buffer, variables, do_compression=True, oned_as="column")  # type: ignore[arg-type]
-    files.write_atomic(path, buffer.getvalue())
+    data = mat5(variables)
+    if data is None:  # other types than float columns and names: SciPy's writer (its start-up too)
+        buffer = io.BytesIO()
+        import scipy.io
+
+        # scipy-stubs name only paths, but savemat writes to any binary file object (its docs say so)
+        scipy.io.savemat(buffer, variables, do_compression=True, oned_as="column")  # type: ignore[arg-type]
+        data = buffer.getvalue()
+    files.write_atomic(path, data)
+
+
+_MI_INT8, _MI_INT32, _MI_UINT32, _MI_UINT16, _MI_DOUBLE, _MI_MATRIX, _MI_COMPRESSED = 1, 5, 6, 4, 9, 14, 15
+_MX_CELL, _MX_CHAR, _MX_DOUBLE = 1, 4, 6
+
+
+def _element(kind: int, data: bytes) -> bytes:
+    """A MAT-file data element: its tag, its data, padding to 8 bytes."""
+    return struct.pack("<II", kind, len(data)) + data + b"\0" * (-len(data) % 8)
+
+
+def _matrix(name: str, cls: int, shape: tuple[int, int], body: bytes) -> bytes:
+    head = _element(_MI_UINT32, struct.pack("<II", cls, 0)) + _element(_MI_INT32, struct.pack("<ii", *shape))
+    return _element(_MI_MATRIX, head + _element(_MI_INT8, name.encode("ascii")) + body)
+
+
+def mat5(variables: dict[str, object]) -> bytes | None:
+    """A compressed MATLAB 5 file of float columns (as n x 1 doubles) and arrays of names (as n x 1
+    cells of text), without SciPy; None for anything else.
+
+    What ``scipy.io.savemat(..., do_compression=True, oned_as="column")`` writes for the same
+    variables reads back the same with ``scipy.io.loadmat`` (tests/test_systems.py).
+    """
+    parts = []
+    for name, value in variables.items():
+        if not isinstance(value, np.ndarray) or value.ndim != 1 or not name.isascii():
+            return None
+        if value.dtype == np.float64:
+            column = np.ascontiguousarray(value, dtype="<f8").tobytes()
+            parts.append(_matrix(name, _MX_DOUBLE, (len(value), 1), _element(_MI_DOUBLE, column)))
+        elif value.dtype == object and all(isinstance(v, str) and v and v.isascii() for v in value):
+            cells = b"".join(
+                _matrix("", _MX_CHAR, (1, len(v)), _element(_MI_UINT16, v.encode("utf-16-le"))) for v in value
+            )
+            parts.append(_matrix(name, _MX_CELL, (len(value), 1), cells))
+        else:
+            return None
+    text = b"MATLAB 5.0 MAT-file Platform: posix, Created by: slfm-cosim"
+    header = text.ljust(116, b" ") + b"\0" * 8 + struct.pack("<H", 0x0100) + b"IM"
+    out = [header]
+    for part in parts:
+        packed = zlib.compress(part)
+        out.append(struct.pack("<II", _MI_COMPRESSED, len(packed)) + packed)
+    return b"".join(out)
 
 
 def read_csv(path: Path) -> tuple[list[str], np.ndarray]:

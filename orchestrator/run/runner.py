@@ -255,6 +255,14 @@ def run_variant(
         raise
     plan = {**master.describe(), "steps": scn.n_steps}
     log.info("[%s] evaluation plan: %s", scn.variant, json.dumps(plan))
+    if master.as_jacobi:
+        log.info(
+            "[%s] run as Jacobi (the value before the source's inputs are set at each point), because "
+            "they close a loop only through outputs that declare no dependencies (FMI then assumes "
+            "each depends on every input): %s",
+            scn.variant,
+            ", ".join(str(c) for c in master.as_jacobi),
+        )
     master.after_tick.append(rec)
     if scn.events:
         master.before_tick.append(EventSchedule(master, scn.events, lambda m: log.info("[%s] %s", scn.variant, m)))

@@ -9,7 +9,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from orchestrator import files, plugins
-from orchestrator.errors import Problem, ScenarioError, clip, shown
+from orchestrator.errors import InputError, Problem, ScenarioError, clip, shown
 
 SUFFIXES = (".yaml", ".yml")
 
@@ -32,6 +32,9 @@ def resolve(text: str) -> Path:
     ScenarioError
         Neither exists; the message says what was looked for.
     """
+    too_long = files.path_problem(text)
+    if too_long:
+        raise InputError(f"scenario {too_long}")
     path = Path(text)
     if path.exists() or not text:
         return path

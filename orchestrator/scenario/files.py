@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from orchestrator import files
-from orchestrator.errors import InputError, Problem, ScenarioError, YAMLSyntaxError
+from orchestrator.errors import InputError, Problem, ScenarioError, YAMLSyntaxError, clip
 from orchestrator.scenario.checks import validate
 from orchestrator.scenario.model import Scenario
 from orchestrator.scenario.schema import Ctx, did_you_mean, found
@@ -53,9 +53,48 @@ def _cli_problem(key: str, message: str) -> Problem:
     return Problem("--set", None, key, message)
 
 
+NAME_MAPS = ("parameters", "initial")
+"""Keys of a slave whose keys are variable names, which may hold dots (``Spring_Joint.k``)."""
+
+
+def key_parts(tree: Any, dotted: str) -> tuple[list[str], str | None]:
+    """``dotted`` split into keys; under ``slaves.NAME.parameters`` or ``.initial`` the rest is one
+    variable name, dots and all, unless a shorter name there holds a mapping to descend into.
+
+    Returns
+    -------
+    (list of str, str or None)
+        The keys, and a problem when the key could mean two things (the longest existing name and a
+        shorter one holding a mapping).
+    """
+    parts = dotted.split(".")
+    if len(parts) <= 4 or parts[0] != "slaves" or parts[2] not in NAME_MAPS:
+        return parts, None
+    node = tree.get("slaves") if isinstance(tree, dict) else None
+    for part in parts[1:3]:
+        node = node.get(part) if isinstance(node, dict) else None
+    names = node if isinstance(node, dict) else {}
+    rest = parts[3:]
+    prefixes = [".".join(rest[:n]) for n in range(len(rest), 0, -1)]
+    existing = [p for p in prefixes if p in names]
+    nested = [p for p in existing if p != prefixes[0] and isinstance(names[p], dict)]
+    if prefixes[0] in names and nested:
+        return parts, (
+            f"names both {'.'.join(parts[:3])}.{prefixes[0]} and {nested[0]!r}'s key "
+            f"{prefixes[0][len(nested[0]) + 1 :]!r}: rename one of them"
+        )
+    if nested and prefixes[0] not in names:
+        cut = nested[0].count(".") + 1
+        return [*parts[:3], nested[0], *rest[cut:]], None
+    return [*parts[:3], prefixes[0]], None
+
+
 def apply_override(tree: LDict, dotted: str, value: Any, origin: Origin, ctx: Ctx) -> None:
     """Replace the value at ``dotted`` (created if missing); list items are addressed by index."""
-    parts = dotted.split(".")
+    parts, ambiguous = key_parts(tree, dotted)
+    if ambiguous:
+        ctx.add(origin, dotted, ambiguous)
+        return
     node: Any = tree
     for i, part in enumerate(parts[:-1]):
         if isinstance(node, list):
@@ -95,7 +134,10 @@ def _read_tree(path: Path, ctx: Ctx, chain: tuple[Path, ...] = (), cited: Origin
     """
     where, key = (cited, "extends") if cited else ((str(path), None), "")
     if path.suffix.lower() in (".ssp", ".ssd") and not cited:
-        return _ssp_scenario(path)
+        return _ssp_scenario(path, "ssp")
+    if path.suffix.lower() == ".xml" and not cited:
+        kind = _xml_kind(path, ctx)
+        return _ssp_scenario(path, kind) if kind else None
     try:
         text = files.read_input(path, "scenario file", MAX_TEXT).decode("utf-8")
     except InputError as exc:
@@ -110,6 +152,9 @@ def _read_tree(path: Path, ctx: Ctx, chain: tuple[Path, ...] = (), cited: Origin
             + (hint if path.suffix.lower() == ".fmu" else ""),
         )
         return None
+    if text.lstrip("\ufeff \t\r\n").startswith("<") and not cited:  # XML by its content, whatever its name
+        kind = _xml_kind(path, ctx)
+        return _ssp_scenario(path, kind) if kind else None
     try:
         tree = load(text, str(path))
     except YAMLSyntaxError as exc:
@@ -139,11 +184,53 @@ def _read_tree(path: Path, ctx: Ctx, chain: tuple[Path, ...] = (), cited: Origin
     return merge(base, tree)
 
 
-def _ssp_scenario(path: Path) -> LDict:
-    """The scenario an SSP file is on its own: its system, its experiment, every output recorded."""
+_XML_KINDS = {
+    "OspSystemStructure": "osp",
+    "SystemStructureDescription": "ssp",
+}
+_XML_OTHERS = {
+    "fmiModelDescription": "an FMI model description (the modelDescription.xml inside an .fmu): slfm runs "
+    "the .fmu itself (slaves.NAME.fmu), and `slfm info FILE.fmu` lists its variables",
+    "OspModelDescription": "an OSP model description (variable groups of one FMU): slfm reads the system "
+    "structure (OspSystemStructure.xml) that names the FMUs",
+    "ssv:ParameterSet": "an SSP parameter set: name it in slaves.NAME.parameters_from or system.parameter_sets",
+}
+_XML_PEEK = 4096  # bytes read to find the root element
+
+
+def _xml_kind(path: Path, ctx: Ctx) -> str | None:
+    """``osp`` or ``ssp`` for an XML file slfm runs as a system; None after saying what else it is."""
+    import re
+
     where = (str(path), None)
-    system = LDict(ssp=path.name)
-    system.origin, system.origins = where, {"ssp": where}
+    try:
+        head = files.read_input(path, "scenario file", MAX_TEXT)[:_XML_PEEK].decode("utf-8", "replace")
+    except InputError as exc:
+        ctx.add(where, "", str(exc))
+        return None
+    body = re.sub(r"<\?.*?\?>|<!--.*?-->|<!DOCTYPE[^>]*>", "", head, flags=re.S)
+    match = re.search(r"<\s*([A-Za-z_][\w.:-]*)", body)
+    tag = match.group(1) if match else None
+    local = tag.rsplit(":", 1)[-1] if tag else None
+    if local in _XML_KINDS:
+        return _XML_KINDS[local]
+    what = _XML_OTHERS.get(local or "") or _XML_OTHERS.get(tag or "")
+    if what is None:
+        what = f"an XML file whose root element is <{clip(tag, 40)}>" if tag else "not an XML document slfm knows"
+    ctx.add(
+        where,
+        "",
+        f"{what}; slfm runs a scenario (YAML), an SSP file (.ssp, .ssd) or an OSP system structure "
+        "(OspSystemStructure.xml)",
+    )
+    return None
+
+
+def _ssp_scenario(path: Path, kind: str) -> LDict:
+    """The scenario an SSP or OSP file is on its own: its system, its experiment, every output recorded."""
+    where = (str(path), None)
+    system = LDict({kind: path.name})
+    system.origin, system.origins = where, {kind: where}
     tree = LDict(name=safe_file_name(path.stem), system=system, time=LDict(), slaves=LDict(), connections=LList())
     tree.origin = where
     tree.origins = {k: where for k in tree}
@@ -154,7 +241,11 @@ def _ssp_scenario(path: Path) -> LDict:
 
 
 def load_scenario(
-    path: str | Path, sets: Sequence[str] = (), variant: str | None = None, import_code: bool = True
+    path: str | Path,
+    sets: Sequence[str] = (),
+    variant: str | None = None,
+    import_code: bool = True,
+    order: bool = True,
 ) -> list[Scenario]:
     """Load, override and validate a scenario file.
 
@@ -169,6 +260,9 @@ def load_scenario(
     import_code : bool
         Import the modules of Python slaves (default). False checks what can be checked without
         running any code the scenario names; the scenarios returned then lack their Python slaves.
+    order : bool
+        Refuse an algebraic loop of the scenario's algorithm (default). False for what needs no
+        evaluation order (an SSP export).
 
     Returns
     -------
@@ -224,7 +318,7 @@ def load_scenario(
                 apply_override(branch, key, copy.deepcopy(value), ("--set", None), ctx)
         if "system" in branch and not expand_system(branch, path, ctx):
             continue
-        scenario = validate(path, branch, name, ctx, import_code)
+        scenario = validate(path, branch, name, ctx, import_code, order)
         if scenario is not None:
             scenarios.append(scenario)
     if ctx.problems:

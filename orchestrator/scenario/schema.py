@@ -33,12 +33,19 @@ class Ctx:
         self.problems: list[Problem] = []
         self.more = 0  # problems found beyond MAX_PROBLEMS
         self._seen: set[Problem] = set()
+        self._required: set[tuple[str, str]] = set()
+        self.merged = 0  # problems not shown because an earlier one says the same
 
     def add(self, origin: Origin, path: str, message: str) -> None:
         """Record a problem at ``origin`` for key path ``path``."""
         problem = Problem(origin[0], origin[1], path, message)
         if problem in self._seen:
             return
+        if message.startswith("is required") and (origin[0], path) in self._required:
+            self.merged += 1  # one missing value, one message: the first (a check that knows why) says it
+            return
+        if message.startswith("is required"):
+            self._required.add((origin[0], path))
         if len(self.problems) >= MAX_PROBLEMS:
             self.more += 1
             return

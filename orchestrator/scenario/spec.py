@@ -406,7 +406,10 @@ SCHEMA = Obj(
         "system": Field(
             Obj(
                 {
-                    "ssp": Field(Str(), required=True, doc="an .ssp package or a .ssd file (relative to this file)"),
+                    "ssp": Field(Str(), doc="an .ssp package or a .ssd file (relative to this file)"),
+                    "osp": Field(
+                        Str(), doc="or an OSP system structure, OspSystemStructure.xml (relative to this file)"
+                    ),
                     "parameter_sets": Field(
                         MapOf(Str()),
                         default={},
@@ -419,7 +422,8 @@ SCHEMA = Obj(
                     ),
                 }
             ),
-            doc="a system from an SSP file: its FMUs become slaves, its connections connections (docs/exchange.md)",
+            doc="a system from an SSP or OSP file: its FMUs become slaves, its connections connections "
+            "(docs/exchange.md)",
         ),
         "slaves": Field(_named(SLAVE), required=True, doc="the slaves by name"),
         "signals": Field(

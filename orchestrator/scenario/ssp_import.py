@@ -18,6 +18,7 @@ matches no variable is an error, not ignored.
 from __future__ import annotations
 
 import math
+import os
 import re
 from dataclasses import dataclass, field
 from pathlib import Path, PurePosixPath
@@ -37,10 +38,18 @@ FMU_TYPE = "application/x-fmu-sharedlibrary"
 TYPES = ("Real", "Integer", "Boolean", "String", "Enumeration", "Binary")
 
 STEP_ANNOTATION = "org.slfm-cosim"
-"""The annotation type under which the communication step is written (SSP 1.0 has no field for it)."""
+"""The annotation type under which the communication step and the algorithm are written (SSP 1.0 has
+no field for either)."""
+STEP_ATTRIBUTES = {
+    STEP_ANNOTATION: "stepSize",
+    "org.openmodelica": "stepSize",  # OMSimulator's oms:SimulationInformation
+    "com.opensimulationplatform": "baseStepSize",  # OSP's osp:FixedStepAlgorithm
+}
+"""Annotation types of the default experiment that give the step, and the attribute that holds it."""
 MAX_ELEMENTS = 10_000
 MAX_XML_BYTES = 64 << 20  # an .ssd, .ssv or .ssm file
 MAX_DEPTH = 32
+MAX_REF = 4096  # characters of a file reference
 _NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 _EXPONENTS = ("kg", "m", "s", "A", "K", "mol", "cd", "rad")
 
@@ -89,6 +98,7 @@ class Imported:
     inputs: dict[str, list[tuple[str, str, float, float]]]  # root connector -> (slave, var, gain, offset)
     outputs: dict[str, tuple[str, str, float, float]]  # root connector -> (slave, var, gain, offset)
     components: dict[str, Element]  # by slave name
+    algorithm: str | None = None  # from slfm's own annotation
 
 
 def _q(prefix: str, tag: str) -> str:
@@ -96,35 +106,49 @@ def _q(prefix: str, tag: str) -> str:
 
 
 class _Reader:
-    def __init__(self, root: Path, display: str) -> None:
+    def __init__(self, root: Path, display: str, loose: bool = False) -> None:
         self.root = root.resolve()
         self.display = display  # how this package is named in messages
+        self.loose = loose  # a .ssd on its own: sources relative to its folder, which they may leave
         self.units: dict[str, tuple[tuple[float, ...], float, float]] = {}
         self.count = 0
         self.replacements: dict[str, str] = {}  # slave name -> the FMU used instead of the package's
 
     # ------------------------------------------------------------ files
     def where(self, member: str) -> str:
-        return f"{self.display}:{member}" if self.display.endswith(".ssp") else str(self.root / member)
+        return f"{self.display}:{member}" if self.display.endswith(".ssp") else os.path.join(self.display, member)
 
-    def member(self, ref: str, file: str, line: int | None, what: str) -> Path:
-        """A file the package names, which must stay inside the package."""
+    def name_of(self, path: Path) -> str:
+        """A file of the system as messages name it: relative to the package (or the .ssd's folder)."""
+        return os.path.relpath(path, self.root)
+
+    def member(self, ref: str | None, file: str, line: int | None, what: str) -> Path:
+        """A file the system names: inside the package for an .ssp; relative to its own folder for a
+        .ssd on its own (SSP 1.0 resolves a relative URI against the file that holds it)."""
+        if not ref:
+            raise SSPFileError(file, line, f"{what}: no source given")
+        if len(ref) > MAX_REF:
+            raise SSPFileError(
+                file, line, f"{what} {clip(repr(ref), 60)} ({len(ref)} characters): longer than {MAX_REF}"
+            )
+        inside = "inside the package" if not self.loose else "relative to the .ssd's folder"
         if re.match(r"^[A-Za-z][A-Za-z0-9+.-]*:", ref) and not ref.startswith("file:"):
-            raise SSPFileError(file, line, f"{what} {clip(repr(ref))}: only paths inside the package are supported")
+            raise SSPFileError(file, line, f"{what} {clip(repr(ref))}: only paths {inside} are supported")
         ref = ref.removeprefix("file:")
         if ref.startswith("/") or "\\" in ref:
-            raise SSPFileError(file, line, f"{what} {clip(repr(ref))}: expected a relative path inside the package")
+            raise SSPFileError(file, line, f"{what} {clip(repr(ref))}: expected a relative path {inside}")
         path = (self.root / PurePosixPath(ref)).resolve()
-        if not path.is_relative_to(self.root):
+        if not self.loose and not path.is_relative_to(self.root):
             raise SSPFileError(file, line, f"{what} {clip(repr(ref))} leaves the package; refusing to read it")
         if not path.is_file():
-            raise SSPFileError(file, line, f"{what} {clip(repr(ref))}: no such file in the package")
+            where = "in the package" if not self.loose else f"at {path}"
+            raise SSPFileError(file, line, f"{what} {clip(repr(ref))}: no such file {where}")
         return path
 
     def parse(self, path: Path, schema: str) -> Any:
         from lxml import etree
 
-        file = self.where(str(path.relative_to(self.root)))
+        file = self.where(self.name_of(path))
         if path.stat().st_size > MAX_XML_BYTES:
             raise SSPFileError(file, None, f"is larger than {MAX_XML_BYTES >> 20} MiB; refusing to parse it")
         parser = etree.XMLParser(resolve_entities=False, no_network=True, load_dtd=False, huge_tree=False)
@@ -293,8 +317,8 @@ def read_system(
     Parameters
     ----------
     ssp : Path
-        The package (.ssp, extracted safely into a temporary folder) or a SystemStructure.ssd
-        whose components' files lie in or below its folder.
+        The package (.ssp, extracted safely into a temporary folder, whose files must stay inside
+        it) or a .ssd file on its own, whose references are relative to its folder.
     parameter_sets : dict of str to str, optional
         Slave name to an .ssv file of the package, applied after every binding of the package.
     fmus : dict of str to str, optional
@@ -319,7 +343,7 @@ def read_system(
         if not ssd.is_file():
             raise SSPFileError(str(ssp), None, "has no SystemStructure.ssd at its top (SSP 1.0, section 7)")
     else:
-        reader = _Reader(ssp.parent, str(ssp.parent))
+        reader = _Reader(ssp.parent, str(ssp.parent), loose=True)
         ssd = ssp
     reader.replacements = dict(fmus or {})
     file = reader.where(ssd.name)
@@ -337,7 +361,7 @@ def read_system(
                 file, None, f"system.parameter_sets names {name!r}, which is no component of the package"
             )
         path = reader.member(ref, file, None, "parameter set")
-        where = reader.where(str(path.relative_to(reader.root)))
+        where = reader.where(reader.name_of(path))
         node = reader.parse(path, "SystemStructureParameterValues.xsd")
         comp = imported.components[name]
         for var, value, _, line in _parameters(node, where):
@@ -468,7 +492,9 @@ def _flatten(reader: _Reader, doc: Any, root: Element, file: str) -> Imported:
                 outputs[name] = (slave_of[src_path], src_var, gain, offset)
     _bind(reader, components, systems, slaves, edges, file, slave_of)
     by_slave = {slave_of[path]: comp for path, comp in components.items()}
-    return Imported(root.name, slaves, connections, _experiment(doc, file), inputs, outputs, by_slave)
+    return Imported(
+        root.name, slaves, connections, _experiment(doc, file), inputs, outputs, by_slave, _algorithm(doc, file)
+    )
 
 
 def _experiment(doc: Any, file: str) -> LDict:
@@ -482,13 +508,40 @@ def _experiment(doc: Any, file: str) -> LDict:
             time[key] = float(ex.get(attr))
             time.origins[key] = time.origin
     for annotation in ex.iterfind("ssd:Annotations/ssc:Annotation", NS):
-        step = next(
-            (e.get("stepSize") for e in annotation.iter() if isinstance(e.tag, str) and e.get("stepSize")), None
-        )
-        if step is not None and annotation.get("type") in (STEP_ANNOTATION, "org.openmodelica"):
-            time["step"] = float(step)
+        attribute = STEP_ATTRIBUTES.get(annotation.get("type"))
+        if attribute is None:
+            continue
+        step = next((e.get(attribute) for e in annotation.iter() if isinstance(e.tag, str) and e.get(attribute)), None)
+        if step is not None:
+            time["step"] = _number(step, file, annotation.sourceline, f"{annotation.get('type')} {attribute}")
             time.origins["step"] = _origin(file, annotation.sourceline)
     return time
+
+
+def _algorithm(doc: Any, file: str) -> str | None:
+    """The algorithm slfm wrote into its own annotation (None: the file names none)."""
+    for annotation in doc.iterfind("ssd:DefaultExperiment/ssd:Annotations/ssc:Annotation", NS):
+        if annotation.get("type") != STEP_ANNOTATION:
+            continue
+        for e in annotation.iter():
+            value = e.get("algorithm") if isinstance(e.tag, str) else None
+            if value is not None:
+                if value not in ("gauss-seidel", "jacobi"):
+                    raise SSPFileError(
+                        file, e.sourceline, f"algorithm {clip(repr(value))}: expected gauss-seidel or jacobi"
+                    )
+                return value
+    return None
+
+
+def _number(text: str, file: str, line: int | None, what: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise SSPFileError(file, line, f"{what} {clip(repr(text))}: expected a number") from None
+    if not (math.isfinite(value) and value > 0.0):
+        raise SSPFileError(file, line, f"{what} {value!r}: expected a finite number > 0")
+    return value
 
 
 # ---------------------------------------------------------------- parameter bindings
@@ -502,7 +555,7 @@ def _values(reader: _Reader, binding: Any, file: str) -> tuple[list[tuple[str, A
         if kind != "application/x-ssp-parameter-set":
             raise SSPFileError(file, binding.sourceline, f"parameter binding of type {kind!r} is not supported")
         path = reader.member(binding.get("source"), file, binding.sourceline, "parameter set")
-        where = reader.where(str(path.relative_to(reader.root)))
+        where = reader.where(reader.name_of(path))
         node = reader.parse(path, "SystemStructureParameterValues.xsd")
     else:
         return [], file
@@ -539,7 +592,7 @@ def _mapping(reader: _Reader, binding: Any, file: str) -> dict[str, tuple[str, t
         where, root = file, inline
     elif node.get("source"):
         path = reader.member(node.get("source"), file, node.sourceline, "parameter mapping")
-        where = reader.where(str(path.relative_to(reader.root)))
+        where = reader.where(reader.name_of(path))
         root = reader.parse(path, "SystemStructureParameterMapping.xsd")
     else:
         return {}

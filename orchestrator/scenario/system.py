@@ -1,4 +1,5 @@
-"""``system: {ssp: FILE}``: a system from an SSP file merged into a scenario before it is checked.
+"""``system: {ssp: FILE}`` or ``{osp: FILE}``: a system from an SSP file or an OSP system structure
+merged into a scenario before it is checked.
 
 The SSP's components are the base of ``slaves`` (the scenario's keys merge over them, so a scenario
 can override a component's parameters), its default experiment the base of ``time``, and its
@@ -13,7 +14,7 @@ import copy
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from orchestrator.errors import InputError
+from orchestrator.errors import InputError, clip
 from orchestrator.scenario.schema import Ctx, did_you_mean
 from orchestrator.scenario.yaml_lines import LDict, LList, merge
 
@@ -25,8 +26,9 @@ _Key = tuple[str, int, int, tuple[tuple[str, str], ...], tuple[tuple[str, str], 
 _CACHE: dict[_Key, Imported] = {}
 
 
-def _imported(path: Path, sets: dict[str, str], fmus: dict[str, str]) -> Imported:
-    """read_system once per file version and choice of parameter sets and FMUs in this process."""
+def _imported(path: Path, sets: dict[str, str], fmus: dict[str, str], kind: str = "ssp") -> Imported:
+    """read_system (or read_osp) once per file version and choice of parameter sets and FMUs in this process."""
+    from orchestrator.scenario.osp_import import read_osp
     from orchestrator.scenario.ssp_import import read_system
 
     st = path.stat()
@@ -38,7 +40,7 @@ def _imported(path: Path, sets: dict[str, str], fmus: dict[str, str]) -> Importe
         tuple(sorted(fmus.items())),
     )
     if key not in _CACHE:
-        _CACHE[key] = read_system(path, sets, fmus)
+        _CACHE[key] = read_osp(path) if kind == "osp" else read_system(path, sets, fmus)
     return _CACHE[key]
 
 
@@ -52,25 +54,40 @@ def expand_system(tree: LDict, file: Path, ctx: Ctx) -> bool:
     from orchestrator.scenario.ssp_import import SSPFileError
 
     spec = tree.get("system")
-    if not isinstance(spec, dict) or not isinstance(spec.get("ssp"), str):
+    if not isinstance(spec, dict):
         return True  # the schema check says what is wrong with it
-    origin = spec.where("ssp") if isinstance(spec, LDict) else tree.where("system")
-    path = (file.parent / spec["ssp"]).resolve()
+    kinds = [k for k in ("ssp", "osp") if k in spec]
+    if len(kinds) != 1:
+        ctx.add(
+            tree.where("system"),
+            "system",
+            "expected one of ssp (an .ssp or .ssd file) or osp (an OSP system structure)",
+        )
+        return False
+    kind = kinds[0]
+    if not isinstance(spec[kind], str):
+        return True
+    origin = spec.where(kind) if isinstance(spec, LDict) else tree.where("system")
+    path = (file.parent / spec[kind]).resolve()
     sets, fmus = spec.get("parameter_sets") or {}, dict(spec.get("fmus") or {})
     if not all(isinstance(m, dict) and all(isinstance(v, str) for v in m.values()) for m in (sets, fmus)):
         return True
+    if kind == "osp" and (sets or fmus):
+        ctx.add(origin, "system", "parameter_sets and fmus apply to SSP files, not to an OSP system structure")
+        return False
     for name, ref in fmus.items():  # as a scenario's own fmu: a path relative to the scenario file
         if not ref.startswith("builtin:"):
             fmus[name] = str((file.parent / ref).resolve())
     try:
         if not path.is_file():
-            raise InputError(f"{spec['ssp']}: no such file (expected an .ssp package or a .ssd file)")
-        system = _imported(path, dict(sets), fmus)
+            expected = "an .ssp package or a .ssd file" if kind == "ssp" else "an OspSystemStructure.xml"
+            raise InputError(f"{clip(spec[kind], 80)}: no such file (expected {expected})")
+        system = _imported(path, dict(sets), fmus, kind)
     except SSPFileError as exc:
         ctx.add((exc.file, exc.line), "", exc.message)
         return False
     except (InputError, OSError) as exc:
-        ctx.add(origin, "system.ssp", str(exc))
+        ctx.add(origin, f"system.{kind}", str(exc))
         return False
     own = tree.get("slaves")
     if isinstance(own, dict) and system.root in own:
@@ -80,12 +97,23 @@ def expand_system(tree: LDict, file: Path, ctx: Ctx) -> bool:
     # copies: the import is cached for the process, and each variant's tree is its own to change
     tree["slaves"] = _merged(copy.deepcopy(system.slaves), own)
     tree["time"] = _merged(copy.deepcopy(system.time), tree.get("time"))
+    if system.algorithm is not None and "algorithm" not in tree:
+        tree["algorithm"] = system.algorithm
+        tree.origins["algorithm"] = origin
     if isinstance(tree["time"], dict) and "step" not in tree["time"]:
+        why = (
+            "the SSP file's DefaultExperiment gives no communication step (none of the step annotations of "
+            "slfm, OMSimulator or OSP)"
+            if kind == "ssp"
+            else "the OSP system structure has no BaseStepSize"
+        )
+        ctx.add(origin, "time.step", f"is required: {why}; add time.step to the scenario (or --set time.step=...)")
+    if kind == "osp" and isinstance(tree["time"], dict) and "stop" not in tree["time"]:
         ctx.add(
             origin,
-            "time.step",
-            "is required: the SSP file's DefaultExperiment gives no communication step; add time.step to the "
-            "scenario (or --set time.step=...)",
+            "time.stop",
+            "is required: an OSP system structure has no stop time; add time.stop to the scenario "
+            "(or --set time.stop=...)",
         )
     connections = LList(copy.deepcopy(list(system.connections)))
     connections.origins = list(system.connections.origins)

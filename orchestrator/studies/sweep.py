@@ -39,7 +39,7 @@ from orchestrator import files, plugins
 from orchestrator.errors import InputError, Problem, ScenarioError, SweepError, clip, shown
 from orchestrator.results.chattering import KEYS as CHATTERING_KEYS
 from orchestrator.run.interrupts import terminate_as_interrupt
-from orchestrator.scenario.files import Scenario, load_scenario
+from orchestrator.scenario.files import Scenario, key_parts, load_scenario
 from orchestrator.scenario.limits import sweep_problem, sweep_size
 from orchestrator.scenario.slave_types import slave_type
 from orchestrator.studies import executors
@@ -72,7 +72,7 @@ DISTRIBUTIONS = ("values", "logspace", "linspace", "uniform", "normal", "percent
 # ---------------------------------------------------------------------------------------- sampling
 def _nominal(scn: Scenario, key: str) -> float:
     """The resolved value of ``key`` in the nominal scenario (for percentages)."""
-    parts = key.split(".")
+    parts, _ = key_parts(scn.tree, key)
     if len(parts) == 4 and parts[0] == "slaves" and parts[2] == "parameters" and parts[1] in scn.slaves:
         value = scn.slaves[parts[1]].values.get(parts[3])
         if isinstance(value, int | float):
@@ -155,6 +155,41 @@ def draws(spec: dict[str, Any], nominal_scenario: Scenario) -> list[tuple[int | 
             for _ in range(spec.get("samples", 100))
         ]
     return result
+
+
+def _exists(tree: Any, key: str) -> bool:
+    parts, _ = key_parts(tree, key)
+    node = tree
+    for part in parts:
+        if isinstance(node, dict) and part in node:
+            node = node[part]
+        elif isinstance(node, list) and part.isdigit() and int(part) < len(node):
+            node = node[int(part)]
+        else:
+            return False
+    return True
+
+
+def _check_names(scenario: Path, sets: list[str], spec: dict[str, Any], first: dict[str, Any], nominal: Any) -> None:
+    """Refuse, before any run, a swept key that names nothing the scenario has (every run would fail).
+
+    A key absent from the file is tried with the first sample's values: a problem the scenario
+    then has at that key (an FMU without such a parameter, an unknown section) names it.
+    """
+    new = [k for k in spec["parameters"] if not _exists(nominal.tree, k)]
+    if not new:
+        return
+    try:
+        load_scenario(scenario, [*sets, *overrides(first, spec)], nominal.variant)
+    except ScenarioError as exc:
+        for problem in exc.problems:
+            key = problem.key or ""
+            hit = next((k for k in new if key == k or k.startswith(f"{key}.") or key.startswith(f"{k}.")), None)
+            if hit is not None:
+                raise SweepError(
+                    f"sweep.parameters.{hit}: names nothing this scenario has, so every run would fail: "
+                    f"{key}: {problem.message}"
+                ) from None
 
 
 def overrides(sample: dict[str, Any], spec: dict[str, Any]) -> list[str]:
@@ -365,6 +400,8 @@ def run_sweep(
         raise SweepError(f"{scenario}: sweep: {too_many}")
     points = draws(spec, nominal[0])
     keys = list(spec["parameters"])
+    if points:
+        _check_names(scenario, sets, spec, points[0][1], nominal[0])
     tasks = [
         SweepTask(
             run=i * len(variants) + j,

@@ -30,11 +30,14 @@ from orchestrator.scenario.yaml_lines import LDict, plain
 from orchestrator.settings import from_mapping
 
 
-def validate(file: Path, tree: LDict, variant: str, ctx: Ctx, import_code: bool = True) -> Scenario | None:
+def validate(
+    file: Path, tree: LDict, variant: str, ctx: Ctx, import_code: bool = True, order: bool = True
+) -> Scenario | None:
     """The scenario of one variant's tree, or None after recording its problems in ``ctx``.
 
     With ``import_code`` False no module the scenario names is imported: its Python slaves are
     checked by their class strings only and left out of the scenario (which then cannot run).
+    With ``order`` False an algebraic loop is no problem (an export: SSP carries no algorithm).
     """
     ck = Checker(file, tree, variant, ctx, import_code)
     n_before = ck.count
@@ -49,7 +52,7 @@ def validate(file: Path, tree: LDict, variant: str, ctx: Ctx, import_code: bool 
     check_dcp_step(ck, slaves, h)
     check_signals(ck, data.get("signals") or {}, slaves)
     connections = check_connections(ck, data.get("connections") or [], slaves)
-    if ck.count == n_before:
+    if ck.count == n_before and order:
         check_order(ck, data.get("algorithm"), slaves, connections)
         check_derived(ck, slaves, connections)
     record = check_record(ck, data.get("record") or {}, slaves)
@@ -58,7 +61,8 @@ def validate(file: Path, tree: LDict, variant: str, ctx: Ctx, import_code: bool 
     sampling = h * decimation if isinstance(h, int | float) else None
     metrics = check_metrics(ck, data.get("metrics") or {}, slaves, record, sampling)
     plots = check_plots(ck, data.get("plots") or [], slaves, record)
-    events = check_events(ck, data.get("events") or [], slaves, t0, stop)
+    connected = {f"{c.dst}.{c.dst_var}" for c in connections}
+    events = check_events(ck, data.get("events") or [], slaves, t0, stop, connected)
     check_clocks(ck, slaves, data.get("connections") or [], connections, events, h)
     limits = from_mapping(Limits, data.get("limits"))
     _check_size(ck, limits, n_steps, slaves, record, decimation, data.get("sweep"))
@@ -109,6 +113,14 @@ def _check_size(
     problems: list[tuple[tuple[str, ...], str | None] | None]
     problems = [run_problem(limits, n_steps, len(slaves), len(record), decimation)] if n_steps else []
     if sweep:
+        if sweep.get("seeds") is not None and "seed" in (ck.tree.get("sweep") or {}):
+            seeds = ck.where("sweep", "seeds")
+            problems.append(
+                (
+                    ("sweep", "seed"),
+                    f"has no effect: sweep.seeds (at {seeds[0]}:{seeds[1]}) replaces it; remove one of them",
+                )
+            )
         bad_count = count_problem(sweep)
         problems.append(bad_count)
         if n_steps and not bad_count:

@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import replace
 from typing import Any
 
-from orchestrator.engine.graph import Connection, evaluation_order
+from orchestrator.engine.graph import Connection, plan_order
 from orchestrator.engine.types import TypeRuleError
 from orchestrator.errors import AlgebraicLoopError, shown
 from orchestrator.scenario.checks.core import Checker, did_you_mean, found, parse_endpoint
@@ -100,7 +100,7 @@ def check_order(ck: Checker, algorithm: str | None, slaves: dict[str, SlaveConfi
     if algorithm == "jacobi":
         return
     try:
-        evaluation_order(list(slaves), {n: s.variables for n, s in slaves.items()}, connections)
+        plan_order(list(slaves), {n: s.variables for n, s in slaves.items()}, connections)
     except AlgebraicLoopError as exc:
         ck.add(("connections",), str(exc))
 

@@ -78,4 +78,4 @@ class Checker:
     @property
     def count(self) -> int:
         """Problems recorded so far (for every variant of the file)."""
-        return len(self.ctx.problems)
+        return len(self.ctx.problems) + self.ctx.more + self.ctx.merged

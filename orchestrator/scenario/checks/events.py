@@ -11,8 +11,11 @@ from orchestrator.scenario.model import SlaveConfig
 from orchestrator.scenario.schema import INVALID
 
 
-def check_events(ck: Checker, events: list[Any], slaves: dict[str, SlaveConfig], t0: Any, stop: Any) -> list[dict]:
-    """The valid events; each sets existing parameters or faults an existing output within the run."""
+def check_events(
+    ck: Checker, events: list[Any], slaves: dict[str, SlaveConfig], t0: Any, stop: Any, connected: Any = ()
+) -> list[dict]:
+    """The valid events; each sets existing parameters (or an FMU's input nothing is connected to,
+    of the ``slave.input`` names in ``connected``) or faults an existing output within the run."""
     out = []
     for i, ev in enumerate(events):
         path = ("events", i)
@@ -32,6 +35,11 @@ def check_events(ck: Checker, events: list[Any], slaves: dict[str, SlaveConfig],
                     f"{n}.{v}" for n, s in slaves.items() for v, x in s.variables.items() if x.causality == "parameter"
                 ]
                 ck.add((*path, "set", target), f"no parameter {target!r}{did_you_mean(target, names)}")
+            elif cfg.variables[var].causality == "input" and cfg.is_fmu and f"{slave}.{var}" in connected:
+                ck.add((*path, "set", target), f"{target} is an input fed by a connection: an event cannot set it")
+            elif cfg.variables[var].causality == "input" and cfg.is_fmu:
+                if problem := value_problem(cfg.variables[var], value):
+                    ck.add((*path, "set", target), problem)
             elif cfg.variables[var].causality != "parameter":
                 ck.add((*path, "set", target), f"{target} is an {cfg.variables[var].causality}, not a parameter")
             elif cfg.variables[var].variability not in (None, "tunable"):

@@ -8,6 +8,7 @@ from orchestrator import plugins
 from orchestrator.engine.slave import Variable
 from orchestrator.engine.types import FLOATS, RANGES
 from orchestrator.errors import FMUDescriptionError, SlaveClassError, shown
+from orchestrator.files import path_problem
 from orchestrator.scenario.checks.core import Checker, did_you_mean, found
 from orchestrator.scenario.model import SlaveConfig
 from orchestrator.scenario.ssp import read_parameter_set
@@ -52,6 +53,10 @@ def fmu_slave(ck: Checker, name: str, spec: dict[str, Any], model: Any) -> Slave
                 )
             spec = {**spec, "parameters": None, "parameters_from": None}
     else:
+        too_long = path_problem(fmu_ref)
+        if too_long:
+            ck.add((*path, "fmu"), too_long)
+            return None
         fmu_path = (ck.base / fmu_ref).resolve()
         try:
             variables = describe_fmu(fmu_path)

@@ -4,13 +4,13 @@ FMI 3.0 Scheduled Execution, in-process or in a sandbox process."""
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from orchestrator.errors import FMUDescriptionError
 from orchestrator.slaves.fmu.description import interfaces, read_description
-from orchestrator.slaves.fmu.events import EventFMU3Slave, ScheduledSlave
-from orchestrator.slaves.fmu.fmi2 import FMUSlave
-from orchestrator.slaves.fmu.fmi3 import FMU3Slave
-from orchestrator.slaves.fmu.me import ModelExchange3Slave, ModelExchangeSlave
+
+if TYPE_CHECKING:  # the slaves import FMPy's FMI modules: only a run needs them, not a validation
+    from orchestrator.slaves.fmu.fmi2 import FMUSlave
 
 
 def choose_interface(path: str | Path, interface: str | None = None) -> str:
@@ -55,6 +55,11 @@ def open_fmu(
     FMUDescriptionError
         The file is missing, not an FMU, or does not offer the interface.
     """
+    from orchestrator.slaves.fmu.events import EventFMU3Slave, ScheduledSlave
+    from orchestrator.slaves.fmu.fmi2 import FMUSlave
+    from orchestrator.slaves.fmu.fmi3 import FMU3Slave
+    from orchestrator.slaves.fmu.me import ModelExchange3Slave, ModelExchangeSlave
+
     kind = choose_interface(path, interface)
     md = read_description(path)
     fmi3 = md.fmiVersion == "3.0"

@@ -16,11 +16,10 @@ import stat
 from pathlib import Path
 from typing import Any
 
-from fmpy import read_model_description
-
 from orchestrator.engine.slave import Variable
 from orchestrator.engine.types import ALIASES, parse_start
 from orchestrator.errors import FMUDescriptionError
+from orchestrator.files import named, path_problem
 from orchestrator.slaves.fmu.archive import check_archive
 
 STATUS = {0: "OK", 1: "Warning", 2: "Discard", 3: "Error", 4: "Fatal", 5: "Pending"}
@@ -58,18 +57,23 @@ def read_description(path: str | Path) -> Any:
     fmpy.model_description.ModelDescription
     """
     path = Path(path)
+    too_long = path_problem(path)
+    if too_long:
+        raise FMUDescriptionError(f"FMU file {too_long}")
     try:
         info = os.stat(path)
     except OSError:
         info = None
     if info is None or not stat.S_ISREG(info.st_mode):
-        raise FMUDescriptionError(f"FMU file {path} does not exist")
+        raise FMUDescriptionError(f"FMU file {named(path)} does not exist")
     # read once per version of the file: validation, the slave and each run of a sweep all ask
     return _read(str(path), info.st_ino, info.st_size, info.st_mtime_ns)
 
 
 @functools.lru_cache(maxsize=64)
 def _read(file: str, inode: int, size: int, mtime_ns: int) -> Any:
+    from fmpy import read_model_description  # here: FMPy's start-up only where an FMU file is read
+
     path = Path(file)
     check_archive(path)  # an archive that could not be extracted safely is refused at validation already
     try:
@@ -121,10 +125,15 @@ def slave_variables(md: Any) -> dict[str, Variable]:
     """The variables of a model description as the slave interface declares them."""
     inputs = {v.name for v in md.modelVariables if v.causality == "input"}
     feedthrough: dict[str, bool] = {}
+    assumed: set[str] = set()  # outputs of a Co-Simulation FMU whose feedthrough is not declared
     for unknown in md.outputs:
         deps = unknown.dependencies
         # No dependency list means "may depend on every input" (FMI 2.0, 3.3.3).
         feedthrough[unknown.variable.name] = True if deps is None else any(d.name in inputs for d in deps)
+        if deps is None and inputs and md.coSimulation is not None:
+            assumed.add(unknown.variable.name)
+    if md.coSimulation is not None and inputs:  # an output the model structure leaves out: assumed too
+        assumed.update(v.name for v in md.modelVariables if v.causality == "output" and v.name not in feedthrough)
     out: dict[str, Variable] = {}
     for v in md.modelVariables:
         if v.causality not in EXCHANGED:
@@ -138,6 +147,7 @@ def slave_variables(md: Any) -> dict[str, Variable]:
             unit=unit,
             type=kind,
             feedthrough=feedthrough.get(v.name, v.causality == "output"),
+            dependencies_declared=v.name not in assumed,
             description=v.description or "",
             variability=v.variability,
             initial=effective_initial(v.causality, v.variability, v.initial),

@@ -6,9 +6,12 @@ long sweeps). When every bound variable is a scalar Float64 the hot-path calls g
 library's functions directly, with value references, buffers and argument tuples prepared in
 ``bind``; any other binding goes through one typed call per FMI type (orchestrator.slaves.fmu.access).
 
-Ending and failing follow the standard: a step that returns Discard with ``fmi2Terminated`` set ends
-the run normally (:class:`~orchestrator.errors.StopRequested`); Discard without it, and Error, are
-failures; after Fatal the FMU gets no further call, its library is never unloaded and its folder is
+Ending and failing follow the standard: a step that returns Discard ends the run normally
+(:class:`~orchestrator.errors.StopRequested`) only when the FMU confirms a stop request, its
+``fmi2GetBooleanStatus(fmi2Terminated)`` returning OK with the flag set; any other answer (Discard,
+Error, the flag unset) makes it a failed step, as do the Discards of PythonFMU's FMI 2.0 FMUs, which
+answer fmi2Terminated = true after every do_step that returned False (their only way to fail); Error is
+a failure; after Fatal the FMU gets no further call, its library is never unloaded and its folder is
 kept until the process exits.
 """
 
@@ -209,6 +212,7 @@ class FMUSlave(Slave):
         self._set_real, self._get_real, self._do_step = (getattr(dll, f) for f in self.HOT_FUNCTIONS)
         for f in (self._set_real, self._get_real, self._do_step):
             f.restype = ctypes.c_int
+        self._dll = dll
         self._component.value = fmu.component
 
     def _value_args(self, vrs: Any, count: ctypes.c_size_t, buf: Any) -> tuple:
@@ -276,12 +280,41 @@ class FMUSlave(Slave):
     def _step_failed(self, status: int, t: float, h: float) -> None:
         what = f"{self.HOT_FUNCTIONS[2]}(t = {t!r}, h = {h!r})"
         if status == 2:  # Discard: ended on request, or a step it could not complete
-            terminated = self._fmu.getBooleanStatus(_FMI2_TERMINATED)
-            if terminated:
-                reached = self._fmu.getRealStatus(_FMI2_LAST_SUCCESSFUL_TIME)
+            refused = self._stop_refused()
+            if refused is None:
+                reached = self._last_successful_time(t)
                 raise StopRequested(self.name, reached, "the FMU asked to terminate the simulation (fmi2Terminated)")
-            raise self._fail(status, what + " could not complete the step and did not ask to terminate; it")
+            raise self._fail(status, f"{what} could not complete the step and {refused}; it")
         raise self._fail(status, what)
+
+    def _stop_refused(self) -> str | None:
+        """Why a Discard of fmi2DoStep is no confirmed stop request (None: it is one)."""
+        if str(self._md.generationTool or "").startswith("PythonFMU"):
+            return (
+                "did not ask to terminate (a PythonFMU FMI 2.0 FMU, which answers fmi2Terminated = true after "
+                "every failed do_step)"
+            )
+        answer, terminated = self._terminated_status()
+        if answer > 1:
+            label = STATUS.get(answer, answer)
+            return f"did not confirm a stop request (fmi2GetBooleanStatus(fmi2Terminated) returned {label})"
+        if not terminated:
+            return "did not ask to terminate"
+        return None
+
+    def _terminated_status(self) -> tuple[int, bool]:
+        """fmi2GetBooleanStatus(fmi2Terminated): its status and the flag (false unless the FMU sets it)."""
+        flag = ctypes.c_int(0)
+        query = self._dll.fmi2GetBooleanStatus
+        query.restype = ctypes.c_int
+        return query(self._component, _FMI2_TERMINATED, ctypes.byref(flag)), bool(flag.value)
+
+    def _last_successful_time(self, t: float) -> float:
+        """fmi2LastSuccessfulTime, or ``t`` when the FMU does not give it."""
+        reached = ctypes.c_double(t)
+        query = self._dll.fmi2GetRealStatus
+        query.restype = ctypes.c_int
+        return reached.value if query(self._component, _FMI2_LAST_SUCCESSFUL_TIME, ctypes.byref(reached)) <= 1 else t
 
     def set_parameter(self, name: str, value: Any) -> None:
         self._set_one(name, value)

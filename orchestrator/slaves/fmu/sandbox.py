@@ -31,6 +31,9 @@ from orchestrator.slaves.fmu.access import is_plain
 from orchestrator.slaves.fmu.description import describe_fmu
 from orchestrator.slaves.fmu.sandbox_worker import FRAME_HEAD, FrameReader, encode_values
 
+STARTUP_S = 60.0
+"""Seconds a sandbox child may take to start and open its FMU before its first answer."""
+
 
 class SandboxedFMU(Slave):
     """The :class:`~orchestrator.engine.slave.Slave` interface of an FMU that runs in a child process.
@@ -80,6 +83,7 @@ class SandboxedFMU(Slave):
         assert self._proc.stdin is not None and self._proc.stdout is not None  # both are pipes
         self._tx = self._proc.stdin.fileno()
         self._rx = FrameReader(self._proc.stdout.fileno())
+        self._started = False  # the child said it is ready
         self._out = bytearray()  # frames not yet written: inputs and steps wait for the next request
         self._t = 0.0
         self._in = self._outs = struct.Struct("<")
@@ -136,7 +140,22 @@ class SandboxedFMU(Slave):
         except OSError:  # BrokenPipeError: the child is gone
             raise self._died(what) from None
 
+    def _ready(self, what: str) -> None:
+        """The child's first frame, sent once its FMU is open: an interpreter's start-up on a busy
+        machine can outlast a short timeout, which is meant for the FMU's calls."""
+        try:
+            frame = self._rx.read(time.perf_counter() + max(self.timeout, STARTUP_S))
+        except TimeoutError:
+            raise self._hung(f"start-up before {what}") from None
+        if frame is None:
+            raise self._died(what)
+        if frame[0] == b"E":
+            raise self._error(json.loads(frame[1]))
+        self._started = True
+
     def _reply(self, what: str) -> tuple[bytes, bytes]:
+        if not self._started:
+            self._ready(what)
         try:
             frame = self._rx.read(time.perf_counter() + self.timeout)
         except TimeoutError:

@@ -142,6 +142,8 @@ def serve(name: str, path: str, logging: bool, rx: FrameReader, tx: BinaryIO, op
     from orchestrator.slaves.fmu import open_fmu
 
     slave = open_fmu(name, path, logging, **(options or {}))
+    write_frame(tx, b"R", b"null")  # ready: the parent's timeout counts from here, not from start-up
+    tx.flush()
     st = _Stepper(slave)
     while True:
         frame = rx.read()
