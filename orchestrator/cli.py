@@ -201,7 +201,7 @@ def cmd_info(args: argparse.Namespace) -> int:
             print(f"  {name} steps every {m} communication steps ({m * scn.h:g} s)")
         print("  connections:")
         for c in scn.connections:
-            print(f"    {c}   [{_connection_note(scn, c, list(plan['as_jacobi']))}]")  # type: ignore[call-overload]
+            print(f"    {c}   [{_connection_note(scn, c, plan['as_jacobi'])}]")
         print(f"  delayed signals: {', '.join(plan['delayed']) or 'none'}")
         print(f"  recorded: {len(scn.record)} signals every {scn.decimation} step(s)")
     return EXIT_OK
@@ -505,7 +505,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     with_plugins = not (wanted in CORE or argv[:1] == ["--version"] or listed is not None)
     parser: argparse.ArgumentParser | int
     if with_plugins:
-        parser = _guarded("", lambda: build_parser(True, wanted))  # type: ignore[arg-type, return-value]
+        parser = _guarded("", lambda: build_parser(True, wanted))
     else:
         parser = build_parser(False, listed=listed)
     if isinstance(parser, int):

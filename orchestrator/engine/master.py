@@ -73,6 +73,7 @@ class ExchangePlan(TypedDict):
     evaluation_order: list[str]
     step_multiples: dict[str, int]
     delayed: list[str]
+    as_jacobi: list[str]
 
 
 def exchange_plan(
