@@ -10,11 +10,10 @@ from __future__ import annotations
 
 import functools
 import math
-from collections.abc import Callable
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
-if TYPE_CHECKING:  # NumPy is imported where a beam is solved: loading the plugin needs none of it
+if TYPE_CHECKING:  # NumPy and SciPy are imported where a beam is solved: loading the plugin needs neither
     import numpy as np
 
 
@@ -199,22 +198,6 @@ def _shape(beta: float, beam: Beam) -> ModalData:
     return ModalData(omega=float(omega), dphi0=float(dphi_0 * scale), phil=float(phi_l * scale))
 
 
-def _bisect(f: Callable[[float], float], a: float, b: float, fa: float) -> float:
-    """The root of ``f`` in [a, b] (f(a) = fa and f(b) of opposite signs), halved until a and b are
-    neighbouring floats (some 55 halvings of a grid cell, one determinant each; no SciPy to import)."""
-    while True:
-        mid = 0.5 * (a + b)
-        if not a < mid < b:
-            return a if abs(fa) <= abs(f(b)) else b
-        fm = f(mid)
-        if fm == 0.0:
-            return mid
-        if (fm < 0.0) == (fa < 0.0):
-            a, fa = mid, fm
-        else:
-            b = mid
-
-
 def solve_modes(beam: Beam, n_modes: int) -> list[ModalData]:
     """Solve the pinned-free eigenproblem for the lowest flexible modes.
 
@@ -231,6 +214,7 @@ def solve_modes(beam: Beam, n_modes: int) -> list[ModalData]:
         Lowest first, unit modal mass, positive dphi(0).
     """
     import numpy as np
+    from scipy.optimize import brentq
 
     beam.check()
     if not isinstance(n_modes, int) or n_modes < 1:
@@ -247,7 +231,7 @@ def solve_modes(beam: Beam, n_modes: int) -> list[ModalData]:
         nxt = beta + step
         fn = det(nxt)
         if f == 0.0 or f * fn < 0.0:
-            root = beta if f == 0.0 else _bisect(det, beta, nxt, f)
+            root = beta if f == 0.0 else brentq(det, beta, nxt, xtol=1e-14, rtol=1e-15)
             modes.append(_shape(root, beam))
         beta, f = nxt, fn
     return modes
