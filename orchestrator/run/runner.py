@@ -282,6 +282,13 @@ def run_variant(
         master.before_tick.append(pacer)  # last: evaluation starts right at the deadline
     if live is not None:
         live.scn, live.rec, live.master = scn, rec, master
+    try:
+        engine, why = master.engine_choice()
+    except BaseException:
+        master.close()
+        rec.close()
+        raise
+    log.info("[%s] engine: %s%s", scn.variant, engine, f" (auto fell back: {why})" if why and scn.engine == "auto" else "")
     start = time.perf_counter()
     try:
         with guard if own_guard else contextlib.nullcontext():
@@ -401,6 +408,8 @@ def run_scenarios(
     def salvage(reason: str) -> None:  # from the interrupt watcher: the main thread is stuck in a slave
         done = list(results)
         if live.scn is not None and live.rec is not None:
+            if hasattr(live.master, "salvage_sync"):  # the native loop's rows so far
+                live.master.salvage_sync()
             live.rec.close()
             metrics = _metrics_of(live.scn, live.rec, live.master)
             run: RunStatus = {"status": "interrupted", "error": f"interrupted: {reason}", "ticks": live.master.k}

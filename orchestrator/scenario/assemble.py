@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from orchestrator.engine.master import Master
+from orchestrator.engine.native_engine import NativeMaster
 from orchestrator.engine.slave import Slave
 from orchestrator.errors import SimulationError, SlfmError, clip
 from orchestrator.scenario.model import Scenario, SlaveConfig
@@ -60,7 +61,7 @@ def build_master(scn: Scenario, slaves: dict[str, Slave] | None = None) -> Maste
     own = slaves is None
     slaves = slaves or make_slaves(scn)
     try:
-        return Master(
+        return NativeMaster(
             slaves,
             scn.connections,
             h=scn.h,
@@ -68,6 +69,7 @@ def build_master(scn: Scenario, slaves: dict[str, Slave] | None = None) -> Maste
             multiples={name: cfg.step_multiple for name, cfg in scn.slaves.items()},
             algorithm=scn.algorithm,
             record=scn.record,
+            engine=scn.engine,
         )
     except BaseException:
         if own:

@@ -401,6 +401,12 @@ SCHEMA = Obj(
         "algorithm": Field(
             Enum(("gauss-seidel", "jacobi")), default="gauss-seidel", doc="order of the exchange (exchange semantics)"
         ),
+        "engine": Field(
+            Enum(("auto", "native", "python")),
+            default="auto",
+            doc="the loop over communication points: native (in C, FMUs and built-in signals only), python, "
+            "or auto (native when the scenario allows it; run.log says which ran and why)",
+        ),
         "realtime": Field(Obj.of(Realtime)),
         "model": Field(ModelSection(), doc="the plant model, as the plugin that provides it defines it"),
         "system": Field(

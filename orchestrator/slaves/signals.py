@@ -188,6 +188,11 @@ class Table(PythonSlave):
         self._t, self._v = read_table(path, params["column"] or None)
         self._hold = params["interpolation"] == "hold"
 
+    @property
+    def points(self) -> tuple[np.ndarray, np.ndarray, bool]:
+        """The configured table: times, values, and True for zero-order hold (the native loop's copy)."""
+        return self._t, self._v, self._hold
+
     def output(self, t: float, u: Sequence[float]) -> Sequence[float]:
         if self._hold:
             i = int(np.searchsorted(self._t, t + 1e-12, side="right")) - 1

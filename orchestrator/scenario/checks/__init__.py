@@ -11,6 +11,7 @@ from pathlib import Path
 from typing import Any
 
 from orchestrator import plugins
+from orchestrator.engine.native_engine import config_obstacle
 from orchestrator.engine.pacing import Realtime
 from orchestrator.scenario.checks.clocks import check_clocks
 from orchestrator.scenario.checks.connections import check_connections, check_order
@@ -69,6 +70,12 @@ def validate(
     if ck.count > n_before or not (isinstance(stop, float) and isinstance(h, float)):
         return None  # the schema made every valid time a float
     realtime = _realtime(data.get("realtime"), slaves)
+    engine = data.get("engine") or "auto"
+    if engine == "native":
+        why = config_obstacle(slaves, connections, record, events, realtime is not None)
+        if why:
+            ck.add(("engine",), f"the native engine cannot run this scenario: {why}; use auto or python")
+            return None
     # A paced run has time to spare: stream every 50 ms, so a crash or SIGKILL loses at most that
     # much (500 rows would be half a second at 1 kHz). Unpaced runs keep the cheaper 500.
     paced_rows = max(1, round(0.05 / (h * decimation)))
@@ -97,6 +104,7 @@ def validate(
         tree=plain(tree),
         realtime=realtime,
         limits=limits,
+        engine=engine,
     )
 
 

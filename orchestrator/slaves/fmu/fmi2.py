@@ -253,13 +253,21 @@ class FMUSlave(Slave):
             self._in_buf[:] = values
             status = self._set_real(*self._set_args)
             if status > 1:
-                self._check(status, f"{self.HOT_FUNCTIONS[0]} of the inputs", ", ".join(self._in_names))
+                self._inputs_failed(status)
 
     def get_outputs(self) -> Sequence[float]:
         status = self._get_real(*self._get_args)
         if status > 1:
-            self._check(status, f"{self.HOT_FUNCTIONS[1]} of the outputs")
+            self._outputs_failed(status)
         return self._out_view.tolist()
+
+    def _inputs_failed(self, status: int) -> None:
+        """Raise the error for a setter of the bound inputs that returned ``status`` (also the native loop's)."""
+        self._check(status, f"{self.HOT_FUNCTIONS[0]} of the inputs", ", ".join(self._in_names))
+
+    def _outputs_failed(self, status: int) -> None:
+        """Raise the error for a getter of the bound outputs that returned ``status`` (also the native loop's)."""
+        self._check(status, f"{self.HOT_FUNCTIONS[1]} of the outputs")
 
     def _set_typed(self, values: Sequence[Any]) -> None:
         if self._in_names:
@@ -278,6 +286,7 @@ class FMUSlave(Slave):
         self._t = t + h  # the current communication point, for errors raised before the next step
 
     def _step_failed(self, status: int, t: float, h: float) -> None:
+        """Raise what a step from t that returned ``status`` means: StopRequested or SimulationError."""
         what = f"{self.HOT_FUNCTIONS[2]}(t = {t!r}, h = {h!r})"
         if status == 2:  # Discard: ended on request, or a step it could not complete
             refused = self._stop_refused()

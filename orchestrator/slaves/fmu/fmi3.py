@@ -69,15 +69,18 @@ class FMU3Slave(FMUSlave):
         self._t_arg.value = t
         self._h_arg.value = h
         status = self._do_step(*self._step_args)
-        if self._terminate.value and status <= 2:
+        if status > 1 or self._terminate.value:
             self._t = t
+            self._step_failed(status, t, h)
+        self._t = t + h
+
+    def _step_failed(self, status: int, t: float, h: float) -> None:
+        """Raise what a step from t that returned ``status`` (or asked to terminate) means."""
+        if self._terminate.value and status <= 2:
             raise StopRequested(
                 self.name, self._last_time.value, "the FMU asked to terminate the simulation (terminateSimulation)"
             )
-        if status > 1:
-            self._t = t
-            what = f"fmi3DoStep(t = {t!r}, h = {h!r})"
-            if status == 2:
-                what += " could not complete the step and did not ask to terminate; it"
-            raise self._fail(status, what)
-        self._t = t + h
+        what = f"fmi3DoStep(t = {t!r}, h = {h!r})"
+        if status == 2:
+            what += " could not complete the step and did not ask to terminate; it"
+        raise self._fail(status, what)
