@@ -324,7 +324,8 @@ class NativeMaster(Master):
                     self._failed(rc, k, lay)
         finally:
             lib.slfm_signals_restore()
-            self._sync(lay)
+            if not lay.handed_over:  # else the Python master has gone on from where C stopped
+                self._sync(lay)
             lay.release()
             self._loop = None
 
@@ -337,7 +338,9 @@ class NativeMaster(Master):
             hook(k, t)
         lay.load_signals()  # an event may have changed a signal's parameters
 
-    def _next_observe(self, k: int, evaluated: bool, n_steps: int, lay: _Layout, rec: Recorder | None, bar: bool) -> int:
+    def _next_observe(
+        self, k: int, evaluated: bool, n_steps: int, lay: _Layout, rec: Recorder | None, bar: bool
+    ) -> int:
         """The next tick after whose evaluation Python must act: a flush, a full buffer, the end."""
         limit = n_steps
         if bar:
@@ -396,6 +399,7 @@ class NativeMaster(Master):
         """Hand a failure in the C loop to the Python master's own code at the point where it happened."""
         lay.release()
         self._sync(lay)
+        lay.handed_over = True
         loop = lay.loop
         t = self.time(k)
         if rc == BAD_CALL or not 0 <= loop.fail_stage < len(self._sequence):
@@ -447,6 +451,7 @@ class _Layout:
     def __init__(self, master: NativeMaster, rec: Recorder | None) -> None:
         self.master = master
         self.rec = rec
+        self.handed_over = False  # a failure was handed to the Python master's own code
         seq = master._sequence
         n = len(seq)
         self.stages = (_Stage * n)()

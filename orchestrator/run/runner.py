@@ -59,6 +59,7 @@ class RunStatus(_RunStatusKeys, total=False):
     wall_time_s: float
     realtime_factor: float
     us_per_step: float
+    engine: str | None  # native or python: the loop that ran (None: none ran)
 
 
 def _status(status: RunState, error: str | None, note: str | None, ticks: int, wall_time_s: float) -> RunStatus:
@@ -179,6 +180,7 @@ def simulate(scn: Scenario, slaves: dict | None = None) -> dict[str, Any]:
     metrics = _metrics_of(scn, rec, master)
     wall = time.perf_counter() - start
     metrics["run"] = _status(status, error, note, master.k, wall)
+    metrics["run"]["engine"] = master.engine_used
     return metrics
 
 
@@ -288,7 +290,9 @@ def run_variant(
         master.close()
         rec.close()
         raise
-    log.info("[%s] engine: %s%s", scn.variant, engine, f" (auto fell back: {why})" if why and scn.engine == "auto" else "")
+    log.info(
+        "[%s] engine: %s%s", scn.variant, engine, f" (auto fell back: {why})" if why and scn.engine == "auto" else ""
+    )
     start = time.perf_counter()
     try:
         with guard if own_guard else contextlib.nullcontext():
@@ -347,6 +351,7 @@ def run_variant(
         "wall_time_s": wall,
         "realtime_factor": sim_time / wall if wall > 0 else math.inf,
         "us_per_step": 1e6 * wall / max(master.k, 1),
+        "engine": master.engine_used or engine,
     }
     metrics["run"] = run
     if write_error is not None and str(write_error) != error:
