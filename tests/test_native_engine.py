@@ -191,6 +191,7 @@ def test_failures_inside_the_native_loop_are_the_python_masters(tmp_path, fmus, 
     assert log_lines(nat, "terminated by") == log_lines(py, "terminated by")
 
 
+@pytest.mark.slow
 def test_an_interrupt_stops_the_native_loop_at_the_next_point_with_every_row_kept(tmp_path):
     path = write(
         tmp_path,
@@ -325,3 +326,25 @@ def test_a_master_built_for_a_sweep_is_native(tmp_path, fmus):
     master = build_master(scn)
     assert isinstance(master, NativeMaster) and master.engine_choice() == ("native", None)
     master.close()
+
+
+# ------------------------------------------------------------------------------------------- memory
+@pytest.mark.slow
+def test_the_native_loop_allocates_nothing_per_step(tmp_path, fmus):
+    """Every allocation in the process is counted (a malloc hook, LD_PRELOAD) while the C loop runs: none,
+    over three FMUs, every signal, events and the recorder's flushes, for a short and a ten times longer run."""
+    if sys.platform != "linux":
+        pytest.skip("the malloc hook is glibc's (LD_PRELOAD)")
+    hook = native.compile_c([ROOT / "tests/native/alloc_counter.c"], tmp_path / "alloc_counter.so", libraries=())
+    path = loop_scenario(tmp_path, fmus)
+    env = {**os.environ, "PYTHONPATH": str(ROOT), "LD_PRELOAD": str(hook)}
+    probe = [sys.executable, str(ROOT / "tests/native/alloc_probe.py"), str(path), str(tmp_path / "runs"), "2", "20"]
+    proc = subprocess.run(probe, env=env, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    result = json.loads(proc.stdout)
+    assert result["control"] >= 1  # the hook counts
+    short, long = result["2"], result["20"]
+    assert short["engine"] == long["engine"] == "native"
+    assert (short["ticks"], long["ticks"]) == (2000, 20000)
+    assert long["calls"] > short["calls"] > 4  # split at the three events and at the recorder's flushes
+    assert short["allocations"] == long["allocations"] == 0
