@@ -348,3 +348,43 @@ def test_the_native_loop_allocates_nothing_per_step(tmp_path, fmus):
     assert (short["ticks"], long["ticks"]) == (2000, 20000)
     assert long["calls"] > short["calls"] > 4  # split at the three events and at the recorder's flushes
     assert short["allocations"] == long["allocations"] == 0
+
+
+# ------------------------------------------------------------------------------------------- sweeps
+SWEPT = """
+name: swept
+time: {start: 0.0, stop: 1.0, step: 0.001}
+model: {preset: paper, modes: 2, zeta: 0.01}
+slaves:
+  plant: {type: fmu, fmu: builtin:SLFMPlant}
+signals:
+  tau: {type: step, time: 0.1, before: 0.0, after: 0.2}
+connections:
+  - tau -> plant.tau
+metrics:
+  tip: {signal: plant.theta_t, target: 0.05}
+sweep:
+  parameters:
+    signals.tau.after: {values: [0.05, 0.1, 0.2]}
+    slaves.plant.parameters.zeta1: {values: [0.01, 0.05]}
+"""
+
+
+@pytest.mark.slow
+def test_a_sweep_runs_natively_in_every_worker_with_the_python_masters_table(tmp_path):
+    from orchestrator.studies.sweep import read_table, run_sweep
+
+    path = write(tmp_path, SWEPT)
+    tables = {}
+    for engine in ("python", "auto"):
+        run_sweep(path, tmp_path / engine, [f"engine={engine}"], workers=2, progress=False, plots=False)
+        tables[engine] = read_table(tmp_path / engine / "sweep.csv")
+    assert len(tables["auto"]) == len(tables["python"]) == 6
+    assert {r["run.engine"] for r in tables["auto"]} == {"native"}
+    assert {r["run.engine"] for r in tables["python"]} == {"python"}
+    assert all(r["status"] == "completed" and r["tip.ise"] != "" for r in tables["auto"])
+
+    def result(row: dict) -> dict:
+        return {k: v for k, v in row.items() if k not in ("run.wall_time_s", "run.engine")}
+
+    assert [result(r) for r in tables["auto"]] == [result(r) for r in tables["python"]]

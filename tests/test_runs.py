@@ -141,6 +141,13 @@ def test_bench_prints_every_figure_as_json():
     assert result["single_fmu_ratio_paired"] == result["single_fmu_ratio"]
     assert result["steps"] == 300 and result["recorded_signals"] == 29
     assert result["slaves"] == ["controller", "plant", "observer", "theta_d"]
+    # the native engine and the Python master on the same slaves, in the same run
+    assert 0.0 < result["native_loop_us_per_step"] < 1e5
+    assert 0.0 < result["compiled_python_master_us_per_step"] < 1e5
+    ratio = result["compiled_python_master_us_per_step"] / result["native_loop_us_per_step"]
+    assert result["native_vs_python_master"] == ratio == result["native_vs_python_master_paired"]
+    assert result["native_speedup"] == result["closed_loop_us_per_step"] / result["native_loop_us_per_step"]
+    assert result["ecos_us_per_step"] is None or result["ecos_us_per_step"] > 0.0, result.get("ecos_note")
 
 
 def test_the_paired_ratio_cancels_a_slow_spell_that_the_ratio_of_medians_does_not():

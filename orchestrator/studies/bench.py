@@ -17,6 +17,8 @@ import json
 import math
 import os
 import statistics
+import subprocess
+import sys
 import tempfile
 import time
 from collections.abc import Callable
@@ -24,10 +26,14 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import yaml
 
 from orchestrator.engine.graph import Connection
 from orchestrator.engine.master import Master
+from orchestrator.engine.native_engine import config_obstacle
 from orchestrator.engine.slave import Slave
+from orchestrator.errors import SlfmError
+from orchestrator.interop.ssp_export import export_ssp
 from orchestrator.results.recorder import Recorder
 from orchestrator.scenario.assemble import build_master, make_slave, start_values
 from orchestrator.scenario.files import Scenario, load_scenario
@@ -67,12 +73,15 @@ def _p99_us(durations_ns: list[int]) -> float:
     return float(np.percentile(np.diff(np.array(durations_ns)), 99)) / 1e3
 
 
-def _closed_loop(scn: Scenario, steps: int, repeats: int, tmp: Path) -> tuple[dict[str, float], dict[str, Any]]:
+def _closed_loop(
+    scn: Scenario, steps: int, repeats: int, tmp: Path, fast: Scenario | None = None
+) -> tuple[dict[str, float], dict[str, Any]]:
     slaves = {name: make_slave(cfg) for name, cfg in scn.slaves.items()}
     values = start_values(scn)
 
     def prepare(record_csv: bool) -> tuple[Master, Recorder | None]:
         master = build_master(scn, slaves)
+        master.engine = "python"  # the Python master, whatever the scenario could run on
         master.initialize(values)
         rec = None
         if record_csv:
@@ -108,9 +117,27 @@ def _closed_loop(scn: Scenario, steps: int, repeats: int, tmp: Path) -> tuple[di
                 for st in stages:
                     st.slave.do_step(t, h)
 
-    loops = _samples_us(
-        {"closed": (orchestrated, lambda: prepare(True)), "hand": (hand, lambda: prepare(False)[0])}, steps, repeats
-    )
+    cases: dict[str, Timed] = {
+        "closed": (orchestrated, lambda: prepare(True)),
+        "hand": (hand, lambda: prepare(False)[0]),
+    }
+    fast_slaves: dict[str, Any] = {}
+    if fast is not None:  # the loop the native engine can run, on both engines, taking turns with the above
+        fast_slaves = {name: make_slave(cfg) for name, cfg in fast.slaves.items()}
+
+        def on(engine: str) -> tuple[Master, Recorder]:
+            master = build_master(fast, fast_slaves)
+            master.engine = engine
+            master.initialize(start_values(fast))
+            rec = Recorder(tmp / f"bench-{engine}.csv", fast.record, [master.index[n] for n in fast.record], steps)
+            master.after_tick.append(rec)
+            return master, rec
+
+        cases["native"] = (orchestrated, lambda: on("native"))
+        cases["fast_python"] = (orchestrated, lambda: on("python"))
+    loops = _samples_us(cases, steps, repeats)
+    for slave in fast_slaves.values():
+        slave.close()
     closed, hand_us = statistics.median(loops["closed"]), statistics.median(loops["hand"])
     master, rec = prepare(True)
     assert rec is not None  # prepare(True) records
@@ -144,6 +171,18 @@ def _closed_loop(scn: Scenario, steps: int, repeats: int, tmp: Path) -> tuple[di
         "overhead_ratio_paired": _paired_ratio(loops["closed"], loops["hand"]),
         **own,
     }
+    if fast is not None:
+        native_us, python_us = statistics.median(loops["native"]), statistics.median(loops["fast_python"])
+        result.update(
+            {
+                "native_loop_us_per_step": native_us,
+                "compiled_python_master_us_per_step": python_us,
+                "native_vs_python_master": python_us / native_us,
+                "native_vs_python_master_paired": _paired_ratio(loops["fast_python"], loops["native"]),
+                "native_speedup": closed / native_us,  # against this scenario's own (Python-slave) loop
+                "native_recorded_signals": len(fast.record),
+            }
+        )
     master.close()
     return result, {"slaves": list(master.order), "recorded_signals": len(scn.record)}
 
@@ -215,6 +254,66 @@ def _single_fmu(scn: Scenario, steps: int, repeats: int) -> dict[str, float]:
     }
 
 
+def _native_scenario(scenario: Path, scn: Scenario, tmp: Path) -> tuple[Scenario, str]:
+    """The loop the native engine measures, and what it is.
+
+    The scenario's compiled twin (``NAME_compiled.yaml`` beside it), or the scenario itself when it can
+    run natively, or else its first FMU driven by a sine signal with every signal recorded.
+    """
+    twin = scenario.with_name(f"{scenario.stem}_compiled.yaml")
+    if twin.is_file():
+        return load_scenario(twin)[0], twin.stem
+    if config_obstacle(scn.slaves, scn.connections, scn.record, scn.events, scn.realtime is not None) is None:
+        return scn, scn.name
+    name, cfg = next((n, c) for n, c in scn.slaves.items() if c.is_fmu)
+    u_name = next(v for v, var in cfg.variables.items() if var.causality == "input")
+    tree = {
+        "name": f"{scn.name}_{name}_sine",
+        "time": {"start": scn.t0, "stop": scn.stop, "step": scn.h},
+        "slaves": {name: {"type": "fmu", "fmu": cfg.fmu_ref}},
+        "signals": {"u": {"type": "sine", "amplitude": 0.01, "frequency": 1.0}},
+        "connections": [f"u -> {name}.{u_name}"],
+        "record": {"signals": "all"},
+    }
+    if scn.tree.get("model"):
+        tree["model"] = scn.tree["model"]
+    path = tmp / "native_loop.yaml"
+    path.write_text(yaml.safe_dump(tree, sort_keys=False))
+    return load_scenario(path)[0], f"{name} of {scn.name} driven by a sine signal (no compiled twin)"
+
+
+ECOS_PROBE = """
+import json, sys, time
+from ecospy import EcosSimulation
+ssp, steps, repeats, h = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), float(sys.argv[4])
+out = []
+for _ in range(repeats + 1):  # the first is the warm-up
+    with EcosSimulation(step_size=h, ssp_path=ssp) as sim:
+        sim.init()
+        start = time.perf_counter()
+        sim.step(steps)
+        out.append((time.perf_counter() - start) / steps * 1e6)
+        sim.terminate()
+print(json.dumps(out[1:]))
+"""
+
+
+def _ecos(scn: Scenario, steps: int, repeats: int, tmp: Path) -> dict[str, Any]:
+    """Ecos (ecospy, when installed) stepping the native loop's FMUs and their connections, from an SSP
+    package of them (signal-driven inputs keep their start values; Ecos records nothing)."""
+    try:
+        package = export_ssp(scn, tmp / "ecos.ssp", ports=False)
+    except SlfmError as exc:
+        return {"ecos_us_per_step": None, "ecos_note": str(exc)}
+    env = {**os.environ, "LD_LIBRARY_PATH": f"{sys.prefix}/lib:{os.environ.get('LD_LIBRARY_PATH', '')}"}
+    args = [sys.executable, "-c", ECOS_PROBE, str(package), str(steps), str(repeats), repr(scn.h)]
+    proc = subprocess.run(args, capture_output=True, text=True, env=env, timeout=600)
+    if proc.returncode != 0:
+        last = (proc.stderr.strip().splitlines() or ["no output"])[-1]
+        return {"ecos_us_per_step": None, "ecos_note": f"Ecos did not run: {last}"}
+    return {"ecos_us_per_step": statistics.median(json.loads(proc.stdout))}
+
+
 def run_bench(scenario: Path, steps: int = 10000, repeats: int = 5) -> dict[str, Any]:
     """All benchmark figures as one dictionary (microseconds per step unless the key says otherwise).
 
@@ -226,8 +325,12 @@ def run_bench(scenario: Path, steps: int = 10000, repeats: int = 5) -> dict[str,
     """
     scn = load_scenario(scenario)[0]
     with tempfile.TemporaryDirectory(prefix="slfm-bench-") as tmp:
-        loop, info = _closed_loop(scn, steps, repeats, Path(tmp))
-    out: dict[str, Any] = {**loop, **_single_fmu(scn, steps, repeats)}
+        fast, what = _native_scenario(Path(scenario), scn, Path(tmp))
+        loop, info = _closed_loop(scn, steps, repeats, Path(tmp), fast)
+        ecos = _ecos(fast, steps, repeats, Path(tmp))
+    if ecos["ecos_us_per_step"] is not None:
+        ecos["native_to_ecos_ratio"] = loop["native_loop_us_per_step"] / ecos["ecos_us_per_step"]
+    out: dict[str, Any] = {**loop, "native_loop": what, **ecos, **_single_fmu(scn, steps, repeats)}
     out["steps"] = steps
     out["repeats"] = repeats
     out["cores"] = os.cpu_count()

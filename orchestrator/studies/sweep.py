@@ -63,7 +63,7 @@ GROUP_KEYS = {
     "observer": ("convergence_time", "rms_error"),
 }
 """The columns of the other metrics groups, when a scenario asks for them."""
-RUN_COLUMNS = ["run.ticks", "run.wall_time_s"]
+RUN_COLUMNS = ["run.ticks", "run.wall_time_s", "run.engine"]
 RECHECK_COLUMNS = ["recheck.status", "recheck.settling_time", "recheck.error"]
 MAX_TABLE_BYTES = 1 << 30  # a sweep.csv read back to resume
 DISTRIBUTIONS = ("values", "logspace", "linspace", "uniform", "normal", "percent")
