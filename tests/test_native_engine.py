@@ -18,9 +18,8 @@ from native_fmus import build
 from fmus.build import ensure_builtin
 from orchestrator import native
 from orchestrator.cli import main
-from orchestrator.engine.native_engine import EngineError, NativeMaster
 from orchestrator.errors import ScenarioError
-from orchestrator.scenario.assemble import build_master
+from orchestrator.run.native_engine import EngineError, NativeMaster, build_native_master
 from orchestrator.scenario.files import load_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -102,7 +101,8 @@ connections:
 record:
   signals: [a.theta_t, b.theta_t, q.theta_t, q.V_applied, a.tau, b.tau, q.V, hold.y, c1.y, tab.y, b.tau_cmd, a.tau_d]
 metrics:
-  tip: {{signal: a.theta_t, target: 0.1}}
+  step:
+    tip: {{signal: a.theta_t, target: 0.1}}
   control: {{signal: q.V_applied, limit: 10.0}}
 events:
   - {{time: 0.7, set: {{w.amplitude: 0.6}}}}
@@ -143,8 +143,9 @@ def test_the_paper_plant_driven_by_a_signal_gives_the_python_masters_bytes(tmp_p
         connections:
           - tau -> plant.tau
         metrics:
-          tip: {signal: plant.theta_t, target: 0.5}
-          joint: {signal: plant.theta_c, target: 0.5}
+          step:
+            tip: {signal: plant.theta_t, target: 0.5}
+            joint: {signal: plant.theta_c, target: 0.5}
         """,
     )
     py, nat, code = both(tmp_path, path)
@@ -274,7 +275,7 @@ def test_each_reason_to_fall_back_is_named(tmp_path, fmus):
             load_scenario(base, [override, "engine=native"])
         if scn.realtime is not None or scn.events[0].get("fault"):
             continue  # the runner attaches the pacer and the fault's hook; the validation refused them above
-        master = build_master(scn)
+        master = build_native_master(scn)
         try:
             engine, why = master.engine_choice()
             assert engine == "python" and reason in why
@@ -296,15 +297,15 @@ def test_no_compiler_falls_back_and_native_is_refused(tmp_path, fmus, monkeypatc
         record: {{signals: [ft.r_out]}}
         """,
     )
-    from orchestrator.engine import native_engine
+    from orchestrator.engine import native_loop
 
     monkeypatch.setenv("SLFM_CACHE_DIR", str(tmp_path / "empty-cache"))
     monkeypatch.setenv("CC", "no-such-compiler-slfm")
     native._compiler.cache_clear()
-    native_engine.library.cache_clear()
+    native_loop.library.cache_clear()
     try:
         (scn,) = load_scenario(path)
-        master = build_master(scn)
+        master = build_native_master(scn)
         engine, why = master.engine_choice()
         assert engine == "python" and "the native loop cannot be built here" in why and "no-such-compiler-slfm" in why
         master.engine = "native"
@@ -312,7 +313,7 @@ def test_no_compiler_falls_back_and_native_is_refused(tmp_path, fmus, monkeypatc
             master.engine_choice()
         master.close()
     finally:
-        native_engine.library.cache_clear()
+        native_loop.library.cache_clear()
         native._compiler.cache_clear()
 
 
@@ -323,7 +324,7 @@ def test_a_master_built_for_a_sweep_is_native(tmp_path, fmus):
     result = simulate(scn)
     assert result["run"]["status"] == "completed"
     assert result["run"]["engine"] == "native"
-    master = build_master(scn)
+    master = build_native_master(scn)
     assert isinstance(master, NativeMaster) and master.engine_choice() == ("native", None)
     master.close()
 
@@ -362,7 +363,8 @@ signals:
 connections:
   - tau -> plant.tau
 metrics:
-  tip: {signal: plant.theta_t, target: 0.05}
+  step:
+    tip: {signal: plant.theta_t, target: 0.05}
 sweep:
   parameters:
     signals.tau.after: {values: [0.05, 0.1, 0.2]}

@@ -35,8 +35,9 @@ from orchestrator.results.plots import default_plots, plot_lateness, plot_runs
 from orchestrator.results.recorder import Recorder
 from orchestrator.results.typed import TypedRecorder, make_recorder
 from orchestrator.run.interrupts import InterruptGuard, raised_in
+from orchestrator.run.native_engine import build_native_master
 from orchestrator.run.progress import ProgressBar
-from orchestrator.scenario.assemble import build_master, start_values, twin_report
+from orchestrator.scenario.assemble import start_values, twin_report
 from orchestrator.scenario.model import Scenario
 
 RunState = Literal["completed", "terminated", "failed", "interrupted"]  # terminated: a slave ended the run
@@ -155,7 +156,7 @@ def simulate(scn: Scenario, slaves: dict | None = None) -> dict[str, Any]:
     """
     own = slaves is None
     try:
-        master = build_master(scn, slaves)
+        master = build_native_master(scn, slaves)
     except SimulationError as exc:
         return {"run": _status("failed", str(exc), None, 0, 0.0)}
     rec = make_recorder(
@@ -239,7 +240,7 @@ def run_variant(
     """
     files.make_folder(out_dir)
     try:
-        master = build_master(scn)
+        master = build_native_master(scn)
     except SimulationError as exc:  # a slave could not be made or bound: it is named, nothing ran
         return _failed_to_start(scn, str(exc), log)
     try:

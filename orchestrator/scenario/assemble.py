@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from orchestrator.engine.master import Master
-from orchestrator.engine.native_engine import NativeMaster
 from orchestrator.engine.slave import Slave
 from orchestrator.errors import SimulationError, SlfmError, clip
 from orchestrator.scenario.model import Scenario, SlaveConfig
@@ -53,7 +52,7 @@ def make_slaves(scn: Scenario) -> dict[str, Slave]:
     return made
 
 
-def build_master(scn: Scenario, slaves: dict[str, Slave] | None = None) -> Master:
+def build_master(scn: Scenario, slaves: dict[str, Slave] | None = None, master_class: type[Master] = Master) -> Master:
     """A master for ``scn``; pass ``slaves`` to reuse already created slaves (sweeps, benchmarks).
 
     Slaves it makes itself are closed again if the master cannot be built.
@@ -61,7 +60,7 @@ def build_master(scn: Scenario, slaves: dict[str, Slave] | None = None) -> Maste
     own = slaves is None
     slaves = slaves or make_slaves(scn)
     try:
-        return NativeMaster(
+        return master_class(
             slaves,
             scn.connections,
             h=scn.h,
@@ -69,7 +68,6 @@ def build_master(scn: Scenario, slaves: dict[str, Slave] | None = None) -> Maste
             multiples={name: cfg.step_multiple for name, cfg in scn.slaves.items()},
             algorithm=scn.algorithm,
             record=scn.record,
-            engine=scn.engine,
         )
     except BaseException:
         if own:

@@ -116,7 +116,7 @@ class Scenario:
     output: str | None
     tree: dict[str, Any]
     realtime: Realtime | None = None  # pacing, when the run is paced
-    engine: str = "auto"  # auto, native or python (orchestrator.engine.native_engine)
+    engine: str = "auto"  # auto, native or python (orchestrator.run.native_engine)
     limits: Limits = field(default_factory=Limits)
 
     def time(self, k: int) -> float:

@@ -30,12 +30,13 @@ import yaml
 
 from orchestrator.engine.graph import Connection
 from orchestrator.engine.master import Master
-from orchestrator.engine.native_engine import config_obstacle
 from orchestrator.engine.slave import Slave
 from orchestrator.errors import SlfmError
 from orchestrator.interop.ssp_export import export_ssp
 from orchestrator.results.recorder import Recorder
+from orchestrator.run.native_engine import build_native_master
 from orchestrator.scenario.assemble import build_master, make_slave, start_values
+from orchestrator.scenario.checks.engine import config_obstacle
 from orchestrator.scenario.files import Scenario, load_scenario
 from orchestrator.slaves.fmu.fmi2 import FMUSlave
 
@@ -81,7 +82,6 @@ def _closed_loop(
 
     def prepare(record_csv: bool) -> tuple[Master, Recorder | None]:
         master = build_master(scn, slaves)
-        master.engine = "python"  # the Python master, whatever the scenario could run on
         master.initialize(values)
         rec = None
         if record_csv:
@@ -126,7 +126,7 @@ def _closed_loop(
         fast_slaves = {name: make_slave(cfg) for name, cfg in fast.slaves.items()}
 
         def on(engine: str) -> tuple[Master, Recorder]:
-            master = build_master(fast, fast_slaves)
+            master = build_native_master(fast, fast_slaves)
             master.engine = engine
             master.initialize(start_values(fast))
             rec = Recorder(tmp / f"bench-{engine}.csv", fast.record, [master.index[n] for n in fast.record], steps)

@@ -11,7 +11,7 @@ import json
 import sys
 from pathlib import Path
 
-from orchestrator.engine import native_engine
+from orchestrator.engine import native_loop
 from orchestrator.run.runner import run_scenarios
 from orchestrator.scenario.files import load_scenario
 
@@ -23,7 +23,7 @@ def main(path: str, out: str, stops: list[str]) -> dict[str, object]:
     ctypes.create_string_buffer(1 << 20)  # the control: an allocation the counter must see
     counter.counting_off()
     result: dict[str, object] = {"control": counter.allocations()}
-    lib = native_engine.library()
+    lib = native_loop.library()
     real = ctypes.c_void_p(ctypes.cast(lib.slfm_loop_run, ctypes.c_void_p).value)
     calls = []
 

@@ -11,13 +11,13 @@ from pathlib import Path
 from typing import Any
 
 from orchestrator import plugins
-from orchestrator.engine.native_engine import config_obstacle
 from orchestrator.engine.pacing import Realtime
 from orchestrator.scenario.checks.clocks import check_clocks
 from orchestrator.scenario.checks.connections import check_connections, check_order
 from orchestrator.scenario.checks.core import Checker
 from orchestrator.scenario.checks.dcp import check_dcp_step
 from orchestrator.scenario.checks.derived import check_derived
+from orchestrator.scenario.checks.engine import config_obstacle
 from orchestrator.scenario.checks.events import check_events
 from orchestrator.scenario.checks.outputs import check_metrics, check_plots, check_record
 from orchestrator.scenario.checks.signals import check_signals

@@ -17,12 +17,10 @@ from __future__ import annotations
 import ctypes
 import math
 import sys
-from collections.abc import Mapping, Sequence
-from functools import cache
-from pathlib import Path
+from collections.abc import Sequence
 from typing import Any
 
-from orchestrator import native
+from orchestrator.engine import native_loop as nl
 from orchestrator.engine.events import EventSchedule
 from orchestrator.engine.master import Master, _in_life
 from orchestrator.engine.slave import Slave
@@ -30,111 +28,26 @@ from orchestrator.errors import InputError, InternalError, SimulationError, Slfm
 from orchestrator.results.recorder import Recorder
 from orchestrator.run.interrupts import InterruptGuard
 from orchestrator.run.progress import ProgressBar
+from orchestrator.scenario.assemble import build_master
+from orchestrator.scenario.checks.engine import SIGNALS
 from orchestrator.slaves.fmu.fmi2 import FMUSlave
 from orchestrator.slaves.fmu.fmi3 import FMU3Slave
 from orchestrator.slaves.python import PythonSlave
 from orchestrator.slaves.signals import Constant, Ramp, Sine, Step, Table
 
 ENGINES = ("auto", "native", "python")
-_SOURCE = Path(__file__).with_name("native_loop.c")
-_FLAGS = ("-ffp-contract=off", "-fvisibility=default")
-
-KINDS = {"fmi2": 0, "fmi3": 1, Constant: 2, Step: 3, Ramp: 4, Sine: 5, "table-linear": 6, "table-hold": 7}
-OBSERVE, HOOKS, FAIL_SET, FAIL_GET, NOT_FINITE, FAIL_STEP, BAD_CALL = range(7)
-_NEVER = -1  # no tick of the run needs Python's hooks
 _BAR_TICKS = 1 << 16  # at most this many ticks between two calls of a progress bar
+_KINDS = {Constant: nl.CONSTANT, Step: nl.STEP, Ramp: nl.RAMP, Sine: nl.SINE}
+_LAWS = {  # each signal's parameters in the order native_loop.c reads them
+    Constant: ("value",),
+    Step: ("before", "after", "time"),
+    Ramp: ("start", "stop", "offset", "slope"),
+    Sine: ("start", "offset", "amplitude", "frequency", "phase"),
+}
 
 
 class EngineError(InputError):
     """A scenario asks for ``engine: native`` and cannot run on it (names the slave and the reason); exit 2."""
-
-
-class _Stage(ctypes.Structure):
-    _fields_ = [
-        (name, ctypes.c_int64)
-        for name in (
-            "kind",
-            "multiple",
-            "pre_read",
-            "post_read",
-            "out_start",
-            "n_out",
-            "src_start",
-            "n_in",
-            "rec_start",
-            "n_rec",
-        )
-    ] + [
-        ("instance", ctypes.c_void_p),
-        ("set", ctypes.c_void_p),
-        ("get", ctypes.c_void_p),
-        ("step", ctypes.c_void_p),
-        ("in_vr", ctypes.c_void_p),
-        ("in_buf", ctypes.c_void_p),
-        ("out_vr", ctypes.c_void_p),
-        ("out_buf", ctypes.c_void_p),
-        ("terminate", ctypes.c_void_p),
-        ("last_time", ctypes.c_void_p),
-        ("p", ctypes.c_double * 6),
-        ("table_t", ctypes.c_void_p),
-        ("table_v", ctypes.c_void_p),
-        ("table_n", ctypes.c_int64),
-    ]
-
-
-class _Loop(ctypes.Structure):
-    _fields_ = [
-        ("n_stages", ctypes.c_int64),
-        ("stages", ctypes.c_void_p),
-        ("jacobi", ctypes.c_int64),
-        ("decimated", ctypes.c_int64),
-        ("t0", ctypes.c_double),
-        ("h", ctypes.c_double),
-        ("values", ctypes.c_void_p),
-        ("reached", ctypes.c_void_p),
-        ("delayed", ctypes.c_void_p),
-        ("n_delayed", ctypes.c_int64),
-        ("delayed_src", ctypes.c_void_p),
-        ("src_index", ctypes.c_void_p),
-        ("src_gain", ctypes.c_void_p),
-        ("src_offset", ctypes.c_void_p),
-        ("src_delayed", ctypes.c_void_p),
-        ("rec_pairs", ctypes.c_void_p),
-        ("n_rec", ctypes.c_int64),
-        ("rec_slots", ctypes.c_void_p),
-        ("decimation", ctypes.c_int64),
-        ("rows", ctypes.c_void_p),
-        ("row_capacity", ctypes.c_int64),
-        ("row_end", ctypes.c_int64),
-        ("k", ctypes.c_int64),
-        ("fail_stage", ctypes.c_int64),
-        ("fail_status", ctypes.c_int64),
-        ("fail_index", ctypes.c_int64),
-    ]
-
-
-def _build(path: Path) -> None:
-    native.compile_c([_SOURCE], path, flags=_FLAGS)
-
-
-@cache
-def library() -> ctypes.CDLL:
-    """The compiled loop from the build cache (built there first if needed).
-
-    Raises
-    ------
-    CompilerNotFoundError, BuildError, CacheError
-        It is not cached and cannot be built.
-    """
-    path = native.cached("native-loop", native.digest(_SOURCE.read_bytes(), *_FLAGS), ".so", _build)
-    lib = ctypes.CDLL(str(path))  # a CDLL call releases the GIL: the interrupt watcher thread keeps running
-    lib.slfm_loop_run.argtypes = [ctypes.c_void_p, ctypes.c_int64, ctypes.c_int64, ctypes.c_int64]
-    lib.slfm_loop_run.restype = ctypes.c_int
-    lib.slfm_loop_layout.restype = ctypes.c_int64
-    lib.slfm_signals_install.restype = ctypes.c_int
-    if lib.slfm_loop_layout() != ctypes.sizeof(_Stage) * 1000 + ctypes.sizeof(_Loop):
-        raise InternalError(0.0, f"the native loop {path} does not match its Python layout")
-    return lib
 
 
 def _unavailable() -> str | None:
@@ -142,7 +55,7 @@ def _unavailable() -> str | None:
     if sys.byteorder != "little":
         return "this machine is big-endian (the recorder's rows are little-endian doubles)"
     try:
-        library()
+        nl.library()
     except SlfmError as exc:
         return f"the native loop cannot be built here: {exc}"
     return None
@@ -152,7 +65,7 @@ def slave_obstacle(name: str, slave: Slave) -> str | None:
     """Why the native loop cannot step ``slave`` (None: it can)."""
     if type(slave) in (FMUSlave, FMU3Slave):
         return None
-    if type(slave) in (Constant, Step, Ramp, Sine, Table):
+    if type(slave) in SIGNALS:
         return None
     from orchestrator.slaves.fmu.me import ModelExchangeSlave
     from orchestrator.slaves.fmu.sandbox import SandboxedFMU
@@ -168,46 +81,6 @@ def slave_obstacle(name: str, slave: Slave) -> str | None:
     if isinstance(slave, PythonSlave):
         return f"slave {name} is a Python slave ({cls.__module__}:{cls.__qualname__})"
     return f"slave {name} is a {cls.__qualname__}, which the native loop does not step"
-
-
-def config_obstacle(
-    slaves: Mapping[str, Any], connections: Sequence[Any], record: Sequence[str], events: Sequence[Any], paced: bool
-) -> str | None:
-    """Why a validated scenario cannot run on the native engine, from its configuration alone (None: it may).
-
-    Parameters
-    ----------
-    slaves : mapping of str to SlaveConfig
-    connections : sequence of Connection
-    record : sequence of str
-    events : sequence of dict
-    paced : bool
-        The run is paced in real time.
-    """
-    if paced:
-        return "the run is paced in real time"
-    for name, cfg in slaves.items():
-        if cfg.type == "python" or (cfg.type == "signal" and cfg.cls not in (Constant, Step, Ramp, Sine, Table)):
-            cls = cfg.cls
-            what = f"{cls.__module__}:{cls.__qualname__}" if cls is not None else "a class"
-            return f"slave {name} is a Python slave ({what})"
-        if cfg.type == "hil":
-            return f"slave {name} is a hardware bridge"
-        if cfg.type == "fmu" and cfg.sandbox_timeout is not None:
-            return f"slave {name} runs in a sandbox process"
-        if cfg.type == "fmu" and cfg.interface == "model-exchange":
-            return f"slave {name} is a Model Exchange FMU (the native loop steps Co-Simulation FMUs)"
-    bound = [(c.src, c.src_var) for c in connections] + [(c.dst, c.dst_var) for c in connections]
-    bound += [tuple(n.split(".", 1)) for n in record]
-    for slave, var in bound:
-        v = slaves[slave].variables.get(var)
-        if v is not None and (v.type != "Float64" or v.shape or v.element_of is not None):
-            kind = f"an array of {v.type}" if v.shape else v.type
-            return f"slave {slave}: {var} is {kind}, a type the native loop does not carry (it carries Float64)"
-    for event in events:
-        if event.get("fault"):
-            return f"the event at t = {event['time']:g} s injects a sensor fault (a Python hook on an output)"
-    return None
 
 
 class NativeMaster(Master):
@@ -226,7 +99,7 @@ class NativeMaster(Master):
         super().__init__(*args, **kwargs)
         self.engine = engine
         self.engine_used: str | None = None  # the engine the last run() used
-        self._loop: _Loop | None = None
+        self._loop: nl.Loop | None = None
 
     # ------------------------------------------------------------------ the choice
     def _obstacle(self) -> str | None:
@@ -294,7 +167,7 @@ class NativeMaster(Master):
 
     # ------------------------------------------------------------------ the native run
     def _run_native(self, n_steps: int) -> None:
-        lib = library()
+        lib = nl.library()
         rec = next((o for o in self.after_tick if type(o) is Recorder), None)
         bars = [o for o in self.after_tick if type(o) is ProgressBar]
         schedules = [h for h in self.before_tick if type(h) is EventSchedule]
@@ -312,12 +185,12 @@ class NativeMaster(Master):
                 lay.loop.k = k
                 rc = lib.slfm_loop_run(ctypes.byref(lay.loop), observe, hooks, int(evaluated))
                 k = lay.loop.k
-                if rc == OBSERVE:
+                if rc == nl.OBSERVE:
                     self._observed(k, lay, rec, bars)
                     if k == n_steps:
                         break
                     evaluated = True
-                elif rc == HOOKS:
+                elif rc == nl.HOOKS:
                     self._hooks(k, lay)
                     evaluated = False
                 else:
@@ -362,7 +235,7 @@ class NativeMaster(Master):
 
     def _next_hook(self, k: int, schedules: Sequence[EventSchedule]) -> int:
         """The first tick after k at which an event is due (its hooks must run there), or _NEVER."""
-        best = _NEVER
+        best = nl.NEVER
         for schedule in schedules:
             if not schedule.pending:
                 continue
@@ -370,7 +243,7 @@ class NativeMaster(Master):
             j = max(k + 1, math.ceil((due - self.t0) / self.h) - 1)
             while self.time(j) < due:
                 j += 1
-            best = j if best == _NEVER else min(best, j)
+            best = j if best == nl.NEVER else min(best, j)
         return best
 
     def _observed(self, k: int, lay: _Layout, rec: Recorder | None, bars: Sequence[ProgressBar]) -> None:
@@ -402,20 +275,20 @@ class NativeMaster(Master):
         lay.handed_over = True
         loop = lay.loop
         t = self.time(k)
-        if rc == BAD_CALL or not 0 <= loop.fail_stage < len(self._sequence):
+        if rc == nl.BAD_CALL or not 0 <= loop.fail_stage < len(self._sequence):
             raise InternalError(t, f"the native loop refused its arguments (code {rc}) at tick {k}")
         st = self._sequence[loop.fail_stage]
         slave: Any = st.slave
         status = int(loop.fail_status)
-        if rc == FAIL_GET:
+        if rc == nl.FAIL_GET:
             slave._outputs_failed(status)
-        elif rc == FAIL_SET:
+        elif rc == nl.FAIL_SET:
             slave._inputs_failed(status)
-        elif rc == NOT_FINITE:
+        elif rc == nl.NOT_FINITE:
             error = self._not_finite(st, t, self.values[st.out_start : st.out_end])
             if error is not None:
                 raise error
-        elif rc == FAIL_STEP:
+        elif rc == nl.FAIL_STEP:
             h = st.multiple * self.h if self._decimated else self.h
             slave._t = t
             try:
@@ -454,7 +327,7 @@ class _Layout:
         self.handed_over = False  # a failure was handed to the Python master's own code
         seq = master._sequence
         n = len(seq)
-        self.stages = (_Stage * n)()
+        self.stages = (nl.Stage * n)()
         self.values = (ctypes.c_double * max(len(master.values), 1))(*map(float, master.values))
         self.reached = (ctypes.c_double * max(n, 1))()
         self.delayed = (ctypes.c_double * max(len(master.delayed_values), 1))(*map(float, master.delayed_values))
@@ -479,7 +352,7 @@ class _Layout:
             rec_start += len(st.in_slots)
             slave: Any = st.slave
             if isinstance(slave, FMUSlave):
-                c.kind = KINDS["fmi3" if isinstance(slave, FMU3Slave) else "fmi2"]
+                c.kind = nl.FMI3 if isinstance(slave, FMU3Slave) else nl.FMI2
                 c.instance = slave._component.value
                 c.set, c.get, c.step = (_pointer(f) for f in (slave._set_real, slave._get_real, slave._do_step))
                 c.in_vr, c.in_buf = _addr(slave._in_vr), _addr(slave._in_buf)
@@ -487,7 +360,7 @@ class _Layout:
                 if isinstance(slave, FMU3Slave):
                     c.terminate, c.last_time = _addr(slave._terminate), _addr(slave._last_time)
                 self.reached[i] = slave._t
-        self.loop = loop = _Loop()
+        self.loop = loop = nl.Loop()
         loop.n_stages = n
         loop.stages = _addr(self.stages)
         loop.jacobi = int(master.algorithm == "jacobi")
@@ -523,17 +396,11 @@ class _Layout:
             if isinstance(slave, Table):
                 t, v, hold = slave.points
                 self._tables.append((t, v))  # kept alive while C reads them
-                c.kind = KINDS["table-hold" if hold else "table-linear"]
+                c.kind = nl.TABLE_HOLD if hold else nl.TABLE_LINEAR
                 c.table_t, c.table_v, c.table_n = t.ctypes.data, v.ctypes.data, len(t)
                 continue
-            c.kind = KINDS[type(slave)]
-            keys = {
-                Constant: ("value",),
-                Step: ("before", "after", "time"),
-                Ramp: ("start", "stop", "offset", "slope"),
-                Sine: ("start", "offset", "amplitude", "frequency", "phase"),
-            }[type(slave)]
-            for j, key in enumerate(keys):
+            c.kind = _KINDS[type(slave)]
+            for j, key in enumerate(_LAWS[type(slave)]):
                 c.p[j] = float(p[key])
 
     # ------------------------------------------------------------------ the recorder's buffer
@@ -561,3 +428,11 @@ class _Layout:
         self.release()
         rec._data.extend(bytes(len(rec._data)))
         self.export()
+
+
+def build_native_master(scn: Any, slaves: dict[str, Slave] | None = None) -> NativeMaster:
+    """:func:`~orchestrator.scenario.assemble.build_master` with the scenario's ``engine`` choice."""
+    master = build_master(scn, slaves, NativeMaster)
+    assert isinstance(master, NativeMaster)
+    master.engine = scn.engine
+    return master
