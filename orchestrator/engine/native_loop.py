@@ -11,6 +11,7 @@ from __future__ import annotations
 import ctypes
 from functools import cache
 from pathlib import Path
+from typing import Any, ClassVar
 
 from orchestrator import native
 from orchestrator.errors import InternalError
@@ -27,7 +28,7 @@ NEVER = -1  # the `hooks` argument when no tick of the run needs Python's hooks
 class Stage(ctypes.Structure):
     """One slave's part of the tick (``Stage`` in native_loop.c)."""
 
-    _fields_ = [
+    _fields_: ClassVar[list[tuple[str, Any]]] = [
         (name, ctypes.c_int64)
         for name in (
             "kind",
@@ -62,7 +63,7 @@ class Stage(ctypes.Structure):
 class Loop(ctypes.Structure):
     """The whole loop (``Loop`` in native_loop.c)."""
 
-    _fields_ = [
+    _fields_: ClassVar[list[tuple[str, Any]]] = [
         ("n_stages", ctypes.c_int64),
         ("stages", ctypes.c_void_p),
         ("jacobi", ctypes.c_int64),

@@ -40,7 +40,7 @@ def config_obstacle(
         if cfg.type == "fmu" and cfg.interface == "model-exchange":
             return f"slave {name} is a Model Exchange FMU (the native loop steps Co-Simulation FMUs)"
     bound = [(c.src, c.src_var) for c in connections] + [(c.dst, c.dst_var) for c in connections]
-    bound += [tuple(n.split(".", 1)) for n in record]
+    bound += [(n.split(".", 1)[0], n.split(".", 1)[1]) for n in record]
     for slave, var in bound:
         v = slaves[slave].variables.get(var)
         if v is not None and (v.type != "Float64" or v.shape or v.element_of is not None):
