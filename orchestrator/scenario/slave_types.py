@@ -121,6 +121,29 @@ def _make_class(cfg: Any) -> Slave:
     return cfg.cls(cfg.name)
 
 
+def _native_fmu(cfg: Any) -> str | None:
+    if cfg.sandbox_timeout is not None:
+        return "runs in a sandbox process"
+    if cfg.interface == "model-exchange":
+        return "is a Model Exchange FMU (the native loop steps Co-Simulation FMUs)"
+    return None
+
+
+def _native_python(cfg: Any) -> str | None:
+    cls = cfg.cls
+    return f"is a Python slave ({cls.__module__}:{cls.__qualname__})" if cls is not None else "is a Python slave"
+
+
+def _native_hil(cfg: Any) -> str | None:
+    return "is a hardware bridge"
+
+
+def _native_signal(cfg: Any) -> str | None:
+    from orchestrator.slaves.signals import Constant, Ramp, Sine, Step, Table
+
+    return None if cfg.cls in (Constant, Step, Ramp, Sine, Table) else _native_python(cfg)
+
+
 def register(registry: plugins.Registry) -> None:
     """Register the engine's own slave types on ``registry``."""
     registry.add_slave_type(
@@ -131,6 +154,7 @@ def register(registry: plugins.Registry) -> None:
             _configure_fmu,
             _make_fmu,
             reusable=True,
+            native=_native_fmu,
         )
     )
     registry.add_slave_type(
@@ -140,6 +164,7 @@ def register(registry: plugins.Registry) -> None:
             PYTHON_OPTIONS,
             _configure_python,
             _make_class,
+            native=_native_python,
         )
     )
     registry.add_slave_type(
@@ -150,6 +175,7 @@ def register(registry: plugins.Registry) -> None:
             _configure_hil,
             _make_hil,
             realtime=True,
+            native=_native_hil,
         )
     )
     registry.add_slave_type(
@@ -169,6 +195,7 @@ def register(registry: plugins.Registry) -> None:
             {},
             _no_configure,
             _make_class,
+            native=_native_signal,
         )
     )
 

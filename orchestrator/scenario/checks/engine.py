@@ -6,6 +6,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import Any
 
+from orchestrator.scenario.slave_types import slave_type
 from orchestrator.slaves.signals import Constant, Ramp, Sine, Step, Table
 
 SIGNALS = (Constant, Step, Ramp, Sine, Table)
@@ -29,16 +30,10 @@ def config_obstacle(
     if paced:
         return "the run is paced in real time"
     for name, cfg in slaves.items():
-        if cfg.type == "python" or (cfg.type == "signal" and cfg.cls not in SIGNALS):
-            cls = cfg.cls
-            what = f"{cls.__module__}:{cls.__qualname__}" if cls is not None else "a class"
-            return f"slave {name} is a Python slave ({what})"
-        if cfg.type == "hil":
-            return f"slave {name} is a hardware bridge"
-        if cfg.type == "fmu" and cfg.sandbox_timeout is not None:
-            return f"slave {name} runs in a sandbox process"
-        if cfg.type == "fmu" and cfg.interface == "model-exchange":
-            return f"slave {name} is a Model Exchange FMU (the native loop steps Co-Simulation FMUs)"
+        native = slave_type(cfg.type).native  # the slave type's record says what the native loop can step
+        why = native(cfg) if native is not None else f"is of type {cfg.type}, which the native loop does not step"
+        if why:
+            return f"slave {name} {why}"
     bound = [(c.src, c.src_var) for c in connections] + [(c.dst, c.dst_var) for c in connections]
     bound += [(n.split(".", 1)[0], n.split(".", 1)[1]) for n in record]
     for slave, var in bound:
