@@ -390,3 +390,35 @@ def test_a_sweep_runs_natively_in_every_worker_with_the_python_masters_table(tmp
         return {k: v for k, v in row.items() if k not in ("run.wall_time_s", "run.engine")}
 
     assert [result(r) for r in tables["auto"]] == [result(r) for r in tables["python"]]
+
+
+# ------------------------------------------------------------------------------------------- compiled
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["paper_regulation", "paper_comparison", "quanser_regulation"])
+def test_the_papers_loops_with_compiled_slaves_run_natively_with_the_python_masters_bytes(tmp_path, name):
+    """The bundled scenarios with their observer and controllers compiled (every variant of the comparison):
+    the native engine by default, and the Python master's results.csv and metrics.json on the same FMUs."""
+    from compiled_scenarios import compiled_copy
+
+    (tmp_path / "scenarios").mkdir()
+    path = compiled_copy(name, tmp_path / "scenarios")
+    py, nat = tmp_path / "python", tmp_path / "auto"
+    assert run(path, py, "--set", "engine=python", "--set", "time.stop=3.0") == 0
+    assert run(path, nat, "--set", "time.stop=3.0") == 0
+    engines = {line.split("engine: ")[1] for line in log_lines(nat, "engine:")}
+    assert engines == {"native"}
+    csvs = sorted(p.relative_to(py) for p in py.rglob("results.csv"))
+    assert csvs and csvs == sorted(p.relative_to(nat) for p in nat.rglob("results.csv"))
+    for csv in csvs:
+        assert (nat / csv).read_bytes() == (py / csv).read_bytes(), csv
+    assert metrics(nat) == metrics(py)
+    assert len(metrics(nat)["variants"]) == len(csvs)
+
+
+def test_the_bundled_compiled_scenario_runs_natively_by_default():
+    (scn,) = load_scenario(ROOT / "scenarios" / "paper_regulation_compiled.yaml")
+    master = build_native_master(scn)
+    try:
+        assert scn.engine == "auto" and master.engine_choice() == ("native", None)
+    finally:
+        master.close()
