@@ -262,7 +262,7 @@ def test_scenario_bundled_with_compiled_slaves_runs(tmp_path):
 @pytest.mark.slow
 def test_monte_carlo_sweep_table_is_the_same_with_compiled_slaves(tmp_path):
     """robustness_montecarlo (nominal, robust, linear SMC) over two sampled plants: sweep.csv equal
-    cell for cell but the wall time."""
+    cell for cell but the wall time and the engine (the compiled runs are native)."""
     tables = []
     for label, scenario in (
         ("python", SCENARIOS / "robustness_montecarlo.yaml"),
@@ -273,7 +273,9 @@ def test_monte_carlo_sweep_table_is_the_same_with_compiled_slaves(tmp_path):
         assert main([*args, "--set", "sweep.samples=2", "--set", "sweep.seeds=[11]"]) == 0
         lines = (out / "sweep.csv").read_text().splitlines()
         header = lines[0].split(",")
-        keep = [i for i, n in enumerate(header) if n != "run.wall_time_s"]
+        engine = header.index("run.engine")
+        assert {row.split(",")[engine] for row in lines[1:]} == {"python" if label == "python" else "native"}
+        keep = [i for i, n in enumerate(header) if n not in ("run.wall_time_s", "run.engine")]
         tables.append([[row.split(",")[i] for i in keep] for row in lines])
     assert len(tables[0]) == 7 and tables[0] == tables[1]
     column = lines[0].split(",").index("robustness.rhp_zero_min")

@@ -314,7 +314,7 @@ static int advance(Loop *L, int64_t k) {
 int slfm_loop_run(Loop *L, int64_t observe, int64_t hooks, int64_t evaluated) {
     int64_t k = L->k;
     int rc;
-    if (observe < k) return fail(L, -1, BAD_CALL, 0, 0);
+    if (observe < k || (evaluated && observe == k)) return fail(L, -1, BAD_CALL, 0, 0);
     if (!evaluated) {
         if (signalled) { /* it came while Python ran: its hooks see it now */
             signalled = 0;

@@ -125,15 +125,17 @@ def _closed_loop(
     if fast is not None:  # the loop the native engine can run, on both engines, taking turns with the above
         fast_slaves = {name: make_slave(cfg) for name, cfg in fast.slaves.items()}
 
-        def on(engine: str) -> tuple[Master, Recorder]:
+        def on(engine: str, csv: bool = True) -> tuple[Master, Recorder]:
             master = build_native_master(fast, fast_slaves)
             master.engine = engine
             master.initialize(start_values(fast))
-            rec = Recorder(tmp / f"bench-{engine}.csv", fast.record, [master.index[n] for n in fast.record], steps)
+            path = tmp / f"bench-{engine}.csv" if csv else None
+            rec = Recorder(path, fast.record, [master.index[n] for n in fast.record], steps)
             master.after_tick.append(rec)
             return master, rec
 
         cases["native"] = (orchestrated, lambda: on("native"))
+        cases["native_memory"] = (orchestrated, lambda: on("native", csv=False))  # the rows kept, no CSV
         cases["fast_python"] = (orchestrated, lambda: on("python"))
     loops = _samples_us(cases, steps, repeats)
     for slave in fast_slaves.values():
@@ -176,6 +178,7 @@ def _closed_loop(
         result.update(
             {
                 "native_loop_us_per_step": native_us,
+                "native_loop_memory_us_per_step": statistics.median(loops["native_memory"]),
                 "compiled_python_master_us_per_step": python_us,
                 "native_vs_python_master": python_us / native_us,
                 "native_vs_python_master_paired": _paired_ratio(loops["fast_python"], loops["native"]),
@@ -330,6 +333,7 @@ def run_bench(scenario: Path, steps: int = 10000, repeats: int = 5) -> dict[str,
         ecos = _ecos(fast, steps, repeats, Path(tmp))
     if ecos["ecos_us_per_step"] is not None:
         ecos["native_to_ecos_ratio"] = loop["native_loop_us_per_step"] / ecos["ecos_us_per_step"]
+        ecos["native_memory_to_ecos_ratio"] = loop["native_loop_memory_us_per_step"] / ecos["ecos_us_per_step"]
     out: dict[str, Any] = {**loop, "native_loop": what, **ecos, **_single_fmu(scn, steps, repeats)}
     out["steps"] = steps
     out["repeats"] = repeats
