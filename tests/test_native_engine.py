@@ -422,3 +422,44 @@ def test_the_bundled_compiled_scenario_runs_natively_by_default():
         assert scn.engine == "auto" and master.engine_choice() == ("native", None)
     finally:
         master.close()
+
+
+@pytest.mark.slow
+def test_an_fmu_hanging_inside_the_native_loop_is_named_and_its_rows_kept_after_a_second_signal(tmp_path, fmus):
+    """Typed2 spins in C from t = 2.5 s; two SIGINTs end the process after the grace time, as on the
+    Python master: the same message naming the slave's call, the same rows, the same tick count."""
+    path = write(
+        tmp_path,
+        f"""
+        time: {{start: 0.0, stop: 10.0, step: 0.001}}
+        slaves:
+          ft: {{type: fmu, fmu: {fmus["Typed2"]}, parameters: {{hang_time: 2.5}}}}
+        signals:
+          u: {{type: sine, amplitude: 1.0, frequency: 1.0}}
+        connections:
+          - u -> ft.r_in
+        record: {{signals: [ft.r_out], flush_rows: 100000}}
+        """,
+    )
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    found = {}
+    for engine in ("python", "native"):
+        out = tmp_path / engine
+        cmd = [sys.executable, "-m", "orchestrator", "run", str(path), "--out", str(out), "--no-plots", "--quiet"]
+        proc = subprocess.Popen([*cmd, "--set", f"engine={engine}"], env=env, stderr=subprocess.PIPE)
+        deadline = time.monotonic() + 60
+        while "engine:" not in ((out / "run.log").read_text() if (out / "run.log").exists() else ""):
+            assert proc.poll() is None and time.monotonic() < deadline
+            time.sleep(0.05)
+        time.sleep(2.0)  # well past t = 2.5 s on either engine
+        proc.send_signal(signal.SIGINT)
+        time.sleep(0.3)
+        proc.send_signal(signal.SIGINT)
+        _, err = proc.communicate(timeout=60)
+        assert proc.returncode == 130
+        found[engine] = (err.decode().strip().splitlines()[-1], metrics(out), (out / "results.csv").read_bytes())
+    assert found["native"] == found["python"]
+    message, doc, rows = found["native"]
+    why = "slave ft (FMUSlave.do_step) did not return within 1 s, so the process ended"
+    assert message == f"slfm: interrupted: SIGINT twice; {why}"
+    assert doc["variants"]["main"]["run"]["ticks"] == 2500 and rows.count(b"\n") == 2502

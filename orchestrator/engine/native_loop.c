@@ -99,6 +99,9 @@ typedef struct {
     int64_t fail_stage;
     int64_t fail_status;
     int64_t fail_index;
+    /* the FMU call in progress (read by another thread when the process must end while C runs) */
+    volatile int64_t stage;
+    volatile int64_t call; /* 0: none, 1: setting inputs, 2: getting outputs, 3: stepping */
 } Loop;
 
 /* ------------------------------------------------------------------ signals */
@@ -215,6 +218,8 @@ static int read_stage(Loop *L, int64_t s, double t) {
     Stage *st = &L->stages[s];
     double *out = L->values + st->out_start;
     if (st->kind == FMI2 || st->kind == FMI3) {
+        L->stage = s;
+        L->call = 2;
         int status = st->kind == FMI2
                          ? st->get.fmi2(st->instance, st->out_vr, (size_t)st->n_out, st->out_buf)
                          : st->get.fmi3(st->instance, st->out_vr, (size_t)st->n_out, st->out_buf, (size_t)st->n_out);
@@ -246,6 +251,8 @@ static int set_stage(Loop *L, int64_t s) {
         L->values[pair[1]] = buf[pair[0]];
     }
     if (st->n_in == 0) return OBSERVE;
+    L->stage = s;
+    L->call = 1;
     int status = st->kind == FMI2
                      ? st->set.fmi2(st->instance, st->in_vr, (size_t)st->n_in, buf)
                      : st->set.fmi3(st->instance, st->in_vr, (size_t)st->n_in, buf, (size_t)st->n_in);
@@ -293,6 +300,8 @@ static int advance(Loop *L, int64_t k) {
         Stage *st = &L->stages[s];
         if (k % st->multiple != 0) continue;
         double h = L->decimated ? (double)st->multiple * L->h : L->h;
+        L->stage = s;
+        L->call = 3;
         if (st->kind == FMI2) {
             int status = st->step.fmi2(st->instance, t, h, 1);
             if (status > 1) return fail(L, s, FAIL_STEP, status, 0);
@@ -311,7 +320,7 @@ static int advance(Loop *L, int64_t k) {
  * following ticks until tick `observe` is evaluated (returns OBSERVE), or until a tick where Python
  * must run its hooks first, `hooks` or one after a signal (returns HOOKS, nothing of it evaluated),
  * or a failure (L->fail_* say where; L->k is the tick it happened in). */
-int slfm_loop_run(Loop *L, int64_t observe, int64_t hooks, int64_t evaluated) {
+static int run(Loop *L, int64_t observe, int64_t hooks, int64_t evaluated) {
     int64_t k = L->k;
     int rc;
     if (observe < k || (evaluated && observe == k)) return fail(L, -1, BAD_CALL, 0, 0);
@@ -333,6 +342,12 @@ int slfm_loop_run(Loop *L, int64_t observe, int64_t hooks, int64_t evaluated) {
         if ((rc = evaluate(L, k)) != OBSERVE) return rc;
         if (k == observe) return OBSERVE;
     }
+}
+
+int slfm_loop_run(Loop *L, int64_t observe, int64_t hooks, int64_t evaluated) {
+    int rc = run(L, observe, hooks, evaluated);
+    L->call = 0;
+    return rc;
 }
 
 /* The row size the Python side expects, to catch a layout that does not match this file. */

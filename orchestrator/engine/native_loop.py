@@ -90,6 +90,8 @@ class Loop(ctypes.Structure):
         ("fail_stage", ctypes.c_int64),
         ("fail_status", ctypes.c_int64),
         ("fail_index", ctypes.c_int64),
+        ("stage", ctypes.c_int64),
+        ("call", ctypes.c_int64),
     ]
 
 

@@ -141,6 +141,9 @@ def _slave_of(frames: list[FrameType]) -> str | None:
         owner = frame.f_locals.get("self")
         if isinstance(owner, Slave):
             return f"slave {owner.name} ({type(owner).__name__}.{frame.f_code.co_name})"
+        busy_in = getattr(owner, "busy_in", None)  # a master calling its slaves from C says which call runs
+        if callable(busy_in) and busy_in() is not None:
+            return str(busy_in())
     return None
 
 

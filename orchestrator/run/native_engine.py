@@ -298,6 +298,16 @@ class NativeMaster(Master):
                 raise
         raise InternalError(t, f"the native loop stopped at tick {k} with code {rc} and nothing failed")
 
+    def busy_in(self) -> str | None:
+        """From another thread while C runs: ``slave NAME (Class.method)`` of the FMU call in progress, as
+        the Python master's frames would name it (None: no FMU call is in progress)."""
+        loop = self._loop
+        if loop is None or not loop.call or not 0 <= loop.stage < len(self._sequence):
+            return None
+        st = self._sequence[loop.stage]
+        method = ("set_inputs", "get_outputs", "do_step")[loop.call - 1]
+        return f"slave {st.name} ({type(st.slave).__name__}.{method})"
+
     def salvage_sync(self) -> None:
         """From another thread while C runs (a salvage after a second signal): the rows and tick so far."""
         loop = self._loop
