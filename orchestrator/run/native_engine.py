@@ -107,6 +107,9 @@ class NativeMaster(Master):
             why = slave_obstacle(name, slave)
             if why:
                 return why
+        if getattr(self, "_snapshots", None):
+            loop = ", ".join(str(c) for c in self.as_jacobi)
+            return f"connections run as Jacobi inside the Gauss-Seidel order ({loop}), which the native loop does not"
         for st in self._sequence:
             if "set_inputs" in st.slave.__dict__ or any(src[4] is not None for src in st.sources):
                 return f"slave {st.name} is bound to a type the native loop does not carry (it carries Float64)"
@@ -210,6 +213,7 @@ class NativeMaster(Master):
         for hook in self.before_tick:
             hook(k, t)
         lay.load_signals()  # an event may have changed a signal's parameters
+        lay.values[: len(self.values)] = [float(v) for v in self.values]  # or a recorded input's value
 
     def _next_observe(
         self, k: int, evaluated: bool, n_steps: int, lay: _Layout, rec: Recorder | None, bar: bool
