@@ -278,7 +278,9 @@ def _start_long_run(tmp_path: Path) -> tuple[subprocess.Popen, Path]:
     scenario = write(tmp_path, OPEN_LOOP.format(stop=600.0))
     out = tmp_path / "out"
     proc = subprocess.Popen(
-        [sys.executable, "-m", "orchestrator", "run", str(scenario), "--out", str(out), "--no-plots", "--quiet"],
+        # the Python master (the native engine runs this loop in under a second; tests/test_native_engine.py)
+        [sys.executable, "-m", "orchestrator", "run", str(scenario), "--out", str(out), "--no-plots", "--quiet"]
+        + ["--set", "engine=python"],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
