@@ -274,13 +274,15 @@ events:
     assert "t = 0.6 s: fault bias (0.5) on plant.theta_t" in log and "fault on plant ended" in log
 
 
+PY = ("--set", "engine=python")
+
+
 def _start_long_run(tmp_path: Path) -> tuple[subprocess.Popen, Path]:
     scenario = write(tmp_path, OPEN_LOOP.format(stop=600.0))
     out = tmp_path / "out"
     proc = subprocess.Popen(
         # the Python master (the native engine runs this loop in under a second; tests/test_native_engine.py)
-        [sys.executable, "-m", "orchestrator", "run", str(scenario), "--out", str(out), "--no-plots", "--quiet"]
-        + ["--set", "engine=python"],
+        [sys.executable, "-m", "orchestrator", "run", str(scenario), "--out", str(out), "--no-plots", "--quiet", *PY],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
