@@ -11,6 +11,7 @@ from pathlib import Path
 import pytest
 
 from orchestrator.cli import main
+from orchestrator.results.recorder import read_csv
 from orchestrator.studies.sweep import SweepError, read_table, run_sweep
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -165,3 +166,42 @@ def test_hundreds_of_runs_with_the_same_slaves_do_not_grow_memory():
     gc.collect()
     assert statuses == {"completed"}
     assert _rss_mb() - before < 2.0  # a leaked recorder alone would be 400 x 43 kB = 17 MB
+
+
+EVENT_SCENARIO = """
+time: {start: 0.0, stop: 2.0, step: 0.001}
+slaves:
+  plant: {type: fmu, fmu: "builtin:SLFMPlant"}
+signals:
+  torque: {type: constant, value: 0.0}
+connections:
+  - torque -> plant.tau
+events:
+  - {time: 0.5, set: {torque.value: 0.02}}
+record: {signals: [plant.theta]}
+metrics:
+  step:
+    hub: {signal: plant.theta, target: 1.0}
+plots: []
+sweep:
+  parameters:
+    slaves.plant.parameters.J_t: {values: [0.2, 0.4]}
+"""
+
+
+def test_a_sweep_applies_the_scenarios_timed_events_like_a_run(tmp_path):
+    path = tmp_path / "ev.yaml"
+    path.write_text(EVENT_SCENARIO)
+    run_sweep(path, tmp_path / "sweep", workers=1, progress=False, plots=False)
+    rows = {float(r["slaves.plant.parameters.J_t"]): r for r in read_table(tmp_path / "sweep" / "sweep.csv")}
+    for inertia in (0.2, 0.4):
+        out = tmp_path / f"run{inertia}"
+        assert (
+            main(["run", str(path), "--out", str(out), "--quiet", "--set", f"slaves.plant.parameters.J_t={inertia}"])
+            == 0
+        )
+        names, data = read_csv(out / "results.csv")
+        theta_end = data[-1, names.index("plant.theta")]
+        # a torque of 0.02 N m from t = 0.5 s: theta(2 s) = 0.02 (1.5 s)^2 / (2 J_t), the event applied
+        assert theta_end == pytest.approx(0.02 * 1.5**2 / (2 * inertia), rel=1e-9)
+        assert float(rows[inertia]["hub.final_error"]) == pytest.approx(theta_end - 1.0, abs=1e-15)

@@ -163,6 +163,8 @@ def simulate(scn: Scenario, slaves: dict | None = None) -> dict[str, Any]:
         None, scn.record, [master.index[n] for n in scn.record], master.types(scn.record), scn.n_steps, scn.decimation
     )
     master.after_tick.append(rec)
+    if scn.events:  # the same schedule as a run's, without its log lines
+        master.before_tick.append(EventSchedule(master, scn.events, lambda message: None))
     status: RunState = "completed"
     error: str | None = None
     note: str | None = None
