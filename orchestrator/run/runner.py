@@ -26,6 +26,7 @@ import yaml
 
 from orchestrator import files
 from orchestrator.engine.events import EventSchedule
+from orchestrator.engine.master import Master
 from orchestrator.engine.pacing import RealTimePacer
 from orchestrator.errors import SimulationError, StopRequested, WriteError
 from orchestrator.logs import run_log
@@ -258,25 +259,13 @@ def run_variant(
     except BaseException:
         master.close()
         raise
-    plan = {**master.describe(), "steps": scn.n_steps}
-    log.info("[%s] evaluation plan: %s", scn.variant, json.dumps(plan))
-    if master.as_jacobi:
-        log.info(
-            "[%s] run as Jacobi (the value before the source's inputs are set at each point), because "
-            "they close a loop only through outputs that declare no dependencies (FMI then assumes "
-            "each depends on every input): %s",
-            scn.variant,
-            ", ".join(str(c) for c in master.as_jacobi),
-        )
+    plan = _log_plan(scn, master, log)
     master.after_tick.append(rec)
     if scn.events:
         master.before_tick.append(EventSchedule(master, scn.events, lambda m: log.info("[%s] %s", scn.variant, m)))
     bar = ProgressBar(scn.n_steps, scn.variant) if progress else None
     if bar:
         master.after_tick.append(bar)
-    status: RunState = "completed"
-    error: str | None = None
-    note: str | None = None
     write_error: WriteError | None = None
     own_guard = guard is None
     guard = guard or InterruptGuard()
@@ -298,21 +287,7 @@ def run_variant(
     )
     start = time.perf_counter()
     try:
-        with guard if own_guard else contextlib.nullcontext():
-            master.initialize(start_values(scn))
-            if pacer:
-                pacer.start()
-            master.run(scn.n_steps)
-    except StopRequested as exc:
-        status, note = "terminated", str(exc)
-    except SimulationError as exc:
-        status, error = "failed", str(exc)
-    except WriteError as exc:  # results.csv could not take more rows: the run cannot go on
-        status, error, write_error = "failed", str(exc), exc
-    except KeyboardInterrupt as exc:
-        inside = raised_in(exc) if guard.count >= 2 else None
-        how = f"{guard.name} twice, stopped inside {inside}" if inside else guard.name
-        status, error = "interrupted", f"interrupted ({how}) at t = {master.time(master.k):.6g} s"
+        status, error, note, write_error = _run_to_the_end(scn, master, guard, own_guard, pacer)
     finally:
         wall = time.perf_counter() - start
         if pacer:
@@ -332,18 +307,8 @@ def run_variant(
         log.error("[%s] %d recorded rows kept in %s", scn.variant, rec.rows, rec.path)
     if note:
         log.info("[%s] %s", scn.variant, note)
-    try:
-        rec.write_mat(out_dir / "results.mat")
-    except WriteError as exc:
-        write_error = write_error or exc
-    metrics = _metrics_of(scn, rec, master)
-    if pacer:
-        metrics["realtime"] = pacer.report()
-        log.info("[%s] real time: %s", scn.variant, json.dumps(metrics["realtime"]))
-        try:
-            plot_lateness(out_dir, pacer.lateness[: pacer.ticks], scn.h)
-        except WriteError as exc:
-            write_error = write_error or exc
+    metrics, late_error = _outputs(scn, out_dir, rec, master, pacer, log)
+    write_error = write_error or late_error
     sim_time = master.time(master.k) - scn.t0
     run: RunStatus = {
         "status": status,
@@ -374,6 +339,70 @@ def run_variant(
         note,
         write_error,
     )
+
+
+def _log_plan(scn: Scenario, master: Master, log: logging.Logger) -> dict[str, Any]:
+    """The evaluation plan, logged with the connections that run as Jacobi and why."""
+    plan = {**master.describe(), "steps": scn.n_steps}
+    log.info("[%s] evaluation plan: %s", scn.variant, json.dumps(plan))
+    if master.as_jacobi:
+        log.info(
+            "[%s] run as Jacobi (the value before the source's inputs are set at each point), because "
+            "they close a loop only through outputs that declare no dependencies (FMI then assumes "
+            "each depends on every input): %s",
+            scn.variant,
+            ", ".join(str(c) for c in master.as_jacobi),
+        )
+    return plan
+
+
+def _run_to_the_end(
+    scn: Scenario, master: Master, guard: InterruptGuard, own_guard: bool, pacer: RealTimePacer | None
+) -> tuple[RunState, str | None, str | None, WriteError | None]:
+    """Initialize and run; how it ended: (status, error, note, the write error that ended it)."""
+    try:
+        with guard if own_guard else contextlib.nullcontext():
+            master.initialize(start_values(scn))
+            if pacer:
+                pacer.start()
+            master.run(scn.n_steps)
+    except StopRequested as exc:
+        return "terminated", None, str(exc), None
+    except SimulationError as exc:
+        return "failed", str(exc), None, None
+    except WriteError as exc:  # results.csv could not take more rows: the run cannot go on
+        return "failed", str(exc), None, exc
+    except KeyboardInterrupt as exc:
+        inside = raised_in(exc) if guard.count >= 2 else None
+        how = f"{guard.name} twice, stopped inside {inside}" if inside else guard.name
+        return "interrupted", f"interrupted ({how}) at t = {master.time(master.k):.6g} s", None, None
+    return "completed", None, None, None
+
+
+def _outputs(
+    scn: Scenario,
+    out_dir: Path,
+    rec: Recorder | TypedRecorder,
+    master: Master,
+    pacer: RealTimePacer | None,
+    log: logging.Logger,
+) -> tuple[dict[str, Any], WriteError | None]:
+    """results.mat, the metrics and, for a paced run, its timing and lateness plot; the first write
+    that failed (the others are still written)."""
+    write_error: WriteError | None = None
+    try:
+        rec.write_mat(out_dir / "results.mat")
+    except WriteError as exc:
+        write_error = exc
+    metrics = _metrics_of(scn, rec, master)
+    if pacer:
+        metrics["realtime"] = pacer.report()
+        log.info("[%s] real time: %s", scn.variant, json.dumps(metrics["realtime"]))
+        try:
+            plot_lateness(out_dir, pacer.lateness[: pacer.ticks], scn.h)
+        except WriteError as exc:
+            write_error = write_error or exc
+    return metrics, write_error
 
 
 def _references(scn: Scenario) -> dict[str, float]:
