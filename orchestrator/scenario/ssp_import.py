@@ -369,19 +369,18 @@ def read_system(
     return imported
 
 
-def _flatten(reader: _Reader, doc: Any, root: Element, file: str) -> Imported:
-    components: dict[tuple[str, ...], Element] = {}
-    systems: dict[tuple[str, ...], Element] = {}
+Edge = tuple[tuple, tuple[float, float], int | None]
+"""A connection from or to a connector node (element path, connector name): the other end, its
+transformation (gain, offset) and the line."""
 
-    def walk(e: Element) -> None:
-        (systems if e.is_system else components)[e.path] = e
-        for child in e.elements.values():
-            walk(child)
 
-    walk(root)
-    # edges between connector nodes (path of the element, connector name), with transformations
-    edges: dict[tuple, list[tuple[tuple, tuple[float, float], int | None]]] = {}
-    into: dict[tuple, list[tuple[tuple, tuple[float, float], int | None]]] = {}
+def _connection_graph(
+    reader: _Reader, systems: dict[tuple[str, ...], Element], file: str
+) -> tuple[dict[tuple, list[Edge]], dict[tuple, list[Edge]]]:
+    """Every connection of every system as edges between connector nodes, out of and into each node,
+    with its unit conversion and linear transformation composed."""
+    edges: dict[tuple, list[Edge]] = {}
+    into: dict[tuple, list[Edge]] = {}
     for system in systems.values():
         for c in system.connections:
             line = c.sourceline
@@ -410,6 +409,20 @@ def _flatten(reader: _Reader, doc: Any, root: Element, file: str) -> Imported:
             key_a, key_b = (a_path, a.name), (b_path, b.name)
             edges.setdefault(key_a, []).append((key_b, transform, line))
             into.setdefault(key_b, []).append((key_a, transform, line))
+    return edges, into
+
+
+def _flatten(reader: _Reader, doc: Any, root: Element, file: str) -> Imported:
+    components: dict[tuple[str, ...], Element] = {}
+    systems: dict[tuple[str, ...], Element] = {}
+
+    def walk(e: Element) -> None:
+        (systems if e.is_system else components)[e.path] = e
+        for child in e.elements.values():
+            walk(child)
+
+    walk(root)
+    edges, into = _connection_graph(reader, systems, file)
 
     def source_of(node: tuple) -> tuple[tuple, tuple[float, float]] | None:
         """The component output (or root input) feeding ``node``, with the composed transformation."""
@@ -641,7 +654,7 @@ def _targets(
     name: str,
     components: dict[tuple[str, ...], Element],
     systems: dict[tuple[str, ...], Element],
-    edges: dict[tuple, list[tuple[tuple, tuple[float, float], int | None]]],
+    edges: dict[tuple, list[Edge]],
     file: str,
     line: int | None,
 ) -> list[tuple[tuple[str, ...], str, tuple[float, float]]]:
