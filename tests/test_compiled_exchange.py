@@ -141,3 +141,19 @@ def test_plain_c_host_names_a_parameter_the_law_does_not_have(tmp_path):
     assert proc.returncode == 2
     assert [float(x) for x in proc.stdout.split()] == [2.0 * (0.5 - 0.1), 0.0]
     assert proc.stderr.strip() == "law_host: line 3: no parameter or input kq"
+
+
+def test_the_exported_package_carries_every_derived_parameter(tmp_path):
+    """What Python derives for a compiled slave (the observer's discretized matrices, the design
+    quantities) reaches the package's parameter sets, value for value, as the run sets them."""
+    from orchestrator.scenario.files import load_scenario
+    from orchestrator.scenario.ssp import read_parameter_set
+
+    package = _package(tmp_path)
+    [scn] = load_scenario(SCENARIOS / "paper_regulation_compiled.yaml", [f"{SET_POINT[1]}"])
+    with zipfile.ZipFile(package) as zf:
+        zf.extractall(tmp_path / "pkg")
+    for name in ("observer", "controller"):
+        written = {p.name: float(p.value) for p in read_parameter_set(tmp_path / "pkg" / "resources" / f"{name}.ssv")}
+        given = {k: v for k, v in scn.slaves[name].values.items() if isinstance(v, float)}
+        assert len(given) > 10 and {k: written[k] for k in given} == given

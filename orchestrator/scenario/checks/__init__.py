@@ -53,8 +53,9 @@ def validate(
     check_dcp_step(ck, slaves, h)
     check_signals(ck, data.get("signals") or {}, slaves)
     connections = check_connections(ck, data.get("connections") or [], slaves)
-    if ck.count == n_before and order:
-        check_order(ck, data.get("algorithm"), slaves, connections)
+    if ck.count == n_before:
+        if order:  # an export needs no evaluation order; it needs the derived parameters all the same
+            check_order(ck, data.get("algorithm"), slaves, connections)
         check_derived(ck, slaves, connections)
     record = check_record(ck, data.get("record") or {}, slaves)
     rec = data.get("record") or {}
