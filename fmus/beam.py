@@ -11,7 +11,7 @@ from __future__ import annotations
 import functools
 import math
 from dataclasses import dataclass, replace
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:  # NumPy and SciPy are imported where a beam is solved: loading the plugin needs neither
     import numpy as np
@@ -201,6 +201,10 @@ def _shape(beta: float, beam: Beam) -> ModalData:
 def solve_modes(beam: Beam, n_modes: int) -> list[ModalData]:
     """Solve the pinned-free eigenproblem for the lowest flexible modes.
 
+    A solution is kept in the per-user cache (orchestrator.native.cache_dir), keyed by the beam, the
+    number of modes and this file's source, because SciPy's root finder alone costs half a second of
+    every command that resolves a model; the cached numbers are the solver's to the last bit.
+
     Parameters
     ----------
     beam : Beam
@@ -213,12 +217,62 @@ def solve_modes(beam: Beam, n_modes: int) -> list[ModalData]:
     list of ModalData
         Lowest first, unit modal mass, positive dphi(0).
     """
-    import numpy as np
-    from scipy.optimize import brentq
-
     beam.check()
     if not isinstance(n_modes, int) or n_modes < 1:
         raise ValueError(f"n_modes = {n_modes!r} is invalid: expected an integer >= 1")
+    path = _cache_path(beam, n_modes)
+    modes = _read_modes(path, n_modes)
+    if modes is None:
+        modes = _solve(beam, n_modes)
+        _write_modes(path, modes)
+    return modes
+
+
+@functools.cache
+def _source_digest() -> str:
+    from orchestrator.native import digest
+
+    with open(__file__, "rb") as f:
+        return digest(f.read())
+
+
+def _cache_path(beam: Beam, n_modes: int) -> Any:
+    from orchestrator.native import cache_dir, digest
+
+    return cache_dir() / f"beam-modes-{digest(_source_digest(), repr(beam), str(n_modes))}.json"
+
+
+def _read_modes(path: Any, n_modes: int) -> list[ModalData] | None:
+    """The cached modes, or None when there are none (or they are not a list of n_modes modes)."""
+    import json
+
+    try:
+        with open(path, encoding="utf-8") as f:
+            rows = json.load(f)
+        modes = [ModalData(omega=float(o), dphi0=float(d), phil=float(p)) for o, d, p in rows]
+    except (OSError, ValueError, TypeError):
+        return None
+    return modes if len(modes) == n_modes and all(map(math.isfinite, (v for r in rows for v in r))) else None
+
+
+def _write_modes(path: Any, modes: list[ModalData]) -> None:
+    """Keep ``modes`` for the next command; a cache that cannot be written only costs the next one time."""
+    import json
+
+    from orchestrator import files
+    from orchestrator.errors import WriteError
+
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        files.write_atomic(path, json.dumps([[m.omega, m.dphi0, m.phil] for m in modes]))
+    except (OSError, WriteError):
+        pass
+
+
+def _solve(beam: Beam, n_modes: int) -> list[ModalData]:
+    """The lowest ``n_modes`` roots of the boundary determinant, each a unit-mass mode shape."""
+    import numpy as np
+    from scipy.optimize import brentq
 
     def det(beta: float) -> float:
         return float(np.linalg.det(_boundary_matrix(beta, beam)))

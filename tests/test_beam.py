@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import math
 
 import numpy as np
@@ -102,3 +103,23 @@ def test_bad_preset_arguments():
         preset("physical", 0)
     with pytest.raises(ValueError, match=r"zeta = -0.5 is invalid"):
         preset("paper", 2, -0.5)
+
+
+def test_solved_modes_are_cached_to_the_last_bit_and_a_damaged_cache_is_solved_again(tmp_path, monkeypatch):
+    import fmus.beam as beam_module
+
+    monkeypatch.setenv("SLFM_CACHE_DIR", str(tmp_path))
+    first = beam_module.solve_modes(PAPER_BEAM, 3)
+    assert first == beam_module._solve(PAPER_BEAM, 3)
+    [kept] = tmp_path.glob("beam-modes-*.json")
+
+    def no_solver(beam, n):
+        raise AssertionError("solved again although the modes are cached")
+
+    monkeypatch.setattr(beam_module, "_solve", no_solver)
+    assert beam_module.solve_modes(PAPER_BEAM, 3) == first  # the same floats, bit for bit
+    kept.write_text("[[1.0, 2.0")  # cut short
+    monkeypatch.undo()
+    monkeypatch.setenv("SLFM_CACHE_DIR", str(tmp_path))
+    assert beam_module.solve_modes(PAPER_BEAM, 3) == first
+    assert json.loads(kept.read_text()) == [[m.omega, m.dphi0, m.phil] for m in first]
