@@ -183,7 +183,10 @@ def test_every_bundled_scenario_validates_without_a_compiler(tmp_path):
         [sys.executable, "-m", "orchestrator", "info", "paper_regulation"], capture_output=True, text=True, env=env
     )
     assert proc.returncode == 0 and "evaluation order: controller -> plant -> observer -> theta_d" in proc.stdout
-    assert not (tmp_path / "empty-cache").exists()  # nothing was built
+    # nothing was built: the only entries are the beam's solved modes (tests/test_beam.py)
+    cache = tmp_path / "empty-cache"
+    assert [p.name for p in cache.iterdir() if not p.name.startswith("beam-modes-")] == []
+    assert [p.suffix for p in cache.iterdir()] == [".json"] * len(list(cache.iterdir()))
 
 
 @pytest.mark.slow
