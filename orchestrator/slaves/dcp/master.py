@@ -40,13 +40,13 @@ from typing import Any
 import numpy as np
 
 from orchestrator import procs
-from orchestrator.engine.slave import Slave, Variable
-from orchestrator.engine.types import from_float
+from orchestrator.engine.slave import Variable
 from orchestrator.errors import ProtocolError, SimulationError, WatchdogError
 from orchestrator.settings import from_mapping, setting
 from orchestrator.slaves.dcp import description as dd
 from orchestrator.slaves.dcp import pdu as dp
 from orchestrator.slaves.hil.bridge import RESYNC, WINDOW, Watchdog
+from orchestrator.slaves.hil.link_slave import LinkSlave
 from orchestrator.slaves.hil.transport import UdpLink
 from orchestrator.slaves.hil.watchdog import Liveness
 
@@ -77,7 +77,7 @@ class DCPError(SimulationError):
     """The DCP slave refused a request, fell into an error state or did not answer (named, with codes)."""
 
 
-class DCPSlave(Slave):
+class DCPSlave(LinkSlave):
     """A DCP slave behind this master, standing in for a plant slave.
 
     Parameters
@@ -90,11 +90,8 @@ class DCPSlave(Slave):
         and, with an emulator, ``plant`` (its FMU).
     """
 
-    EXACT_OUTPUTS = True
-
     def __init__(self, name: str, variables: Mapping[str, Variable], config: Mapping[str, Any]) -> None:
-        super().__init__(name)
-        self._variables = dict(variables)
+        super().__init__(name, variables)
         config = dict(config)
         self.step = float(config.pop("step", 0.0))
         self.plant = config.pop("plant", None)
@@ -105,23 +102,12 @@ class DCPSlave(Slave):
         self._tmp: str | None = None
         self._inputs: list[str] = []
         self._outputs: list[str] = []
-        self._log: list[str] = []
         self._t = 0.0
         self.state: int | None = None
         self._lock = threading.Lock()  # the control sequence id, shared with the keep-alive thread
         self._idle: tuple[threading.Thread, threading.Event] | None = None
 
     # ------------------------------------------------------------------ interface
-    def variables(self) -> Mapping[str, Variable]:
-        return self._variables
-
-    def log_tail(self) -> list[str]:
-        return self._log[-20:]
-
-    def bind(self, inputs: Sequence[str], outputs: Sequence[str]) -> None:
-        self._inputs, self._outputs = list(inputs), list(outputs)
-        self._casts = [from_float(self._variables[n].type) for n in outputs]
-        self._typed = any(self._casts)
 
     def setup(self, t0: float, values: Mapping[str, Any]) -> None:
         self.close()

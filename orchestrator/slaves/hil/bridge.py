@@ -35,11 +35,11 @@ from typing import Any
 import numpy as np
 
 from orchestrator import procs
-from orchestrator.engine.slave import Slave, Variable
-from orchestrator.engine.types import from_float
+from orchestrator.engine.slave import Variable
 from orchestrator.errors import InputError, SimulationError, WatchdogError
 from orchestrator.settings import from_mapping, setting
 from orchestrator.slaves.hil import protocol as pr
+from orchestrator.slaves.hil.link_slave import LinkSlave
 from orchestrator.slaves.hil.transport import UdpLink, parse_address, resolve_address
 from orchestrator.slaves.hil.watchdog import Liveness
 
@@ -96,7 +96,7 @@ def link_key(name: str | None) -> bytes | None:
     return value.encode("utf-8")
 
 
-class HILSlave(Slave):
+class HILSlave(LinkSlave):
     """A rig (or its emulator) behind the UDP protocol, standing in for a plant slave.
 
     Parameters
@@ -108,11 +108,8 @@ class HILSlave(Slave):
         The scenario's ``hil`` section (:class:`HILSettings`; defaults there).
     """
 
-    EXACT_OUTPUTS = True
-
     def __init__(self, name: str, variables: Mapping[str, Variable], config: Mapping[str, Any]) -> None:
-        super().__init__(name)
-        self._variables = dict(variables)
+        super().__init__(name, variables)
         self.settings = from_mapping(HILSettings, dict(config))
         self.misses_limit = self.settings.watchdog.misses
         self.timeout = self.settings.watchdog.timeout
@@ -121,21 +118,9 @@ class HILSlave(Slave):
         self._emulator: subprocess.Popen | None = None
         self._inputs: list[str] = []
         self._outputs: list[str] = []
-        self._log: list[str] = []
         self._t = 0.0
 
     # ------------------------------------------------------------------ interface
-    def variables(self) -> Mapping[str, Variable]:
-        return self._variables
-
-    def log_tail(self) -> list[str]:
-        return self._log[-20:]
-
-    def bind(self, inputs: Sequence[str], outputs: Sequence[str]) -> None:
-        self._inputs, self._outputs = list(inputs), list(outputs)
-        # Numbers travel as float64; integer and Boolean outputs become their type again.
-        self._casts = [from_float(self._variables[n].type) for n in outputs]
-        self._typed = any(self._casts)
 
     def setup(self, t0: float, values: Mapping[str, Any]) -> None:
         self.close()
