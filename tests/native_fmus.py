@@ -192,7 +192,7 @@ def _clocked3_xml() -> str:
     return """<?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="3.0" modelName="Clocked3" instantiationToken="{clocked3-slfm-test-0001}"
   generationTool="slfm tests" variableNamingConvention="structured">
-  <CoSimulation modelIdentifier="Clocked3" canHandleVariableCommunicationStepSize="true" hasEventMode="true"/>
+  <CoSimulation modelIdentifier="Clocked3" canHandleVariableCommunicationStepSize="false" hasEventMode="true"/>
   <ModelVariables>
     <Float64 name="time" valueReference="0" causality="independent" variability="continuous"/>
     <Clock name="sample" valueReference="1" causality="input" intervalVariability="constant"

@@ -2,10 +2,12 @@
 
 - A clock connects to a clock; a number connects to a clock only from a scenario signal (it ticks
   where the signal is not 0).
-- A periodic input clock ticks on its own: a source is accepted only if it is a periodic clock of the
-  same interval.
+- A time-based input clock ticks on its own: a source is accepted only if both are periodic clocks
+  of the same interval.
 - A triggered input clock needs a source: a connection, or a ``tick`` event.
-- Co-Simulation: a periodic input clock's ticks must fall on communication points of the slave's step.
+- Co-Simulation: a periodic input clock's ticks must fall on communication points of the slave's step,
+  unless the FMU can be stopped at a tick inside a step (early return on request, or a variable
+  communication step: :func:`~orchestrator.slaves.fmu.clocks.tick_capability`).
 """
 
 from __future__ import annotations
@@ -18,7 +20,7 @@ from orchestrator.errors import FMUDescriptionError
 from orchestrator.scenario.checks.core import Checker, parse_endpoint
 from orchestrator.scenario.model import SlaveConfig
 from orchestrator.slaves.fmu import choose_interface
-from orchestrator.slaves.fmu.clocks import ClockInfo, off_grid, read_clocks
+from orchestrator.slaves.fmu.clocks import ClockInfo, off_grid, read_clocks, tick_capability
 
 
 def _clocks(cfg: SlaveConfig) -> dict[str, ClockInfo]:
@@ -56,8 +58,8 @@ def check_clocks(
                 f"{c.dst}.{c.dst_var} is a clock: its source must be a clock or a scenario signal, "
                 f"found {c.src}.{c.src_var} ({src_type})",
             )
-        elif dst is not None and dst.periodic:
-            if src is None or not src.periodic:
+        elif dst is not None and dst.time_based:
+            if src is None or not (src.periodic and dst.periodic):
                 what = f"{c.src}.{c.src_var} is {src.kind() if src else 'a signal'}"
                 ck.add(
                     path,
@@ -73,21 +75,27 @@ def check_clocks(
     for name, cfg in slaves.items():
         step = h * cfg.step_multiple if isinstance(h, int | float) else None
         scheduled = _interface(cfg) == "scheduled-execution"
+        stops_at_ticks = scheduled or (bool(clocks[name]) and cfg.fmu is not None and _capability(cfg) is not None)
         for clock in clocks[name].values():
             if clock.causality != "input":
                 continue
             ref = f"{name}.{clock.name}"
-            if not clock.periodic and clock.interval_variability != "countdown":
+            if not clock.time_based:
                 if (name, clock.name) not in driven and ref not in ticked:
                     ck.add(
                         ("slaves", name),
                         f"input clock {ref} ({clock.kind()}) has no source: connect an output clock or a "
                         f"signal to it, or tick it with an event (tick: [{ref}])",
                     )
-            elif clock.periodic and step is not None and not scheduled:
+            elif clock.periodic and step is not None and not stops_at_ticks:
                 why = off_grid(clock, step)
                 if why:
-                    ck.add(("time", "step"), f"input clock {ref} ({clock.kind()}) misses communication points: {why}")
+                    ck.add(
+                        ("time", "step"),
+                        f"input clock {ref} ({clock.kind()}) misses communication points: {why}, and {name}'s FMU "
+                        "can neither return early on request (canReturnEarlyAfterIntermediateUpdate) nor take a "
+                        "variable communication step (canHandleVariableCommunicationStepSize)",
+                    )
 
 
 def check_tick_targets(ck: Checker, path: tuple, targets: list[Any], slaves: dict[str, SlaveConfig]) -> None:
@@ -108,6 +116,13 @@ def check_tick_targets(ck: Checker, path: tuple, targets: list[Any], slaves: dic
 def _interface(cfg: SlaveConfig) -> str | None:
     try:
         return choose_interface(cfg.fmu, cfg.interface) if cfg.fmu is not None else None
+    except FMUDescriptionError:
+        return None
+
+
+def _capability(cfg: SlaveConfig) -> str | None:
+    try:
+        return tick_capability(cfg.fmu) if cfg.fmu is not None else None
     except FMUDescriptionError:
         return None
 

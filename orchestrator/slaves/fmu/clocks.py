@@ -1,17 +1,20 @@
 """FMI 3.0 clocks: what a model description declares of them, and when an input clock ticks.
 
 FMPy reads a Clock variable's causality and ``intervalVariability`` but not its interval, shift or
-priority; those come from the XML here. Intervals:
+priority; those come from the XML here. When each kind ticks (FMI 3.0, 2.2.9):
 
-- ``constant``: ``intervalDecimal`` (and ``shiftDecimal``) of the description; the slave ticks it;
-- ``fixed``, ``tunable``, ``changing``: the FMU's ``fmi3GetIntervalDecimal`` once, after
-  initialization (``intervalDecimal`` when it reports no change); a later change is not followed;
-- ``countdown``: the FMU announces each tick in an event (``fmi3GetIntervalDecimal`` qualifier changed):
-  the next tick is the event's time plus the interval;
+- ``constant``: ``intervalDecimal`` (and ``shiftDecimal``) of the description;
+- ``fixed``, ``tunable``: ``intervalDecimal`` when the description gives it, else the FMU's
+  ``fmi3GetIntervalDecimal`` (and ``fmi3GetShiftDecimal``) in Initialization Mode; a tunable clock's
+  interval is asked again after every event, and a changed one applies from the last tick on;
+- ``changing``: the first tick ``fmi3GetIntervalDecimal`` after the start (Initialization Mode), each
+  next one the interval the FMU gives in the event where the clock ticked, after that tick;
+- ``countdown``: the FMU announces each tick in an event (qualifier ``fmi3IntervalChanged``): the
+  tick is the event's time plus the interval;
 - ``triggered``: ticks when its source says so (a clock connection, a scenario signal, a ``tick`` event).
 
-Tick ``j`` of a periodic clock is at ``t0 + shift + j interval`` computed from the integer j, never
-accumulated.
+Tick ``j`` of a periodic clock is at ``anchor + j interval`` computed from the integer j, never
+accumulated (the anchor is ``t0 + shift``, or the last tick before a tunable interval changed).
 """
 
 from __future__ import annotations
@@ -27,7 +30,8 @@ from lxml import etree
 from orchestrator.errors import FMUDescriptionError
 
 INTERVAL_KINDS = ("constant", "fixed", "tunable", "changing", "countdown", "triggered")
-PERIODIC = ("constant", "fixed", "tunable", "changing")
+PERIODIC = ("constant", "fixed", "tunable")
+ANNOUNCED = ("changing", "countdown")  # the FMU gives each next tick's interval
 TICK_TOLERANCE = 1e-9  # of the interval: a communication point this close to a tick is the tick's point
 
 
@@ -46,8 +50,13 @@ class ClockInfo:
 
     @property
     def periodic(self) -> bool:
-        """Ticks at a known interval without a source (the slave ticks it)."""
+        """Ticks at ``anchor + j interval`` (constant, fixed, tunable)."""
         return self.interval_variability in PERIODIC
+
+    @property
+    def time_based(self) -> bool:
+        """Ticks by itself, at times the description or the FMU gives (every kind but triggered)."""
+        return self.interval_variability != "triggered"
 
     def kind(self) -> str:
         """``constant 0.03 s``, ``triggered``, ... for listings and messages."""
@@ -55,6 +64,32 @@ class ClockInfo:
             shift = f", shift {self.shift:g} s" if self.shift else ""
             return f"{self.interval_variability} {self.interval:g} s{shift}"
         return self.interval_variability
+
+
+def _description(path: Path) -> Any:
+    try:
+        with zipfile.ZipFile(path) as zf:
+            return etree.fromstring(zf.read("modelDescription.xml"))
+    except (OSError, KeyError, zipfile.BadZipFile, etree.XMLSyntaxError) as exc:
+        raise FMUDescriptionError(f"{path} is not a readable FMU: {exc}") from None
+
+
+def tick_capability(path: str | Path) -> str | None:
+    """How a Co-Simulation FMU can be stopped at an input clock's tick inside a communication step.
+
+    ``"early return"``: it declares ``canReturnEarlyAfterIntermediateUpdate`` (with
+    ``providesIntermediateUpdate``), so the slave asks it to return at the tick from the intermediate
+    update callback; ``"variable step"``: it declares ``canHandleVariableCommunicationStepSize``, so
+    the slave ends its ``fmi3DoStep`` at the tick; None: neither, its ticks must meet the grid.
+    """
+    cs = _description(Path(path)).find("CoSimulation")
+    if cs is None:
+        return None
+    if cs.get("canReturnEarlyAfterIntermediateUpdate") == "true" and cs.get("providesIntermediateUpdate") == "true":
+        return "early return"
+    if cs.get("canHandleVariableCommunicationStepSize") == "true":
+        return "variable step"
+    return None
 
 
 def read_clocks(path: str | Path) -> dict[str, ClockInfo]:
@@ -67,11 +102,7 @@ def read_clocks(path: str | Path) -> dict[str, ClockInfo]:
         intervalDecimal.
     """
     path = Path(path)
-    try:
-        with zipfile.ZipFile(path) as zf:
-            root = etree.fromstring(zf.read("modelDescription.xml"))
-    except (OSError, KeyError, zipfile.BadZipFile, etree.XMLSyntaxError) as exc:
-        raise FMUDescriptionError(f"{path} is not a readable FMU: {exc}") from None
+    root = _description(path)
     out: dict[str, ClockInfo] = {}
     variables = root.find("ModelVariables")
     for el in variables.iter("Clock") if variables is not None else ():
@@ -123,35 +154,55 @@ def off_grid(clock: ClockInfo, h: float) -> str | None:
 
 @dataclass
 class Schedule:
-    """When a slave's input clocks tick: periodic ones by their interval, countdown ones when announced,
-    triggered ones when asked; every tick's time is kept (``times``)."""
+    """When a slave's input clocks tick: periodic ones by their interval, changing and countdown ones
+    when announced, triggered ones when asked; every tick's time is kept (``times``)."""
 
     clocks: list[ClockInfo]
     t0: float = 0.0
+    anchor: dict[str, float] = field(default_factory=dict)  # periodic: the time of tick 0 of its interval
     next_index: dict[str, int] = field(default_factory=dict)
     intervals: dict[str, float] = field(default_factory=dict)
-    countdown: dict[str, float] = field(default_factory=dict)  # name -> the announced tick's time
+    announced: dict[str, float] = field(default_factory=dict)  # changing, countdown: the next tick's time
     pending: set[str] = field(default_factory=set)  # triggered ticks asked for the current point
     times: dict[str, list[float]] = field(default_factory=dict)
 
-    def start(self, t0: float, intervals: dict[str, float]) -> None:
-        """Restart at ``t0`` with the periodic clocks' intervals (from the description or the FMU)."""
+    def start(self, t0: float, intervals: dict[str, float], shifts: dict[str, float] | None = None) -> None:
+        """Restart at ``t0`` with the periodic clocks' intervals (and shifts, when not the description's)."""
         self.t0 = t0
         self.intervals = dict(intervals)
-        self.next_index = {c.name: 0 for c in self.clocks if c.name in self.intervals}
-        self.countdown.clear()
+        shifts = shifts or {}
+        self.anchor = {c.name: t0 + shifts.get(c.name, c.shift) for c in self.clocks if c.name in self.intervals}
+        self.next_index = {name: 0 for name in self.anchor}
+        self.announced.clear()
         self.pending.clear()
         self.times = {c.name: [] for c in self.clocks}
 
     def tick_time(self, clock: ClockInfo, j: int) -> float:
-        """t0 + shift + j interval."""
-        return self.t0 + clock.shift + j * self.intervals[clock.name]
+        """anchor + j interval."""
+        return self.anchor[clock.name] + j * self.intervals[clock.name]
 
     def next_time(self, clock: ClockInfo) -> float:
-        """The next tick of a periodic or announced countdown clock (inf: none)."""
+        """The next tick of a periodic or announced clock (inf: none)."""
         if clock.name in self.next_index:
             return self.tick_time(clock, self.next_index[clock.name])
-        return self.countdown.get(clock.name, math.inf)
+        return self.announced.get(clock.name, math.inf)
+
+    def tolerance(self, clock: ClockInfo) -> float:
+        """How close to a tick a time is the tick's time."""
+        return TICK_TOLERANCE * self.intervals.get(clock.name, 1.0)
+
+    def announce(self, clock: ClockInfo, when: float, interval: float) -> None:
+        """An announced clock's next tick is at ``when``, ``interval`` after the event that announced it."""
+        self.announced[clock.name] = when
+        if interval > 0.0:  # the tolerance of its ticks (an interval of 0 ticks in the same event)
+            self.intervals[clock.name] = interval
+
+    def retime(self, clock: ClockInfo, interval: float) -> None:
+        """A tunable clock's new interval: the next tick is the last one plus it."""
+        ticks = self.times.get(clock.name)
+        if ticks:
+            self.anchor[clock.name], self.next_index[clock.name] = ticks[-1], 1
+        self.intervals[clock.name] = interval
 
     def due(self, t: float) -> list[tuple[ClockInfo, float]]:
         """The clocks that tick at ``t`` (a tick within the tolerance), in priority order, each with its
@@ -161,18 +212,35 @@ class Schedule:
             when = self.next_time(c)
             if c.name in self.pending:
                 out.append((c, t))
-            elif abs(when - t) <= TICK_TOLERANCE * self.intervals.get(c.name, 1.0):
+            elif abs(when - t) <= self.tolerance(c):
                 out.append((c, when))
             else:
                 continue
             self.consume(c)
         return ordered(out)
 
+    def next_inside(self, start: float, end: float) -> float | None:
+        """The first tick of a time-based clock after ``start`` and before ``end`` (not at either)."""
+        inside = [
+            when
+            for c in self.clocks
+            if start + self.tolerance(c) < (when := self.next_time(c)) < end - self.tolerance(c)
+        ]
+        return min(inside) if inside else None
+
+    def missed(self, t: float) -> tuple[ClockInfo, float] | None:
+        """A time-based clock whose tick lies before ``t`` and was not taken (None: every one was)."""
+        for c in self.clocks:
+            when = self.next_time(c)
+            if when < t - self.tolerance(c):
+                return c, when
+        return None
+
     def due_before(self, end: float) -> list[tuple[ClockInfo, float]]:
-        """The ticks of periodic and countdown clocks before ``end`` (not at it), consumed, in time order."""
+        """The ticks of time-based clocks before ``end`` (not at it), consumed, in time order."""
         out = []
         for c in self.clocks:
-            while (when := self.next_time(c)) < end - TICK_TOLERANCE * self.intervals.get(c.name, 1.0):
+            while (when := self.next_time(c)) < end - self.tolerance(c):
                 out.append((c, when))
                 self.consume(c)
         return ordered(out)
@@ -182,7 +250,7 @@ class Schedule:
         self.pending.discard(clock.name)
         if clock.name in self.next_index:
             self.next_index[clock.name] += 1
-        self.countdown.pop(clock.name, None)
+        self.announced.pop(clock.name, None)
 
     def record(self, clock: ClockInfo, t: float) -> None:
         """Keep a tick's time."""

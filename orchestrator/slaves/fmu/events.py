@@ -2,11 +2,17 @@
 
 Both keep the slave interface; what the other slaves see is in docs/exchange-semantics.md:
 
-- Input clocks tick at communication points. A periodic one (constant, fixed, tunable, changing)
-  ticks at ``t0 + shift + j interval``; a countdown one when the FMU announced it; a triggered one
-  when its input (a connected output clock, a scenario signal) is true at the point, or a ``tick``
-  event asks (:meth:`ClockedSlave.tick_clock`). The ticks of a point are handled in ``set_inputs``,
-  after the point's inputs are set, in priority order.
+- Input clocks tick at their own times (:class:`~orchestrator.slaves.fmu.clocks.Schedule`): a
+  periodic one at ``anchor + j interval``, a changing or countdown one when the FMU announced it, a
+  triggered one when its input (a connected output clock, a scenario signal) is true at a
+  communication point, or a ``tick`` event asks (:meth:`ClockedSlave.tick_clock`). Ticks at a
+  communication point are handled in ``set_inputs``, after the point's inputs are set, in priority
+  order; ticks inside a communication step in ``do_step``, at their own time (Co-Simulation: the FMU
+  is stopped there by early return on request or by a shorter ``fmi3DoStep``, see
+  :func:`~orchestrator.slaves.fmu.clocks.tick_capability`; an FMU that can do neither is refused).
+- The intervals the FMU gives (``fixed``/``tunable`` without ``intervalDecimal``, ``changing``,
+  ``countdown``) are read in Initialization Mode, and again after every event (a changing clock's
+  after its tick), with their qualifiers.
 - Output clocks are polled after every event iteration and model partition; an output clock's value
   is True at a communication point where it ticked since the previous one.
 - Clocked variables are read only at their clocks' ticks (and once after initialization); between
@@ -19,7 +25,7 @@ Both keep the slave interface; what the other slaves see is in docs/exchange-sem
   :meth:`EventFMU3Slave.next_event_time`): inputs are set in Event Mode, ``fmi3UpdateDiscreteStates`` runs until
   nothing more is needed (at most :data:`MAX_EVENT_ITERATIONS` times) and Step Mode follows.
 - Scheduled Execution: ``fmi3ActivateModelPartition`` for each tick, at the tick's time; ticks
-  between communication points (a countdown clock) are activated in ``do_step`` at their own time.
+  between communication points are activated in ``do_step`` at their own time.
 """
 
 from __future__ import annotations
@@ -45,14 +51,22 @@ from fmpy.fmi3 import (
 )
 
 from orchestrator.errors import SimulationError, StopRequested
-from orchestrator.slaves.fmu.clocks import ClockInfo, Schedule, off_grid, ordered, read_clocks
+from orchestrator.slaves.fmu.clocks import (
+    TICK_TOLERANCE,
+    ClockInfo,
+    Schedule,
+    off_grid,
+    ordered,
+    read_clocks,
+    tick_capability,
+)
 from orchestrator.slaves.fmu.fmi3 import FMU3Slave
 
 MAX_EVENT_ITERATIONS = 1000
 """fmi3UpdateDiscreteStates calls in one event before the FMU is said not to converge."""
 MAX_EARLY_RETURNS = 100_000
 """Early returns within one communication step before the step is said not to advance."""
-_CHANGED = 2  # fmi3IntervalChanged
+_NOT_YET_KNOWN, _UNCHANGED, _CHANGED = 0, 1, 2  # fmi3IntervalQualifier
 
 
 class ClockedSlave(FMU3Slave):
@@ -137,21 +151,64 @@ class ClockedSlave(FMU3Slave):
         raise NotImplementedError
 
     # ------------------------------------------------------------------ clocks
-    def _intervals(self) -> dict[str, float]:
-        """Each periodic input clock's interval: the FMU's (after initialization) or the description's."""
-        out: dict[str, float] = {}
+    def _start_schedule(self) -> None:
+        """Restart the schedule with the intervals the description or the FMU gives (Initialization Mode)."""
+        intervals: dict[str, float] = {}
+        shifts: dict[str, float] = {}
+        first: dict[str, float] = {}
         for c in self._inputs_clocks:
-            if not c.periodic:
+            if not c.time_based:
                 continue
-            interval = c.interval
-            if c.interval_variability != "constant":
-                got, qualifier = self._interval(c)
-                if qualifier == _CHANGED:
-                    interval = got
-            if interval is None or not (interval > 0.0 and math.isfinite(interval)):
-                raise SimulationError(self.name, self._t, f"input clock {c.name} has no interval ({c.kind()})")
-            out[c.name] = interval
-        return out
+            if c.periodic and c.interval is not None:  # constant, or fixed/tunable the importer may set
+                intervals[c.name] = c.interval
+                continue
+            got, qualifier = self._interval(c)
+            if c.periodic:
+                if qualifier == _NOT_YET_KNOWN or not (got > 0.0 and math.isfinite(got)):
+                    raise SimulationError(
+                        self.name,
+                        self._t,
+                        f"input clock {c.name} ({c.kind()}) has no interval: fmi3GetIntervalDecimal gave "
+                        f"{got!r} (qualifier {qualifier})",
+                    )
+                intervals[c.name] = got
+                shifts[c.name] = self._shift(c)
+            elif qualifier != _NOT_YET_KNOWN:
+                first[c.name] = self._checked(c, got)
+        self._schedule.start(self._t, intervals, shifts)
+        for name, interval in first.items():  # FMI 3.0: t_0 = t_start + T_interval,0
+            self._schedule.announce(self._clock_info[name], self._t + interval, interval)
+
+    def _follow_intervals(self, t: float, ticked: set[str], countdowns: bool = True) -> None:
+        """Read the intervals the FMU may have changed in the event at ``t`` and schedule from them:
+        countdown clocks after every event, changing ones after their own tick, tunable ones without
+        ``intervalDecimal`` after every event."""
+        for c in self._inputs_clocks:
+            kind = c.interval_variability
+            if not (
+                (kind == "countdown" and countdowns)
+                or (kind == "changing" and c.name in ticked)
+                or (kind == "tunable" and c.interval is None)
+            ):
+                continue
+            got, qualifier = self._interval(c)
+            if kind == "tunable":
+                if qualifier == _CHANGED and got != self._schedule.intervals[c.name]:
+                    self._schedule.retime(c, self._checked(c, got, positive=True))
+            elif qualifier == _CHANGED:
+                self._schedule.announce(c, t + self._checked(c, got), got)
+            elif qualifier == _UNCHANGED and kind == "changing":  # the same interval again, from this tick
+                last = self._schedule.intervals.get(c.name, 0.0)
+                self._schedule.announce(c, t + last, last)
+
+    def _checked(self, clock: ClockInfo, interval: float, positive: bool = False) -> float:
+        if not (math.isfinite(interval) and (interval > 0.0 if positive else interval >= 0.0)):
+            raise SimulationError(
+                self.name,
+                self._t,
+                f"input clock {clock.name} ({clock.kind()}): fmi3GetIntervalDecimal gave the interval {interval!r}",
+            )
+        return interval
 
     def _interval(self, clock: ClockInfo) -> tuple[float, int]:
         vr = (fmi3ValueReference * 1)(clock.vr)
@@ -159,13 +216,15 @@ class ClockedSlave(FMU3Slave):
         self._guard(f"fmi3GetIntervalDecimal({clock.name})", self._fmu.getIntervalDecimal, vr, value, qualifier)
         return value[0], qualifier[0]
 
-    def _countdowns(self, t: float) -> None:
-        """A countdown clock whose interval the FMU changed ticks that interval after ``t``."""
-        for c in self._inputs_clocks:
-            if c.interval_variability == "countdown":
-                interval, qualifier = self._interval(c)
-                if qualifier == _CHANGED:
-                    self._schedule.countdown[c.name] = t + interval
+    def _shift(self, clock: ClockInfo) -> float:
+        vr = (fmi3ValueReference * 1)(clock.vr)
+        value = (fmi3Float64 * 1)()
+        self._guard(f"fmi3GetShiftDecimal({clock.name})", self._fmu.getShiftDecimal, vr, value)
+        if not (math.isfinite(value[0]) and value[0] >= 0.0):
+            raise SimulationError(
+                self.name, self._t, f"input clock {clock.name}: fmi3GetShiftDecimal gave the shift {value[0]!r}"
+            )
+        return value[0]
 
     def _poll_output_clocks(self, t: float) -> list[str]:
         """The output clocks that tick now (their clocked outputs are read)."""
@@ -206,21 +265,47 @@ class EventFMU3Slave(ClockedSlave):
         super().__init__(name, path, logging)
         cs = self._md.coSimulation
         self._early = bool(cs.canReturnEarlyAfterIntermediateUpdate or cs.mightReturnEarlyFromDoStep)
+        self._capability = tick_capability(self.path) if self._inputs_clocks else None
+        self._return_at: float | None = None  # the tick the intermediate update callback asks to return at
         self._in_event_mode = False
         self._next_event = math.inf
         self._grid: float | None = None  # the step whose grid the periodic clocks were checked against
 
     def _check_grid(self, t: float, h: float) -> None:
-        """Periodic input clocks whose intervals the FMU gave at run time must meet the grid too."""
-        clocks = [replace(c, interval=self._schedule.intervals[c.name]) for c in self._inputs_clocks if c.periodic]
-        for clock, why in check_grid(clocks, h):
-            raise SimulationError(
-                self.name, t, f"input clock {clock.name} ({clock.kind()}) misses communication points: {why}"
-            )
+        """Periodic input clocks whose intervals the FMU gave at run time must meet the grid too, unless
+        the FMU can be stopped at their ticks."""
+        if self._capability is None:
+            clocks = [replace(c, interval=self._schedule.intervals[c.name]) for c in self._inputs_clocks if c.periodic]
+            for clock, why in check_grid(clocks, h):
+                raise SimulationError(
+                    self.name,
+                    t,
+                    f"input clock {clock.name} ({clock.kind()}) misses communication points: {why}, and the FMU "
+                    "can neither return early on request nor take a variable communication step",
+                )
         self._grid = h
 
     def _options(self) -> dict[str, Any]:
-        return {"eventModeUsed": True, "earlyReturnAllowed": self._early}
+        options: dict[str, Any] = {"eventModeUsed": True, "earlyReturnAllowed": self._early}
+        if self._capability == "early return":
+            options["intermediateUpdate"] = self._intermediate_update
+        return options
+
+    def _intermediate_update(
+        self,
+        env: Any,
+        time: float,
+        set_requested: bool,
+        get_allowed: bool,
+        step_finished: bool,
+        can_return_early: bool,
+        requested: Any,
+        return_time: Any,
+    ) -> None:
+        """Ask the FMU to return at the tick inside the step (nothing else is exchanged in between)."""
+        if can_return_early and self._return_at is not None:
+            requested[0] = True
+            return_time[0] = max(self._return_at, time)
 
     def next_event_time(self) -> float:
         """The time of the FMU's next time event, as its last event said (inf: none announced)."""
@@ -229,6 +314,7 @@ class EventFMU3Slave(ClockedSlave):
     def setup(self, t0: float, values: Any) -> None:
         self._stop = None
         self._grid = None
+        self._return_at = None
         self._in_event_mode = False
         self._next_event = math.inf
         self._ticked.clear()
@@ -236,9 +322,9 @@ class EventFMU3Slave(ClockedSlave):
         super().setup(t0, values)
 
     def exit_initialization(self) -> None:
+        self._start_schedule()  # FMI 3.0: the FMU's intervals are asked in Initialization Mode
         super().exit_initialization()
         self._in_event_mode = True  # with eventModeUsed the FMU leaves initialization into Event Mode
-        self._schedule.start(self._t, self._intervals())
         self._read_all_clocked()
         self._last_discrete = None
 
@@ -254,42 +340,71 @@ class EventFMU3Slave(ClockedSlave):
             self._guard("fmi3EnterEventMode", self._fmu.enterEventMode)
         if data:
             self._guard("setting the inputs", self._in_access.write, data, variable=", ".join(self._in_names))
-        if due:
-            vrs = (fmi3ValueReference * len(due))(*(c.vr for c, _ in due))
-            on = (fmi3Clock * len(due))(*([True] * len(due)))
-            self._guard("fmi3SetClock", self._fmu.fmi3SetClock, self._fmu.component, vrs, len(due), on)
-        self._iterate(due[0][1] if due else t)  # a periodic tick's own time, t0 + shift + j interval
-        for clock, when in due:
-            self._schedule.record(clock, when)
-            self._read_clocked(clock.name)
+        self._iterate(due[0][1] if due else t, due)  # a periodic tick's own time, anchor + j interval
         self._enter_step_mode()
 
-    def _iterate(self, t: float) -> None:
-        """fmi3UpdateDiscreteStates until the FMU needs no more, then poll the output clocks."""
+    def _set_clocks(self, due: list[tuple[ClockInfo, float]]) -> None:
+        vrs = (fmi3ValueReference * len(due))(*(c.vr for c, _ in due))
+        on = (fmi3Clock * len(due))(*([True] * len(due)))
+        self._guard("fmi3SetClock", self._fmu.fmi3SetClock, self._fmu.component, vrs, len(due), on)
+        for clock, when in due:
+            self._schedule.record(clock, when)
+
+    def _iterate(self, t: float, due: list[tuple[ClockInfo, float]]) -> None:
+        """Set the ticking clocks, then fmi3UpdateDiscreteStates until the FMU needs no more (a clock
+        announced for this same time is set in the same event), polling the output clocks and the
+        intervals after each call; the ticked clocks' outputs are read at the end."""
         self._events += 1
+        ticked = list(due)
+        if due:
+            self._set_clocks(due)
         for _ in range(MAX_EVENT_ITERATIONS):
             need, terminate, _, _, defined, next_time = self._guard(
                 "fmi3UpdateDiscreteStates", self._fmu.updateDiscreteStates
             )
             self._poll_output_clocks(t)
-            self._countdowns(t)
+            self._follow_intervals(t, {c.name for c, _ in due})
+            due = []
             if terminate:
                 self._stop = StopRequested(self.name, t, "the FMU asked to terminate the simulation in an event")
                 raise self._stop
             if not need:
-                self._next_event = next_time if defined else math.inf
-                return
-        raise SimulationError(
-            self.name,
-            t,
-            f"the event did not converge: fmi3UpdateDiscreteStates still asked for another iteration "
-            f"(discreteStatesNeedUpdate) after {MAX_EVENT_ITERATIONS} calls",
-            log=self.log_tail(),
-        )
+                due = self._schedule.due(t)  # a countdown of interval 0, or a changing clock's 0
+                if not due:
+                    self._next_event = next_time if defined else math.inf
+                    break
+                self._set_clocks(due)
+                ticked += due
+        else:
+            raise SimulationError(
+                self.name,
+                t,
+                f"the event did not converge: fmi3UpdateDiscreteStates still asked for another iteration "
+                f"(discreteStatesNeedUpdate) after {MAX_EVENT_ITERATIONS} calls",
+                log=self.log_tail(),
+            )
+        for clock, _ in ticked:
+            self._read_clocked(clock.name)
 
     def _enter_step_mode(self) -> None:
         self._guard("fmi3EnterStepMode", self._fmu.enterStepMode)
         self._in_event_mode = False
+
+    def _step(self, now: float, h: float, t: float) -> float:
+        """One fmi3DoStep from ``now`` over ``h``: the time reached (before ``now + h``: an early return)."""
+        self._t_arg.value = now
+        self._h_arg.value = h
+        status = self._do_step(*self._step_args)
+        if self._terminate.value and status <= 2:
+            self._t = t
+            raise StopRequested(
+                self.name, self._last_time.value, "the FMU asked to terminate the simulation (terminateSimulation)"
+            )
+        if status > 1:
+            self._t = now
+            raise self._fail(status, f"fmi3DoStep(t = {now!r}, h = {h!r})")
+        early = bool(self._flags[2].value) and self._last_time.value < now + h
+        return self._last_time.value if early else now + h
 
     def do_step(self, t: float, h: float) -> None:
         if self._grid is None or self._grid != h:
@@ -299,33 +414,54 @@ class EventFMU3Slave(ClockedSlave):
         self._ticked.clear()
         end, now = t + h, t
         for _ in range(MAX_EARLY_RETURNS):
-            self._t_arg.value = now
-            self._h_arg.value = end - now
-            status = self._do_step(*self._step_args)
-            if self._terminate.value and status <= 2:
-                self._t = t
-                raise StopRequested(
-                    self.name, self._last_time.value, "the FMU asked to terminate the simulation (terminateSimulation)"
-                )
-            if status > 1:
+            tick = self._schedule.next_inside(now, end)
+            if tick is not None and self._capability is None:
                 self._t = now
-                what = f"fmi3DoStep(t = {now!r}, h = {end - now!r})"
-                raise self._fail(status, what)
-            early = self._flags[2].value and self._last_time.value < end
-            reached = self._last_time.value if early else end
-            if self._flags[0].value:  # eventHandlingNeeded: an event of the FMU's own, handled where it is
-                self._t = reached
+                raise SimulationError(self.name, now, self._unreachable(tick, t, end))
+            if tick is not None and self._capability == "variable step":
+                reached = self._step(now, tick - now, t)
+            else:
+                self._return_at = tick
+                try:
+                    reached = self._step(now, end - now, t)
+                finally:
+                    self._return_at = None
+            at_tick = tick is not None and abs(reached - tick) <= TICK_TOLERANCE * max(h, 1e-300)
+            if tick is not None and not at_tick and reached > tick:
+                self._t = now
+                raise SimulationError(
+                    self.name,
+                    now,
+                    f"{self._unreachable(tick, t, end, what='is')}: asked to return there, the FMU reached "
+                    f"t = {reached!r}",
+                )
+            if at_tick or self._flags[0].value:  # a tick, or eventHandlingNeeded: an event where it is
+                when = tick if at_tick and tick is not None else reached
+                self._t = when
                 self._guard("fmi3EnterEventMode", self._fmu.enterEventMode)
                 self._in_event_mode = True
-                self._iterate(reached)
+                self._iterate(when, self._schedule.due(when) if at_tick else [])
                 self._enter_step_mode()
-            if not early:
+                reached = when
+            if reached >= end:
                 self._t = end
                 return
             if not reached > now:
                 raise SimulationError(self.name, now, f"fmi3DoStep returned early at t = {reached!r} without advancing")
             now = reached
         raise SimulationError(self.name, t, f"fmi3DoStep returned early {MAX_EARLY_RETURNS} times in one step")
+
+    def _unreachable(self, tick: float, t: float, end: float, what: str = "cannot be") -> str:
+        names = [c for c in self._inputs_clocks if self._schedule.next_time(c) == tick]
+        clock = names[0] if names else self._inputs_clocks[0]
+        where = f"input clock {clock.name} ({clock.kind()}) ticks at t = {tick!r}, inside the communication step "
+        where += f"from {t!r} to {end!r}"
+        if what == "is":
+            return where
+        return (
+            f"{where}, and the FMU can neither return early on request (canReturnEarlyAfterIntermediateUpdate) "
+            "nor take a variable communication step (canHandleVariableCommunicationStepSize)"
+        )
 
 
 def check_grid(clocks: Sequence[ClockInfo], h: float) -> list[tuple[ClockInfo, str]]:
@@ -397,8 +533,8 @@ class ScheduledSlave(ClockedSlave):
         super().setup(t0, values)
 
     def exit_initialization(self) -> None:
+        self._start_schedule()
         super().exit_initialization()
-        self._schedule.start(self._t, self._intervals())
         self._read_all_clocked()
 
     def _point(self, t: float, data: list[Any], changed: bool) -> None:
@@ -420,8 +556,8 @@ class ScheduledSlave(ClockedSlave):
             self._read_clocked(clock.name)
             if self._updated:
                 self._poll_output_clocks(when)
-                self._countdowns(when)
-                queue = ordered(queue + self._schedule.due(when))
+            self._follow_intervals(when, {clock.name}, countdowns=self._updated)
+            queue = ordered(queue + self._schedule.due(when))
 
     def do_step(self, t: float, h: float) -> None:
         self._ticked.clear()
