@@ -225,6 +225,53 @@ def _clocked3_xml() -> str:
 """
 
 
+_EARLY3_CAPABILITIES = {
+    "Early3": 'canHandleVariableCommunicationStepSize="false" providesIntermediateUpdate="true" '
+    'canReturnEarlyAfterIntermediateUpdate="true"',
+    "Split3": 'canHandleVariableCommunicationStepSize="true"',
+    "Rigid3": 'canHandleVariableCommunicationStepSize="false"',
+}
+
+
+def _early3_xml(name: str = "Early3") -> str:
+    """Early3 returns early on request; Split3 (the same source) takes a variable communication step;
+    Rigid3 can do neither."""
+    capability = _EARLY3_CAPABILITIES[name]
+    return f"""<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="{name}" instantiationToken="{{early3-slfm-test-0001}}"
+  generationTool="slfm tests" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="{name}" hasEventMode="true" {capability}/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" causality="independent" variability="continuous"/>
+    <Clock name="sample" valueReference="1" causality="input" intervalVariability="fixed" priority="1"
+      description="the FMU gives interval and shift"/>
+    <Clock name="burst" valueReference="2" causality="input" intervalVariability="countdown" priority="2"
+      description="a new interval after every tick"/>
+    <Float64 name="u" valueReference="3" causality="input" variability="continuous" start="0"/>
+    <Float64 name="held" valueReference="4" causality="output" variability="discrete" clocks="1"/>
+    <Int32 name="sample_count" valueReference="5" causality="output" variability="discrete" clocks="1"/>
+    <Float64 name="sample_time" valueReference="6" causality="output" variability="discrete" clocks="1"/>
+    <Int32 name="burst_count" valueReference="7" causality="output" variability="discrete" clocks="2"/>
+    <Float64 name="burst_time" valueReference="8" causality="output" variability="discrete" clocks="2"/>
+    <Float64 name="sample_interval" valueReference="9" causality="parameter" variability="fixed" start="0.025"/>
+    <Float64 name="sample_shift" valueReference="10" causality="parameter" variability="fixed" start="0"/>
+    <Float64 name="burst_first" valueReference="11" causality="parameter" variability="fixed" start="0.013"/>
+    <Int32 name="early_returns" valueReference="12" causality="output" variability="discrete"/>
+    <Int32 name="steps" valueReference="13" causality="output" variability="discrete"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="4" dependencies="1 3"/>
+    <Output valueReference="5" dependencies="1"/>
+    <Output valueReference="6" dependencies="1"/>
+    <Output valueReference="7" dependencies="2"/>
+    <Output valueReference="8" dependencies="2"/>
+    <Output valueReference="12" dependencies=""/>
+    <Output valueReference="13" dependencies=""/>
+  </ModelStructure>
+</fmiModelDescription>
+"""
+
+
 def _lag2_xml() -> str:
     """Lag2 as exporters that declare no dependencies write it: every output then depends on every
     input (FMI 2.0, 3.3.3); Modelica-style names with dots."""
@@ -262,16 +309,20 @@ MODELS = {
     "Ball2": (2, _ball2_xml),
     "Clocked3": (3, _clocked3_xml),
     "Lag2": (2, _lag2_xml),
+    "Early3": (3, _early3_xml),
+    "Split3": (3, lambda: _early3_xml("Split3")),
+    "Rigid3": (3, lambda: _early3_xml("Rigid3")),
 }
+SOURCES = {"Split3": "early3", "Rigid3": "early3"}  # models built from another model's source
 
 
 def build(model: str, folder: Path) -> Path:
-    """Compile tests/fmus/<model lowercase>.c and package it as <folder>/<model>.fmu."""
+    """Compile tests/fmus/<model lowercase>.c (or the source SOURCES names) and package it as <folder>/<model>.fmu."""
     version, xml = MODELS[model]
     folder.mkdir(parents=True, exist_ok=True)
     platform = fmpy.platform_tuple if version == 3 else fmpy.platform
     library = folder / f"{model}{fmpy.sharedLibraryExtension}"
-    source = HERE / f"{model.lower()}.c"
+    source = HERE / f"{SOURCES.get(model, model.lower())}.c"
     native.compile_c([source], library, include=[Path(fmpy.__file__).parent / "c-code"], flags=FLAGS, libraries=())
     fmu = folder / f"{model}.fmu"
     with zipfile.ZipFile(fmu, "w", zipfile.ZIP_DEFLATED) as zf:

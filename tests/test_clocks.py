@@ -36,6 +36,12 @@ def clocked(tmp_path_factory) -> Path:
     return build("Clocked3", tmp_path_factory.mktemp("clocked"))
 
 
+@pytest.fixture(scope="module")
+def early(tmp_path_factory) -> dict[str, Path]:
+    folder = tmp_path_factory.mktemp("early")
+    return {model: build(model, folder) for model in ("Early3", "Split3", "Rigid3")}
+
+
 def reference_fmu(name: str) -> Path:
     path = Path(REFERENCE or "") / f"{name}.fmu"
     if not REFERENCE or not path.is_file():
@@ -207,6 +213,109 @@ def test_a_tick_event_must_name_a_triggered_input_clock(tmp_path, clocked, capsy
     err = capsys.readouterr().err
     assert "a.sample is constant 0.03 s: only a triggered clock is ticked by an event" in err
     assert "no input clock 'a.u'" in err
+
+
+# ------------------------------------------------------------------ ticks inside a communication step
+EARLY_NAMES = ["sample_count", "sample_time", "burst_count", "burst_time", "early_returns", "steps"]
+
+
+def burst_ticks(first: float, stop: float) -> list[float]:
+    """Early3's countdown by hand: t_1 = 0 + first, t_k+1 = t_k + (k + 1) first."""
+    ticks, t = [], 0.0 + first
+    while t <= stop:
+        ticks.append(t)
+        t = t + (len(ticks) + 1) * first
+    return ticks
+
+
+def test_ticks_between_communication_points_come_by_early_return_exact_to_the_bit(early):
+    s = open_fmu("c", early["Early3"])
+    assert isinstance(s, EventFMU3Slave) and s._capability == "early return"
+    rows = run_master(s, 0.01, 30, EARLY_NAMES)  # 0 .. 0.30 s on a grid of 0.01 s
+    ticks = s.clock_ticks()
+    # sample: interval and shift from the FMU (0.025 s, 0): 13 ticks, every other one inside a step
+    assert ticks["sample"] == [0.0 + 0.0 + j * 0.025 for j in range(13)]
+    # burst: a countdown with a new interval after every tick: 0.013, 0.039, 0.078, 0.13, 0.195, 0.273
+    assert ticks["burst"] == burst_ticks(0.013, 0.3) and len(ticks["burst"]) == 6
+    last = dict(zip(["t", *EARLY_NAMES], rows[-1]))
+    # inside a step: 6 sample ticks (odd j) and 5 burst ticks (0.13 is a communication point)
+    assert last["early_returns"] == 11 and last["steps"] == 30 + 11
+    assert s.report()["clocks"] == {"c.sample": 13.0, "c.burst": 6.0, "c.events": 19.0}
+    # what the others see at a point: the last tick inside the step before it, at the FMU's own time
+    at = {round(r[0], 9): dict(zip(EARLY_NAMES, r[1:])) for r in rows}
+    assert at[0.03]["sample_count"] == 2 and at[0.03]["sample_time"] == ticks["sample"][1]
+    assert at[0.2]["burst_count"] == 5 and at[0.2]["burst_time"] == ticks["burst"][4]
+    assert at[0.19]["burst_count"] == 4 and at[0.19]["burst_time"] == ticks["burst"][3]
+    s.close()
+
+
+def test_an_fmu_with_a_variable_step_is_stopped_at_the_ticks_by_shorter_steps(early):
+    runs = {}
+    for model in ("Early3", "Split3"):
+        s = open_fmu("c", early[model])
+        rows = run_master(s, 0.01, 30, EARLY_NAMES, values={"sample_interval": 0.03, "sample_shift": 0.005})
+        runs[model] = (s.clock_ticks(), [r[:4] for r in rows], rows[-1][5:])
+        s.close()
+    assert runs["Split3"][:2] == runs["Early3"][:2]  # the same ticks and counts, by either capability
+    ticks = runs["Split3"][0]
+    assert ticks["sample"] == [0.0 + 0.005 + j * 0.03 for j in range(10)]  # shift 0.005: all inside steps
+    assert runs["Early3"][2] == [10 + 5, 30 + 15] and runs["Split3"][2] == [0, 30 + 15]
+
+
+def test_a_sandboxed_fmu_returns_early_exactly_as_in_process(early):
+    runs = []
+    for slave in (open_fmu("c", early["Early3"]), SandboxedFMU("c", early["Early3"])):
+        rows = run_master(slave, 0.01, 20, EARLY_NAMES, values={"burst_first": 0.007})
+        runs.append((rows, slave.clock_ticks(), slave.report()))
+        slave.close()
+    assert runs[1] == runs[0]
+    assert runs[0][1]["burst"] == burst_ticks(0.007, 0.2)
+
+
+def test_an_fmu_that_cannot_stop_inside_a_step_is_refused_naming_the_clock_and_both_numbers(clocked, early):
+    s = open_fmu("c", clocked)  # Clocked3: a constant 0.03 s clock, no early return, no variable step
+    with pytest.raises(
+        SimulationError,
+        match=r"input clock sample \(constant 0.03 s\) misses communication points: its interval 0.03 s is not "
+        r"a whole number of communication steps of 0.02 s, and the FMU can neither return early on request nor "
+        r"take a variable communication step",
+    ):
+        run_master(s, 0.02, 3, ["sample_count"])
+    s.close()
+    s = open_fmu("c", early["Rigid3"])  # the interval the FMU gives meets the grid, the countdown does not
+    with pytest.raises(
+        SimulationError,
+        match=r"input clock burst \(countdown\) ticks at t = 0.013, inside the communication step from 0.01 to "
+        r"0.02, and the FMU can neither return early on request \(canReturnEarlyAfterIntermediateUpdate\)",
+    ):
+        run_master(s, 0.01, 5, ["burst_count"], values={"sample_interval": 0.02})
+    s.close()
+
+
+def test_validation_accepts_an_off_grid_clock_where_the_fmu_can_take_a_variable_step(tmp_path, clocked):
+    variable = tmp_path / "Clocked3.fmu"  # Clocked3 declaring canHandleVariableCommunicationStepSize
+    with zipfile.ZipFile(clocked) as src, zipfile.ZipFile(variable, "w") as dst:
+        for item in src.infolist():
+            data = src.read(item)
+            if item.filename == "modelDescription.xml":
+                data = data.replace(
+                    b'canHandleVariableCommunicationStepSize="false"', b'canHandleVariableCommunicationStepSize="true"'
+                )
+            dst.writestr(item, data)
+    text = """
+    time: {start: 0.0, stop: 0.3, step: 0.02}
+    slaves:
+      a: {type: fmu, fmu: FMU}
+    events:
+      - {time: 0.1, tick: [a.trigger]}
+    """
+    for fmu, code in ((clocked, 2), (variable, 0)):
+        assert main(["validate", str(scenario(tmp_path, text.replace("FMU", str(fmu))))]) == code
+    s = open_fmu("c", variable)
+    rows = run_master(s, 0.02, 15, ["sample_count"])
+    assert s.clock_ticks()["sample"] == [0.0 + j * 0.03 for j in range(11)]  # 0 .. 0.3, every other one inside
+    assert rows[-1][1] == 11
+    s.close()
 
 
 # ------------------------------------------------------------------------- the Reference-FMUs
