@@ -318,6 +318,32 @@ def test_validation_accepts_an_off_grid_clock_where_the_fmu_can_take_a_variable_
     s.close()
 
 
+def test_in_a_scenario_the_fmu_holds_the_inputs_of_the_point_and_the_others_see_ticks_at_points(tmp_path, early):
+    path = scenario(
+        tmp_path,
+        f"""
+        time: {{start: 0.0, stop: 0.1, step: 0.01}}
+        signals:
+          u: {{type: ramp, slope: 1.0, stop: 10.0}}
+        slaves:
+          a: {{type: fmu, fmu: {early["Early3"]}}}
+        connections:
+          - u -> a.u
+        record: {{signals: all}}
+        """,
+    )
+    out = tmp_path / "out"
+    assert main(["run", str(path), "--out", str(out), "--no-plots", "--quiet"]) == 0
+    rows = {round(float(r["time"]), 9): r for r in csv.DictReader(open(out / "results.csv"))}
+    # the tick at 0.025 inside the step from 0.02: u as set at 0.02, seen by the others at 0.03
+    assert float(rows[0.03]["a.held"]) == float(rows[0.02]["u.y"]) and float(rows[0.02]["a.held"]) == 0.0 + 0.0
+    assert (
+        float(rows[0.03]["a.sample_time"]) == 0.025 and rows[0.1]["a.early_returns"] == "5"
+    )  # .013 .025 .039 .075 .078
+    log = (out / "run.log").read_text()
+    assert "engine: python (auto fell back: slave a is an FMI 3.0 FMU with event mode or clocks" in log
+
+
 # ------------------------------------------------------------------------- the Reference-FMUs
 CLOCKS_REFERENCE = [  # Clocks' schedule (its model description), as the Reference-FMUs' own scs_synchronous gives it
     (0, 1, 1, 0, 2), (1, 2, 2, 0, 4), (2, 3, 2, 0, 5), (3, 4, 2, 0, 6), (4, 5, 2, 1, 8),

@@ -67,6 +67,7 @@ def slave_obstacle(name: str, slave: Slave) -> str | None:
         return None
     if type(slave) in SIGNALS:
         return None
+    from orchestrator.slaves.fmu.events import ClockedSlave
     from orchestrator.slaves.fmu.me import ModelExchangeSlave
     from orchestrator.slaves.fmu.sandbox import SandboxedFMU
     from orchestrator.slaves.hil.bridge import HILSlave
@@ -74,6 +75,11 @@ def slave_obstacle(name: str, slave: Slave) -> str | None:
     cls = type(slave)
     if isinstance(slave, ModelExchangeSlave) or type(slave).__name__ == "ModelExchange3Slave":
         return f"slave {name} is a Model Exchange FMU (the native loop steps Co-Simulation FMUs)"
+    if isinstance(slave, ClockedSlave):
+        return (
+            f"slave {name} is an FMI 3.0 FMU with event mode or clocks (the native loop steps Co-Simulation "
+            "FMUs without events)"
+        )
     if isinstance(slave, SandboxedFMU):
         return f"slave {name} runs in a sandbox process"
     if isinstance(slave, HILSlave):
