@@ -81,17 +81,20 @@ def quanser_spec(params: quanser.QuanserParameters | None = None) -> ModelSpec:
     )
 
 
-def compiled_spec(name: str) -> ModelSpec:
-    """A compiled law of fmus.compiled (its parameters' start values: the twin's defaults)."""
+def compiled_spec(name: str, sample: float | None = None) -> ModelSpec:
+    """A compiled law of fmus.compiled (its parameters' start values: the twin's defaults); with
+    ``sample``, its sampled FMI 3.0 build: the law runs at the ticks of an input clock of that interval."""
     law = compiled.law(name)
+    if sample is not None:
+        compiled.sample_clock(name, sample)  # a bad interval is refused before anything is built
     return ModelSpec(
         name,
         (law.source, *compiled.SHARED_SOURCES),
         compiled.SHARED_HEADERS,
-        lambda g, v: compiled.render(name, g, v),
-        lambda g: compiled.config_header(name, g),
+        lambda g, v: compiled.render(name, g, v, sample),
+        lambda g: compiled.config_header(name, g, sample),
         law.label,
-        name,
+        name if sample is None else f"{name}-sample{sample!r}",
         ("m",),
     )
 

@@ -411,8 +411,22 @@ def variables(name: str) -> list[Variable]:
     return out
 
 
-def render(name: str, guid: str = "{GUID}", fmi_version: int = 2) -> str:
-    """modelDescription.xml (FMI 2.0 or 3.0, Co-Simulation) of a compiled law."""
+def sample_clock(name: str, interval: float) -> fmi_xml.SampleClock:
+    """The input clock of a sampled build: the value reference after the law's variables.
+
+    Raises
+    ------
+    ValueError
+        An interval that is not a finite number > 0.
+    """
+    if isinstance(interval, bool) or not isinstance(interval, int | float) or not (0.0 < interval < float("inf")):
+        raise ValueError(f"{name}: the sample interval must be a finite number of seconds > 0, got {interval!r}")
+    return fmi_xml.SampleClock(len(variables(name)) + 1, float(interval))
+
+
+def render(name: str, guid: str = "{GUID}", fmi_version: int = 2, sample: float | None = None) -> str:
+    """modelDescription.xml (FMI 2.0 or 3.0, Co-Simulation) of a compiled law; with ``sample`` (FMI
+    3.0 only) the law runs at the ticks of an input clock of that interval."""
     spec = law(name)
     return fmi_xml.render(
         name,
@@ -422,11 +436,13 @@ def render(name: str, guid: str = "{GUID}", fmi_version: int = 2) -> str:
         guid,
         fmi_version,
         model_exchange=False,
+        clock=sample_clock(name, sample) if sample is not None else None,
     )
 
 
-def config_header(name: str, guid: str) -> str:
-    """model_config.h: the variables' table (kind, start, name) and a VR_* macro per port."""
+def config_header(name: str, guid: str, sample: float | None = None) -> str:
+    """model_config.h: the variables' table (kind, start, name) and a VR_* macro per port (and, for a
+    sampled build, the clock's MODEL_VR_SAMPLE and MODEL_SAMPLE_INTERVAL)."""
     spec = law(name)
     vs = variables(name)
     n = len(vs) + 1
@@ -446,4 +462,7 @@ def config_header(name: str, guid: str) -> str:
     for port in spec.ports:
         defines[_macro(port.name)] = vr
         vr += len(_scalar_names(port))
+    if sample is not None:
+        clock = sample_clock(name, sample)
+        defines.update({"MODEL_VR_SAMPLE": clock.vr, "MODEL_SAMPLE_INTERVAL": repr(clock.interval)})
     return fmi_xml.config_header(guid, defines)

@@ -78,6 +78,15 @@ class Variable:
     depends: tuple[str, ...] = ()
 
 
+@dataclass(frozen=True)
+class SampleClock:
+    """A periodic input clock (FMI 3.0, ``fixed`` interval) that clocks every output: a sampled law."""
+
+    vr: int
+    interval: float
+    name: str = "sample"
+
+
 def _variable_attrs(v: Variable) -> list[str]:
     """The attributes FMI 2.0's ScalarVariable and FMI 3.0's Float64 share."""
     attrs = [
@@ -152,6 +161,7 @@ def render(
     guid: str,
     fmi_version: int = 2,
     model_exchange: bool = True,
+    clock: SampleClock | None = None,
 ) -> str:
     """modelDescription.xml for Co-Simulation (and Model Exchange) from one shared library.
 
@@ -169,6 +179,8 @@ def render(
     fmi_version : {2, 3}
     model_exchange : bool
         Declare Model Exchange too (models with continuous states; a discrete-time law has none).
+    clock : SampleClock, optional
+        FMI 3.0: an input clock clocking every output (``hasEventMode``).
 
     Returns
     -------
@@ -179,7 +191,9 @@ def render(
     if any(v.vr == TIME_VR for v in variables):
         raise ValueError(f"value reference {TIME_VR} is reserved for the time variable")
     if fmi_version == 3:
-        return _render3(identifier, description, variables, guid, model_exchange)
+        return _render3(identifier, description, variables, guid, model_exchange, clock)
+    if clock is not None:
+        raise ValueError(f"clock {clock.name}: FMI 2.0 has no clocks (build for FMI 3.0)")
     return _render2(identifier, description, variables, sources(model_sources, 2), guid, model_exchange)
 
 
@@ -226,18 +240,36 @@ def _render2(
     return "\n".join(lines)
 
 
-def _float64(v: Variable, vr: Mapping[str, int]) -> str:
-    return f"    <Float64 {' '.join(_variable_attrs(v) + _value_attrs(v, vr))}/>"
+def _float64(v: Variable, vr: Mapping[str, int], clock: SampleClock | None = None) -> str:
+    attrs = _variable_attrs(v) + _value_attrs(v, vr)
+    if clock is not None and v.causality == "output":  # a clocked variable: discrete-time, of the clock
+        attrs = [a.replace('variability="continuous"', 'variability="discrete"') for a in attrs]
+        attrs.append(f'clocks="{clock.vr}"')
+    return f"    <Float64 {' '.join(attrs)}/>"
 
 
-def _render3(identifier: str, description: str, variables: Sequence[Variable], token: str, model_exchange: bool) -> str:
+def _clock(clock: SampleClock) -> str:
+    return (
+        f'    <Clock name="{clock.name}" valueReference="{clock.vr}" causality="input" intervalVariability="fixed" '
+        f'intervalDecimal="{clock.interval!r}" description="the law runs at its ticks; its outputs are held between"/>'
+    )
+
+
+def _render3(
+    identifier: str,
+    description: str,
+    variables: Sequence[Variable],
+    token: str,
+    model_exchange: bool,
+    clock: SampleClock | None = None,
+) -> str:
     # FMI 3.0 refers to variables by value reference, not by index, and lists sources only in
     # buildDescription.xml.
     vr = {v.name: v.vr for v in variables}
 
     def unknown(tag: str, v: Variable) -> str:
-        deps = " ".join(str(vr[n]) for n in v.depends)
-        return f'    <{tag} valueReference="{v.vr}" dependencies="{deps}"/>'
+        refs = [str(vr[n]) for n in v.depends] + ([str(clock.vr)] if clock is not None and tag == "Output" else [])
+        return f'    <{tag} valueReference="{v.vr}" dependencies="{" ".join(refs)}"/>'
 
     lines = [
         '<?xml version="1.0" encoding="UTF-8"?>',
@@ -258,13 +290,14 @@ def _render3(identifier: str, description: str, variables: Sequence[Variable], t
         ),
         f'  <CoSimulation modelIdentifier="{identifier}" canHandleVariableCommunicationStepSize="true" '
         'canGetAndSetFMUState="true" canSerializeFMUState="true" providesIntermediateUpdate="false" '
-        'hasEventMode="false"/>',
+        f'hasEventMode="{"true" if clock is not None else "false"}"/>',
         *_units(),
         _EXPERIMENT,
         "  <ModelVariables>",
         f'    <Float64 name="time" valueReference="{TIME_VR}" causality="independent" variability="continuous" '
         'unit="s" description="simulation time"/>',
-        *(_float64(v, vr) for v in variables),
+        *(_float64(v, vr, clock) for v in variables),
+        *([_clock(clock)] if clock is not None else []),
         "  </ModelVariables>",
         "  <ModelStructure>",
         *(unknown("Output", v) for v in variables if v.causality == "output"),

@@ -19,9 +19,12 @@ from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 from fmpy.fmi3 import FMU3Slave
 
-from fmus.build import ensure_builtin
+from fmus.build import build_model, compiled_spec, ensure_builtin
 from fmus.compiled import LAWS, fmu_values, twin_class, variables
+from fmus.presets import preset
 from orchestrator.cli import main
+from orchestrator.slaves.fmu import open_fmu
+from orchestrator.slaves.fmu.events import EventFMU3Slave
 
 TOLERANCE = 1e-12
 
@@ -365,3 +368,80 @@ def test_stepping_allocates_nothing(name):
     assert after_init >= 3 and count[0] == after_init
     slave.terminate()
     slave.freeInstance()
+
+
+def _sampled_fmu(name: str, interval: float, folder: Path) -> Path:
+    return build_model(compiled_spec(name, sample=interval), folder / f"{name}.fmu", 3)
+
+
+@pytest.mark.parametrize("name", ["NestedTerminalSMC", "LinearSMC", "JointPD", "FixedTimeObserver"])
+def test_a_sampled_fmi3_build_at_k_h_gives_the_python_twin_at_step_multiple_k(tmp_path, name):
+    """The law at the ticks of its input clock (interval 4 h) against the Python slave the master
+    would step every 4th tick by 4 h (inputs sampled there, outputs held between): every output at
+    every one of 301 points equal to the bit."""
+    h, m, n = 1e-3, 4, 300
+    cls = twin_class(name)
+    params = {**cls.with_defaults({}), "model": preset("paper", 2)}
+    twin, sampled = cls("c"), open_fmu("c", _sampled_fmu(name, m * h, tmp_path))
+    assert isinstance(sampled, EventFMU3Slave)
+    inputs, outputs = [v.name for v in cls.INPUTS], [v.name for v in cls.OUTPUTS]
+    for s in (twin, sampled):
+        s.bind(inputs, outputs)
+    twin.setup(0.0, {k: v for k, v in params.items() if k in cls.PARAMETERS})  # the model, if it takes one
+    sampled.setup(0.0, fmu_values(name, params, m * h))
+    for s in (twin, sampled):
+        s.enter_initialization()
+        s.exit_initialization()
+    rng = np.random.default_rng(5)
+    held: list[float] = []
+    seen = []
+    for k in range(n + 1):
+        u = list(rng.uniform(-0.5, 0.5, len(inputs)))
+        sampled.set_inputs(u)
+        if k % m == 0:
+            twin.set_inputs(u)
+            held = list(twin.get_outputs())
+        assert list(sampled.get_outputs()) == held, f"t = {k * h}"
+        seen.append(tuple(held))
+        if k < n:
+            sampled.do_step(0.0 + k * h, h)
+            if k % m == 0:
+                twin.do_step(0.0 + k * h, m * h)
+    assert sampled.clock_ticks()["sample"] == [0.0 + j * (m * h) for j in range(n // m + 1)]
+    assert len(set(seen)) == n // m + 1  # a new value at every tick, held in between
+    sampled.close()
+
+
+def test_a_sampled_build_without_event_mode_runs_the_law_every_step(tmp_path):
+    """An importer that does not use event mode (FMPy's simulate, most tools) cannot tick the clock:
+    the sampled build then gives the unsampled build's bits at every step."""
+    name = "NestedTerminalSMC"
+    cls = twin_class(name)
+    values = fmu_values(name, {**cls.with_defaults({}), "model": None}, 1e-3)
+    plain, vr = _instance(name, 3, values)
+    fmu = str(_sampled_fmu(name, 4e-3, tmp_path))
+    md = read_model_description(fmu)
+    assert md.coSimulation.hasEventMode and [v.name for v in md.modelVariables if v.type == "Clock"] == ["sample"]
+    sampled = FMU3Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier=name, instanceName=name)
+    sampled.instantiate()  # eventModeUsed = false
+    sampled.setFloat64([vr[k] for k in values], list(values.values()))
+    sampled.enterInitializationMode()
+    sampled.exitInitializationMode()
+    inputs, outputs = [vr[v.name] for v in cls.INPUTS], [vr[v.name] for v in cls.OUTPUTS]
+    rng = np.random.default_rng(7)
+    for k in range(100):
+        u = list(rng.uniform(-0.5, 0.5, len(inputs)))
+        plain.setFloat64(inputs, u)
+        sampled.setFloat64(inputs, u)
+        assert plain.getFloat64(outputs) == sampled.getFloat64(outputs)
+        plain.doStep(k * 1e-3, 1e-3)
+        sampled.doStep(k * 1e-3, 1e-3)
+
+
+def test_a_sample_clock_is_refused_for_fmi2_and_a_bad_interval_by_name():
+    with pytest.raises(ValueError, match=r"clock sample: FMI 2.0 has no clocks \(build for FMI 3.0\)"):
+        compiled_spec("JointPD", sample=0.004).render("{GUID}", 2)
+    with pytest.raises(
+        ValueError, match=r"JointPD: the sample interval must be a finite number of seconds > 0, got -1"
+    ):  # noqa: E501
+        compiled_spec("JointPD", sample=-1)

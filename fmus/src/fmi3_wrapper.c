@@ -6,7 +6,15 @@
  * present (the standard asks for all of them) and refuses with a message saying why.
  *
  * The instantiation token (MODEL_GUID) and the time variable's reference come from model_config.h.
+ *
+ * A sampled build (model_config.h defines MODEL_VR_SAMPLE, a compiled law's FMI 3.0 build with a
+ * sample interval) has one input clock, `sample`, of fixed interval MODEL_SAMPLE_INTERVAL, and
+ * hasEventMode. Instantiated with eventModeUsed, the law runs only at the clock's ticks: setting the
+ * clock in Event Mode and fmi3UpdateDiscreteStates compute the outputs from the inputs of that
+ * instant, hold them, and advance the law's state by the interval; fmi3DoStep only advances time.
+ * Without eventModeUsed the clock cannot tick and the law runs at every step as in the other builds.
  */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -14,9 +22,21 @@
 #include "fmu_instance.h"
 #include "model_config.h"
 
+#ifdef MODEL_VR_SAMPLE
+typedef struct {
+    int on;          /* eventModeUsed: the law runs at ticks only */
+    int active;      /* the clock was set in this Event Mode */
+    double interval; /* the clock's interval (fmi3SetIntervalDecimal in Initialization Mode) */
+    double held[MODEL_N_VARS];
+} Sampling;
+#endif
+
 typedef struct {
     fmi3InstanceEnvironment env;
     fmi3LogMessageCallback log;
+#ifdef MODEL_VR_SAMPLE
+    Sampling sampling;
+#endif
 } Callbacks;
 
 static void host_log(const Instance *inst, int status, const char *category, const char *message) {
@@ -38,9 +58,35 @@ static void host_release(const Instance *inst, void *p) {
     Instance *inst = (Instance *)instance;                                        \
     if (instance_bad_state(inst, function, allowed)) return fmi3Error
 
+#ifdef MODEL_VR_SAMPLE
+static Sampling *sampling(const Instance *inst) { return &((Callbacks *)inst->host_data)->sampling; }
+
+static void sampling_reset(Sampling *sp, int on) {
+    memset(sp, 0, sizeof(*sp));
+    sp->on = on;
+    sp->interval = MODEL_SAMPLE_INTERVAL;
+}
+
+/* A tick: the outputs from the present inputs, held until the next tick; the law's state advanced by
+ * the interval (as a twin stepped once per interval would be). */
+static int sampling_tick(Instance *inst) {
+    Sampling *sp = sampling(inst);
+    char msg[256];
+    if (model_validate(inst->data, msg, sizeof(msg)))
+        return instance_fail(inst, "fmi3UpdateDiscreteStates at t = %g: %s", inst->time, msg);
+    for (unsigned int vr = 1; vr < MODEL_N_VARS; vr++)
+        if (model_variable_kind(vr) == VAR_OUTPUT) model_get_real(inst->data, vr, &sp->held[vr]);
+    model_step(inst->data, sp->interval);
+    return ST_OK;
+}
+#endif
+
 static Instance *instantiate(const char *function, fmi3String name, fmi3String token, int co_simulation,
                              fmi3Boolean loggingOn, fmi3InstanceEnvironment env, fmi3LogMessageCallback log) {
-    Callbacks given = {env, log};
+    Callbacks given;
+    memset(&given, 0, sizeof(given));
+    given.env = env;
+    given.log = log;
     Instance probe;
     memset(&probe, 0, sizeof(probe));
     probe.name = (char *)(name ? name : "?");
@@ -99,11 +145,18 @@ fmi3Instance fmi3InstantiateCoSimulation(fmi3String instanceName, fmi3String ins
     (void)requiredIntermediateVariables;
     (void)nRequiredIntermediateVariables;
     (void)intermediateUpdate;
+#ifdef MODEL_VR_SAMPLE
+    Instance *inst = instantiate("fmi3InstantiateCoSimulation", instanceName, instantiationToken, 1, loggingOn,
+                                 instanceEnvironment, logMessage);
+    if (inst) sampling_reset(sampling(inst), eventModeUsed);
+    return inst;
+#else
     /* hasEventMode is false: an importer asking for event mode gets step mode, which the standard
      * allows (the FMU has no events to report). */
     (void)eventModeUsed;
     return instantiate("fmi3InstantiateCoSimulation", instanceName, instantiationToken, 1, loggingOn,
                        instanceEnvironment, logMessage);
+#endif
 }
 
 fmi3Instance fmi3InstantiateScheduledExecution(fmi3String instanceName, fmi3String instantiationToken,
@@ -144,10 +197,21 @@ fmi3Status fmi3EnterInitializationMode(fmi3Instance instance, fmi3Boolean tolera
 
 fmi3Status fmi3ExitInitializationMode(fmi3Instance instance) {
     ENTER("fmi3ExitInitializationMode", InitializationMode);
-    return (fmi3Status)instance_exit_initialization(inst, "fmi3ExitInitializationMode");
+    int status = instance_exit_initialization(inst, "fmi3ExitInitializationMode");
+#ifdef MODEL_VR_SAMPLE
+    if (status == ST_OK && inst->co_simulation && sampling(inst)->on) inst->state = EventMode;
+#endif
+    return (fmi3Status)status;
 }
 
 fmi3Status fmi3EnterEventMode(fmi3Instance instance) {
+#ifdef MODEL_VR_SAMPLE
+    if (instance && ((Instance *)instance)->co_simulation && sampling((Instance *)instance)->on) {
+        ENTER("fmi3EnterEventMode", StepMode);
+        inst->state = EventMode;
+        return fmi3OK;
+    }
+#endif
     ENTER("fmi3EnterEventMode", EventMode | ContinuousTimeMode);
     if (inst->co_simulation)
         return (fmi3Status)instance_fail(inst, "fmi3EnterEventMode: not supported in Co-Simulation (hasEventMode is false)");
@@ -164,6 +228,9 @@ fmi3Status fmi3Terminate(fmi3Instance instance) {
 fmi3Status fmi3Reset(fmi3Instance instance) {
     ENTER("fmi3Reset", ALIVE);
     instance_reset(inst);
+#ifdef MODEL_VR_SAMPLE
+    sampling_reset(sampling(inst), sampling(inst)->on);
+#endif
     return fmi3OK;
 }
 
@@ -179,6 +246,16 @@ fmi3Status fmi3GetFloat64(fmi3Instance instance, const fmi3ValueReference valueR
                           fmi3Float64 values[], size_t nValues) {
     ENTER("fmi3GetFloat64", READABLE);
     if (bad_count(inst, "fmi3GetFloat64", nValueReferences, nValues)) return fmi3Error;
+#ifdef MODEL_VR_SAMPLE
+    if (sampling(inst)->on && inst->state != InitializationMode) { /* the outputs of the last tick */
+        for (size_t i = 0; i < nValueReferences; i++) {
+            unsigned int vr = valueReferences[i];
+            if (model_variable_kind(vr) == VAR_OUTPUT) values[i] = sampling(inst)->held[vr];
+            else if (instance_get_reals(inst, "fmi3GetFloat64", &valueReferences[i], 1, &values[i])) return fmi3Error;
+        }
+        return fmi3OK;
+    }
+#endif
     return (fmi3Status)instance_get_reals(inst, "fmi3GetFloat64", valueReferences, nValueReferences, values);
 }
 
@@ -248,6 +325,14 @@ fmi3Status fmi3GetClock(fmi3Instance instance, const fmi3ValueReference vr[], si
 
 fmi3Status fmi3SetClock(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr, const fmi3Clock values[]) {
     ENTER("fmi3SetClock", SETTABLE);
+#ifdef MODEL_VR_SAMPLE
+    if (nvr == 1 && vr[0] == MODEL_VR_SAMPLE) {
+        if (inst->state != EventMode || !sampling(inst)->on)
+            return (fmi3Status)instance_fail(inst, "fmi3SetClock(sample): only in Event Mode (with eventModeUsed)");
+        sampling(inst)->active = values[0];
+        return fmi3OK;
+    }
+#endif
     (void)values;
     return (fmi3Status)instance_no_such_type(inst, "fmi3SetClock", vr, nvr, "Clock");
 }
@@ -334,6 +419,14 @@ fmi3Status fmi3ExitConfigurationMode(fmi3Instance instance) {
 fmi3Status fmi3GetIntervalDecimal(fmi3Instance instance, const fmi3ValueReference valueReferences[],
                                   size_t nValueReferences, fmi3Float64 intervals[],
                                   fmi3IntervalQualifier qualifiers[]) {
+#ifdef MODEL_VR_SAMPLE
+    if (nValueReferences == 1 && valueReferences[0] == MODEL_VR_SAMPLE) {
+        ENTER("fmi3GetIntervalDecimal", InitializationMode | EventMode);
+        intervals[0] = sampling(inst)->interval;
+        qualifiers[0] = fmi3IntervalUnchanged; /* a fixed interval, the description's or the importer's */
+        return fmi3OK;
+    }
+#endif
     (void)valueReferences; (void)nValueReferences; (void)intervals; (void)qualifiers;
     return not_provided(instance, "fmi3GetIntervalDecimal", "the model has no clocks");
 }
@@ -359,6 +452,16 @@ fmi3Status fmi3GetShiftFraction(fmi3Instance instance, const fmi3ValueReference 
 
 fmi3Status fmi3SetIntervalDecimal(fmi3Instance instance, const fmi3ValueReference valueReferences[],
                                   size_t nValueReferences, const fmi3Float64 intervals[]) {
+#ifdef MODEL_VR_SAMPLE
+    if (nValueReferences == 1 && valueReferences[0] == MODEL_VR_SAMPLE) {
+        ENTER("fmi3SetIntervalDecimal", InitializationMode); /* a fixed clock: before the run only */
+        if (!(intervals[0] > 0.0) || !isfinite(intervals[0]))
+            return (fmi3Status)instance_fail(inst, "fmi3SetIntervalDecimal(sample) = %g is invalid: expected a "
+                                                   "finite value > 0", intervals[0]);
+        sampling(inst)->interval = intervals[0];
+        return fmi3OK;
+    }
+#endif
     (void)valueReferences; (void)nValueReferences; (void)intervals;
     return not_provided(instance, "fmi3SetIntervalDecimal", "the model has no clocks");
 }
@@ -393,6 +496,12 @@ fmi3Status fmi3UpdateDiscreteStates(fmi3Instance instance, fmi3Boolean *discrete
                                     fmi3Boolean *valuesOfContinuousStatesChanged, fmi3Boolean *nextEventTimeDefined,
                                     fmi3Float64 *nextEventTime) {
     ENTER("fmi3UpdateDiscreteStates", EventMode);
+#ifdef MODEL_VR_SAMPLE
+    if (sampling(inst)->active) {
+        sampling(inst)->active = 0;
+        if (sampling_tick(inst)) return fmi3Error;
+    }
+#endif
     *discreteStatesNeedUpdate = fmi3False;
     *terminateSimulation = fmi3False;
     *nominalsOfContinuousStatesChanged = fmi3False;
@@ -470,6 +579,12 @@ fmi3Status fmi3GetNumberOfContinuousStates(fmi3Instance instance, size_t *nConti
 
 fmi3Status fmi3EnterStepMode(fmi3Instance instance) {
     ENTER("fmi3EnterStepMode", EventMode);
+#ifdef MODEL_VR_SAMPLE
+    if (inst->co_simulation && sampling(inst)->on) {
+        inst->state = StepMode;
+        return fmi3OK;
+    }
+#endif
     return (fmi3Status)instance_fail(inst, "fmi3EnterStepMode: not needed (hasEventMode is false: the FMU is in "
                                            "step mode after initialization)");
 }
@@ -489,7 +604,13 @@ fmi3Status fmi3DoStep(fmi3Instance instance, fmi3Float64 currentCommunicationPoi
                       fmi3Boolean *terminateSimulation, fmi3Boolean *earlyReturn, fmi3Float64 *lastSuccessfulTime) {
     ENTER("fmi3DoStep", StepMode);
     (void)noSetFMUStatePriorToCurrentPoint;
+#ifdef MODEL_VR_SAMPLE
+    int status = (sampling(inst)->on ? instance_hold_step : instance_do_step)(inst, "fmi3DoStep",
+                                                                             currentCommunicationPoint,
+                                                                             communicationStepSize);
+#else
     int status = instance_do_step(inst, "fmi3DoStep", currentCommunicationPoint, communicationStepSize);
+#endif
     *eventHandlingNeeded = fmi3False;
     *terminateSimulation = fmi3False;
     *earlyReturn = fmi3False;

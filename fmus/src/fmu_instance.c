@@ -160,7 +160,7 @@ int instance_no_such_type(Instance *inst, const char *function, const unsigned i
     return ST_OK;
 }
 
-int instance_do_step(Instance *inst, const char *function, double t, double h) {
+static int advance(Instance *inst, const char *function, double t, double h, int step_model) {
     if (!(h > 0.0) || !isfinite(h))
         return instance_fail(inst, "%s: communicationStepSize = %g is invalid: expected a finite value > 0", function,
                              h);
@@ -170,10 +170,18 @@ int instance_do_step(Instance *inst, const char *function, double t, double h) {
                              inst->time);
     char msg[256];
     if (model_validate(inst->data, msg, sizeof(msg))) return instance_fail(inst, "%s at t = %g: %s", function, t, msg);
-    model_step(inst->data, h);
+    if (step_model) model_step(inst->data, h);
     /* Time follows the master's communication points, so it cannot drift from them. */
     inst->time = t + h;
     return ST_OK;
+}
+
+int instance_do_step(Instance *inst, const char *function, double t, double h) {
+    return advance(inst, function, t, h, 1);
+}
+
+int instance_hold_step(Instance *inst, const char *function, double t, double h) {
+    return advance(inst, function, t, h, 0);
 }
 
 static int bad_nx(Instance *inst, const char *function, size_t nx) {

@@ -76,6 +76,8 @@ int instance_set_reals(Instance *inst, const char *function, const unsigned int 
 int instance_no_such_type(Instance *inst, const char *function, const unsigned int vr[], size_t n, const char *type);
 
 int instance_do_step(Instance *inst, const char *function, double t, double h);
+/* The same checks and the same time, but the model is not stepped (a sampled law between its ticks). */
+int instance_hold_step(Instance *inst, const char *function, double t, double h);
 
 /* Model Exchange arrays, each checking the length the importer passed. */
 int instance_get_states(Instance *inst, const char *function, double x[], size_t nx);
