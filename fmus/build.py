@@ -1,6 +1,6 @@
 """Compile the built-in FMUs (the plants SLFMPlant, QuanserRFL and the compiled laws of fmus.compiled) from C.
 
-Usage: ``slfm build-fmu [--model M] [--modes N] [--fmi 2|3] [--out PATH]`` (default: ``<model>.fmu``
+Usage: ``slfm build-fmu [--model M] [--modes N] [--fmi 2|3] [--sample SECONDS] [--out PATH]`` (default: ``<model>.fmu``
 in the current folder). Scenarios and the Python API get the same FMUs through
 :func:`ensure_builtin`, which builds each one once into the per-user cache
 (:mod:`orchestrator.native`) keyed by everything that goes into it. Each FMU carries its sources
@@ -236,14 +236,23 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--modes", type=int, default=2, help="SLFMPlant: number of flexible modes (default 2)")
     parser.add_argument("--fmi", type=int, choices=fmi_xml.FMI_VERSIONS, default=2, help="FMI version (default 2)")
     parser.add_argument("--out", type=Path, help="output FMU path (default <model>[_fmi3].fmu in this folder)")
+    parser.add_argument(
+        "--sample",
+        type=float,
+        metavar="SECONDS",
+        help="a compiled law, FMI 3.0: the law runs at the ticks of an input clock 'sample' of this interval",
+    )
 
 
 def run(args: argparse.Namespace) -> int:
     """``slfm build-fmu`` with parsed arguments; returns the exit code."""
     try:
+        if args.sample is not None and args.model not in compiled.LAWS:
+            raise ValueError(f"--sample is for a compiled law ({', '.join(compiled.LAWS)}), not {args.model}")
         if args.model != "SLFMPlant":
             out = args.out or Path(f"{args.model}{'_fmi3' if args.fmi == 3 else ''}.fmu")
-            path = build_model(_spec(args.model, args.modes), out, args.fmi)
+            spec = compiled_spec(args.model, args.sample) if args.sample is not None else _spec(args.model, args.modes)
+            path = build_model(spec, out, args.fmi)
         else:
             path = build_fmu(args.modes, args.out, fmi_version=args.fmi)
     except (CompilerNotFoundError, ValueError) as exc:

@@ -302,7 +302,11 @@ def _render3(
         "  <ModelStructure>",
         *(unknown("Output", v) for v in variables if v.causality == "output"),
         *(unknown("ContinuousStateDerivative", v) for v in variables if v.derivative_of),
-        *(f'    <InitialUnknown valueReference="{v.vr}"/>' for v in variables if v.initial == "calculated"),
+        *(  # clocked outputs get their values at the clock's first tick, not in initialization
+            f'    <InitialUnknown valueReference="{v.vr}"/>'
+            for v in variables
+            if v.initial == "calculated" and not (clock is not None and v.causality == "output")
+        ),
         "  </ModelStructure>",
         "</fmiModelDescription>",
         "",

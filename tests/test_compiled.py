@@ -24,6 +24,7 @@ from fmus.compiled import LAWS, fmu_values, twin_class, variables
 from fmus.presets import preset
 from orchestrator.cli import main
 from orchestrator.slaves.fmu import open_fmu
+from orchestrator.slaves.fmu.clocks import read_clocks
 from orchestrator.slaves.fmu.events import EventFMU3Slave
 
 TOLERANCE = 1e-12
@@ -443,5 +444,18 @@ def test_a_sample_clock_is_refused_for_fmi2_and_a_bad_interval_by_name():
         compiled_spec("JointPD", sample=0.004).render("{GUID}", 2)
     with pytest.raises(
         ValueError, match=r"JointPD: the sample interval must be a finite number of seconds > 0, got -1"
-    ):  # noqa: E501
+    ):
         compiled_spec("JointPD", sample=-1)
+
+
+def test_build_fmu_builds_a_sampled_law_that_fmpy_validates(tmp_path, capsys):
+    out = tmp_path / "pd.fmu"
+    assert main(["build-fmu", "--model", "JointPD", "--fmi", "3", "--sample", "0.004", "--out", str(out)]) == 0
+    assert {n: c.kind() for n, c in read_clocks(out).items()} == {"sample": "fixed 0.004 s"}
+    proc = subprocess.run(["fmpy", "validate", str(out)], capture_output=True, text=True)
+    assert proc.returncode == 0 and "No problems found" in proc.stdout, proc.stdout + proc.stderr
+    capsys.readouterr()
+    assert main(["build-fmu", "--model", "JointPD", "--sample", "0.004", "--out", str(tmp_path / "x.fmu")]) == 2
+    assert "clock sample: FMI 2.0 has no clocks (build for FMI 3.0)" in capsys.readouterr().err
+    assert main(["build-fmu", "--sample", "0.004", "--out", str(tmp_path / "y.fmu")]) == 2
+    assert "--sample is for a compiled law (NestedTerminalSMC" in capsys.readouterr().err
