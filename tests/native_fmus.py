@@ -258,6 +258,16 @@ def _early3_xml(name: str = "Early3") -> str:
     <Float64 name="burst_first" valueReference="11" causality="parameter" variability="fixed" start="0.013"/>
     <Int32 name="early_returns" valueReference="12" causality="output" variability="discrete"/>
     <Int32 name="steps" valueReference="13" causality="output" variability="discrete"/>
+    <Clock name="pulse" valueReference="14" causality="input" intervalVariability="changing" priority="3"
+      description="the next interval known at each tick"/>
+    <Clock name="beat" valueReference="15" causality="input" intervalVariability="tunable" priority="4"
+      description="interval: the tunable beat_interval"/>
+    <Int32 name="pulse_count" valueReference="16" causality="output" variability="discrete" clocks="14"/>
+    <Float64 name="pulse_time" valueReference="17" causality="output" variability="discrete" clocks="14"/>
+    <Int32 name="beat_count" valueReference="18" causality="output" variability="discrete" clocks="15"/>
+    <Float64 name="beat_time" valueReference="19" causality="output" variability="discrete" clocks="15"/>
+    <Float64 name="pulse_first" valueReference="20" causality="parameter" variability="fixed" start="1e300"/>
+    <Float64 name="beat_interval" valueReference="21" causality="parameter" variability="tunable" start="1e300"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="4" dependencies="1 3"/>
@@ -267,6 +277,10 @@ def _early3_xml(name: str = "Early3") -> str:
     <Output valueReference="8" dependencies="2"/>
     <Output valueReference="12" dependencies=""/>
     <Output valueReference="13" dependencies=""/>
+    <Output valueReference="16" dependencies="14"/>
+    <Output valueReference="17" dependencies="14"/>
+    <Output valueReference="18" dependencies="15"/>
+    <Output valueReference="19" dependencies="15"/>
   </ModelStructure>
 </fmiModelDescription>
 """

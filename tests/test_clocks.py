@@ -240,7 +240,7 @@ def test_ticks_between_communication_points_come_by_early_return_exact_to_the_bi
     last = dict(zip(["t", *EARLY_NAMES], rows[-1]))
     # inside a step: 6 sample ticks (odd j) and 5 burst ticks (0.13 is a communication point)
     assert last["early_returns"] == 11 and last["steps"] == 30 + 11
-    assert s.report()["clocks"] == {"c.sample": 13.0, "c.burst": 6.0, "c.events": 19.0}
+    assert s.report()["clocks"] == {"c.sample": 13.0, "c.burst": 6.0, "c.pulse": 0.0, "c.beat": 1.0, "c.events": 19.0}
     # what the others see at a point: the last tick inside the step before it, at the FMU's own time
     at = {round(r[0], 9): dict(zip(EARLY_NAMES, r[1:])) for r in rows}
     assert at[0.03]["sample_count"] == 2 and at[0.03]["sample_time"] == ticks["sample"][1]
@@ -260,6 +260,30 @@ def test_an_fmu_with_a_variable_step_is_stopped_at_the_ticks_by_shorter_steps(ea
     ticks = runs["Split3"][0]
     assert ticks["sample"] == [0.0 + 0.005 + j * 0.03 for j in range(10)]  # shift 0.005: all inside steps
     assert runs["Early3"][2] == [10 + 5, 30 + 15] and runs["Split3"][2] == [0, 30 + 15]
+
+
+def test_changing_and_tunable_intervals_the_fmu_gives_are_followed_after_every_tick(early):
+    s = open_fmu("c", early["Early3"])
+    names = ["pulse_count", "pulse_time", "beat_count", "beat_time"]
+    m = Master({"c": s}, [], 0.01, record=[f"c.{r}" for r in names])
+    rows: list[list] = []
+    m.after_tick.append(lambda k, t, v: rows.append([t, *(v[m.index[f"c.{r}"]] for r in names)]))
+    m.before_tick.append(lambda k, t: s.set_parameter("beat_interval", 0.05) if k == 10 else None)
+    m.initialize({"c": {"pulse_first": 0.011, "beat_interval": 0.04}})
+    m.run(30)
+    m.terminate()
+    ticks = s.clock_ticks()
+    # changing: after tick k the FMU gives (1 + k // 2) 0.011 (fmi3IntervalUnchanged every other tick)
+    pulse, t = [], 0.0 + 0.011
+    while t <= 0.3:
+        pulse.append(t)
+        t = t + (1 + len(pulse) // 2) * 0.011
+    assert ticks["pulse"] == pulse and len(pulse) == 9  # 0.011 0.022 0.044 0.066 0.099 0.132 0.176 0.22 0.275
+    # tunable: 0.04 until beat_interval = 0.05 is set at t = 0.1; the event there reports it, and the
+    # next tick is the last one (0.08) plus the new interval
+    assert ticks["beat"] == [0.0, 0.04, 0.08] + [0.08 + j * 0.05 for j in range(1, 5)]
+    assert rows[-1][1] == 9 and rows[-1][3] == 7 and rows[-1][2] == pulse[-1]
+    s.close()
 
 
 def test_a_sandboxed_fmu_returns_early_exactly_as_in_process(early):

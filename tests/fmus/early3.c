@@ -7,6 +7,12 @@
  *   burst  (input clock, countdown): the first tick burst_first after the start, each next one
  *          (burst_count + 1) * burst_first after the previous tick (a new interval after every tick);
  *          burst_count, burst_time as for sample
+ *   pulse  (input clock, changing): the first tick pulse_first after the start; after its k-th tick
+ *          the next is (1 + k / 2) * pulse_first later (integer division: the interval changes after
+ *          every other tick, fmi3IntervalUnchanged in between); its interval may only be asked in
+ *          Initialization Mode and in an Event Mode where it ticked
+ *   beat   (input clock, tunable, no intervalDecimal): interval the tunable parameter beat_interval;
+ *          a change is reported (fmi3IntervalChanged) in the next Event Mode
  *
  * Early return: with an intermediateUpdate callback the FMU calls it once at the start of every
  * fmi3DoStep with canReturnEarly; if the importer asks, it computes up to earlyReturnTime and returns
@@ -28,7 +34,8 @@
 
 enum {
     VR_TIME = 0, VR_SAMPLE, VR_BURST, VR_U, VR_HELD, VR_SAMPLE_COUNT, VR_SAMPLE_TIME, VR_BURST_COUNT,
-    VR_BURST_TIME, VR_SAMPLE_INTERVAL, VR_SAMPLE_SHIFT, VR_BURST_FIRST, VR_EARLY_RETURNS, VR_STEPS
+    VR_BURST_TIME, VR_SAMPLE_INTERVAL, VR_SAMPLE_SHIFT, VR_BURST_FIRST, VR_EARLY_RETURNS, VR_STEPS,
+    VR_PULSE, VR_BEAT, VR_PULSE_COUNT, VR_PULSE_TIME, VR_BEAT_COUNT, VR_BEAT_TIME, VR_PULSE_FIRST, VR_BEAT_INTERVAL
 };
 
 typedef enum { INSTANTIATED, INITIALIZATION, EVENT, STEP, TERMINATED } State;
@@ -40,8 +47,9 @@ typedef struct {
     State state;
     double start, time, u, held, sample_time, burst_time, sample_interval, sample_shift, burst_first;
     double grid_h, next_burst, burst_interval;
-    int sample_active, burst_active, burst_qualifier, sample_qualifier;
-    fmi3Int32 sample_count, burst_count, early_returns, steps;
+    double pulse_first, pulse_interval, next_pulse, pulse_time, beat_interval, beat_reported, beat_last, beat_time;
+    int sample_active, burst_active, burst_qualifier, sample_qualifier, pulse_active, pulse_ticked, beat_active;
+    fmi3Int32 sample_count, burst_count, early_returns, steps, pulse_count, beat_count;
 } Instance;
 
 static fmi3Status fail(Instance *c, const char *message) {
@@ -60,6 +68,11 @@ static void defaults(Instance *c) {
     c->sample_active = c->burst_active = 0;
     c->burst_qualifier = c->sample_qualifier = fmi3IntervalChanged;
     c->sample_count = c->burst_count = c->early_returns = c->steps = 0;
+    c->pulse_first = 1e300;  /* pulse and beat tick only when a test asks */
+    c->pulse_interval = c->next_pulse = c->pulse_time = c->beat_time = c->beat_last = 0.0;
+    c->beat_interval = c->beat_reported = 1e300;
+    c->pulse_active = c->pulse_ticked = c->beat_active = 0;
+    c->pulse_count = c->beat_count = 0;
 }
 
 const char *fmi3GetVersion(void) { return fmi3Version; }
@@ -122,6 +135,10 @@ fmi3Status fmi3ExitInitializationMode(fmi3Instance instance) {
     c->state = EVENT;
     c->burst_interval = c->burst_first;
     c->next_burst = c->start + c->burst_first;
+    c->pulse_interval = c->pulse_first;
+    c->next_pulse = c->start + c->pulse_first;
+    c->beat_reported = c->beat_interval;
+    c->beat_last = c->start;
     return fmi3OK;
 }
 
@@ -136,6 +153,7 @@ fmi3Status fmi3EnterStepMode(fmi3Instance instance) {
     Instance *c = (Instance *)instance;
     if (c->state != EVENT) return fail(c, "fmi3EnterStepMode outside Event Mode");
     c->state = STEP;
+    c->pulse_ticked = 0;
     return fmi3OK;
 }
 
@@ -167,7 +185,20 @@ fmi3Status fmi3UpdateDiscreteStates(fmi3Instance instance, fmi3Boolean *discrete
         c->next_burst = c->time + c->burst_interval;
         c->burst_qualifier = fmi3IntervalChanged;
     }
-    c->sample_active = c->burst_active = 0;
+    if (c->pulse_active) {
+        double before = c->pulse_interval;
+        c->pulse_count++;
+        c->pulse_time = c->time;
+        c->pulse_interval = (1 + c->pulse_count / 2) * c->pulse_first;
+        c->next_pulse = c->time + c->pulse_interval;
+        c->pulse_ticked = c->pulse_interval != before ? 2 : 1; /* the qualifier to report */
+    }
+    if (c->beat_active) {
+        c->beat_count++;
+        c->beat_time = c->time;
+        c->beat_last = c->time;
+    }
+    c->sample_active = c->burst_active = c->pulse_active = c->beat_active = 0;
     *discreteStatesNeedUpdate = fmi3False;
     *terminateSimulation = fmi3False;
     *nominalsOfContinuousStatesChanged = fmi3False;
@@ -228,16 +259,23 @@ fmi3Status fmi3SetClock(fmi3Instance instance, const fmi3ValueReference vr[], si
     if (c->state != EVENT) return fail(c, "fmi3SetClock outside Event Mode");
     for (size_t i = 0; i < nvr; i++) {
         double due;
-        if (vr[i] == VR_SAMPLE) due = sample_tick(c);
-        else if (vr[i] == VR_BURST) due = c->next_burst;
-        else return fail(c, "fmi3SetClock of a variable that is no input clock");
+        const char *name;
+        int *active;
+        switch (vr[i]) {
+            case VR_SAMPLE: due = sample_tick(c); name = "sample"; active = &c->sample_active; break;
+            case VR_BURST: due = c->next_burst; name = "burst"; active = &c->burst_active; break;
+            case VR_PULSE: due = c->next_pulse; name = "pulse"; active = &c->pulse_active; break;
+            case VR_BEAT: due = c->beat_last + c->beat_reported; name = "beat"; active = &c->beat_active;
+                if (c->beat_count == 0) due = c->start;  /* a periodic clock ticks at the start */
+                break;
+            default: return fail(c, "fmi3SetClock of a variable that is no input clock");
+        }
         if (values[i] && fabs(c->time - due) > TICK_TOLERANCE) {
-            snprintf(message, sizeof message, "clock %s set at t = %.17g, its tick is at t = %.17g",
-                     vr[i] == VR_SAMPLE ? "sample" : "burst", c->time, due);
+            snprintf(message, sizeof message, "clock %s set at t = %.17g, its tick is at t = %.17g", name, c->time,
+                     due);
             return fail(c, message);
         }
-        if (vr[i] == VR_SAMPLE) c->sample_active = values[i];
-        else c->burst_active = values[i];
+        *active = values[i];
     }
     return fmi3OK;
 }
@@ -255,6 +293,21 @@ fmi3Status fmi3GetIntervalDecimal(fmi3Instance instance, const fmi3ValueReferenc
             intervals[i] = c->sample_interval;
             qualifiers[i] = c->sample_qualifier;
             c->sample_qualifier = fmi3IntervalUnchanged;
+        } else if (vr[i] == VR_PULSE) {
+            if (c->state == INITIALIZATION) {
+                intervals[i] = c->pulse_first;
+                qualifiers[i] = fmi3IntervalChanged;
+            } else if (c->state == EVENT && c->pulse_ticked) {
+                intervals[i] = c->pulse_interval;
+                qualifiers[i] = c->pulse_ticked == 2 ? fmi3IntervalChanged : fmi3IntervalUnchanged;
+            } else {
+                return fail(c, "fmi3GetIntervalDecimal(pulse): a changing clock's interval only where it ticked");
+            }
+        } else if (vr[i] == VR_BEAT) {
+            intervals[i] = c->beat_interval;
+            qualifiers[i] = c->state == INITIALIZATION || c->beat_interval != c->beat_reported ? fmi3IntervalChanged
+                                                                                               : fmi3IntervalUnchanged;
+            c->beat_reported = c->beat_interval;
         } else if (vr[i] == VR_BURST) {
             intervals[i] = c->state == INITIALIZATION ? c->burst_first : c->burst_interval;
             qualifiers[i] = c->burst_qualifier;
@@ -270,8 +323,9 @@ fmi3Status fmi3GetShiftDecimal(fmi3Instance instance, const fmi3ValueReference v
                                fmi3Float64 shifts[]) {
     Instance *c = (Instance *)instance;
     for (size_t i = 0; i < nvr; i++) {
-        if (vr[i] != VR_SAMPLE || c->state != INITIALIZATION) return fail(c, "fmi3GetShiftDecimal: sample only, in Initialization Mode");
-        shifts[i] = c->sample_shift;
+        if ((vr[i] != VR_SAMPLE && vr[i] != VR_BEAT) || c->state != INITIALIZATION)
+            return fail(c, "fmi3GetShiftDecimal: sample and beat only, in Initialization Mode");
+        shifts[i] = vr[i] == VR_SAMPLE ? c->sample_shift : 0.0;
     }
     return fmi3OK;
 }
@@ -290,6 +344,10 @@ fmi3Status fmi3GetFloat64(fmi3Instance instance, const fmi3ValueReference vr[], 
             case VR_SAMPLE_INTERVAL: values[i] = c->sample_interval; break;
             case VR_SAMPLE_SHIFT: values[i] = c->sample_shift; break;
             case VR_BURST_FIRST: values[i] = c->burst_first; break;
+            case VR_PULSE_TIME: values[i] = c->pulse_time; break;
+            case VR_BEAT_TIME: values[i] = c->beat_time; break;
+            case VR_PULSE_FIRST: values[i] = c->pulse_first; break;
+            case VR_BEAT_INTERVAL: values[i] = c->beat_interval; break;
             default: return fmi3Error;
         }
     }
@@ -305,6 +363,8 @@ fmi3Status fmi3SetFloat64(fmi3Instance instance, const fmi3ValueReference vr[], 
         else if (vr[i] == VR_SAMPLE_INTERVAL && c->state <= INITIALIZATION) c->sample_interval = values[i];
         else if (vr[i] == VR_SAMPLE_SHIFT && c->state <= INITIALIZATION) c->sample_shift = values[i];
         else if (vr[i] == VR_BURST_FIRST && c->state <= INITIALIZATION) c->burst_first = values[i];
+        else if (vr[i] == VR_PULSE_FIRST && c->state <= INITIALIZATION) c->pulse_first = values[i];
+        else if (vr[i] == VR_BEAT_INTERVAL && values[i] > 0.0) c->beat_interval = values[i];  /* tunable */
         else return fail(c, "fmi3SetFloat64 of a variable that cannot be set now");
     }
     return fmi3OK;
@@ -320,6 +380,8 @@ fmi3Status fmi3GetInt32(fmi3Instance instance, const fmi3ValueReference vr[], si
             case VR_BURST_COUNT: values[i] = c->burst_count; break;
             case VR_EARLY_RETURNS: values[i] = c->early_returns; break;
             case VR_STEPS: values[i] = c->steps; break;
+            case VR_PULSE_COUNT: values[i] = c->pulse_count; break;
+            case VR_BEAT_COUNT: values[i] = c->beat_count; break;
             default: return fmi3Error;
         }
     }

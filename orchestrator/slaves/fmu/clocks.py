@@ -228,14 +228,6 @@ class Schedule:
         ]
         return min(inside) if inside else None
 
-    def missed(self, t: float) -> tuple[ClockInfo, float] | None:
-        """A time-based clock whose tick lies before ``t`` and was not taken (None: every one was)."""
-        for c in self.clocks:
-            when = self.next_time(c)
-            if when < t - self.tolerance(c):
-                return c, when
-        return None
-
     def due_before(self, end: float) -> list[tuple[ClockInfo, float]]:
         """The ticks of time-based clocks before ``end`` (not at it), consumed, in time order."""
         out = []
