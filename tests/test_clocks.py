@@ -246,6 +246,7 @@ def test_ticks_between_communication_points_come_by_early_return_exact_to_the_bi
     assert at[0.03]["sample_count"] == 2 and at[0.03]["sample_time"] == ticks["sample"][1]
     assert at[0.2]["burst_count"] == 5 and at[0.2]["burst_time"] == ticks["burst"][4]
     assert at[0.19]["burst_count"] == 4 and at[0.19]["burst_time"] == ticks["burst"][3]
+    assert run_master(s, 0.01, 30, EARLY_NAMES) == rows and s.clock_ticks() == ticks  # reset: a sweep's next run
     s.close()
 
 
