@@ -417,7 +417,13 @@ class EventFMU3Slave(ClockedSlave):
             tick = self._schedule.next_inside(now, end)
             if tick is not None and self._capability is None:
                 self._t = now
-                raise SimulationError(self.name, now, self._unreachable(tick, t, end))
+                raise SimulationError(
+                    self.name,
+                    now,
+                    f"{self._tick_inside(tick, t, end)}, and the FMU can neither return early on request "
+                    "(canReturnEarlyAfterIntermediateUpdate) nor take a variable communication step "
+                    "(canHandleVariableCommunicationStepSize)",
+                )
             if tick is not None and self._capability == "variable step":
                 reached = self._step(now, tick - now, t)
             else:
@@ -432,8 +438,7 @@ class EventFMU3Slave(ClockedSlave):
                 raise SimulationError(
                     self.name,
                     now,
-                    f"{self._unreachable(tick, t, end, what='is')}: asked to return there, the FMU reached "
-                    f"t = {reached!r}",
+                    f"{self._tick_inside(tick, t, end)}: asked to return there, the FMU reached t = {reached!r}",
                 )
             if at_tick or self._flags[0].value:  # a tick, or eventHandlingNeeded: an event where it is
                 when = tick if at_tick and tick is not None else reached
@@ -451,16 +456,12 @@ class EventFMU3Slave(ClockedSlave):
             now = reached
         raise SimulationError(self.name, t, f"fmi3DoStep returned early {MAX_EARLY_RETURNS} times in one step")
 
-    def _unreachable(self, tick: float, t: float, end: float, what: str = "cannot be") -> str:
-        names = [c for c in self._inputs_clocks if self._schedule.next_time(c) == tick]
-        clock = names[0] if names else self._inputs_clocks[0]
-        where = f"input clock {clock.name} ({clock.kind()}) ticks at t = {tick!r}, inside the communication step "
-        where += f"from {t!r} to {end!r}"
-        if what == "is":
-            return where
+    def _tick_inside(self, tick: float, t: float, end: float) -> str:
+        """Which input clock ticks at ``tick``, inside the step from ``t`` to ``end``."""
+        clock = next((c for c in self._inputs_clocks if self._schedule.next_time(c) == tick), self._inputs_clocks[0])
         return (
-            f"{where}, and the FMU can neither return early on request (canReturnEarlyAfterIntermediateUpdate) "
-            "nor take a variable communication step (canHandleVariableCommunicationStepSize)"
+            f"input clock {clock.name} ({clock.kind()}) ticks at t = {tick!r}, inside the communication step "
+            f"from {t!r} to {end!r}"
         )
 
 
