@@ -12,6 +12,23 @@ right side has no classical solution to integrate). The error e and its derivati
 s0..s3 and the derivatives of g_0, g_1; the tip error is C_bar[0] . e. Working in s rather than in
 the plant's coordinates keeps every quantity relative to the error: from 1e20 rad nothing is
 subtracted from 1e20 to find a millirad. Integrated by scipy's Radau (implicit, stiff, adaptive).
+
+The same holds on a plant with more modes when the controller reads the plant's own rigid-body and
+first-mode states (the fixed-time study's ``plant_states``): the modes are decoupled, so theta and
+p1 move exactly as on the design model and the surfaces obey the same triangular system; every
+further mode j is driven, open loop, by the torque the surfaces ask for,
+
+    p_j'' + 2 zeta_j omega_j p_j' + omega_j^2 p_j = phi_j'(0) tau,   tau = T00 (f . zbar - Phi + ds3/dt)
+
+and adds phi_j(l)/l p_j to the tip. Those modes ride along as extra states of the same integration.
+
+With the observer in the loop (``plant_observer``) nothing decouples: :func:`observer_band_time`
+integrates the plant (every mode), the observer of eq. (24) in continuous time and the controller
+acting on its estimates, in the plant's coordinates relative to the set-point. There the
+sub-linear powers |x|^a sgn x of the reaching law and of the observer's injection, whose slope is
+unbounded at 0, are taken as x (x^2 + delta^2)^((a - 1)/2) with delta = 1e-9 (scaled units):
+equal to within 1e-9 of x for |x| >> delta, and Lipschitz, so that an implicit solver's Newton
+iteration converges where s3 and the output errors cross zero.
 """
 
 from __future__ import annotations
@@ -25,7 +42,8 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from controllers.design_model import design_model
-from controllers.surfaces import SurfaceGains
+from controllers.surfaces import SurfaceGains, surfaces
+from fmus.beam import PlantParameters
 
 
 @dataclass(frozen=True)
@@ -58,21 +76,45 @@ def _g(x: float, k: int, gains: SurfaceGains) -> tuple[float, float, float]:
     return value, d1, d2
 
 
-def _rhs(t: float, s: np.ndarray, gains: SurfaceGains, law: Law) -> np.ndarray:
-    s0, s1, s2, s3 = s
+@dataclass(frozen=True)
+class Modes:
+    """The plant's modes beyond the design model's, driven by the torque (none: the design model)."""
+
+    omega: np.ndarray
+    zeta: np.ndarray
+    dphi0: np.ndarray
+    tip: np.ndarray  # phi_j(l) / l
+    f23: tuple[float, float]  # the design model's f2, f3 (f0 = f1 = 0: the rigid body)
+    scale: float  # T00: tau = T00 v
+
+
+def _reach(s3: float, law: Law) -> float:
+    """ds3/dt by the reaching law (scaled units)."""
     a3 = abs(s3)
     reach = math.copysign(law.c1 * a3**law.p + law.c2 * a3**law.q, s3) if s3 != 0.0 else 0.0
-    return np.array(
-        [
-            s1 - _g(s0, 0, gains)[0],
-            s2 - _g(s1, 1, gains)[0],
-            s3 - _g(s2, 2, gains)[0],
-            -reach - law.eta * max(-1.0, min(1.0, s3 / law.width)),
-        ]
-    )
+    return -reach - law.eta * max(-1.0, min(1.0, s3 / law.width))
 
 
-def _jac(t: float, s: np.ndarray, gains: SurfaceGains, law: Law) -> np.ndarray:
+def torque(s: np.ndarray, gains: SurfaceGains, law: Law, modes: Modes) -> float:
+    """The controller's torque (N m) at the surfaces s0..s3: v = e'''' + f . zbar, e'''' = ds3/dt - Phi."""
+    e = error_from_surfaces(s, gains)
+    phi = surfaces((float(e[0]), float(e[1]), float(e[2]), float(e[3])), gains)[1]
+    return modes.scale * (_reach(float(s[3]), law) - phi + modes.f23[0] * e[2] + modes.f23[1] * e[3])
+
+
+def _rhs(t: float, s: np.ndarray, gains: SurfaceGains, law: Law, modes: Modes) -> np.ndarray:
+    s0, s1, s2, s3 = s[:4]
+    out = np.empty(len(s))
+    out[:4] = (s1 - _g(s0, 0, gains)[0], s2 - _g(s1, 1, gains)[0], s3 - _g(s2, 2, gains)[0], _reach(s3, law))
+    if len(modes.omega):
+        tau = torque(s[:4], gains, law, modes)
+        p, dp = s[4::2], s[5::2]
+        out[4::2] = dp
+        out[5::2] = -2.0 * modes.zeta * modes.omega * dp - modes.omega**2 * p + modes.dphi0 * tau
+    return out
+
+
+def _jac(t: float, s: np.ndarray, gains: SurfaceGains, law: Law, modes: Modes) -> np.ndarray:
     a3 = abs(s3 := s[3])
     J = np.zeros((4, 4))
     for i in range(3):
@@ -82,7 +124,7 @@ def _jac(t: float, s: np.ndarray, gains: SurfaceGains, law: Law) -> np.ndarray:
     return J
 
 
-def _sliding(t: float, s: np.ndarray, gains: SurfaceGains, law: Law) -> float:
+def _sliding(t: float, s: np.ndarray, gains: SurfaceGains, law: Law, modes: Modes) -> float:
     return abs(s[3]) - SLIDING
 
 
@@ -119,10 +161,16 @@ def error_from_surfaces(s: np.ndarray, gains: SurfaceGains) -> np.ndarray:
 
 
 def band_time(
-    params: Mapping[str, Any], initial_error: float, band: float = 1e-3, stop: float = 60.0, rtol: float = 1e-10
+    params: Mapping[str, Any],
+    initial_error: float,
+    band: float = 1e-3,
+    stop: float = 60.0,
+    rtol: float = 1e-10,
+    plant: PlantParameters | None = None,
 ) -> dict[str, float]:
     """Time until the tip error stays inside ``band`` (rad), the link starting at rest
-    ``initial_error`` rad from the set-point, on the controller's design model in continuous time.
+    ``initial_error`` rad from the set-point, in continuous time, on the controller's design model
+    or on ``plant`` with the controller fed its true states.
 
     Parameters
     ----------
@@ -136,12 +184,21 @@ def band_time(
         End of the integration (s).
     rtol : float
         Relative tolerance of Radau (the absolute one is 1e-6 of the band).
+    plant : PlantParameters, optional
+        A plant whose rigid body and first mode are the design model's, with further modes (None:
+        the design model itself).
 
     Returns
     -------
     dict
         ``abs_band_time`` (s; NaN if the tip is outside the band at ``stop``), ``steps`` (accepted
         Radau steps), ``final_tip_error`` (rad).
+
+    Raises
+    ------
+    ValueError
+        The exact high-power term, or a plant whose rigid body or first mode is not the design
+        model's (its modes would not decouple from the surfaces).
     """
     if params["high_power"] != "smooth":
         raise ValueError(
@@ -159,26 +216,28 @@ def band_time(
     )
     law = Law(params["c1"], params["p"], params["c2"], params["q"], params["eta"], params["width"])
     dm = design_model(params["model"])
+    modes = extra_modes(params["model"], plant, (float(dm.f[2]), float(dm.f[3])), dm.scale)
     # at rest, theta_d away: psi - psi_d = (-X, 0, 0, 0), e = T_bar (psi - psi_d)
     e0 = dm.T_bar @ np.array([-initial_error, 0.0, 0.0, 0.0])
     tip_row = np.asarray(dm.C_bar[0], dtype=float)
     # two phases: reaching (s3 -> 0, where |s3|^p is not Lipschitz: stopped at |s3| = SLIDING), then
     # sliding with s3 = 0, a smooth system
     pieces: list[tuple[np.ndarray, Any]] = []
-    start, s_start, steps = 0.0, surfaces_from_error(e0, gains), 0
+    s_start = np.concatenate([surfaces_from_error(e0, gains), np.zeros(2 * len(modes.omega))])
+    start, steps = 0.0, 0
     for events in (_sliding, None):
         if events is not None and abs(s_start[3]) <= SLIDING:
             continue
         if events is None:
-            s_start = np.array([*s_start[:3], 0.0])
+            s_start = np.array([*s_start[:3], 0.0, *s_start[4:]])
         options: dict[str, Any] = {
             "method": "Radau",
-            "jac": _jac,
+            "jac": None if len(modes.omega) else _jac,  # with driven modes: finite differences
             "rtol": rtol,
             "atol": 1e-6 * band,
             "dense_output": True,
             "events": events,
-            "args": (gains, law),
+            "args": (gains, law, modes),
         }
         sol = solve_ivp(_rhs, (start, stop), s_start, **options)
         if sol.status == -1:
@@ -192,9 +251,12 @@ def band_time(
         if start >= stop:
             break
 
+    def tip_of(y: np.ndarray) -> Any:
+        return tip_row @ error_from_surfaces(y[:4], gains) + modes.tip @ y[4::2]
+
     def tip_at(x: float) -> float:
         dense = next((f for ts, f in pieces if x <= ts[-1]), pieces[-1][1])
-        return float(tip_row @ error_from_surfaces(dense(x), gains))
+        return float(tip_of(dense(x)))
 
     # the last exit from the band, on the solver's steps and a 1 ms grid of the dense output
     grid = np.arange(0.0, stop, 1e-3)
@@ -202,22 +264,164 @@ def band_time(
     for ts, dense in pieces:
         tp = np.union1d(ts, grid[(grid >= lo_t) & (grid <= ts[-1])])
         t_parts.append(tp)
-        tip_parts.append(tip_row @ error_from_surfaces(dense(tp), gains))
+        tip_parts.append(tip_of(dense(tp)))
         lo_t = float(ts[-1])
     t, tip = np.concatenate(t_parts), np.concatenate(tip_parts)
+    entered = last_entry(t, tip, band, tip_at)
+    return {"abs_band_time": entered, "steps": float(steps), "final_tip_error": float(tip[-1])}
+
+
+def extra_modes(
+    design: PlantParameters, plant: PlantParameters | None, f23: tuple[float, float], scale: float
+) -> Modes:
+    """The modes of ``plant`` beyond the design model's first, checked to share its rigid body and first mode."""
+    if plant is None:
+        none = np.zeros(0)
+        return Modes(none, none, none, none, f23, scale)
+    ours = design.design_model
+    pairs = [(ours.J_t, plant.J_t), (ours.zeta[0], plant.zeta[0])]
+    pairs += [(getattr(ours.modes[0], k), getattr(plant.modes[0], k)) for k in ("omega", "dphi0", "phil")]
+    if not all(math.isclose(a, b, rel_tol=1e-12) for a, b in pairs):
+        raise ValueError(
+            "plant: the continuous-time reference with true states needs the design model's J_t and first mode "
+            "in the plant (then the further modes decouple from the surfaces); this plant differs"
+        )
+    extra = plant.modes[1:]
+    return Modes(
+        omega=np.array([m.omega for m in extra]),
+        zeta=np.array(plant.zeta[1:]),
+        dphi0=np.array([m.dphi0 for m in extra]),
+        tip=np.array([m.phil / plant.l for m in extra]),
+        f23=f23,
+        scale=scale,
+    )
+
+
+DELTA = 1e-9
+"""Below this |x| (scaled units) the sub-linear powers of the observer loop are smoothed (see above)."""
+
+
+def _soft_pow(x: float, a: float) -> float:
+    return x * (x * x + DELTA * DELTA) ** (0.5 * (a - 1.0))
+
+
+def observer_band_time(
+    controller: Mapping[str, Any],
+    observer: Mapping[str, Any],
+    plant: PlantParameters,
+    initial_error: float,
+    band: float = 1e-3,
+    stop: float = 60.0,
+    rtol: float = 1e-8,
+) -> dict[str, float]:
+    """Time until the tip error stays inside ``band`` (rad) in continuous time, the plant starting
+    at rest ``initial_error`` rad from the set-point and the observer at its ``initial`` estimate,
+    the controller acting on the estimates.
+
+    Parameters
+    ----------
+    controller, observer : mapping
+        The resolved parameters of the scenario's nested controller and fixed-time observer.
+    plant : PlantParameters
+        The plant (every mode is integrated).
+    initial_error : float
+        theta_d - theta(0), rad (> 0).
+    band, stop : float
+        Absolute tip band (rad) and end of the integration (s).
+    rtol : float
+        Relative tolerance of Radau (the absolute one is 1e-6 of the band).
+
+    Returns
+    -------
+    dict
+        ``abs_band_time`` (s; NaN if the tip is outside the band at ``stop``), ``steps`` (accepted
+        Radau steps), ``final_tip_error`` (rad).
+    """
+    from controllers.nntsm import NestedTerminalSMC
+    from controllers.observer import FixedTimeObserver, linear_gain
+
+    controller, observer = NestedTerminalSMC.with_defaults(controller), FixedTimeObserver.with_defaults(observer)
+    if controller["high_power"] != "smooth":
+        raise ValueError(f"high_power: the reference integrates the smooth term, found {controller['high_power']!r}")
+    gains = SurfaceGains(
+        alpha=tuple(controller["alpha"]),
+        kappa1=tuple(controller["kappa1"]),
+        kappa2=tuple(controller["kappa2"]),
+        gamma1=controller["gamma1"],
+        gamma2=controller["gamma2"],
+        eps=controller["eps"],
+        high_power=controller["high_power"],
+    )
+    law = Law(
+        controller["c1"], controller["p"], controller["c2"], controller["q"], controller["eta"], controller["width"]
+    )
+    dm, dmo = design_model(controller["model"]), design_model(observer["model"])
+    L = linear_gain(dmo, observer)
+    direction = L / np.linalg.norm(L, 2)
+    k1, k2, mu1, mu2, clip = (observer[k] for k in ("k1", "k2", "mu1", "mu2", "e_clip"))
+    n = plant.n_modes
+    omega = np.array([m.omega for m in plant.modes])
+    zeta = np.array(plant.zeta)
+    dphi0 = np.array([m.dphi0 for m in plant.modes])
+    tip_gain = np.array([m.phil / plant.l for m in plant.modes])
+    T_c, Ti_o = dm.T_bar, np.linalg.inv(dmo.T_bar)
+    zd = dm.T_bar[:, 0] * initial_error
+    X, f, tau_max = initial_error, dm.f, controller["tau_max"]
+
+    def tau_of(z_obs: np.ndarray) -> float:
+        psi = Ti_o @ z_obs
+        e = T_c @ psi - zd
+        sv, phi = surfaces((float(e[0]), float(e[1]), float(e[2]), float(e[3])), gains)
+        s3 = sv[3]
+        reach = law.c1 * _soft_pow(s3, law.p) + law.c2 * math.copysign(abs(s3) ** law.q, s3)
+        v = float(f @ (e + zd)) - phi - reach - law.eta * max(-1.0, min(1.0, s3 / law.width))
+        tau = dm.scale * v
+        return max(-tau_max, min(tau_max, tau)) if tau_max > 0.0 else tau
+
+    def rhs(t: float, x: np.ndarray) -> np.ndarray:
+        p, dp, z = x[2 : 2 + 2 * n : 2], x[3 : 2 + 2 * n : 2], x[2 + 2 * n :]
+        tau = tau_of(z)
+        theta = X + x[0]
+        ey = np.array([theta + tip_gain @ p, theta + dphi0 @ p]) - dmo.C_bar @ z
+        m = [k1 * _soft_pow(float(e), mu1) + k2 * math.copysign(min(abs(float(e)), clip) ** mu2, e) for e in ey]
+        out = np.empty(len(x))
+        out[0], out[1] = x[1], tau / plant.J_t
+        out[2 : 2 + 2 * n : 2] = dp
+        out[3 : 2 + 2 * n : 2] = -2.0 * zeta * omega * dp - omega**2 * p + dphi0 * tau
+        out[2 + 2 * n :] = dmo.A_c @ z + dmo.B_c * (tau / dmo.scale) + L @ ey + direction @ np.array(m)
+        return out
+
+    x0 = np.zeros(6 + 2 * n)
+    x0[0] = -X
+    x0[2 + 2 * n :] = dmo.T_bar @ np.array(observer["initial"], dtype=float)
+    sol = solve_ivp(rhs, (0.0, stop), x0, method="Radau", rtol=rtol, atol=1e-6 * band, dense_output=True)
+    if sol.status == -1 or sol.sol is None:
+        raise RuntimeError(f"Radau failed from {initial_error:g} rad: {sol.message}")
+    dense = sol.sol
+
+    def tip_at(t: Any) -> Any:
+        y = dense(t)
+        return y[0] + tip_gain @ y[2 : 2 + 2 * n : 2]
+
+    t = np.union1d(sol.t, np.arange(0.0, stop, 1e-3))
+    entered = last_entry(t, tip_at(t), band, lambda x: float(tip_at(x)))
+    return {"abs_band_time": entered, "steps": float(len(sol.t) - 1), "final_tip_error": float(tip_at(stop))}
+
+
+def last_entry(t: np.ndarray, tip: np.ndarray, band: float, tip_at: Any) -> float:
+    """The time the tip last enters |tip| <= band on the samples (t, tip), refined by bisection on
+    ``tip_at`` (a dense output); NaN if it is outside at the last sample, 0 if never outside."""
     outside = np.flatnonzero(np.abs(tip) > band)
     if len(outside) and outside[-1] == len(t) - 1:
-        entered = math.nan
-    elif not len(outside):
-        entered = 0.0
-    else:
-        k = outside[-1]  # crossing between t[k] and t[k+1], refined by bisection on the dense output
-        lo, hi = float(t[k]), float(t[k + 1])
-        for _ in range(60):
-            mid = 0.5 * (lo + hi)
-            if abs(tip_at(mid)) > band:
-                lo = mid
-            else:
-                hi = mid
-        entered = hi
-    return {"abs_band_time": entered, "steps": float(steps), "final_tip_error": float(tip[-1])}
+        return math.nan
+    if not len(outside):
+        return 0.0
+    k = outside[-1]  # crossing between t[k] and t[k+1]
+    lo, hi = float(t[k]), float(t[k + 1])
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        if abs(tip_at(mid)) > band:
+            lo = mid
+        else:
+            hi = mid
+    return hi

@@ -10,6 +10,8 @@ document that does not hold the re-made numbers as printed; ``--write`` rewrites
     python scripts/claims.py --check [--fast] [--runs DIR] [--only NAME]
     python scripts/claims.py --write [--fast] [--runs DIR]
 
+A script command (``script:``) is given ``--out DIR`` and its ``args:``.
+
 ``--runs DIR`` keeps the commands' output folders there (default: a fresh temporary folder), so a
 second call re-uses finished runs (``slfm sweep`` resumes; a run's metrics.json is read again).
 Exit codes: 0 every claim reproduces, 1 some do not (each named with what the document says and
@@ -55,10 +57,11 @@ class Command:
     sets: tuple[str, ...]
     slow: bool
     output: str | None  # the file whose presence means a run or script is done (a sweep resumes itself)
+    args: tuple[str, ...] = ()  # a script's further arguments
 
     def argv(self, out: Path) -> list[str]:
         if self.kind == "script":
-            return [sys.executable, self.scenario, "--out", str(out)]
+            return [sys.executable, self.scenario, "--out", str(out), *self.args]
         args = [sys.executable, "-m", "orchestrator", self.kind, self.scenario, "--out", str(out), "--no-plots"]
         if self.kind == "run":
             args.append("--quiet")
@@ -72,7 +75,7 @@ class Command:
 
     def shown(self) -> str:
         if self.kind == "script":
-            return f"python {self.scenario}"
+            return " ".join(["python", self.scenario, *self.args])
         parts = [f"slfm {self.kind} {self.scenario}"]
         if self.variant:
             parts.append(f"--variant {self.variant}")
@@ -108,7 +111,14 @@ def load_registry(path: Path = REGISTRY) -> tuple[dict[str, Command], list[dict[
         kind = kinds[0]
         output = {"run": "metrics.json", "sweep": None}.get(kind, spec.get("output"))
         commands[name] = Command(
-            name, kind, spec[kind], spec.get("variant"), tuple(spec.get("set") or ()), spec["speed"] == "slow", output
+            name,
+            kind,
+            spec[kind],
+            spec.get("variant"),
+            tuple(spec.get("set") or ()),
+            spec["speed"] == "slow",
+            output,
+            tuple(str(a) for a in spec.get("args") or ()),
         )
     claims = data["claims"]
     if not isinstance(claims, list) or len(claims) > MAX_CLAIMS:

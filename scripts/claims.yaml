@@ -24,6 +24,7 @@ commands:
     speed: slow
   reference:
     script: scripts/continuous_reference.py
+    args: [--series, design_states]
     output: reference.json
     speed: slow
   ft_observer_100:
@@ -89,6 +90,10 @@ commands:
     - sweep.samples=250
     speed: slow
 
+  # the measurement study (docs/chattering.md): independent quantizers and rig-like sensing
+  measurement:
+    sweep: scenarios/measurement_sweep.yaml
+    speed: slow
 claims:
 - doc: README.md
   text: '| tip settling time | {} s | 2.66 s |'
@@ -2478,3 +2483,844 @@ claims:
     key: robust.ci95.1
     format: .1f
     scale: 100.0
+# ---- the measurement study (docs/chattering.md): independent quantizers and rig-like sensing
+- doc: docs/chattering.md
+  text: '| none | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+- doc: docs/chattering.md
+  text: '| delay 1 step | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 1
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 1
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 1
+    format: .1e
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 1
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 1
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 1
+    format: .1e
+- doc: docs/chattering.md
+  text: '| delay 2 steps | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 2
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 2
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 2
+    format: .1e
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 2
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 2
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 2
+    format: .1e
+- doc: docs/chattering.md
+  text: '| noise σ = 1e-5 rad | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 1.0e-05
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 1.0e-05
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 1.0e-05
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 1.0e-05
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 1.0e-05
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 1.0e-05
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+- doc: docs/chattering.md
+  text: '| noise σ = 1e-4 rad | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0001
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0001
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0001
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0001
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0001
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0001
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+- doc: docs/chattering.md
+  text: '| noise σ = 1e-3 rad | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.001
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.001
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.001
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.001
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.001
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.001
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+- doc: docs/chattering.md
+  text: '| encoder 16384 counts | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 16384
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 16384
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 16384
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 16384
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 16384
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 16384
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+- doc: docs/chattering.md
+  text: '| encoder 4096 counts | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+- doc: docs/chattering.md
+  text: '| encoder 1024 counts | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 1024
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 1024
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 1024
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 1024
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 1024
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 1024
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+- doc: docs/chattering.md
+  text: '| sat, independent | {} | {} | {} | {} | {} / 48 |'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.counts: 0
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.counts: 16384
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.counts: 4096
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.counts: 1024
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.settling_time
+    where:
+      variant: sat
+    reduce: count
+    format: .0f
+- doc: docs/chattering.md
+  text: '| sat, rig-like | {} | {} | {} | {} | {} / 48 |'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.counts: 0
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.counts: 16384
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.counts: 4096
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.counts: 1024
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.settling_time
+    where:
+      variant: rig_sat
+    reduce: count
+    format: .0f
+- doc: docs/chattering.md
+  text: '| implicit, independent | {} | {} | {} | {} | {} / 48 |'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: implicit
+      slaves.tip_sensor.parameters.counts: 0
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: implicit
+      slaves.tip_sensor.parameters.counts: 16384
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: implicit
+      slaves.tip_sensor.parameters.counts: 4096
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: implicit
+      slaves.tip_sensor.parameters.counts: 1024
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.settling_time
+    where:
+      variant: implicit
+    reduce: count
+    format: .0f
+- doc: docs/chattering.md
+  text: '| implicit, rig-like | {} | {} | {} | {} | {} / 48 |'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_implicit
+      slaves.tip_sensor.parameters.counts: 0
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_implicit
+      slaves.tip_sensor.parameters.counts: 16384
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_implicit
+      slaves.tip_sensor.parameters.counts: 4096
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_implicit
+      slaves.tip_sensor.parameters.counts: 1024
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.settling_time
+    where:
+      variant: rig_implicit
+    reduce: count
+    format: .0f
+- doc: docs/chattering.md
+  text: 'own encoder: with 4096 counts (the rig''s hub encoder) and nothing else the tip keeps {} count RMS'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .2g
+    scale: 651.8986469044033
+- doc: docs/chattering.md
+  text: and {} counts peak-to-peak, {} times the error that σ = 1e-4 rad of noise leaves. Noise
+  values:
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .2g
+    scale: 651.8986469044033
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .0f
+    divide:
+      where:
+        variant: sat
+        slaves.tip_sensor.parameters.noise_std: 0.0001
+        slaves.tip_sensor.parameters.counts: 0
+        slaves.tip_sensor.parameters.delay_steps: 0
+- doc: docs/chattering.md
+  text: 'reduces it: with σ = 1e-3 rad on top of 4096 counts the tip RMS is {} to {} rad over the three'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.001
+      slaves.tip_sensor.parameters.counts: 4096
+    reduce: min
+    format: .2e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.001
+      slaves.tip_sensor.parameters.counts: 4096
+    reduce: max
+    format: .2e
+- doc: docs/chattering.md
+  text: 'delays, against {} to {} rad without the noise (dither: the noise decorrelates the'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+    reduce: min
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+    reduce: max
+    format: .1e
+- doc: docs/chattering.md
+  text: With 4096 counts and nothing else the tip RMS is {} rad against {} ({} times
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .2g
+    divide:
+      where:
+        variant: rig_sat
+        slaves.tip_sensor.parameters.noise_std: 0.0
+        slaves.tip_sensor.parameters.counts: 4096
+        slaves.tip_sensor.parameters.delay_steps: 0
+- doc: docs/chattering.md
+  text: smaller) with `sat`, {} against {} ({} times) with `implicit`; over the grid's 4096-count runs
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_implicit
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: implicit
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: implicit
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .2g
+    divide:
+      where:
+        variant: rig_implicit
+        slaves.tip_sensor.parameters.noise_std: 0.0
+        slaves.tip_sensor.parameters.counts: 4096
+        slaves.tip_sensor.parameters.delay_steps: 0
+- doc: docs/chattering.md
+  text: 'the median is {} times smaller (sat) and {} times (implicit). The torque pays for it: its'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.counts: 4096
+    reduce: median
+    format: .2g
+    divide:
+      where:
+        variant: rig_sat
+        slaves.tip_sensor.parameters.counts: 4096
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: implicit
+      slaves.tip_sensor.parameters.counts: 4096
+    reduce: median
+    format: .2g
+    divide:
+      where:
+        variant: rig_implicit
+        slaves.tip_sensor.parameters.counts: 4096
+- doc: docs/chattering.md
+  text: high-pass RMS at 4096 counts is {} times the independent model's ({} against {} N m).
+  values:
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .2g
+    divide:
+      where:
+        variant: sat
+        slaves.tip_sensor.parameters.noise_std: 0.0
+        slaves.tip_sensor.parameters.counts: 4096
+        slaves.tip_sensor.parameters.delay_steps: 0
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+- doc: README.md
+  text: '  tip error at 4096 counts is {} times smaller with the paper''s sat, at {} times the torque''s chattering.'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where: {variant: sat, slaves.tip_sensor.parameters.noise_std: 0.0, slaves.tip_sensor.parameters.counts: 4096, slaves.tip_sensor.parameters.delay_steps: 0}
+    divide:
+      where: {variant: rig_sat, slaves.tip_sensor.parameters.noise_std: 0.0, slaves.tip_sensor.parameters.counts: 4096, slaves.tip_sensor.parameters.delay_steps: 0}
+    format: .2g
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where: {variant: rig_sat, slaves.tip_sensor.parameters.noise_std: 0.0, slaves.tip_sensor.parameters.counts: 4096, slaves.tip_sensor.parameters.delay_steps: 0}
+    divide:
+      where: {variant: sat, slaves.tip_sensor.parameters.noise_std: 0.0, slaves.tip_sensor.parameters.counts: 4096, slaves.tip_sensor.parameters.delay_steps: 0}
+    format: .2g

@@ -14,7 +14,7 @@ from orchestrator.cli import main
 from orchestrator.errors import ScenarioError
 from orchestrator.results.chattering import chattering_metrics, cycle_period, highpass
 from orchestrator.scenario.files import load_scenario
-from orchestrator.slaves.effects import Actuator, Sensor, quantize
+from orchestrator.slaves.effects import Actuator, OffsetSensor, Sensor, quantize
 from orchestrator.studies.scaling import power_fit
 from orchestrator.studies.sweep import read_table
 
@@ -138,6 +138,40 @@ def test_sensor_delay_quantization_and_seeded_noise():
     assert not np.array_equal(noisy, _drive(Sensor("s"), np.zeros(20_000), {"noise_std": 0.01, "seed": 4}))
     with pytest.raises(ValueError, match=r"give counts or quantum, not both"):
         _drive(Sensor("s"), u, {"counts": 10, "quantum": 0.1})
+
+
+def _drive_offset(params, signal, base, h=H):
+    slave = OffsetSensor("rig")
+    slave.setup(0.0, params)
+    slave.bind(["u", "base"], ["y", "y_base", "offset"])
+    out = []
+    for k, (u, b) in enumerate(zip(signal, base)):
+        slave.set_inputs([u, b])
+        out.append(slave.get_outputs())
+        slave.do_step(k * h, h)
+    return np.array(out)
+
+
+def test_offset_sensor_quantizes_the_base_only_and_adds_the_gauge_reading():
+    rng = np.random.default_rng(7)
+    base = rng.uniform(-1.0, 1.0, 2000)
+    offset = 1e-4 * rng.standard_normal(2000)  # a deflection far below one count
+    q = 2 * math.pi / 4096
+    y, y_base, read = _drive_offset({"counts": 4096}, base + offset, base).T
+    assert np.array_equal(y_base, np.round(base / q) * q)
+    assert np.allclose(read, offset, rtol=0, atol=1e-15) and np.array_equal(y, y_base + read)
+    # the signal's error is the base's quantization error alone: at most half a count, however large the base
+    assert np.max(np.abs(y - (base + offset))) <= q / 2 + 1e-15
+    # the gauge: its own resolution, a residual bias and seeded noise, none of it on the base
+    _, y_base2, coarse = _drive_offset({"offset_quantum": 1e-3, "offset_bias": 2e-3}, base + offset, base).T
+    assert np.array_equal(y_base2, base) and set(np.round(coarse / 1e-3, 9)) <= {1.0, 2.0, 3.0}
+    noisy = _drive_offset({"noise_std": 1e-3, "seed": 3}, np.zeros(20_000), np.zeros(20_000))
+    assert np.std(noisy[:, 2]) == pytest.approx(1e-3, rel=0.02) and np.all(noisy[:, 1] == 0.0)
+    assert np.array_equal(noisy, _drive_offset({"noise_std": 1e-3, "seed": 3}, np.zeros(20_000), np.zeros(20_000)))
+    delayed = _drive_offset({"delay_steps": 2}, np.arange(10.0), -np.arange(10.0))
+    assert np.array_equal(delayed[2:, 1], -np.arange(8.0)) and np.array_equal(delayed[2:, 0], np.arange(8.0))
+    with pytest.raises(ValueError, match=r"give counts or quantum, not both"):
+        _drive_offset({"counts": 10, "quantum": 0.1}, [0.0], [0.0])
 
 
 def test_actuator_rate_limit_and_quantization():

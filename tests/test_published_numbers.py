@@ -3,6 +3,7 @@ continuous-time reference of the fixed-time study (controllers/reference.py)."""
 
 from __future__ import annotations
 
+import csv
 import importlib.util
 import json
 import math
@@ -179,3 +180,66 @@ def test_the_reference_levels_off():
     params = _design_params()
     far, farther = band_time(params, 1e8)["abs_band_time"], band_time(params, 1e20)["abs_band_time"]
     assert 5.7 < far < farther < far + 3e-3
+
+
+def _run_fixed_step(tmp_path: Path, variant: str, theta_d: float, stop: float) -> float:
+    from orchestrator.cli import main
+
+    out = tmp_path / variant
+    sets = [f"signals.theta_d.value={theta_d}", f"time.stop={stop}"]
+    args = ["run", str(ROOT / "scenarios" / "fixed_time_sweep.yaml"), "--variant", variant, "--no-plots", "--quiet"]
+    assert main([*args, "--out", str(out), *(x for s in sets for x in ("--set", s))]) == 0
+    return json.loads((out / "metrics.json").read_text())["variants"][variant]["tip"]["abs_band_time"]
+
+
+def test_the_true_state_reference_carries_the_second_mode_and_agrees_with_a_fixed_step_run(tmp_path):
+    (scenario,) = load_scenario(ROOT / "scenarios" / "fixed_time_sweep.yaml", [], variant="plant_states")
+    params = scenario.slaves["controller"].values
+    with_mode2 = band_time(params, 0.01, stop=5.0, plant=scenario.model)
+    design = band_time(_design_params(), 0.01, stop=5.0)
+    # measured: 1.1667 s with mode 2 (1.167 s at h = 1 ms), 1.1607 s on the design model
+    assert with_mode2["abs_band_time"] == pytest.approx(1.1667, abs=5e-4)
+    assert with_mode2["abs_band_time"] - design["abs_band_time"] > 3e-3
+    assert abs(_run_fixed_step(tmp_path, "plant_states", 0.01, 5.0) - with_mode2["abs_band_time"]) < 2e-3
+
+
+def test_the_true_state_reference_refuses_a_plant_whose_first_mode_is_not_the_design_models():
+    (scenario,) = load_scenario(
+        ROOT / "scenarios" / "fixed_time_sweep.yaml", ["model.zeta=0.05"], variant="plant_states"
+    )
+    params = {**_design_params()}  # designed on zeta = 0.01
+    with pytest.raises(ValueError, match=r"plant: the continuous-time reference with true states needs the design"):
+        band_time(params, 1.0, plant=scenario.model)
+
+
+@pytest.mark.slow
+def test_the_observer_loop_reference_agrees_with_a_fixed_step_run(tmp_path):
+    from controllers.reference import observer_band_time
+
+    (scenario,) = load_scenario(ROOT / "scenarios" / "fixed_time_sweep.yaml", [], variant="plant_observer")
+    ref = observer_band_time(
+        scenario.slaves["controller"].values, scenario.slaves["observer"].values, scenario.model, 0.01, stop=5.0
+    )
+    # measured: 1.1487 s in continuous time, 1.149 s at h = 1 ms and 0.1 ms
+    assert ref["abs_band_time"] == pytest.approx(1.1487, abs=5e-4) and abs(ref["final_tip_error"]) < 1e-6
+    assert abs(_run_fixed_step(tmp_path, "plant_observer", 0.01, 5.0) - ref["abs_band_time"]) < 2e-3
+
+
+def test_the_fixed_time_figure_draws_and_lists_reference_curves(tmp_path):
+    from orchestrator.studies.sweep_plots import ReferenceCurve, fixed_time_figure
+
+    rows = [
+        {"variant": "a", "x": str(x), "t": str(t), "status": "completed", "step": "0.1"}
+        for x, t in ((1.0, 2.0), (10.0, 3.0), (100.0, 3.5))
+    ]
+    curve = ReferenceCurve("a, continuous", ((1.0, 1.9), (10.0, 2.8), (100.0, 3.2)), "a, step = 0.1", 3.3)
+    written = fixed_time_figure(tmp_path, rows, {"x": "x", "y": "t", "group": ["step"]}, "tip", [curve])
+    assert [p.name for p in written] == ["fixed_time.png", "fixed_time.csv"]
+    with open(tmp_path / "fixed_time.csv", newline="") as fh:
+        table = [r for r in csv.DictReader(fh) if r["status"] == "reference"]
+    assert [(r["series"], float(r["x"]), float(r["t"])) for r in table] == [
+        ("a, continuous", 1.0, 1.9),
+        ("a, continuous", 10.0, 2.8),
+        ("a, continuous", 100.0, 3.2),
+    ]
+    assert [float(r["increment_from_a_decade_below"] or "nan") for r in table][1:] == pytest.approx([0.9, 0.4])

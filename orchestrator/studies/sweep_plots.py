@@ -9,6 +9,7 @@ import io
 import math
 import re
 from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -92,11 +93,29 @@ def decade_increments(points: Sequence[tuple[float, float]]) -> list[tuple[float
     return out
 
 
-def fixed_time_figure(out: Path, rows: Sequence[dict[str, str]], conf: dict[str, Any], by: str | None) -> list[Path]:
+@dataclass(frozen=True)
+class ReferenceCurve:
+    """A curve computed outside the sweep (for example the same loop in continuous time), drawn
+    dashed beside the sweep's series in the colour of the series ``like`` names (if it is one)."""
+
+    label: str
+    points: tuple[tuple[float, float], ...]
+    like: str = ""
+    asymptote: float | None = None  # drawn as a dotted line from the curve's last point on
+
+
+def fixed_time_figure(
+    out: Path,
+    rows: Sequence[dict[str, str]],
+    conf: dict[str, Any],
+    by: str | None,
+    reference: Sequence[ReferenceCurve] = (),
+) -> list[Path]:
     """Time to the absolute band against |x| (log axis) per variant and group, and below it the cost
     of each further decade of |x|; runs that failed (a value blew up) are marked x at the top, runs
     that never reached the band within the run v. ``bound.columns``, if given, are summed per run
-    (the finite ones) and each series' largest sum is drawn as a dashed line in its colour."""
+    (the finite ones) and each series' largest sum is drawn as a dashed line in its colour.
+    ``reference`` curves are drawn dashed (their decade costs too) and listed in fixed_time.csv."""
     x_key, y_key = conf["x"], conf.get("y") or f"{by}.abs_band_time"
     groups = conf.get("group") or []
     bound_conf = conf.get("bound") or {}
@@ -113,13 +132,16 @@ def fixed_time_figure(out: Path, rows: Sequence[dict[str, str]], conf: dict[str,
             bounds[label] = max(bounds.get(label, 0.0), total)
     fig, (ax, inc) = subplots(2, 1, figsize=(8.5, 7.5), sharex=True, gridspec_kw={"height_ratios": [2, 1]})
     finite_y = [y for pts in series.values() for _, y, _ in pts if math.isfinite(y)]
+    finite_y += [y for curve in reference for _, y in curve.points if math.isfinite(y)]
     top = 1.1 * max([*finite_y, *bounds.values(), 1.0])
     table = []
+    colours: dict[str, str] = {}
     for index, (label, points) in enumerate(sorted(series.items())):
         points.sort()
         mark = top * (1.0 - 0.025 * index)  # staggered, so that marks at the same x stay apart
         good = [(x, y) for x, y, _ in points if math.isfinite(y)]
         (line,) = ax.plot([p[0] for p in good], [p[1] for p in good], "o-", label=label, markersize=4)
+        colours[label] = line.get_color()
         failed = [x for x, y, status in points if not math.isfinite(y) and status not in ("completed", "terminated")]
         unreached = [x for x, y, status in points if not math.isfinite(y) and status in ("completed", "terminated")]
         if failed:
@@ -135,6 +157,29 @@ def fixed_time_figure(out: Path, rows: Sequence[dict[str, str]], conf: dict[str,
         for x, y, status in points:
             reached = "" if math.isnan(y) else repr(y)
             table.append((label, repr(x), reached, status, repr(increments[x]) if x in increments else ""))
+    for curve in reference:
+        good = sorted((x, y) for x, y in curve.points if math.isfinite(y))
+        style = {"color": colours[curve.like]} if curve.like in colours else {}
+        (line,) = ax.plot([p[0] for p in good], [p[1] for p in good], "--", linewidth=1.4, label=curve.label, **style)
+        if curve.asymptote is not None and good:
+            ax.plot([good[-1][0], ax.get_xlim()[1]], [curve.asymptote] * 2, ":", color=line.get_color(), linewidth=1.2)
+            ax.annotate(
+                f"asymptote {curve.asymptote:.4g} s",
+                (good[-1][0], curve.asymptote),
+                fontsize=6.5,
+                color=line.get_color(),
+                xytext=(0, 4),
+                textcoords="offset points",
+                ha="right",
+            )
+        steps = decade_increments(good)
+        if steps:
+            inc.plot([p[0] for p in steps], [p[1] for p in steps], "--", color=line.get_color(), linewidth=1.4)
+        increments = dict(steps)
+        table += [
+            (curve.label, repr(x), repr(y), "reference", repr(increments[x]) if x in increments else "")
+            for x, y in good
+        ]
     failed_label = "failed: a value became NaN or infinite" if blew_up else "failed (the error is in sweep.csv)"
     ax.plot([], [], "kx", label=failed_label)
     ax.plot([], [], "kv", label="not within the run")
