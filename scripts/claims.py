@@ -58,11 +58,14 @@ class Command:
     slow: bool
     output: str | None  # the file whose presence means a run or script is done (a sweep resumes itself)
     args: tuple[str, ...] = ()  # a script's further arguments
+    plots: bool = False  # a sweep's figures and their tables (scaling.csv, fixed_time.csv) too
 
     def argv(self, out: Path) -> list[str]:
         if self.kind == "script":
             return [sys.executable, self.scenario, "--out", str(out), *self.args]
-        args = [sys.executable, "-m", "orchestrator", self.kind, self.scenario, "--out", str(out), "--no-plots"]
+        args = [sys.executable, "-m", "orchestrator", self.kind, self.scenario, "--out", str(out)]
+        if not self.plots:
+            args.append("--no-plots")
         if self.kind == "run":
             args.append("--quiet")
         if self.variant:
@@ -119,6 +122,7 @@ def load_registry(path: Path = REGISTRY) -> tuple[dict[str, Command], list[dict[
             spec["speed"] == "slow",
             output,
             tuple(str(a) for a in spec.get("args") or ()),
+            bool(spec.get("plots")),
         )
     claims = data["claims"]
     if not isinstance(claims, list) or len(claims) > MAX_CLAIMS:
@@ -170,12 +174,16 @@ def _number(text: Any) -> float:
         return math.nan
 
 
-def _rows(out: Path, where: dict[str, Any], cache: dict[Path, list[dict[str, str]]]) -> list[dict[str, str]]:
-    if out not in cache:
-        with (out / "sweep.csv").open(newline="", encoding="utf-8") as f:
-            # one row per run (the last, should a table hold a run twice)
-            cache[out] = list({r.get("run"): r for r in csv.DictReader(f)}.values())
-    rows = cache[out]
+def _rows(
+    out: Path, where: dict[str, Any], cache: dict[Path, list[dict[str, str]]], name: str = "sweep.csv"
+) -> list[dict[str, str]]:
+    path = out / name
+    if path not in cache:
+        with path.open(newline="", encoding="utf-8") as f:
+            table = list(csv.DictReader(f))
+        # one row per run (the last, should a table hold a run twice); a figure's table has no runs
+        cache[path] = list({r.get("run"): r for r in table}.values()) if name == "sweep.csv" else table
+    rows = cache[path]
     for key, want in where.items():
         if isinstance(want, dict):  # a range: {min: A, max: B}, either bound optional
             lo, hi = want.get("min", -math.inf), want.get("max", math.inf)
@@ -215,7 +223,7 @@ def measure(spec: dict[str, Any], outs: dict[str, Path], cache: dict[Path, Any])
             data = data[part]
         value = _number(data)
     elif "column" in spec:
-        rows = _rows(out, spec.get("where") or {}, cache)
+        rows = _rows(out, spec.get("where") or {}, cache, spec.get("file", "sweep.csv"))
         reduce = spec.get("reduce")
         cells = [_number(r.get(spec["column"])) for r in rows]
         if reduce == "count":
@@ -224,7 +232,9 @@ def measure(spec: dict[str, Any], outs: dict[str, Path], cache: dict[Path, Any])
             finite = [c for c in cells if math.isfinite(c)]
             value = float(getattr(np, reduce)(finite)) if finite else math.nan
         elif len(rows) != 1:
-            raise ClaimsError(f"{out / 'sweep.csv'}: {len(rows)} rows match {spec.get('where')}, expected one")
+            raise ClaimsError(
+                f"{out / spec.get('file', 'sweep.csv')}: {len(rows)} rows match {spec.get('where')}, expected one"
+            )
         else:
             value = cells[0]
     elif "signal" in spec:  # a recorded signal of a one-variant run: min, max, its value at or largest |y| from a time

@@ -81,6 +81,7 @@ commands:
     speed: slow
   discretization:
     sweep: scenarios/discretization_sweep.yaml
+    plots: true  # the slopes are in scaling.csv
     speed: slow
   robust_seed21:
     sweep: scenarios/robustness_montecarlo.yaml
@@ -93,6 +94,10 @@ commands:
   # the measurement study (docs/chattering.md): independent quantizers and rig-like sensing
   measurement:
     sweep: scenarios/measurement_sweep.yaml
+    speed: slow
+  # the Monte Carlo table of docs/sweeps.md (900 runs, about 12 min on one worker of an idle machine)
+  montecarlo:
+    sweep: scenarios/robustness_montecarlo.yaml
     speed: slow
 claims:
 - doc: README.md
@@ -2031,186 +2036,6 @@ claims:
     key: variants.plant_observer.chattering.tip.ptp
     format: .2g
 - doc: docs/chattering.md
-  text: '| proposed, sign | {} | {} | {} | {} | {} | {} |'
-  values:
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: proposed
-      slaves.controller.parameters.switching: sign
-      time.step: 0.0001
-    format: .2e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: proposed
-      slaves.controller.parameters.switching: sign
-      time.step: 0.0002
-    format: .2e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: proposed
-      slaves.controller.parameters.switching: sign
-      time.step: 0.0005
-    format: .2e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: proposed
-      slaves.controller.parameters.switching: sign
-      time.step: 0.001
-    format: .2e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: proposed
-      slaves.controller.parameters.switching: sign
-      time.step: 0.002
-    format: .2e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: proposed
-      slaves.controller.parameters.switching: sign
-      time.step: 0.005
-    format: .2e
-- doc: docs/chattering.md
-  text: '| proposed, implicit | {} | {} | {} | {} | {} | {} |'
-  values:
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: proposed
-      slaves.controller.parameters.switching: implicit
-      time.step: 0.0001
-    format: .2e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: proposed
-      slaves.controller.parameters.switching: implicit
-      time.step: 0.0002
-    format: .2e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: proposed
-      slaves.controller.parameters.switching: implicit
-      time.step: 0.0005
-    format: .2e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: proposed
-      slaves.controller.parameters.switching: implicit
-      time.step: 0.001
-    format: .2e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: proposed
-      slaves.controller.parameters.switching: implicit
-      time.step: 0.002
-    format: .2e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: proposed
-      slaves.controller.parameters.switching: implicit
-      time.step: 0.005
-    format: .2e
-- doc: docs/chattering.md
-  text: '| SMC, sign | {} | {} | {} | {} | {} | {} |'
-  values:
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: smc_canonical
-      slaves.controller.parameters.switching: sign
-      time.step: 0.0001
-    format: .2e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: smc_canonical
-      slaves.controller.parameters.switching: sign
-      time.step: 0.0002
-    format: .2e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: smc_canonical
-      slaves.controller.parameters.switching: sign
-      time.step: 0.0005
-    format: .2e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: smc_canonical
-      slaves.controller.parameters.switching: sign
-      time.step: 0.001
-    format: .2e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: smc_canonical
-      slaves.controller.parameters.switching: sign
-      time.step: 0.002
-    format: .2e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: smc_canonical
-      slaves.controller.parameters.switching: sign
-      time.step: 0.005
-    format: .2e
-- doc: docs/chattering.md
-  text: '| SMC, implicit | {} | {} | {} | {} | {} | {} |'
-  values:
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: smc_canonical
-      slaves.controller.parameters.switching: implicit
-      time.step: 0.0001
-    format: .1e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: smc_canonical
-      slaves.controller.parameters.switching: implicit
-      time.step: 0.0002
-    format: .1e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: smc_canonical
-      slaves.controller.parameters.switching: implicit
-      time.step: 0.0005
-    format: .1e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: smc_canonical
-      slaves.controller.parameters.switching: implicit
-      time.step: 0.001
-    format: .1e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: smc_canonical
-      slaves.controller.parameters.switching: implicit
-      time.step: 0.002
-    format: .1e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: smc_canonical
-      slaves.controller.parameters.switching: implicit
-      time.step: 0.005
-    format: .1e
-- doc: docs/chattering.md
   text: '  {} to {} decades below sign''s for the proposed controller (a factor {} at 0.1 ms, {} at'
   values:
   - from: discretization
@@ -3324,3 +3149,1024 @@ claims:
     divide:
       where: {variant: sat, slaves.tip_sensor.parameters.noise_std: 0.0, slaves.tip_sensor.parameters.counts: 4096, slaves.tip_sensor.parameters.delay_steps: 0}
     format: .2g
+# ---- the Monte Carlo table (docs/sweeps.md)
+- doc: docs/sweeps.md
+  text: '| proposed (nominal design, η = 30) | {} / {} ({} %) | {} to {} % | {} / {} / {} | {} s | {} right-half-plane zero, {} unstable, {} diverged, {} not settled |'
+  values:
+  - from: montecarlo
+    file: summary.json
+    key:
+    - proposed
+    - settled
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - proposed
+    - runs
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - proposed
+    - fraction
+    format: .0f
+    scale: 100.0
+  - from: montecarlo
+    file: summary.json
+    key:
+    - proposed
+    - ci95
+    - 0
+    format: .0f
+    scale: 100.0
+  - from: montecarlo
+    file: summary.json
+    key:
+    - proposed
+    - ci95
+    - 1
+    format: .0f
+    scale: 100.0
+  - from: montecarlo
+    file: summary.json
+    key:
+    - proposed
+    - seeds
+    - '11'
+    - settled
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - proposed
+    - seeds
+    - '12'
+    - settled
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - proposed
+    - seeds
+    - '13'
+    - settled
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - proposed
+    - median_settling_time
+    format: .2f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - proposed
+    - not_settled
+    - right-half-plane zero
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - proposed
+    - not_settled
+    - unstable
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - proposed
+    - not_settled
+    - diverged
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - proposed
+    - not_settled
+    - not settled
+    format: .0f
+- doc: docs/sweeps.md
+  text: '| robust (`model.design: robust`, η = 30) | **{} / {}** ({} %) | {} to {} % | {} / {} / {} | {} s | none |'
+  values:
+  - from: montecarlo
+    file: summary.json
+    key:
+    - robust
+    - settled
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - robust
+    - runs
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - robust
+    - fraction
+    format: .0f
+    scale: 100.0
+  - from: montecarlo
+    file: summary.json
+    key:
+    - robust
+    - ci95
+    - 0
+    format: .0f
+    scale: 100.0
+  - from: montecarlo
+    file: summary.json
+    key:
+    - robust
+    - ci95
+    - 1
+    format: .0f
+    scale: 100.0
+  - from: montecarlo
+    file: summary.json
+    key:
+    - robust
+    - seeds
+    - '11'
+    - settled
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - robust
+    - seeds
+    - '12'
+    - settled
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - robust
+    - seeds
+    - '13'
+    - settled
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - robust
+    - median_settling_time
+    format: .2f
+- doc: docs/sweeps.md
+  text: '| SMC, canonical surface | {} / {} ({} %) | {} to {} % | {} / {} / {} | {} s | {} right-half-plane zero, {} unstable, {} not settled, {} step size |'
+  values:
+  - from: montecarlo
+    file: summary.json
+    key:
+    - smc_canonical
+    - settled
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - smc_canonical
+    - runs
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - smc_canonical
+    - fraction
+    format: .0f
+    scale: 100.0
+  - from: montecarlo
+    file: summary.json
+    key:
+    - smc_canonical
+    - ci95
+    - 0
+    format: .0f
+    scale: 100.0
+  - from: montecarlo
+    file: summary.json
+    key:
+    - smc_canonical
+    - ci95
+    - 1
+    format: .0f
+    scale: 100.0
+  - from: montecarlo
+    file: summary.json
+    key:
+    - smc_canonical
+    - seeds
+    - '11'
+    - settled
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - smc_canonical
+    - seeds
+    - '12'
+    - settled
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - smc_canonical
+    - seeds
+    - '13'
+    - settled
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - smc_canonical
+    - median_settling_time
+    format: .2f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - smc_canonical
+    - not_settled
+    - right-half-plane zero
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - smc_canonical
+    - not_settled
+    - unstable
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - smc_canonical
+    - not_settled
+    - not settled
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - smc_canonical
+    - not_settled
+    - step size
+    format: .0f
+# ---- the discretization study's tables (docs/chattering.md): every cell, the slopes of scaling.csv
+- doc: docs/chattering.md
+  text: '| proposed, sign | {} | {} | {} | {} | {} | {} | **{}** ({}) |'
+  values:
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0001
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0002
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0005
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.001
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.002
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.005
+    format: .2e
+  - from: discretization
+    file: scaling.csv
+    column: slope_against_time.step
+    where:
+      series: proposed, sign
+      column: chattering.surface.amplitude
+    format: .2f
+  - from: discretization
+    file: scaling.csv
+    column: r2
+    where:
+      series: proposed, sign
+      column: chattering.surface.amplitude
+    format: .4f
+- doc: docs/chattering.md
+  text: '| proposed, sat | {} | {} | {} | {} | {} | {} | {} ({}) |'
+  values:
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sat
+      time.step: 0.0001
+    format: .1e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sat
+      time.step: 0.0002
+    format: .1e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sat
+      time.step: 0.0005
+    format: .1e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sat
+      time.step: 0.001
+    format: .1e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sat
+      time.step: 0.002
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sat
+      time.step: 0.005
+    format: .2e
+  - from: discretization
+    file: scaling.csv
+    column: slope_against_time.step
+    where:
+      series: proposed, sat
+      column: chattering.surface.amplitude
+    format: .2f
+  - from: discretization
+    file: scaling.csv
+    column: r2
+    where:
+      series: proposed, sat
+      column: chattering.surface.amplitude
+    format: .2f
+- doc: docs/chattering.md
+  text: '| proposed, implicit | {} | {} | {} | {} | {} | {} | **{}** ({}) |'
+  values:
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.0001
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.0002
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.0005
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.001
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.002
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.005
+    format: .2e
+  - from: discretization
+    file: scaling.csv
+    column: slope_against_time.step
+    where:
+      series: proposed, implicit
+      column: chattering.surface.amplitude
+    format: .2f
+  - from: discretization
+    file: scaling.csv
+    column: r2
+    where:
+      series: proposed, implicit
+      column: chattering.surface.amplitude
+    format: .2f
+- doc: docs/chattering.md
+  text: '| SMC, sign | {} | {} | {} | {} | {} | {} | {} ({}) |'
+  values:
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0001
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0002
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0005
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.001
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.002
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.005
+    format: .2e
+  - from: discretization
+    file: scaling.csv
+    column: slope_against_time.step
+    where:
+      series: smc_canonical, sign
+      column: chattering.surface.amplitude
+    format: .2f
+  - from: discretization
+    file: scaling.csv
+    column: r2
+    where:
+      series: smc_canonical, sign
+      column: chattering.surface.amplitude
+    format: .4f
+- doc: docs/chattering.md
+  text: '| SMC, implicit | {} | {} | {} | {} | {} | {} | {} ({}) |'
+  values:
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.0001
+    format: .1e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.0002
+    format: .1e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.0005
+    format: .1e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.001
+    format: .1e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.002
+    format: .1e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.005
+    format: .1e
+  - from: discretization
+    file: scaling.csv
+    column: slope_against_time.step
+    where:
+      series: smc_canonical, implicit
+      column: chattering.surface.amplitude
+    format: .2f
+  - from: discretization
+    file: scaling.csv
+    column: r2
+    where:
+      series: smc_canonical, implicit
+      column: chattering.surface.amplitude
+    format: .4f
+- doc: docs/chattering.md
+  text: '| proposed, sign | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0001
+    format: '#.3g'
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0002
+    format: '#.3g'
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0005
+    format: '#.3g'
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.001
+    format: '#.3g'
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.002
+    format: '#.3g'
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.005
+    format: '#.3g'
+  - from: discretization
+    file: scaling.csv
+    column: slope_against_time.step
+    where:
+      series: proposed, sign
+      column: chattering.torque.tv_rate
+    format: .2f
+    minus_sign: unicode
+- doc: docs/chattering.md
+  text: '| proposed, implicit | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.0001
+    format: .2e
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.0002
+    format: .2e
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.0005
+    format: .2e
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.001
+    format: .2e
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.002
+    format: .2e
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.005
+    format: .2e
+  - from: discretization
+    file: scaling.csv
+    column: slope_against_time.step
+    where:
+      series: proposed, implicit
+      column: chattering.torque.tv_rate
+    format: .2f
+    minus_sign: unicode
+- doc: docs/chattering.md
+  text: '| SMC, sign | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0001
+    format: '#.3g'
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0002
+    format: '#.3g'
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0005
+    format: '#.3g'
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.001
+    format: '#.3g'
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.002
+    format: '#.3g'
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.005
+    format: '#.3g'
+  - from: discretization
+    file: scaling.csv
+    column: slope_against_time.step
+    where:
+      series: smc_canonical, sign
+      column: chattering.torque.tv_rate
+    format: .2f
+    minus_sign: unicode
+- doc: docs/chattering.md
+  text: '| SMC, implicit | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.0001
+    format: .2e
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.0002
+    format: .2e
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.0005
+    format: .2e
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.001
+    format: .2e
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.002
+    format: .2e
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.005
+    format: .2e
+  - from: discretization
+    file: scaling.csv
+    column: slope_against_time.step
+    where:
+      series: smc_canonical, implicit
+      column: chattering.torque.tv_rate
+    format: .2f
+    minus_sign: unicode
+- doc: docs/chattering.md
+  text: 'Ratio sign / implicit at h = 5 ms: **{}** for the proposed controller ({} / {}), {} for'
+  values:
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.005
+    format: .0f
+    divide:
+      where:
+        variant: proposed
+        slaves.controller.parameters.switching: implicit
+        time.step: 0.005
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.005
+    format: '#.3g'
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.005
+    format: .2e
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.005
+    format: .0f
+    divide:
+      where:
+        variant: smc_canonical
+        slaves.controller.parameters.switching: implicit
+        time.step: 0.005
+- doc: docs/chattering.md
+  text: ({} to {} s proposed, {} to {} s SMC).
+  values:
+  - from: discretization
+    column: tip.settling_time
+    where:
+      variant: proposed
+    reduce: min
+    format: .2f
+  - from: discretization
+    column: tip.settling_time
+    where:
+      variant: proposed
+    reduce: max
+    format: .2f
+  - from: discretization
+    column: tip.settling_time
+    where:
+      variant: smc_canonical
+    reduce: min
+    format: .2f
+  - from: discretization
+    column: tip.settling_time
+    where:
+      variant: smc_canonical
+    reduce: max
+    format: .2f
+- doc: docs/chattering.md
+  text: '  width O(h)): the sliding variable''s amplitude grows with slope {} (proposed) and {} (SMC), as'
+  values:
+  - from: discretization
+    file: scaling.csv
+    column: slope_against_time.step
+    where:
+      series: proposed, sign
+      column: chattering.surface.amplitude
+    format: .2f
+  - from: discretization
+    file: scaling.csv
+    column: slope_against_time.step
+    where:
+      series: smc_canonical, sign
+      column: chattering.surface.amplitude
+    format: .2f
+- doc: docs/chattering.md
+  text: '  predicted. The torque switches at nearly every sample (its high-passed amplitude, {} to {} N m'
+  values:
+  - from: discretization
+    column: chattering.torque.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+    format: .0e
+    reduce: min
+  - from: discretization
+    column: chattering.torque.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+    format: .0e
+    reduce: max
+- doc: docs/chattering.md
+  text: '  The chattering sits near Nyquist (dominant line {} kHz at h = 0.1 ms, {} Hz at 1 ms, {} Hz at'
+  values:
+  - from: discretization
+    column: chattering.torque.dominant_hz
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0001
+    format: .1f
+    scale: 0.001
+  - from: discretization
+    column: chattering.torque.dominant_hz
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.001
+    format: .0f
+  - from: discretization
+    column: chattering.torque.dominant_hz
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.005
+    format: .0f
+- doc: docs/chattering.md
+  text: '  chattering, input and output chattering drastically reduced): the torque''s variation is {} N m/s'
+  values:
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step:
+        max: 0.002
+    format: .0e
+    reduce: max
+- doc: docs/chattering.md
+  text: '  step); at 5 ms it jumps {}× for the proposed controller.'
+  values:
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.005
+    format: .0f
+    divide:
+      where:
+        variant: proposed
+        slaves.controller.parameters.switching: implicit
+        time.step: 0.002
+- doc: docs/chattering.md
+  text: '  (c1 p h / 2)^(1/(1−p)) ∝ h² (measured {} and {} at 1 and 2 ms, ratio {}), and at'
+  values:
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sat
+      time.step: 0.001
+    format: .1e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sat
+      time.step: 0.002
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sat
+      time.step: 0.002
+    format: .1f
+    divide:
+      where:
+        variant: proposed
+        slaves.controller.parameters.switching: sat
+        time.step: 0.001
+- doc: docs/chattering.md
+  text: '  h = 5 ms sat chatters more than sign (s3 amplitude {}, torque variation {} N m/s, tip'
+  values:
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sat
+      time.step: 0.005
+    format: .1e
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sat
+      time.step: 0.005
+    format: .2g
+- doc: docs/chattering.md
+  text: '  peak-to-peak {} rad against {} for sign). The implicit scheme treats that term implicitly'
+  values:
+  - from: discretization
+    column: chattering.tip.ptp
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sat
+      time.step: 0.005
+    format: .1e
+  - from: discretization
+    column: chattering.tip.ptp
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.005
+    format: .1e
+- doc: docs/chattering.md
+  text: '- The tip itself barely sees any of this at these gains: its peak-to-peak from 5 s is {} to'
+  values:
+  - from: discretization
+    column: chattering.tip.ptp
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+    format: .1e
+    reduce: min
+- doc: docs/chattering.md
+  text: '  {} rad for sign and implicit at every h (the disturbance''s own response), the plant filtering'
+  values:
+  - from: discretization
+    column: chattering.tip.ptp
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+    format: .1e
+    reduce: max
+- doc: docs/chattering.md
+  text: '  the chattering out; the SMC''s tip keeps {} to {} rad from the disturbance.'
+  values:
+  - from: discretization
+    column: chattering.tip.ptp
+    where:
+      variant: smc_canonical
+    format: .1e
+    reduce: min
+  - from: discretization
+    column: chattering.tip.ptp
+    where:
+      variant: smc_canonical
+    format: .1e
+    reduce: max

@@ -90,6 +90,20 @@ def test_values_come_from_the_row_the_column_and_the_arithmetic_named(tmp_path):
         value(column="t", where={"x": 1.0})
     with pytest.raises(claims.ClaimsError, match=r"no key 'v\.m' \(stops at 'm'\)"):
         value(file="summary.json", key="v.m")
+    # a figure's table (no run column): rows by their own keys
+    (out / "scaling.csv").write_text("series,column,slope,r2\na,t,1.5,0.99\nb,t,0.5,0.9\n", encoding="utf-8")
+    assert value(file="scaling.csv", column="slope", where={"series": "b", "column": "t"}) == 0.5
+    with pytest.raises(claims.ClaimsError, match=r"scaling\.csv: 2 rows match \{'column': 't'\}, expected one"):
+        value(file="scaling.csv", column="slope", where={"column": "t"})
+
+
+def test_a_command_passes_its_arguments_and_keeps_its_figures_when_asked(tmp_path):
+    script = claims.Command("r", "script", "scripts/x.py", None, (), True, "r.json", ("--series", "a"))
+    assert script.argv(tmp_path)[1:] == ["scripts/x.py", "--out", str(tmp_path), "--series", "a"]
+    assert script.shown() == "python scripts/x.py --series a"
+    plain = claims.Command("s", "sweep", "s.yaml", None, (), True, None)
+    figures = claims.Command("s", "sweep", "s.yaml", None, (), True, None, plots=True)
+    assert "--no-plots" in plain.argv(tmp_path) and "--no-plots" not in figures.argv(tmp_path)
 
 
 @pytest.mark.slow
