@@ -101,7 +101,7 @@ class ReferenceCurve:
     label: str
     points: tuple[tuple[float, float], ...]
     like: str = ""
-    asymptote: float | None = None  # drawn as a dotted line from the curve's last point on
+    asymptote: float | None = None  # drawn as a dotted line across the panel, with its value
 
 
 def fixed_time_figure(
@@ -161,14 +161,15 @@ def fixed_time_figure(
         good = sorted((x, y) for x, y in curve.points if math.isfinite(y))
         style = {"color": colours[curve.like]} if curve.like in colours else {}
         (line,) = ax.plot([p[0] for p in good], [p[1] for p in good], "--", linewidth=1.4, label=curve.label, **style)
-        if curve.asymptote is not None and good:
-            ax.plot([good[-1][0], ax.get_xlim()[1]], [curve.asymptote] * 2, ":", color=line.get_color(), linewidth=1.2)
+        if curve.asymptote is not None:
+            ax.axhline(curve.asymptote, color=line.get_color(), linestyle=":", linewidth=1.0)
             ax.annotate(
                 f"asymptote {curve.asymptote:.4g} s",
-                (good[-1][0], curve.asymptote),
+                (1.0, curve.asymptote),
+                xycoords=("axes fraction", "data"),
                 fontsize=6.5,
                 color=line.get_color(),
-                xytext=(0, 4),
+                xytext=(-4, 3),
                 textcoords="offset points",
                 ha="right",
             )
