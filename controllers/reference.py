@@ -305,37 +305,37 @@ def _soft_pow(x: float, a: float) -> float:
     return x * (x * x + DELTA * DELTA) ** (0.5 * (a - 1.0))
 
 
-def observer_band_time(
+@dataclass(frozen=True)
+class ObserverLoop:
+    """A solved observer loop: the dense solution and how to read the signals of the scenario from it."""
+
+    sol: Any
+    tip_error: Any  # t -> theta_t - theta_d (rad)
+    torque: Any  # t -> the controller's torque (N m)
+    surface: Any  # t -> s3 (scaled units)
+
+
+def observer_loop(
     controller: Mapping[str, Any],
     observer: Mapping[str, Any],
     plant: PlantParameters,
-    initial_error: float,
-    band: float = 1e-3,
-    stop: float = 60.0,
+    theta_d: float,
+    stop: float,
     rtol: float = 1e-8,
-) -> dict[str, float]:
-    """Time until the tip error stays inside ``band`` (rad) in continuous time, the plant starting
-    at rest ``initial_error`` rad from the set-point and the observer at its ``initial`` estimate,
-    the controller acting on the estimates.
+    atol: float = 1e-9,
+    disturbance: Any = None,
+) -> ObserverLoop:
+    """The paper's loop in continuous time: the plant (every mode) at rest at 0, the observer of
+    eq. (24) from its ``initial`` estimate, the nested controller on the estimates (its ``sat`` or
+    ``tanh`` switching; ``sign`` and ``implicit`` have no smooth right side and are refused), and a
+    matched disturbance torque ``disturbance(t)`` (N m) on the plant only, as plant.tau_d.
 
-    Parameters
-    ----------
-    controller, observer : mapping
-        The resolved parameters of the scenario's nested controller and fixed-time observer.
-    plant : PlantParameters
-        The plant (every mode is integrated).
-    initial_error : float
-        theta_d - theta(0), rad (> 0).
-    band, stop : float
-        Absolute tip band (rad) and end of the integration (s).
-    rtol : float
-        Relative tolerance of Radau (the absolute one is 1e-6 of the band).
-
-    Returns
-    -------
-    dict
-        ``abs_band_time`` (s; NaN if the tip is outside the band at ``stop``), ``steps`` (accepted
-        Radau steps), ``final_tip_error`` (rad).
+    Raises
+    ------
+    ValueError
+        The exact high-power term, or a switching without a smooth right side.
+    RuntimeError
+        Radau failed.
     """
     from controllers.nntsm import NestedTerminalSMC
     from controllers.observer import FixedTimeObserver, linear_gain
@@ -343,6 +343,12 @@ def observer_band_time(
     controller, observer = NestedTerminalSMC.with_defaults(controller), FixedTimeObserver.with_defaults(observer)
     if controller["high_power"] != "smooth":
         raise ValueError(f"high_power: the reference integrates the smooth term, found {controller['high_power']!r}")
+    if controller["switching"] not in ("sat", "tanh"):
+        raise ValueError(
+            "switching: the continuous-time loop needs a smooth right side (sat or tanh), found "
+            f"{controller['switching']!r}"
+        )
+    smooth = math.tanh if controller["switching"] == "tanh" else (lambda x: max(-1.0, min(1.0, x)))
     gains = SurfaceGains(
         alpha=tuple(controller["alpha"]),
         kappa1=tuple(controller["kappa1"]),
@@ -365,47 +371,92 @@ def observer_band_time(
     dphi0 = np.array([m.dphi0 for m in plant.modes])
     tip_gain = np.array([m.phil / plant.l for m in plant.modes])
     T_c, Ti_o = dm.T_bar, np.linalg.inv(dmo.T_bar)
-    zd = dm.T_bar[:, 0] * initial_error
-    X, f, tau_max = initial_error, dm.f, controller["tau_max"]
+    zd = dm.T_bar[:, 0] * theta_d
+    f, tau_max = dm.f, controller["tau_max"]
 
-    def tau_of(z_obs: np.ndarray) -> float:
+    def control(z_obs: np.ndarray) -> tuple[float, float]:
         psi = Ti_o @ z_obs
         e = T_c @ psi - zd
         sv, phi = surfaces((float(e[0]), float(e[1]), float(e[2]), float(e[3])), gains)
         s3 = sv[3]
         reach = law.c1 * _soft_pow(s3, law.p) + law.c2 * math.copysign(abs(s3) ** law.q, s3)
-        v = float(f @ (e + zd)) - phi - reach - law.eta * max(-1.0, min(1.0, s3 / law.width))
+        v = float(f @ (e + zd)) - phi - reach - law.eta * smooth(s3 / law.width)
         tau = dm.scale * v
-        return max(-tau_max, min(tau_max, tau)) if tau_max > 0.0 else tau
+        return (max(-tau_max, min(tau_max, tau)) if tau_max > 0.0 else tau), s3
 
     def rhs(t: float, x: np.ndarray) -> np.ndarray:
         p, dp, z = x[2 : 2 + 2 * n : 2], x[3 : 2 + 2 * n : 2], x[2 + 2 * n :]
-        tau = tau_of(z)
-        theta = X + x[0]
+        tau = control(z)[0]
+        applied = tau + (disturbance(t) if disturbance is not None else 0.0)
+        theta = theta_d + x[0]
         ey = np.array([theta + tip_gain @ p, theta + dphi0 @ p]) - dmo.C_bar @ z
         m = [k1 * _soft_pow(float(e), mu1) + k2 * math.copysign(min(abs(float(e)), clip) ** mu2, e) for e in ey]
         out = np.empty(len(x))
-        out[0], out[1] = x[1], tau / plant.J_t
+        out[0], out[1] = x[1], applied / plant.J_t
         out[2 : 2 + 2 * n : 2] = dp
-        out[3 : 2 + 2 * n : 2] = -2.0 * zeta * omega * dp - omega**2 * p + dphi0 * tau
+        out[3 : 2 + 2 * n : 2] = -2.0 * zeta * omega * dp - omega**2 * p + dphi0 * applied
         out[2 + 2 * n :] = dmo.A_c @ z + dmo.B_c * (tau / dmo.scale) + L @ ey + direction @ np.array(m)
         return out
 
     x0 = np.zeros(6 + 2 * n)
-    x0[0] = -X
+    x0[0] = -theta_d  # in the plant's coordinates relative to the set-point
     x0[2 + 2 * n :] = dmo.T_bar @ np.array(observer["initial"], dtype=float)
-    sol = solve_ivp(rhs, (0.0, stop), x0, method="Radau", rtol=rtol, atol=1e-6 * band, dense_output=True)
+    sol = solve_ivp(rhs, (0.0, stop), x0, method="Radau", rtol=rtol, atol=atol, dense_output=True)
     if sol.status == -1 or sol.sol is None:
-        raise RuntimeError(f"Radau failed from {initial_error:g} rad: {sol.message}")
+        raise RuntimeError(f"Radau failed towards {theta_d:g} rad: {sol.message}")
     dense = sol.sol
 
-    def tip_at(t: Any) -> Any:
+    def tip_error(t: Any) -> Any:
         y = dense(t)
         return y[0] + tip_gain @ y[2 : 2 + 2 * n : 2]
 
-    t = np.union1d(sol.t, np.arange(0.0, stop, 1e-3))
-    entered = last_entry(t, tip_at(t), band, lambda x: float(tip_at(x)))
-    return {"abs_band_time": entered, "steps": float(len(sol.t) - 1), "final_tip_error": float(tip_at(stop))}
+    def along(t: np.ndarray, which: int) -> np.ndarray:
+        z = dense(t)[2 + 2 * n :]
+        return np.array([control(z[:, k])[which] for k in range(z.shape[1])])
+
+    return ObserverLoop(sol, tip_error, lambda t: along(np.atleast_1d(t), 0), lambda t: along(np.atleast_1d(t), 1))
+
+
+def observer_band_time(
+    controller: Mapping[str, Any],
+    observer: Mapping[str, Any],
+    plant: PlantParameters,
+    initial_error: float,
+    band: float = 1e-3,
+    stop: float = 60.0,
+    rtol: float = 1e-8,
+) -> dict[str, float]:
+    """Time until the tip error stays inside ``band`` (rad) in continuous time, the plant starting
+    at rest ``initial_error`` rad from the set-point and the observer at its ``initial`` estimate,
+    the controller acting on the estimates (:func:`observer_loop`).
+
+    Parameters
+    ----------
+    controller, observer : mapping
+        The resolved parameters of the scenario's nested controller and fixed-time observer.
+    plant : PlantParameters
+        The plant (every mode is integrated).
+    initial_error : float
+        theta_d - theta(0), rad (> 0).
+    band, stop : float
+        Absolute tip band (rad) and end of the integration (s).
+    rtol : float
+        Relative tolerance of Radau (the absolute one is 1e-6 of the band).
+
+    Returns
+    -------
+    dict
+        ``abs_band_time`` (s; NaN if the tip is outside the band at ``stop``), ``steps`` (accepted
+        Radau steps), ``final_tip_error`` (rad).
+    """
+    loop = observer_loop(controller, observer, plant, initial_error, stop, rtol=rtol, atol=1e-6 * band)
+    t = np.union1d(loop.sol.t, np.arange(0.0, stop, 1e-3))
+    entered = last_entry(t, loop.tip_error(t), band, lambda x: float(loop.tip_error(x)))
+    return {
+        "abs_band_time": entered,
+        "steps": float(len(loop.sol.t) - 1),
+        "final_tip_error": float(loop.tip_error(stop)),
+    }
 
 
 def last_entry(t: np.ndarray, tip: np.ndarray, band: float, tip_at: Any) -> float:

@@ -99,6 +99,11 @@ commands:
   montecarlo:
     sweep: scenarios/robustness_montecarlo.yaml
     speed: slow
+  # the discretization study's loop in continuous time (two Radau solves of 10 s)
+  discretization_reference:
+    script: scripts/discretization_reference.py
+    output: reference.json
+    speed: slow
 claims:
 - doc: README.md
   text: '| tip settling time | {} s | 2.66 s |'
@@ -4170,3 +4175,16 @@ claims:
       variant: smc_canonical
     format: .1e
     reduce: max
+# ---- the discretization study in continuous time (docs/chattering.md)
+- doc: docs/chattering.md
+  text: 'with its values dashed, the limit of h → 0: with sat, s3 amplitude {}, torque variation'
+  values:
+  - {from: discretization_reference, file: reference.json, key: [switching, sat, surface, amplitude], format: .2g}
+- doc: docs/chattering.md
+  text: '{} N m/s and tip peak-to-peak {} rad (tanh alike), against {}, {} and {} at h = 0.1 ms.'
+  values:
+  - {from: discretization_reference, file: reference.json, key: [switching, sat, torque, tv_rate], format: .3g}
+  - {from: discretization_reference, file: reference.json, key: [switching, sat, tip, ptp], format: .3g}
+  - {from: discretization, column: chattering.surface.amplitude, where: {variant: proposed, slaves.controller.parameters.switching: sat, time.step: 0.0001}, format: .2g}
+  - {from: discretization, column: chattering.torque.tv_rate, where: {variant: proposed, slaves.controller.parameters.switching: sat, time.step: 0.0001}, format: .3g}
+  - {from: discretization, column: chattering.tip.ptp, where: {variant: proposed, slaves.controller.parameters.switching: sat, time.step: 0.0001}, format: .2g}

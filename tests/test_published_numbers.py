@@ -257,3 +257,29 @@ def test_the_fixed_time_figure_draws_and_lists_reference_curves(tmp_path):
         ("a, continuous", 100.0, 3.2),
     ]
     assert [float(r["increment_from_a_decade_below"] or "nan") for r in table][1:] == pytest.approx([0.9, 0.4])
+
+
+def test_the_continuous_time_loop_refuses_a_switching_without_a_smooth_right_side():
+    from controllers.reference import observer_loop
+
+    (scenario,) = load_scenario(
+        ROOT / "scenarios" / "discretization_sweep.yaml",
+        ["slaves.controller.parameters.switching=sign"],
+        variant="proposed",
+    )
+    with pytest.raises(ValueError, match=r"switching: the continuous-time loop needs a smooth right side .*'sign'"):
+        observer_loop(
+            scenario.slaves["controller"].values, scenario.slaves["observer"].values, scenario.model, 0.785, 1.0
+        )
+
+
+def test_the_scaling_figure_draws_a_reference_without_adding_it_to_the_slopes(tmp_path):
+    from orchestrator.studies.scaling import scaling_figure
+
+    rows = [{"variant": "a", "h": str(h), "y": str(3.0 * h), "g": "x"} for h in (1e-4, 1e-3, 1e-2)]
+    conf = {"x": "h", "group": ["g"], "fit": ["y"]}
+    scaling_figure(tmp_path, rows, conf, {"a, x": {"y": 1e-4}}, "continuous time")
+    with open(tmp_path / "scaling.csv", newline="") as fh:
+        table = list(csv.DictReader(fh))
+    assert len(table) == 1 and float(table[0]["slope_against_h"]) == pytest.approx(1.0)
+    assert (tmp_path / "scaling.png").stat().st_size > 10_000

@@ -3,7 +3,9 @@
 
 For each series (a variant, split further by the ``group`` keys) and each ``fit`` column, the
 slope is the least-squares fit of log10 y against log10 x over the runs where both are finite and
-positive: y ~ x^slope. ``plain`` columns are drawn against a log x axis without a fit.
+positive: y ~ x^slope. ``plain`` columns are drawn against a log x axis without a fit. A reference
+value computed outside the sweep (for example the same loop in continuous time, the limit of small
+x) is drawn as a dashed line across its column's panel, in the colour of its series.
 """
 
 from __future__ import annotations
@@ -11,7 +13,7 @@ from __future__ import annotations
 import csv
 import io
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -40,8 +42,16 @@ def _label(row: dict[str, str], groups: Sequence[str]) -> str:
     return row["variant"] + "".join(f", {row.get(g)}" for g in groups)
 
 
-def scaling_figure(out: Path, rows: Sequence[dict[str, str]], conf: dict[str, Any]) -> list[Path]:
-    """scaling.png (one panel per column) and scaling.csv (the fitted slopes) in ``out``."""
+def scaling_figure(
+    out: Path,
+    rows: Sequence[dict[str, str]],
+    conf: dict[str, Any],
+    reference: Mapping[str, Mapping[str, float]] | None = None,
+    reference_label: str = "reference",
+) -> list[Path]:
+    """scaling.png (one panel per column) and scaling.csv (the fitted slopes) in ``out``; ``reference``
+    maps a series to {column: value}, each drawn dashed in the series' colour (scaling.csv holds the
+    sweep's slopes only)."""
     x_key, groups = conf["x"], conf.get("group") or []
     fit, plain = list(conf.get("fit") or []), list(conf.get("plain") or [])
     columns = fit + plain
@@ -62,12 +72,17 @@ def scaling_figure(out: Path, rows: Sequence[dict[str, str]], conf: dict[str, An
             else:
                 text = label
             if pts:
-                ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", markersize=3, label=text)
+                (line,) = ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", markersize=3, label=text)
+                value = (reference or {}).get(label, {}).get(column)
+                if value is not None and math.isfinite(value) and (value > 0 or column not in fit):
+                    ax.axhline(value, color=line.get_color(), linestyle="--", linewidth=1.0)
         ax.set_xscale("log")
         if column in fit:
             ax.set_yscale("log")
         ax.set_ylabel(column, fontsize=8)
         ax.grid(True, which="both", alpha=0.3)
+        if reference:
+            ax.plot([], [], "k--", linewidth=1.0, label=reference_label)
         if ax.get_legend_handles_labels()[0]:
             ax.legend(fontsize=6, ncol=2)
     axes[-1, 0].set_xlabel(x_key)
