@@ -104,6 +104,17 @@ commands:
     script: scripts/discretization_reference.py
     output: reference.json
     speed: slow
+  # the fixed-time study's other settings in continuous time (docs/sweeps.md)
+  reference_plant_states:
+    script: scripts/continuous_reference.py
+    args: [--series, plant_states]
+    output: reference.json
+    speed: slow
+  reference_plant_observer:
+    script: scripts/continuous_reference.py
+    args: [--series, plant_observer, --max-error, 1]
+    output: reference.json
+    speed: slow
 claims:
 - doc: README.md
   text: '| tip settling time | {} s | 2.66 s |'
@@ -4188,3 +4199,179 @@ claims:
   - {from: discretization, column: chattering.surface.amplitude, where: {variant: proposed, slaves.controller.parameters.switching: sat, time.step: 0.0001}, format: .2g}
   - {from: discretization, column: chattering.torque.tv_rate, where: {variant: proposed, slaves.controller.parameters.switching: sat, time.step: 0.0001}, format: .3g}
   - {from: discretization, column: chattering.tip.ptp, where: {variant: proposed, slaves.controller.parameters.switching: sat, time.step: 0.0001}, format: .2g}
+# ---- the fixed-time study's other settings in continuous time (docs/sweeps.md)
+- doc: docs/sweeps.md
+  text: '| plant_states, continuous time (Radau) | {} | {} | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series
+    - plant_states
+    - '0.01'
+    - abs_band_time
+    format: '#.4g'
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series
+    - plant_states
+    - '0.1'
+    - abs_band_time
+    format: '#.4g'
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series
+    - plant_states
+    - '1'
+    - abs_band_time
+    format: '#.4g'
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series
+    - plant_states
+    - '10'
+    - abs_band_time
+    format: '#.4g'
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series
+    - plant_states
+    - '100'
+    - abs_band_time
+    format: '#.4g'
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series
+    - plant_states
+    - '1000'
+    - abs_band_time
+    format: '#.4g'
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series
+    - plant_states
+    - '10000'
+    - abs_band_time
+    format: '#.4g'
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series
+    - plant_states
+    - '31622.8'
+    - abs_band_time
+    format: '#.4g'
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series
+    - plant_states
+    - '100000'
+    - abs_band_time
+    format: '#.4g'
+- doc: docs/sweeps.md
+  text: '| plant_states, continuous time | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series_increments
+    - plant_states
+    - '0.1'
+    format: .2f
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series_increments
+    - plant_states
+    - '1'
+    format: .2f
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series_increments
+    - plant_states
+    - '10'
+    format: .2f
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series_increments
+    - plant_states
+    - '100'
+    format: .2f
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series_increments
+    - plant_states
+    - '1000'
+    format: .2f
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series_increments
+    - plant_states
+    - '10000'
+    format: .2f
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series_increments
+    - plant_states
+    - '100000'
+    format: .2f
+- doc: docs/sweeps.md
+  text: '{}, {} and {} s from 0.01, 0.1 and 1 rad, beside {}, {} and {} s at h = 0.1 ms.'
+  values:
+  - from: reference_plant_observer
+    file: reference.json
+    key:
+    - series
+    - plant_observer
+    - '0.01'
+    - abs_band_time
+    format: '#.4g'
+  - from: reference_plant_observer
+    file: reference.json
+    key:
+    - series
+    - plant_observer
+    - '0.1'
+    - abs_band_time
+    format: '#.4g'
+  - from: reference_plant_observer
+    file: reference.json
+    key:
+    - series
+    - plant_observer
+    - '1'
+    - abs_band_time
+    format: '#.4g'
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 0.01
+      time.step: 0.0001
+    format: '#.4g'
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 0.1
+      time.step: 0.0001
+    format: '#.4g'
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 1.0
+      time.step: 0.0001
+    format: '#.4g'

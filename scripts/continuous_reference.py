@@ -1,6 +1,7 @@
 """The fixed-time study's loops in continuous time (controllers/reference.py), and the figure with them.
 
-    python scripts/continuous_reference.py [--out DIR] [--series NAME,...] [--rtol 1e-10] [--sweep SWEEP_DIR]
+    python scripts/continuous_reference.py [--out DIR] [--series NAME,...] [--max-error X] [--rtol R]
+                                           [--sweep SWEEP_DIR]
 
 Integrates, with Radau, the settings of fixed_time_sweep.yaml that use the nested controller:
 ``design_states`` (the design model, in the surfaces' coordinates) from 1e-2 to 1e5 rad in half
@@ -8,9 +9,10 @@ decades (the sweep's grid) and on to 1e20 rad; ``plant_states`` (the two-mode pl
 states: the surfaces plus the driven second mode) and ``plant_observer`` (plant, observer and
 controller in the plant's coordinates) over the sweep's grid. Prints the time to the 1 mrad tip
 band, the cost of each decade and the design model's asymptote (the time from 1e20 rad), and
-writes DIR/reference.json (``points``, ``increments`` and ``asymptote``: design_states; ``series`` and
-``series_increments``: every setting) and DIR/reference.csv after each point: a second call with the same DIR
-and tolerances computes only what is missing (the observer loop takes minutes per point).
+writes DIR/reference.json (``points``, ``increments`` and ``asymptote``: design_states; ``series``
+and ``series_increments``: every setting) and DIR/reference.csv after each point: a second call
+with the same DIR and tolerances computes only what is missing (the observer loop takes minutes
+per point; ``--max-error X`` stops each setting's grid at X rad).
 
 ``--sweep SWEEP_DIR`` (a finished ``slfm sweep scenarios/fixed_time_sweep.yaml --out SWEEP_DIR``)
 then redraws SWEEP_DIR/fixed_time.png and fixed_time.csv with the continuous-time curves dashed
@@ -96,6 +98,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--out", default="runs/continuous_reference", help="output folder (and cache)")
     parser.add_argument("--series", default=",".join(ERRORS), help=f"comma-separated, of {', '.join(ERRORS)}")
+    parser.add_argument("--max-error", type=float, default=math.inf, help="only initial errors up to this (rad)")
     parser.add_argument(
         "--rtol", type=float, help="Radau's relative tolerance (default: 1e-10; 1e-8 with the observer)"
     )
@@ -126,7 +129,7 @@ def main(argv: list[str] | None = None) -> int:
         if result["rtol"].get(name) != rtol:  # another tolerance: nothing of it is re-used
             result["series"][name], result["rtol"][name] = {}, rtol
         pts = result["series"][name]
-        for x in ERRORS[name]:
+        for x in [x for x in ERRORS[name] if x <= args.max_error * (1 + 1e-9)]:
             key = f"{x:.6g}"
             if key not in pts:
                 pts[key] = point(name, x, rtol)
