@@ -4375,3 +4375,48 @@ claims:
       signals.theta_d.value: 1.0
       time.step: 0.0001
     format: '#.4g'
+# ---- numbers of docs/sweeps.md's text that repeat a registered table cell
+- doc: docs/sweeps.md
+  text: '  7 to 9 s per decade without levelling off ({} s at 3.16e4 rad). The controller never sees'
+  values:
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_states
+      signals.theta_d.value: 31622.776601683792
+      time.step: 0.0001
+    format: '#.4g'
+- doc: docs/sweeps.md
+  text: '  ({} s for the decade ending at 1e4 rad): the data neither shows fixed-time behaviour nor excludes it'
+  values:
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 10000.0
+      time.step: 0.0001
+    format: .2f
+    minus_sign: unicode
+    minus:
+      where:
+        variant: plant_observer
+        signals.theta_d.value: 1000.0
+        time.step: 0.0001
+- doc: docs/sweeps.md
+  text: Up to 785 rad the time ({} s) is set by the estimate's bias from the unmodelled second mode, not
+  values:
+  - from: observer_sweep
+    column: observer.convergence_time
+    where:
+      variant: alongside_linear
+      slaves.observer.parameters.initial.0: 785.0
+    format: .2f
+- doc: docs/sweeps.md
+  text: near 8e8 rad ({} s at 7.85e8 rad). With gains large enough for the nonlinear injection to
+  values:
+  - from: observer_sweep
+    column: observer.convergence_time
+    where:
+      variant: alongside_linear
+      slaves.observer.parameters.initial.0: 785400000.0
+    format: .2f
