@@ -10,8 +10,9 @@ states: the surfaces plus the driven second mode) and ``plant_observer`` (plant,
 controller in the plant's coordinates) over the sweep's grid. Prints the time to the 1 mrad tip
 band, the cost of each decade and the design model's asymptote (the time from 1e20 rad), and
 writes DIR/reference.json (``points``, ``increments`` and ``asymptote``: design_states; ``series``
-and ``series_increments``: every setting) and DIR/reference.csv after each point: a second call
-with the same DIR and tolerances computes only what is missing (the observer loop takes minutes
+and ``series_increments``: every setting) and DIR/reference.csv; after each point it keeps what it
+has in DIR/reference.partial.json, so that a second call with the same DIR and tolerances computes
+only what is missing (the observer loop takes minutes
 per point; ``--max-error X`` stops each setting's grid at X rad).
 
 ``--sweep SWEEP_DIR`` (a finished ``slfm sweep scenarios/fixed_time_sweep.yaml --out SWEEP_DIR``)
@@ -44,6 +45,7 @@ ERRORS = {
     "plant_observer": GRID,
 }
 RTOL = {"design_states": 1e-10, "plant_states": 1e-10, "plant_observer": 1e-8}
+PARTIAL = "reference.partial.json"
 FINE_STEP = "0.0001"
 """The fixed-step series whose colour a reference takes (the sweep's smaller step)."""
 
@@ -69,8 +71,12 @@ def increments(times: dict[float, float]) -> dict[str, float]:
     return out
 
 
-def write(out: Path, result: dict[str, Any]) -> None:
-    files.write_atomic(out / "reference.json", json.dumps(result, indent=1) + "\n")
+def write(out: Path, result: dict[str, Any], done: bool) -> None:
+    """reference.json when every chosen point is computed; before that reference.partial.json, so
+    that a folder holding reference.json is a finished one."""
+    files.write_atomic(out / ("reference.json" if done else PARTIAL), json.dumps(result, indent=1) + "\n")
+    if done:
+        (out / PARTIAL).unlink(missing_ok=True)
     rows = ["series,initial_error,abs_band_time,steps"]
     for name, pts in result["series"].items():
         rows += [f"{name},{k},{v['abs_band_time']:.9g},{int(v['steps'])}" for k, v in pts.items()]
@@ -118,7 +124,8 @@ def main(argv: list[str] | None = None) -> int:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     try:
-        result = json.loads((out / "reference.json").read_text(encoding="utf-8"))
+        known = out / PARTIAL if (out / PARTIAL).exists() else out / "reference.json"
+        result = json.loads(known.read_text(encoding="utf-8"))
     except (OSError, ValueError):
         result = {}
     result.setdefault("series", {})
@@ -133,7 +140,7 @@ def main(argv: list[str] | None = None) -> int:
             key = f"{x:.6g}"
             if key not in pts:
                 pts[key] = point(name, x, rtol)
-                write(out, result)
+                write(out, result, done=False)
             r = pts[key]
             print(f"{name:>16} {x:>20.6g} {r['abs_band_time']:>14.6f} {r['steps']:>12.0f}", flush=True)
         times = {float(k): v["abs_band_time"] for k, v in pts.items()}
@@ -144,7 +151,7 @@ def main(argv: list[str] | None = None) -> int:
         result["points"], result["asymptote"] = design, design["1e+20"]["abs_band_time"]
         result["increments"] = result["series_increments"]["design_states"]
         print(f"asymptote of design_states (from 1e20 rad): {result['asymptote']:.4f} s")
-    write(out, result)
+    write(out, result, done=True)
     print(f"written to {out}")
     if args.sweep:
         for path in redraw(Path(args.sweep), result):

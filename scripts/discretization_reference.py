@@ -9,7 +9,8 @@ smallest step) and measures what the sweep measures (the chattering of s3, the t
 tip from 5 s, cut-off 20 Hz; orchestrator/results/chattering.py): the limit the fixed-step
 values approach as h goes to 0. ``sign`` and ``implicit`` have no such curve (the sign's
 continuous-time loop slides, and its sliding variable's amplitude goes to 0 with h). Writes
-DIR/reference.json (a second call with the same DIR and rtol computes nothing again).
+DIR/reference.json once both are measured (a second call with the same DIR and rtol computes
+nothing again).
 
 ``--sweep SWEEP_DIR`` (a finished ``slfm sweep scenarios/discretization_sweep.yaml --out SWEEP_DIR``)
 then redraws SWEEP_DIR/scaling.png with each value dashed across its panel in its series' colour.
@@ -104,7 +105,6 @@ def main(argv: list[str] | None = None) -> int:
     for switching in SWITCHINGS:
         if switching not in result["switching"]:
             result["switching"][switching] = measure(switching, args.rtol)
-            files.write_atomic(out / "reference.json", json.dumps(result, indent=1) + "\n")
         m = result["switching"][switching]
         print(
             f"proposed, {switching}: s3 amplitude {m['surface']['amplitude']:.3g}, torque variation "
@@ -112,6 +112,7 @@ def main(argv: list[str] | None = None) -> int:
             f"({m['radau']['steps']:.0f} Radau steps)",
             flush=True,
         )
+    files.write_atomic(out / "reference.json", json.dumps(result, indent=1) + "\n")  # only once complete
     print(f"written to {out}")
     if args.sweep:
         for path in redraw(Path(args.sweep), result):
