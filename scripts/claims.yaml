@@ -24,6 +24,7 @@ commands:
     speed: slow
   reference:
     script: scripts/continuous_reference.py
+    args: [--series, design_states]
     output: reference.json
     speed: slow
   ft_observer_100:
@@ -80,6 +81,7 @@ commands:
     speed: slow
   discretization:
     sweep: scenarios/discretization_sweep.yaml
+    plots: true  # the slopes are in scaling.csv
     speed: slow
   robust_seed21:
     sweep: scenarios/robustness_montecarlo.yaml
@@ -89,6 +91,30 @@ commands:
     - sweep.samples=250
     speed: slow
 
+  # the measurement study (docs/chattering.md): independent quantizers and rig-like sensing
+  measurement:
+    sweep: scenarios/measurement_sweep.yaml
+    speed: slow
+  # the Monte Carlo table of docs/sweeps.md (900 runs, about 12 min on one worker of an idle machine)
+  montecarlo:
+    sweep: scenarios/robustness_montecarlo.yaml
+    speed: slow
+  # the discretization study's loop in continuous time (two Radau solves of 10 s)
+  discretization_reference:
+    script: scripts/discretization_reference.py
+    output: reference.json
+    speed: slow
+  # the fixed-time study's other settings in continuous time (docs/sweeps.md)
+  reference_plant_states:
+    script: scripts/continuous_reference.py
+    args: [--series, plant_states]
+    output: reference.json
+    speed: slow
+  reference_plant_observer:
+    script: scripts/continuous_reference.py
+    args: [--series, plant_observer, --max-error, 1]
+    output: reference.json
+    speed: slow
 claims:
 - doc: README.md
   text: '| tip settling time | {} s | 2.66 s |'
@@ -2026,186 +2052,6 @@ claims:
     key: variants.plant_observer.chattering.tip.ptp
     format: .2g
 - doc: docs/chattering.md
-  text: '| proposed, sign | {} | {} | {} | {} | {} | {} |'
-  values:
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: proposed
-      slaves.controller.parameters.switching: sign
-      time.step: 0.0001
-    format: .2e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: proposed
-      slaves.controller.parameters.switching: sign
-      time.step: 0.0002
-    format: .2e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: proposed
-      slaves.controller.parameters.switching: sign
-      time.step: 0.0005
-    format: .2e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: proposed
-      slaves.controller.parameters.switching: sign
-      time.step: 0.001
-    format: .2e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: proposed
-      slaves.controller.parameters.switching: sign
-      time.step: 0.002
-    format: .2e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: proposed
-      slaves.controller.parameters.switching: sign
-      time.step: 0.005
-    format: .2e
-- doc: docs/chattering.md
-  text: '| proposed, implicit | {} | {} | {} | {} | {} | {} |'
-  values:
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: proposed
-      slaves.controller.parameters.switching: implicit
-      time.step: 0.0001
-    format: .2e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: proposed
-      slaves.controller.parameters.switching: implicit
-      time.step: 0.0002
-    format: .2e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: proposed
-      slaves.controller.parameters.switching: implicit
-      time.step: 0.0005
-    format: .2e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: proposed
-      slaves.controller.parameters.switching: implicit
-      time.step: 0.001
-    format: .2e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: proposed
-      slaves.controller.parameters.switching: implicit
-      time.step: 0.002
-    format: .2e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: proposed
-      slaves.controller.parameters.switching: implicit
-      time.step: 0.005
-    format: .2e
-- doc: docs/chattering.md
-  text: '| SMC, sign | {} | {} | {} | {} | {} | {} |'
-  values:
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: smc_canonical
-      slaves.controller.parameters.switching: sign
-      time.step: 0.0001
-    format: .2e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: smc_canonical
-      slaves.controller.parameters.switching: sign
-      time.step: 0.0002
-    format: .2e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: smc_canonical
-      slaves.controller.parameters.switching: sign
-      time.step: 0.0005
-    format: .2e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: smc_canonical
-      slaves.controller.parameters.switching: sign
-      time.step: 0.001
-    format: .2e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: smc_canonical
-      slaves.controller.parameters.switching: sign
-      time.step: 0.002
-    format: .2e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: smc_canonical
-      slaves.controller.parameters.switching: sign
-      time.step: 0.005
-    format: .2e
-- doc: docs/chattering.md
-  text: '| SMC, implicit | {} | {} | {} | {} | {} | {} |'
-  values:
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: smc_canonical
-      slaves.controller.parameters.switching: implicit
-      time.step: 0.0001
-    format: .1e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: smc_canonical
-      slaves.controller.parameters.switching: implicit
-      time.step: 0.0002
-    format: .1e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: smc_canonical
-      slaves.controller.parameters.switching: implicit
-      time.step: 0.0005
-    format: .1e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: smc_canonical
-      slaves.controller.parameters.switching: implicit
-      time.step: 0.001
-    format: .1e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: smc_canonical
-      slaves.controller.parameters.switching: implicit
-      time.step: 0.002
-    format: .1e
-  - from: discretization
-    column: chattering.surface.amplitude
-    where:
-      variant: smc_canonical
-      slaves.controller.parameters.switching: implicit
-      time.step: 0.005
-    format: .1e
-- doc: docs/chattering.md
   text: '  {} to {} decades below sign''s for the proposed controller (a factor {} at 0.1 ms, {} at'
   values:
   - from: discretization
@@ -2478,3 +2324,2099 @@ claims:
     key: robust.ci95.1
     format: .1f
     scale: 100.0
+# ---- the measurement study (docs/chattering.md): independent quantizers and rig-like sensing
+- doc: docs/chattering.md
+  text: '| none | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+- doc: docs/chattering.md
+  text: '| delay 1 step | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 1
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 1
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 1
+    format: .1e
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 1
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 1
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 1
+    format: .1e
+- doc: docs/chattering.md
+  text: '| delay 2 steps | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 2
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 2
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 2
+    format: .1e
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 2
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 2
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 2
+    format: .1e
+- doc: docs/chattering.md
+  text: '| noise σ = 1e-5 rad | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 1.0e-05
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 1.0e-05
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 1.0e-05
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 1.0e-05
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 1.0e-05
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 1.0e-05
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+- doc: docs/chattering.md
+  text: '| noise σ = 1e-4 rad | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0001
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0001
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0001
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0001
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0001
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0001
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+- doc: docs/chattering.md
+  text: '| noise σ = 1e-3 rad | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.001
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.001
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.001
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.001
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.001
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.001
+      slaves.tip_sensor.parameters.counts: 0
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+- doc: docs/chattering.md
+  text: '| encoder 16384 counts | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 16384
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 16384
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 16384
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 16384
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 16384
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 16384
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+- doc: docs/chattering.md
+  text: '| encoder 4096 counts | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+- doc: docs/chattering.md
+  text: '| encoder 1024 counts | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 1024
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 1024
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+    below: 1.0e-12
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 1024
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 1024
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 1024
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 1024
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+- doc: docs/chattering.md
+  text: '| sat, independent | {} | {} | {} | {} | {} / 48 |'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.counts: 0
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.counts: 16384
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.counts: 4096
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.counts: 1024
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.settling_time
+    where:
+      variant: sat
+    reduce: count
+    format: .0f
+- doc: docs/chattering.md
+  text: '| sat, rig-like | {} | {} | {} | {} | {} / 48 |'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.counts: 0
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.counts: 16384
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.counts: 4096
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.counts: 1024
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.settling_time
+    where:
+      variant: rig_sat
+    reduce: count
+    format: .0f
+- doc: docs/chattering.md
+  text: '| implicit, independent | {} | {} | {} | {} | {} / 48 |'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: implicit
+      slaves.tip_sensor.parameters.counts: 0
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: implicit
+      slaves.tip_sensor.parameters.counts: 16384
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: implicit
+      slaves.tip_sensor.parameters.counts: 4096
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: implicit
+      slaves.tip_sensor.parameters.counts: 1024
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.settling_time
+    where:
+      variant: implicit
+    reduce: count
+    format: .0f
+- doc: docs/chattering.md
+  text: '| implicit, rig-like | {} | {} | {} | {} | {} / 48 |'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_implicit
+      slaves.tip_sensor.parameters.counts: 0
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_implicit
+      slaves.tip_sensor.parameters.counts: 16384
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_implicit
+      slaves.tip_sensor.parameters.counts: 4096
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_implicit
+      slaves.tip_sensor.parameters.counts: 1024
+    reduce: median
+    format: .1e
+  - from: measurement
+    column: tip.settling_time
+    where:
+      variant: rig_implicit
+    reduce: count
+    format: .0f
+- doc: docs/chattering.md
+  text: 'own encoder: with 4096 counts (the rig''s hub encoder) and nothing else the tip keeps {} count RMS'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .2g
+    scale: 651.8986469044033
+- doc: docs/chattering.md
+  text: and {} counts peak-to-peak, {} times the error that σ = 1e-4 rad of noise leaves. Noise
+  values:
+  - from: measurement
+    column: chattering.tip.ptp
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .2g
+    scale: 651.8986469044033
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .0f
+    divide:
+      where:
+        variant: sat
+        slaves.tip_sensor.parameters.noise_std: 0.0001
+        slaves.tip_sensor.parameters.counts: 0
+        slaves.tip_sensor.parameters.delay_steps: 0
+- doc: docs/chattering.md
+  text: 'reduces it: with σ = 1e-3 rad on top of 4096 counts the tip RMS is {} to {} rad over the three'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.001
+      slaves.tip_sensor.parameters.counts: 4096
+    reduce: min
+    format: .2e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.001
+      slaves.tip_sensor.parameters.counts: 4096
+    reduce: max
+    format: .2e
+- doc: docs/chattering.md
+  text: 'delays, against {} to {} rad without the noise (dither: the noise decorrelates the'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+    reduce: min
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+    reduce: max
+    format: .1e
+- doc: docs/chattering.md
+  text: With 4096 counts and nothing else the tip RMS is {} rad against {} ({} times
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .2g
+    divide:
+      where:
+        variant: rig_sat
+        slaves.tip_sensor.parameters.noise_std: 0.0
+        slaves.tip_sensor.parameters.counts: 4096
+        slaves.tip_sensor.parameters.delay_steps: 0
+- doc: docs/chattering.md
+  text: smaller) with `sat`, {} against {} ({} times) with `implicit`; over the grid's 4096-count runs
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: rig_implicit
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: implicit
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: implicit
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .2g
+    divide:
+      where:
+        variant: rig_implicit
+        slaves.tip_sensor.parameters.noise_std: 0.0
+        slaves.tip_sensor.parameters.counts: 4096
+        slaves.tip_sensor.parameters.delay_steps: 0
+- doc: docs/chattering.md
+  text: 'the median is {} times smaller (sat) and {} times (implicit). The torque pays for it: its'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.counts: 4096
+    reduce: median
+    format: .2g
+    divide:
+      where:
+        variant: rig_sat
+        slaves.tip_sensor.parameters.counts: 4096
+  - from: measurement
+    column: tip.steady_state_rms
+    where:
+      variant: implicit
+      slaves.tip_sensor.parameters.counts: 4096
+    reduce: median
+    format: .2g
+    divide:
+      where:
+        variant: rig_implicit
+        slaves.tip_sensor.parameters.counts: 4096
+- doc: docs/chattering.md
+  text: high-pass RMS at 4096 counts is {} times the independent model's ({} against {} N m).
+  values:
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .2g
+    divide:
+      where:
+        variant: sat
+        slaves.tip_sensor.parameters.noise_std: 0.0
+        slaves.tip_sensor.parameters.counts: 4096
+        slaves.tip_sensor.parameters.delay_steps: 0
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: rig_sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where:
+      variant: sat
+      slaves.tip_sensor.parameters.noise_std: 0.0
+      slaves.tip_sensor.parameters.counts: 4096
+      slaves.tip_sensor.parameters.delay_steps: 0
+    format: .1e
+- doc: README.md
+  text: '  tip error at 4096 counts is {} times smaller with the paper''s sat, at {} times the torque''s chattering.'
+  values:
+  - from: measurement
+    column: tip.steady_state_rms
+    where: {variant: sat, slaves.tip_sensor.parameters.noise_std: 0.0, slaves.tip_sensor.parameters.counts: 4096, slaves.tip_sensor.parameters.delay_steps: 0}
+    divide:
+      where: {variant: rig_sat, slaves.tip_sensor.parameters.noise_std: 0.0, slaves.tip_sensor.parameters.counts: 4096, slaves.tip_sensor.parameters.delay_steps: 0}
+    format: .2g
+  - from: measurement
+    column: chattering.torque.hp_rms
+    where: {variant: rig_sat, slaves.tip_sensor.parameters.noise_std: 0.0, slaves.tip_sensor.parameters.counts: 4096, slaves.tip_sensor.parameters.delay_steps: 0}
+    divide:
+      where: {variant: sat, slaves.tip_sensor.parameters.noise_std: 0.0, slaves.tip_sensor.parameters.counts: 4096, slaves.tip_sensor.parameters.delay_steps: 0}
+    format: .2g
+# ---- the Monte Carlo table (docs/sweeps.md)
+- doc: docs/sweeps.md
+  text: '| proposed (nominal design, η = 30) | {} / {} ({} %) | {} to {} % | {} / {} / {} | {} s | {} right-half-plane zero, {} unstable, {} diverged, {} not settled |'
+  values:
+  - from: montecarlo
+    file: summary.json
+    key:
+    - proposed
+    - settled
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - proposed
+    - runs
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - proposed
+    - fraction
+    format: .0f
+    scale: 100.0
+  - from: montecarlo
+    file: summary.json
+    key:
+    - proposed
+    - ci95
+    - 0
+    format: .0f
+    scale: 100.0
+  - from: montecarlo
+    file: summary.json
+    key:
+    - proposed
+    - ci95
+    - 1
+    format: .0f
+    scale: 100.0
+  - from: montecarlo
+    file: summary.json
+    key:
+    - proposed
+    - seeds
+    - '11'
+    - settled
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - proposed
+    - seeds
+    - '12'
+    - settled
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - proposed
+    - seeds
+    - '13'
+    - settled
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - proposed
+    - median_settling_time
+    format: .2f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - proposed
+    - not_settled
+    - right-half-plane zero
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - proposed
+    - not_settled
+    - unstable
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - proposed
+    - not_settled
+    - diverged
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - proposed
+    - not_settled
+    - not settled
+    format: .0f
+- doc: docs/sweeps.md
+  text: '| robust (`model.design: robust`, η = 30) | **{} / {}** ({} %) | {} to {} % | {} / {} / {} | {} s | none |'
+  values:
+  - from: montecarlo
+    file: summary.json
+    key:
+    - robust
+    - settled
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - robust
+    - runs
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - robust
+    - fraction
+    format: .0f
+    scale: 100.0
+  - from: montecarlo
+    file: summary.json
+    key:
+    - robust
+    - ci95
+    - 0
+    format: .0f
+    scale: 100.0
+  - from: montecarlo
+    file: summary.json
+    key:
+    - robust
+    - ci95
+    - 1
+    format: .0f
+    scale: 100.0
+  - from: montecarlo
+    file: summary.json
+    key:
+    - robust
+    - seeds
+    - '11'
+    - settled
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - robust
+    - seeds
+    - '12'
+    - settled
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - robust
+    - seeds
+    - '13'
+    - settled
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - robust
+    - median_settling_time
+    format: .2f
+- doc: docs/sweeps.md
+  text: '| SMC, canonical surface | {} / {} ({} %) | {} to {} % | {} / {} / {} | {} s | {} right-half-plane zero, {} unstable, {} not settled, {} step size |'
+  values:
+  - from: montecarlo
+    file: summary.json
+    key:
+    - smc_canonical
+    - settled
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - smc_canonical
+    - runs
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - smc_canonical
+    - fraction
+    format: .0f
+    scale: 100.0
+  - from: montecarlo
+    file: summary.json
+    key:
+    - smc_canonical
+    - ci95
+    - 0
+    format: .0f
+    scale: 100.0
+  - from: montecarlo
+    file: summary.json
+    key:
+    - smc_canonical
+    - ci95
+    - 1
+    format: .0f
+    scale: 100.0
+  - from: montecarlo
+    file: summary.json
+    key:
+    - smc_canonical
+    - seeds
+    - '11'
+    - settled
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - smc_canonical
+    - seeds
+    - '12'
+    - settled
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - smc_canonical
+    - seeds
+    - '13'
+    - settled
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - smc_canonical
+    - median_settling_time
+    format: .2f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - smc_canonical
+    - not_settled
+    - right-half-plane zero
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - smc_canonical
+    - not_settled
+    - unstable
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - smc_canonical
+    - not_settled
+    - not settled
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - smc_canonical
+    - not_settled
+    - step size
+    format: .0f
+# ---- the discretization study's tables (docs/chattering.md): every cell, the slopes of scaling.csv
+- doc: docs/chattering.md
+  text: '| proposed, sign | {} | {} | {} | {} | {} | {} | **{}** ({}) |'
+  values:
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0001
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0002
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0005
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.001
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.002
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.005
+    format: .2e
+  - from: discretization
+    file: scaling.csv
+    column: slope_against_time.step
+    where:
+      series: proposed, sign
+      column: chattering.surface.amplitude
+    format: .2f
+  - from: discretization
+    file: scaling.csv
+    column: r2
+    where:
+      series: proposed, sign
+      column: chattering.surface.amplitude
+    format: .4f
+- doc: docs/chattering.md
+  text: '| proposed, sat | {} | {} | {} | {} | {} | {} | {} ({}) |'
+  values:
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sat
+      time.step: 0.0001
+    format: .1e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sat
+      time.step: 0.0002
+    format: .1e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sat
+      time.step: 0.0005
+    format: .1e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sat
+      time.step: 0.001
+    format: .1e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sat
+      time.step: 0.002
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sat
+      time.step: 0.005
+    format: .2e
+  - from: discretization
+    file: scaling.csv
+    column: slope_against_time.step
+    where:
+      series: proposed, sat
+      column: chattering.surface.amplitude
+    format: .2f
+  - from: discretization
+    file: scaling.csv
+    column: r2
+    where:
+      series: proposed, sat
+      column: chattering.surface.amplitude
+    format: .2f
+- doc: docs/chattering.md
+  text: '| proposed, implicit | {} | {} | {} | {} | {} | {} | **{}** ({}) |'
+  values:
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.0001
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.0002
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.0005
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.001
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.002
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.005
+    format: .2e
+  - from: discretization
+    file: scaling.csv
+    column: slope_against_time.step
+    where:
+      series: proposed, implicit
+      column: chattering.surface.amplitude
+    format: .2f
+  - from: discretization
+    file: scaling.csv
+    column: r2
+    where:
+      series: proposed, implicit
+      column: chattering.surface.amplitude
+    format: .2f
+- doc: docs/chattering.md
+  text: '| SMC, sign | {} | {} | {} | {} | {} | {} | {} ({}) |'
+  values:
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0001
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0002
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0005
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.001
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.002
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.005
+    format: .2e
+  - from: discretization
+    file: scaling.csv
+    column: slope_against_time.step
+    where:
+      series: smc_canonical, sign
+      column: chattering.surface.amplitude
+    format: .2f
+  - from: discretization
+    file: scaling.csv
+    column: r2
+    where:
+      series: smc_canonical, sign
+      column: chattering.surface.amplitude
+    format: .4f
+- doc: docs/chattering.md
+  text: '| SMC, implicit | {} | {} | {} | {} | {} | {} | {} ({}) |'
+  values:
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.0001
+    format: .1e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.0002
+    format: .1e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.0005
+    format: .1e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.001
+    format: .1e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.002
+    format: .1e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.005
+    format: .1e
+  - from: discretization
+    file: scaling.csv
+    column: slope_against_time.step
+    where:
+      series: smc_canonical, implicit
+      column: chattering.surface.amplitude
+    format: .2f
+  - from: discretization
+    file: scaling.csv
+    column: r2
+    where:
+      series: smc_canonical, implicit
+      column: chattering.surface.amplitude
+    format: .4f
+- doc: docs/chattering.md
+  text: '| proposed, sign | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0001
+    format: '#.3g'
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0002
+    format: '#.3g'
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0005
+    format: '#.3g'
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.001
+    format: '#.3g'
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.002
+    format: '#.3g'
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.005
+    format: '#.3g'
+  - from: discretization
+    file: scaling.csv
+    column: slope_against_time.step
+    where:
+      series: proposed, sign
+      column: chattering.torque.tv_rate
+    format: .2f
+    minus_sign: unicode
+- doc: docs/chattering.md
+  text: '| proposed, implicit | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.0001
+    format: .2e
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.0002
+    format: .2e
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.0005
+    format: .2e
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.001
+    format: .2e
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.002
+    format: .2e
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.005
+    format: .2e
+  - from: discretization
+    file: scaling.csv
+    column: slope_against_time.step
+    where:
+      series: proposed, implicit
+      column: chattering.torque.tv_rate
+    format: .2f
+    minus_sign: unicode
+- doc: docs/chattering.md
+  text: '| SMC, sign | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0001
+    format: '#.3g'
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0002
+    format: '#.3g'
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0005
+    format: '#.3g'
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.001
+    format: '#.3g'
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.002
+    format: '#.3g'
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.005
+    format: '#.3g'
+  - from: discretization
+    file: scaling.csv
+    column: slope_against_time.step
+    where:
+      series: smc_canonical, sign
+      column: chattering.torque.tv_rate
+    format: .2f
+    minus_sign: unicode
+- doc: docs/chattering.md
+  text: '| SMC, implicit | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.0001
+    format: .2e
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.0002
+    format: .2e
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.0005
+    format: .2e
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.001
+    format: .2e
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.002
+    format: .2e
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.005
+    format: .2e
+  - from: discretization
+    file: scaling.csv
+    column: slope_against_time.step
+    where:
+      series: smc_canonical, implicit
+      column: chattering.torque.tv_rate
+    format: .2f
+    minus_sign: unicode
+- doc: docs/chattering.md
+  text: 'Ratio sign / implicit at h = 5 ms: **{}** for the proposed controller ({} / {}), {} for'
+  values:
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.005
+    format: .0f
+    divide:
+      where:
+        variant: proposed
+        slaves.controller.parameters.switching: implicit
+        time.step: 0.005
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.005
+    format: '#.3g'
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.005
+    format: .2e
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: smc_canonical
+      slaves.controller.parameters.switching: sign
+      time.step: 0.005
+    format: .0f
+    divide:
+      where:
+        variant: smc_canonical
+        slaves.controller.parameters.switching: implicit
+        time.step: 0.005
+- doc: docs/chattering.md
+  text: ({} to {} s proposed, {} to {} s SMC).
+  values:
+  - from: discretization
+    column: tip.settling_time
+    where:
+      variant: proposed
+    reduce: min
+    format: .2f
+  - from: discretization
+    column: tip.settling_time
+    where:
+      variant: proposed
+    reduce: max
+    format: .2f
+  - from: discretization
+    column: tip.settling_time
+    where:
+      variant: smc_canonical
+    reduce: min
+    format: .2f
+  - from: discretization
+    column: tip.settling_time
+    where:
+      variant: smc_canonical
+    reduce: max
+    format: .2f
+- doc: docs/chattering.md
+  text: '  width O(h)): the sliding variable''s amplitude grows with slope {} (proposed) and {} (SMC), as'
+  values:
+  - from: discretization
+    file: scaling.csv
+    column: slope_against_time.step
+    where:
+      series: proposed, sign
+      column: chattering.surface.amplitude
+    format: .2f
+  - from: discretization
+    file: scaling.csv
+    column: slope_against_time.step
+    where:
+      series: smc_canonical, sign
+      column: chattering.surface.amplitude
+    format: .2f
+- doc: docs/chattering.md
+  text: '  predicted. The torque switches at nearly every sample (its high-passed amplitude, {} to {} N m'
+  values:
+  - from: discretization
+    column: chattering.torque.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+    format: .0e
+    reduce: min
+  - from: discretization
+    column: chattering.torque.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+    format: .0e
+    reduce: max
+- doc: docs/chattering.md
+  text: '  The chattering sits near Nyquist (dominant line {} kHz at h = 0.1 ms, {} Hz at 1 ms, {} Hz at'
+  values:
+  - from: discretization
+    column: chattering.torque.dominant_hz
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.0001
+    format: .1f
+    scale: 0.001
+  - from: discretization
+    column: chattering.torque.dominant_hz
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.001
+    format: .0f
+  - from: discretization
+    column: chattering.torque.dominant_hz
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.005
+    format: .0f
+- doc: docs/chattering.md
+  text: '  chattering, input and output chattering drastically reduced): the torque''s variation is {} N m/s'
+  values:
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step:
+        max: 0.002
+    format: .0e
+    reduce: max
+- doc: docs/chattering.md
+  text: '  step); at 5 ms it jumps {}× for the proposed controller.'
+  values:
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+      time.step: 0.005
+    format: .0f
+    divide:
+      where:
+        variant: proposed
+        slaves.controller.parameters.switching: implicit
+        time.step: 0.002
+- doc: docs/chattering.md
+  text: '  (c1 p h / 2)^(1/(1−p)) ∝ h² (measured {} and {} at 1 and 2 ms, ratio {}), and at'
+  values:
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sat
+      time.step: 0.001
+    format: .1e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sat
+      time.step: 0.002
+    format: .2e
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sat
+      time.step: 0.002
+    format: .1f
+    divide:
+      where:
+        variant: proposed
+        slaves.controller.parameters.switching: sat
+        time.step: 0.001
+- doc: docs/chattering.md
+  text: '  h = 5 ms sat chatters more than sign (s3 amplitude {}, torque variation {} N m/s, tip'
+  values:
+  - from: discretization
+    column: chattering.surface.amplitude
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sat
+      time.step: 0.005
+    format: .1e
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sat
+      time.step: 0.005
+    format: .2g
+- doc: docs/chattering.md
+  text: '  peak-to-peak {} rad against {} for sign). The implicit scheme treats that term implicitly'
+  values:
+  - from: discretization
+    column: chattering.tip.ptp
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sat
+      time.step: 0.005
+    format: .1e
+  - from: discretization
+    column: chattering.tip.ptp
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+      time.step: 0.005
+    format: .1e
+- doc: docs/chattering.md
+  text: '- The tip itself barely sees any of this at these gains: its peak-to-peak from 5 s is {} to'
+  values:
+  - from: discretization
+    column: chattering.tip.ptp
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: sign
+    format: .1e
+    reduce: min
+- doc: docs/chattering.md
+  text: '  {} rad for sign and implicit at every h (the disturbance''s own response), the plant filtering'
+  values:
+  - from: discretization
+    column: chattering.tip.ptp
+    where:
+      variant: proposed
+      slaves.controller.parameters.switching: implicit
+    format: .1e
+    reduce: max
+- doc: docs/chattering.md
+  text: '  the chattering out; the SMC''s tip keeps {} to {} rad from the disturbance.'
+  values:
+  - from: discretization
+    column: chattering.tip.ptp
+    where:
+      variant: smc_canonical
+    format: .1e
+    reduce: min
+  - from: discretization
+    column: chattering.tip.ptp
+    where:
+      variant: smc_canonical
+    format: .1e
+    reduce: max
+# ---- the discretization study in continuous time (docs/chattering.md)
+- doc: docs/chattering.md
+  text: 'with its values dashed, the limit of h → 0: with sat, s3 amplitude {}, torque variation'
+  values:
+  - {from: discretization_reference, file: reference.json, key: [switching, sat, surface, amplitude], format: .2g}
+- doc: docs/chattering.md
+  text: '{} N m/s and tip peak-to-peak {} rad (tanh alike), against {}, {} and {} at h = 0.1 ms.'
+  values:
+  - {from: discretization_reference, file: reference.json, key: [switching, sat, torque, tv_rate], format: .3g}
+  - {from: discretization_reference, file: reference.json, key: [switching, sat, tip, ptp], format: .3g}
+  - {from: discretization, column: chattering.surface.amplitude, where: {variant: proposed, slaves.controller.parameters.switching: sat, time.step: 0.0001}, format: .2g}
+  - {from: discretization, column: chattering.torque.tv_rate, where: {variant: proposed, slaves.controller.parameters.switching: sat, time.step: 0.0001}, format: .3g}
+  - {from: discretization, column: chattering.tip.ptp, where: {variant: proposed, slaves.controller.parameters.switching: sat, time.step: 0.0001}, format: .2g}
+# ---- the fixed-time study's other settings in continuous time (docs/sweeps.md)
+- doc: docs/sweeps.md
+  text: '| plant_states, continuous time (Radau) | {} | {} | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series
+    - plant_states
+    - '0.01'
+    - abs_band_time
+    format: '#.4g'
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series
+    - plant_states
+    - '0.1'
+    - abs_band_time
+    format: '#.4g'
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series
+    - plant_states
+    - '1'
+    - abs_band_time
+    format: '#.4g'
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series
+    - plant_states
+    - '10'
+    - abs_band_time
+    format: '#.4g'
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series
+    - plant_states
+    - '100'
+    - abs_band_time
+    format: '#.4g'
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series
+    - plant_states
+    - '1000'
+    - abs_band_time
+    format: '#.4g'
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series
+    - plant_states
+    - '10000'
+    - abs_band_time
+    format: '#.4g'
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series
+    - plant_states
+    - '31622.8'
+    - abs_band_time
+    format: '#.4g'
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series
+    - plant_states
+    - '100000'
+    - abs_band_time
+    format: '#.4g'
+- doc: docs/sweeps.md
+  text: '| plant_states, continuous time | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series_increments
+    - plant_states
+    - '0.1'
+    format: .2f
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series_increments
+    - plant_states
+    - '1'
+    format: .2f
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series_increments
+    - plant_states
+    - '10'
+    format: .2f
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series_increments
+    - plant_states
+    - '100'
+    format: .2f
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series_increments
+    - plant_states
+    - '1000'
+    format: .2f
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series_increments
+    - plant_states
+    - '10000'
+    format: .2f
+  - from: reference_plant_states
+    file: reference.json
+    key:
+    - series_increments
+    - plant_states
+    - '100000'
+    format: .2f
+- doc: docs/sweeps.md
+  text: '{}, {} and {} s from 0.01, 0.1 and 1 rad, beside {}, {} and {} s at h = 0.1 ms.'
+  values:
+  - from: reference_plant_observer
+    file: reference.json
+    key:
+    - series
+    - plant_observer
+    - '0.01'
+    - abs_band_time
+    format: '#.4g'
+  - from: reference_plant_observer
+    file: reference.json
+    key:
+    - series
+    - plant_observer
+    - '0.1'
+    - abs_band_time
+    format: '#.4g'
+  - from: reference_plant_observer
+    file: reference.json
+    key:
+    - series
+    - plant_observer
+    - '1'
+    - abs_band_time
+    format: '#.4g'
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 0.01
+      time.step: 0.0001
+    format: '#.4g'
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 0.1
+      time.step: 0.0001
+    format: '#.4g'
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 1.0
+      time.step: 0.0001
+    format: '#.4g'
+# ---- numbers of docs/sweeps.md's text that repeat a registered table cell
+- doc: docs/sweeps.md
+  text: '  7 to 9 s per decade without levelling off ({} s at 3.16e4 rad). The controller never sees'
+  values:
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_states
+      signals.theta_d.value: 31622.776601683792
+      time.step: 0.0001
+    format: '#.4g'
+- doc: docs/sweeps.md
+  text: '  ({} s for the decade ending at 1e4 rad): the data neither shows fixed-time behaviour nor excludes it'
+  values:
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 10000.0
+      time.step: 0.0001
+    format: .2f
+    minus_sign: unicode
+    minus:
+      where:
+        variant: plant_observer
+        signals.theta_d.value: 1000.0
+        time.step: 0.0001
+- doc: docs/sweeps.md
+  text: Up to 785 rad the time ({} s) is set by the estimate's bias from the unmodelled second mode, not
+  values:
+  - from: observer_sweep
+    column: observer.convergence_time
+    where:
+      variant: alongside_linear
+      slaves.observer.parameters.initial.0: 785.0
+    format: .2f
+- doc: docs/sweeps.md
+  text: near 8e8 rad ({} s at 7.85e8 rad). With gains large enough for the nonlinear injection to
+  values:
+  - from: observer_sweep
+    column: observer.convergence_time
+    where:
+      variant: alongside_linear
+      slaves.observer.parameters.initial.0: 785400000.0
+    format: .2f
