@@ -16,23 +16,27 @@ from orchestrator.engine.slave import Variable
 from orchestrator.plugins import BuiltinFMU, ModelSection, PluginCommand, Registry
 from orchestrator.scenario.schema import Enum, Field, Num, Obj
 
+BEAM_SPEC = Obj(
+    {
+        "EI": Field(Num(), doc="flexural rigidity (N m^2)"),
+        "rho": Field(Num(), doc="linear mass density (kg/m)"),
+        "l": Field(Num(), doc="length (m)"),
+        "J_h": Field(Num(), doc="hub inertia (kg m^2)"),
+        "m_p": Field(Num(), doc="payload mass at the tip (kg)"),
+        "J_p": Field(Num(), doc="payload inertia at the tip (kg m^2)"),
+    }
+)
+
 MODEL_SPEC = Obj(
     {
         "preset": Field(Enum(PRESETS), default="paper", doc="where the modal numbers come from"),
         "modes": Field(Num(integer=True, ge=1), default=2, doc="flexible modes of the plant"),
         "zeta": Field(Num(ge=0.0), default=0.01, doc="modal damping ratio of every mode"),
-        "beam": Field(
-            Obj(
-                {
-                    "EI": Field(Num(), doc="flexural rigidity (N m^2)"),
-                    "rho": Field(Num(), doc="linear mass density (kg/m)"),
-                    "l": Field(Num(), doc="length (m)"),
-                    "J_h": Field(Num(), doc="hub inertia (kg m^2)"),
-                    "m_p": Field(Num(), doc="payload mass at the tip (kg)"),
-                    "J_p": Field(Num(), doc="payload inertia at the tip (kg m^2)"),
-                }
-            ),
-            doc="physical preset: the beam to solve (default: the paper's Table 1)",
+        "beam": Field(BEAM_SPEC, doc="physical preset: the beam to solve (default: the paper's Table 1)"),
+        "plant_beam": Field(
+            BEAM_SPEC,
+            doc="physical preset: the beam the plant FMU simulates when it is not the design's (a physically "
+            "perturbed plant; unnamed values are model.beam's); the controllers keep the design model of model.beam",
         ),
         "uncertainty": Field(
             Obj(
@@ -64,18 +68,34 @@ class ModelValueError(ValueError):
 
 
 def resolve_model(values: dict[str, Any]) -> Any:
-    """The plant parameters of a checked ``model:`` section (see fmus.presets.preset)."""
+    """The plant parameters of a checked ``model:`` section (see fmus.presets.preset).
+
+    The result is the plant the FMU simulates; its ``design`` is the controllers' model when that is
+    another one: the robust design (``design: robust``) or, with ``plant_beam``, the beam of
+    ``model.beam`` while the plant FMU gets the modes of ``plant_beam``.
+    """
     from dataclasses import replace
 
-    from fmus.beam import Beam
+    from fmus.beam import PAPER_BEAM, Beam
     from fmus.presets import preset
     from fmus.uncertainty import robust_design
 
-    beam_values = values.get("beam")
-    beam = Beam(**{k: v for k, v in beam_values.items() if v is not None}) if beam_values else None
-    if beam is not None and values.get("preset") == "paper":
+    def given(section: dict[str, Any] | None) -> dict[str, float]:
+        return {k: v for k, v in (section or {}).items() if v is not None}
+
+    beam = Beam(**given(values.get("beam"))) if values.get("beam") else None
+    name = values.get("preset") or "paper"
+    if beam is not None and name == "paper":
         raise ModelValueError("a beam is only used with preset: physical (the paper preset is fixed)", "beam")
-    plant = preset(values.get("preset") or "paper", values.get("modes") or 2, values.get("zeta") or 0.0, beam)
+    if values.get("plant_beam") and name != "physical":
+        raise ModelValueError(f"plant_beam is only used with preset: physical (found preset: {name})", "plant_beam")
+    modes, zeta = values.get("modes") or 2, values.get("zeta") or 0.0
+    plant = preset(name, modes, zeta, beam)
+    truth = plant
+    if values.get("plant_beam"):
+        perturbed = replace(beam or PAPER_BEAM, **given(values["plant_beam"]))
+        truth = preset("physical", modes, zeta, perturbed)
+        truth = replace(truth, design=plant, source=f"{truth.source}; design model: {plant.source}")
     box = {k: v for k, v in (values.get("uncertainty") or {}).items() if v}
     if values.get("design") == "robust":
         if not box:
@@ -84,9 +104,9 @@ def resolve_model(values: dict[str, Any]) -> Any:
             )
         design = robust_design(plant, box)
         factor = design.modes[0].dphi0 / plant.modes[0].dphi0
-        source = f"{plant.source}; design model robust to {box}: dphi1(0) x {factor:.4g} = {design.modes[0].dphi0:.6g}"
-        return replace(plant, design=design, uncertainty=tuple(box.items()), source=source)
-    return replace(plant, uncertainty=tuple(box.items())) if box else plant
+        source = f"{truth.source}; design model robust to {box}: dphi1(0) x {factor:.4g} = {design.modes[0].dphi0:.6g}"
+        return replace(truth, design=design, uncertainty=tuple(box.items()), source=source)
+    return replace(truth, uncertainty=tuple(box.items())) if box else truth
 
 
 def _summary(model: Any) -> tuple[str, dict[str, float]]:

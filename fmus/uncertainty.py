@@ -16,6 +16,7 @@ for every plant in the box.
 from __future__ import annotations
 
 import itertools
+import math
 from dataclasses import replace
 from typing import Any
 
@@ -80,7 +81,9 @@ def robust_design(plant: PlantParameters, box: dict[str, float]) -> PlantParamet
 
 def classify_row(row: dict[str, str], scenario: Any) -> str | None:
     """A sweep classifier (orchestrator.plugins): ``right-half-plane zero`` for a run whose sampled plant
-    makes the design's flat output non-minimum phase (rho > 1), else None."""
+    makes the design's flat output non-minimum phase (rho > 1), else None. The plant is the row's
+    modal values (``slaves.PLANT.parameters.*``) or, when the row draws ``model.plant_beam.*``, the
+    modes of that beam."""
     model = getattr(scenario, "model", None)
     name = next((n for n, cfg in getattr(scenario, "slaves", {}).items() if cfg.builtin == "SLFMPlant"), None)
     if not isinstance(model, PlantParameters) or name is None:
@@ -88,14 +91,26 @@ def classify_row(row: dict[str, str], scenario: Any) -> str | None:
 
     def value(key: str, nominal: float) -> float:
         try:
-            return float(row.get(f"slaves.{name}.parameters.{key}") or nominal)
+            return float(row.get(key) or nominal)
         except ValueError:
             return nominal
 
-    first = model.modes[0]
-    plant = replace(
-        model,
-        J_t=value("J_t", model.J_t),
-        modes=(replace(first, dphi0=value("dphi1_0", first.dphi0)), *model.modes[1:]),
-    )
+    drawn = {k.rpartition(".")[2]: k for k in row if k.startswith("model.plant_beam.")}
+    if drawn:
+        from fmus.plugin import resolve_model
+
+        section = dict(scenario.tree.get("model") or {})
+        beam = {**(section.get("plant_beam") or {})}
+        beam.update({part: value(key, beam.get(part, math.nan)) for part, key in drawn.items()})
+        try:
+            plant = resolve_model({**section, "plant_beam": beam, "design": "nominal"})
+        except ValueError:  # a non-physical draw: its run is an invalid row already
+            return None
+    else:
+        first = model.modes[0]
+        plant = replace(
+            model,
+            J_t=value(f"slaves.{name}.parameters.J_t", model.J_t),
+            modes=(replace(first, dphi0=value(f"slaves.{name}.parameters.dphi1_0", first.dphi0)), *model.modes[1:]),
+        )
     return "right-half-plane zero" if rho(plant, model.design_model) > 1.0 else None

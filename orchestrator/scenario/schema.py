@@ -35,11 +35,13 @@ class Ctx:
         self._seen: set[Problem] = set()
         self._required: set[tuple[str, str]] = set()
         self.merged = 0  # problems not shown because an earlier one says the same
+        self.repeated = 0  # problems another variant of the file recorded already (shown once)
 
     def add(self, origin: Origin, path: str, message: str) -> None:
         """Record a problem at ``origin`` for key path ``path``."""
         problem = Problem(origin[0], origin[1], path, message)
         if problem in self._seen:
+            self.repeated += 1
             return
         if message.startswith("is required") and (origin[0], path) in self._required:
             self.merged += 1  # one missing value, one message: the first (a check that knows why) says it

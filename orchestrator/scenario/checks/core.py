@@ -77,5 +77,5 @@ class Checker:
 
     @property
     def count(self) -> int:
-        """Problems recorded so far (for every variant of the file)."""
-        return len(self.ctx.problems) + self.ctx.more + self.ctx.merged
+        """Problems recorded so far (for every variant of the file, a repeated one each time)."""
+        return len(self.ctx.problems) + self.ctx.more + self.ctx.merged + self.ctx.repeated
