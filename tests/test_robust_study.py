@@ -4,6 +4,7 @@ the zero test classifies a physically drawn plant."""
 
 from __future__ import annotations
 
+import importlib.util
 import itertools
 import math
 from dataclasses import replace
@@ -18,7 +19,8 @@ from orchestrator.errors import ScenarioError
 from orchestrator.scenario.files import load_scenario
 from orchestrator.studies.sweep import draws
 
-SCENARIOS = Path(__file__).resolve().parents[1] / "scenarios"
+ROOT = Path(__file__).resolve().parents[1]
+SCENARIOS = ROOT / "scenarios"
 PHYSICAL = SCENARIOS / "robust_physical_study.yaml"
 MODAL_KEYS = ("J_t", "omega1", "omega2", "dphi1_0", "phi1_l", "dphi2_0", "phi2_l")
 
@@ -102,3 +104,34 @@ def test_a_plant_beam_needs_the_physical_preset():
     with pytest.raises(ScenarioError, match=r"model\.plant_beam: plant_beam is only used with preset: physical"):
         load_scenario(SCENARIOS / "robust_design_study.yaml", ["model.plant_beam.EI=1.1"])
     assert math.isclose(preset("physical").J_t, PAPER_BEAM.J_t)
+
+
+def test_the_robust_design_failure_is_no_zero_but_a_mismatched_chain():
+    """The plant scripts/robust_failures.py analyses (seed 31, sample 23 of robust_design_study.yaml):
+    recomputed from the sweep's own draw, with its zero test and its canonical view."""
+    spec = importlib.util.spec_from_file_location("robust_failures", ROOT / "scripts" / "robust_failures.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    (robust,) = load_scenario(SCENARIOS / "robust_design_study.yaml", [], variant="robust")
+    _, values = draws(dict(robust.tree["sweep"], seeds=[31], samples=24), robust)[23]
+    view = module.canonical_view(robust, values)
+    factors = view["factors"]
+    assert (factors["J_t"], factors["omega1"], factors["dphi1_0"]) == pytest.approx((0.828, 0.805, 1.166), abs=5e-4)
+    assert view["rho"] == pytest.approx(0.6702, abs=1e-4)  # below 1: no right-half-plane zero
+    assert all(re < 0 for re, _ in view["flat_output_zeros"])  # -2.00 +- 28.69j
+    assert view["flat_output_zeros"][0] == pytest.approx([-2.0048, 28.6938], abs=1e-3)
+    assert view["chain_gain_zbar2"] == pytest.approx(0.6474, abs=1e-4)  # the design: exactly 1
+    assert view["residual_zbar3_in_zbar4"] == pytest.approx(68.34, abs=0.01)  # the design: exactly 0
+    # on the design itself the chain is exact and the cancellation complete
+    design = robust.model.design_model
+    first = design.modes[0]
+    exact = module.canonical_view(
+        robust,
+        {
+            **{f"slaves.plant.parameters.{k}": v for k, v in (("J_t", design.J_t), ("zeta1", design.zeta[0]))},
+            "slaves.plant.parameters.omega1": first.omega,
+            "slaves.plant.parameters.dphi1_0": first.dphi0,
+            "slaves.plant.parameters.phi1_l": first.phil,
+        },
+    )
+    assert exact["chain_gain_zbar2"] == pytest.approx(1.0, abs=1e-9) and abs(exact["residual_zbar3_in_zbar4"]) < 1e-6
