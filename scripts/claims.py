@@ -201,6 +201,9 @@ def measure(spec: dict[str, Any], outs: dict[str, Path], cache: dict[Path, Any])
                 data = data[int(part)]
                 continue
             if not isinstance(data, dict) or part not in data:
+                if "default" in spec:  # a count the summary leaves out when it is zero (a failure class)
+                    data = spec["default"]
+                    break
                 raise ClaimsError(f"{out / name}: no key {spec['key']!r} (stops at {part!r})")
             data = data[part]
         value = _number(data)
@@ -272,7 +275,7 @@ def check(args: argparse.Namespace) -> int:
     commands, claims = load_registry()
     chosen = [c for c in claims if not (args.fast and claim_speed(c, commands))]
     if args.only:
-        chosen = [c for c in chosen if _sources(c) <= {args.only}]
+        chosen = [c for c in chosen if _sources(c) <= set(args.only.split(","))]
     needed = {name for c in chosen for name in _sources(c)}
     runs = Path(args.runs) if args.runs else Path(tempfile.mkdtemp(prefix="slfm-claims-"))
     outs = {name: runs / name for name in needed}
@@ -317,7 +320,7 @@ def main(argv: list[str] | None = None) -> int:
     mode.add_argument("--write", action="store_true", help="re-run the commands and rewrite the documents")
     parser.add_argument("--fast", action="store_true", help="only the claims whose commands are fast")
     parser.add_argument("--runs", help="keep (and re-use) the commands' output folders here")
-    parser.add_argument("--only", help="only the claims that read this command alone")
+    parser.add_argument("--only", help="only the claims that read these commands alone (names, comma-separated)")
     args = parser.parse_args(argv)
     try:
         return check(args)

@@ -2,7 +2,8 @@
 # (scripts/claims.py). A claim is one line of a document with {} where its numbers go; each value
 # names its command (from), where the number is (key: in metrics.json or, with file:, another JSON
 # file; column: and where: one row of sweep.csv; signal: and reduce: a recorded signal of a
-# one-variant run; minus: a second number subtracted; percent_of: relative to a printed reference)
+# one-variant run; minus: a second number subtracted; percent_of: relative to a printed reference;
+# default: the value of a key the JSON file leaves out, such as a failure class with no member)
 # and how it is printed (format: a Python format spec; exponents print as 1.2e-5; nan: the text of a
 # missing value; below: B prints '< B' for rounding noise; minus_sign: unicode for U+2212).
 commands:
@@ -89,6 +90,59 @@ commands:
     - sweep.samples=250
     speed: slow
 
+  robust_1000:
+    sweep: scenarios/robust_design_study.yaml
+    set:
+    - sweep.variants=[robust]
+    - sweep.seeds=[31,32,33,34,35,36,37,38,39,40]
+    speed: slow
+  box_10:
+    sweep: scenarios/robust_box_10.yaml
+    set:
+    - sweep.variants=[proposed,robust]
+    - sweep.seeds=[61,62,63,64,65]
+    - sweep.recheck={}
+    speed: slow
+  box_15:
+    sweep: scenarios/robust_box_15.yaml
+    set:
+    - sweep.variants=[proposed,robust]
+    - sweep.seeds=[61,62,63,64,65]
+    - sweep.recheck={}
+    speed: slow
+  box_20:
+    sweep: scenarios/robust_design_study.yaml
+    set:
+    - sweep.variants=[proposed,robust]
+    - sweep.seeds=[61,62,63,64,65]
+    - sweep.recheck={}
+    speed: slow
+  box_25:
+    sweep: scenarios/robust_box_25.yaml
+    set:
+    - sweep.variants=[proposed,robust]
+    - sweep.seeds=[61,62,63,64,65]
+    - sweep.recheck={}
+    speed: slow
+  box_30:
+    sweep: scenarios/robust_box_30.yaml
+    set:
+    - sweep.variants=[proposed,robust]
+    - sweep.seeds=[61,62,63,64,65]
+    - sweep.recheck={}
+    speed: slow
+  physical_draws:
+    sweep: scenarios/robust_physical_study.yaml
+    speed: slow
+  physical_modal:
+    sweep: scenarios/robust_physical_modal.yaml
+    set:
+    - sweep.recheck={}
+    speed: slow
+  robust_failures:
+    script: scripts/robust_failures.py
+    output: failures.json
+    speed: slow
 claims:
 - doc: README.md
   text: '| tip settling time | {} s | 2.66 s |'
@@ -2477,4 +2531,1429 @@ claims:
     file: summary.json
     key: robust.ci95.1
     format: .1f
+    scale: 100.0
+- doc: docs/sweeps.md
+  text: '| robust (`model.design: robust`, η = 30) | {} / {} | {} to {} % | {} s | {} unstable (seed 31, sample 23; not settled at h = 0.1 ms either) |'
+  values:
+  - from: robust_1000
+    file: summary.json
+    key: robust.settled
+    format: .0f
+    scale: 1.0
+  - from: robust_1000
+    file: summary.json
+    key: robust.runs
+    format: .0f
+    scale: 1.0
+  - from: robust_1000
+    file: summary.json
+    key: robust.ci95.0
+    format: .2f
+    scale: 100.0
+  - from: robust_1000
+    file: summary.json
+    key: robust.ci95.1
+    format: .2f
+    scale: 100.0
+  - from: robust_1000
+    file: summary.json
+    key: robust.median_settling_time
+    format: .2f
+    scale: 1.0
+  - from: robust_1000
+    file: summary.json
+    key: robust.not_settled.unstable
+    format: .0f
+    scale: 1.0
+    default: 0.0
+- doc: docs/sweeps.md
+  text: '| ±10 % | {} / {} | {} to {} % | {} s | {} / {} | {} to {} % | {} s | {} |'
+  values:
+  - from: box_10
+    file: summary.json
+    key: proposed.settled
+    format: .0f
+    scale: 1.0
+  - from: box_10
+    file: summary.json
+    key: proposed.runs
+    format: .0f
+    scale: 1.0
+  - from: box_10
+    file: summary.json
+    key: proposed.ci95.0
+    format: .1f
+    scale: 100.0
+  - from: box_10
+    file: summary.json
+    key: proposed.ci95.1
+    format: .1f
+    scale: 100.0
+  - from: box_10
+    file: summary.json
+    key: proposed.median_settling_time
+    format: .2f
+    scale: 1.0
+  - from: box_10
+    file: summary.json
+    key: robust.settled
+    format: .0f
+    scale: 1.0
+  - from: box_10
+    file: summary.json
+    key: robust.runs
+    format: .0f
+    scale: 1.0
+  - from: box_10
+    file: summary.json
+    key: robust.ci95.0
+    format: .1f
+    scale: 100.0
+  - from: box_10
+    file: summary.json
+    key: robust.ci95.1
+    format: .1f
+    scale: 100.0
+  - from: box_10
+    file: summary.json
+    key: robust.median_settling_time
+    format: .2f
+    scale: 1.0
+  - from: box_10
+    file: summary.json
+    key: robust.runs
+    format: .0f
+    scale: 1.0
+    minus:
+      key: robust.settled
+      file: summary.json
+- doc: docs/sweeps.md
+  text: '| ±15 % | {} / {} | {} to {} % | {} s | {} / {} | {} to {} % | {} s | {} |'
+  values:
+  - from: box_15
+    file: summary.json
+    key: proposed.settled
+    format: .0f
+    scale: 1.0
+  - from: box_15
+    file: summary.json
+    key: proposed.runs
+    format: .0f
+    scale: 1.0
+  - from: box_15
+    file: summary.json
+    key: proposed.ci95.0
+    format: .1f
+    scale: 100.0
+  - from: box_15
+    file: summary.json
+    key: proposed.ci95.1
+    format: .1f
+    scale: 100.0
+  - from: box_15
+    file: summary.json
+    key: proposed.median_settling_time
+    format: .2f
+    scale: 1.0
+  - from: box_15
+    file: summary.json
+    key: robust.settled
+    format: .0f
+    scale: 1.0
+  - from: box_15
+    file: summary.json
+    key: robust.runs
+    format: .0f
+    scale: 1.0
+  - from: box_15
+    file: summary.json
+    key: robust.ci95.0
+    format: .1f
+    scale: 100.0
+  - from: box_15
+    file: summary.json
+    key: robust.ci95.1
+    format: .1f
+    scale: 100.0
+  - from: box_15
+    file: summary.json
+    key: robust.median_settling_time
+    format: .2f
+    scale: 1.0
+  - from: box_15
+    file: summary.json
+    key: robust.runs
+    format: .0f
+    scale: 1.0
+    minus:
+      key: robust.settled
+      file: summary.json
+- doc: docs/sweeps.md
+  text: '| ±20 % | {} / {} | {} to {} % | {} s | {} / {} | {} to {} % | {} s | {} |'
+  values:
+  - from: box_20
+    file: summary.json
+    key: proposed.settled
+    format: .0f
+    scale: 1.0
+  - from: box_20
+    file: summary.json
+    key: proposed.runs
+    format: .0f
+    scale: 1.0
+  - from: box_20
+    file: summary.json
+    key: proposed.ci95.0
+    format: .1f
+    scale: 100.0
+  - from: box_20
+    file: summary.json
+    key: proposed.ci95.1
+    format: .1f
+    scale: 100.0
+  - from: box_20
+    file: summary.json
+    key: proposed.median_settling_time
+    format: .2f
+    scale: 1.0
+  - from: box_20
+    file: summary.json
+    key: robust.settled
+    format: .0f
+    scale: 1.0
+  - from: box_20
+    file: summary.json
+    key: robust.runs
+    format: .0f
+    scale: 1.0
+  - from: box_20
+    file: summary.json
+    key: robust.ci95.0
+    format: .1f
+    scale: 100.0
+  - from: box_20
+    file: summary.json
+    key: robust.ci95.1
+    format: .1f
+    scale: 100.0
+  - from: box_20
+    file: summary.json
+    key: robust.median_settling_time
+    format: .2f
+    scale: 1.0
+  - from: box_20
+    file: summary.json
+    key: robust.runs
+    format: .0f
+    scale: 1.0
+    minus:
+      key: robust.settled
+      file: summary.json
+- doc: docs/sweeps.md
+  text: '| ±25 % | {} / {} | {} to {} % | {} s | {} / {} | {} to {} % | {} s | {} |'
+  values:
+  - from: box_25
+    file: summary.json
+    key: proposed.settled
+    format: .0f
+    scale: 1.0
+  - from: box_25
+    file: summary.json
+    key: proposed.runs
+    format: .0f
+    scale: 1.0
+  - from: box_25
+    file: summary.json
+    key: proposed.ci95.0
+    format: .1f
+    scale: 100.0
+  - from: box_25
+    file: summary.json
+    key: proposed.ci95.1
+    format: .1f
+    scale: 100.0
+  - from: box_25
+    file: summary.json
+    key: proposed.median_settling_time
+    format: .2f
+    scale: 1.0
+  - from: box_25
+    file: summary.json
+    key: robust.settled
+    format: .0f
+    scale: 1.0
+  - from: box_25
+    file: summary.json
+    key: robust.runs
+    format: .0f
+    scale: 1.0
+  - from: box_25
+    file: summary.json
+    key: robust.ci95.0
+    format: .1f
+    scale: 100.0
+  - from: box_25
+    file: summary.json
+    key: robust.ci95.1
+    format: .1f
+    scale: 100.0
+  - from: box_25
+    file: summary.json
+    key: robust.median_settling_time
+    format: .2f
+    scale: 1.0
+  - from: box_25
+    file: summary.json
+    key: robust.runs
+    format: .0f
+    scale: 1.0
+    minus:
+      key: robust.settled
+      file: summary.json
+- doc: docs/sweeps.md
+  text: '| ±30 % | {} / {} | {} to {} % | {} s | {} / {} | {} to {} % | {} s | {} |'
+  values:
+  - from: box_30
+    file: summary.json
+    key: proposed.settled
+    format: .0f
+    scale: 1.0
+  - from: box_30
+    file: summary.json
+    key: proposed.runs
+    format: .0f
+    scale: 1.0
+  - from: box_30
+    file: summary.json
+    key: proposed.ci95.0
+    format: .1f
+    scale: 100.0
+  - from: box_30
+    file: summary.json
+    key: proposed.ci95.1
+    format: .1f
+    scale: 100.0
+  - from: box_30
+    file: summary.json
+    key: proposed.median_settling_time
+    format: .2f
+    scale: 1.0
+  - from: box_30
+    file: summary.json
+    key: robust.settled
+    format: .0f
+    scale: 1.0
+  - from: box_30
+    file: summary.json
+    key: robust.runs
+    format: .0f
+    scale: 1.0
+  - from: box_30
+    file: summary.json
+    key: robust.ci95.0
+    format: .1f
+    scale: 100.0
+  - from: box_30
+    file: summary.json
+    key: robust.ci95.1
+    format: .1f
+    scale: 100.0
+  - from: box_30
+    file: summary.json
+    key: robust.median_settling_time
+    format: .2f
+    scale: 1.0
+  - from: box_30
+    file: summary.json
+    key: robust.runs
+    format: .0f
+    scale: 1.0
+    minus:
+      key: robust.settled
+      file: summary.json
+- doc: docs/sweeps.md
+  text: '| ±10 % | {} | {} | {} |'
+  values:
+  - from: box_10
+    file: summary.json
+    key: proposed.not_settled.right-half-plane zero
+    format: .0f
+    scale: 1.0
+    default: 0.0
+  - from: box_10
+    file: summary.json
+    key: proposed.not_settled.unstable
+    format: .0f
+    scale: 1.0
+    default: 0.0
+  - from: box_10
+    file: summary.json
+    key: proposed.not_settled.diverged
+    format: .0f
+    scale: 1.0
+    default: 0.0
+- doc: docs/sweeps.md
+  text: '| ±15 % | {} | {} | {} |'
+  values:
+  - from: box_15
+    file: summary.json
+    key: proposed.not_settled.right-half-plane zero
+    format: .0f
+    scale: 1.0
+    default: 0.0
+  - from: box_15
+    file: summary.json
+    key: proposed.not_settled.unstable
+    format: .0f
+    scale: 1.0
+    default: 0.0
+  - from: box_15
+    file: summary.json
+    key: proposed.not_settled.diverged
+    format: .0f
+    scale: 1.0
+    default: 0.0
+- doc: docs/sweeps.md
+  text: '| ±20 % | {} | {} | {} |'
+  values:
+  - from: box_20
+    file: summary.json
+    key: proposed.not_settled.right-half-plane zero
+    format: .0f
+    scale: 1.0
+    default: 0.0
+  - from: box_20
+    file: summary.json
+    key: proposed.not_settled.unstable
+    format: .0f
+    scale: 1.0
+    default: 0.0
+  - from: box_20
+    file: summary.json
+    key: proposed.not_settled.diverged
+    format: .0f
+    scale: 1.0
+    default: 0.0
+- doc: docs/sweeps.md
+  text: '| ±25 % | {} | {} | {} |'
+  values:
+  - from: box_25
+    file: summary.json
+    key: proposed.not_settled.right-half-plane zero
+    format: .0f
+    scale: 1.0
+    default: 0.0
+  - from: box_25
+    file: summary.json
+    key: proposed.not_settled.unstable
+    format: .0f
+    scale: 1.0
+    default: 0.0
+  - from: box_25
+    file: summary.json
+    key: proposed.not_settled.diverged
+    format: .0f
+    scale: 1.0
+    default: 0.0
+- doc: docs/sweeps.md
+  text: '| ±30 % | {} | {} | {} |'
+  values:
+  - from: box_30
+    file: summary.json
+    key: proposed.not_settled.right-half-plane zero
+    format: .0f
+    scale: 1.0
+    default: 0.0
+  - from: box_30
+    file: summary.json
+    key: proposed.not_settled.unstable
+    format: .0f
+    scale: 1.0
+    default: 0.0
+  - from: box_30
+    file: summary.json
+    key: proposed.not_settled.diverged
+    format: .0f
+    scale: 1.0
+    default: 0.0
+- doc: docs/sweeps.md
+  text: '| nominal design | {} / {} | {} to {} % | {} / {} | {} to {} % |'
+  values:
+  - from: physical_draws
+    file: summary.json
+    key: proposed.settled
+    format: .0f
+    scale: 1.0
+  - from: physical_draws
+    file: summary.json
+    key: proposed.runs
+    format: .0f
+    scale: 1.0
+  - from: physical_draws
+    file: summary.json
+    key: proposed.ci95.0
+    format: .1f
+    scale: 100.0
+  - from: physical_draws
+    file: summary.json
+    key: proposed.ci95.1
+    format: .1f
+    scale: 100.0
+  - from: physical_modal
+    file: summary.json
+    key: proposed.settled
+    format: .0f
+    scale: 1.0
+  - from: physical_modal
+    file: summary.json
+    key: proposed.runs
+    format: .0f
+    scale: 1.0
+  - from: physical_modal
+    file: summary.json
+    key: proposed.ci95.0
+    format: .1f
+    scale: 100.0
+  - from: physical_modal
+    file: summary.json
+    key: proposed.ci95.1
+    format: .1f
+    scale: 100.0
+- doc: docs/sweeps.md
+  text: '| robust, ±20 % modal box (φ1''(0) ×1.44) | {} / {} | {} to {} % | {} / {} | {} to {} % |'
+  values:
+  - from: physical_draws
+    file: summary.json
+    key: robust.settled
+    format: .0f
+    scale: 1.0
+  - from: physical_draws
+    file: summary.json
+    key: robust.runs
+    format: .0f
+    scale: 1.0
+  - from: physical_draws
+    file: summary.json
+    key: robust.ci95.0
+    format: .1f
+    scale: 100.0
+  - from: physical_draws
+    file: summary.json
+    key: robust.ci95.1
+    format: .1f
+    scale: 100.0
+  - from: physical_modal
+    file: summary.json
+    key: robust.settled
+    format: .0f
+    scale: 1.0
+  - from: physical_modal
+    file: summary.json
+    key: robust.runs
+    format: .0f
+    scale: 1.0
+  - from: physical_modal
+    file: summary.json
+    key: robust.ci95.0
+    format: .1f
+    scale: 100.0
+  - from: physical_modal
+    file: summary.json
+    key: robust.ci95.1
+    format: .1f
+    scale: 100.0
+- doc: docs/sweeps.md
+  text: '| robust_narrow (φ1''(0) ×1.17) | {} / {} | {} to {} % | {} / {} | {} to {} % |'
+  values:
+  - from: physical_draws
+    file: summary.json
+    key: robust_narrow.settled
+    format: .0f
+    scale: 1.0
+  - from: physical_draws
+    file: summary.json
+    key: robust_narrow.runs
+    format: .0f
+    scale: 1.0
+  - from: physical_draws
+    file: summary.json
+    key: robust_narrow.ci95.0
+    format: .1f
+    scale: 100.0
+  - from: physical_draws
+    file: summary.json
+    key: robust_narrow.ci95.1
+    format: .1f
+    scale: 100.0
+  - from: physical_modal
+    file: summary.json
+    key: robust_narrow.settled
+    format: .0f
+    scale: 1.0
+  - from: physical_modal
+    file: summary.json
+    key: robust_narrow.runs
+    format: .0f
+    scale: 1.0
+  - from: physical_modal
+    file: summary.json
+    key: robust_narrow.ci95.0
+    format: .1f
+    scale: 100.0
+  - from: physical_modal
+    file: summary.json
+    key: robust_narrow.ci95.1
+    format: .1f
+    scale: 100.0
+- doc: docs/sweeps.md
+  text: '| nominal design | {} | {} | {} | {} |'
+  values:
+  - from: physical_draws
+    file: summary.json
+    key: proposed.not_settled.right-half-plane zero
+    format: .0f
+    scale: 1.0
+    default: 0.0
+  - from: physical_draws
+    file: summary.json
+    key: proposed.not_settled.unstable
+    format: .0f
+    scale: 1.0
+    default: 0.0
+  - from: physical_draws
+    file: summary.json
+    key: proposed.not_settled.diverged
+    format: .0f
+    scale: 1.0
+    default: 0.0
+  - from: physical_draws
+    file: summary.json
+    key: proposed.not_settled.not settled
+    format: .0f
+    scale: 1.0
+    default: 0.0
+- doc: docs/sweeps.md
+  text: '| robust (φ1''(0) ×1.44) | {} | {} | {} | {} |'
+  values:
+  - from: physical_draws
+    file: summary.json
+    key: robust.not_settled.right-half-plane zero
+    format: .0f
+    scale: 1.0
+    default: 0.0
+  - from: physical_draws
+    file: summary.json
+    key: robust.not_settled.unstable
+    format: .0f
+    scale: 1.0
+    default: 0.0
+  - from: physical_draws
+    file: summary.json
+    key: robust.not_settled.diverged
+    format: .0f
+    scale: 1.0
+    default: 0.0
+  - from: physical_draws
+    file: summary.json
+    key: robust.not_settled.not settled
+    format: .0f
+    scale: 1.0
+    default: 0.0
+- doc: docs/sweeps.md
+  text: '| robust_narrow (φ1''(0) ×1.17) | {} | {} | {} | {} |'
+  values:
+  - from: physical_draws
+    file: summary.json
+    key: robust_narrow.not_settled.right-half-plane zero
+    format: .0f
+    scale: 1.0
+    default: 0.0
+  - from: physical_draws
+    file: summary.json
+    key: robust_narrow.not_settled.unstable
+    format: .0f
+    scale: 1.0
+    default: 0.0
+  - from: physical_draws
+    file: summary.json
+    key: robust_narrow.not_settled.diverged
+    format: .0f
+    scale: 1.0
+    default: 0.0
+  - from: physical_draws
+    file: summary.json
+    key: robust_narrow.not_settled.not settled
+    format: .0f
+    scale: 1.0
+    default: 0.0
+- doc: docs/sweeps.md
+  text: '| nominal design | {} of {} | {} of {} |'
+  values:
+  - from: physical_draws
+    column: tip.settling_time
+    where:
+      variant: proposed
+      model.plant_beam.rho:
+        max: 0.45
+    format: .0f
+    reduce: count
+  - from: physical_draws
+    column: run
+    where:
+      variant: proposed
+      model.plant_beam.rho:
+        max: 0.45
+    format: .0f
+    reduce: count
+  - from: physical_draws
+    column: tip.settling_time
+    where:
+      variant: proposed
+      model.plant_beam.rho:
+        min: 0.55
+    format: .0f
+    reduce: count
+  - from: physical_draws
+    column: run
+    where:
+      variant: proposed
+      model.plant_beam.rho:
+        min: 0.55
+    format: .0f
+    reduce: count
+- doc: docs/sweeps.md
+  text: '| robust (φ1''(0) ×1.44) | {} of {} | {} of {} |'
+  values:
+  - from: physical_draws
+    column: tip.settling_time
+    where:
+      variant: robust
+      model.plant_beam.rho:
+        max: 0.45
+    format: .0f
+    reduce: count
+  - from: physical_draws
+    column: run
+    where:
+      variant: robust
+      model.plant_beam.rho:
+        max: 0.45
+    format: .0f
+    reduce: count
+  - from: physical_draws
+    column: tip.settling_time
+    where:
+      variant: robust
+      model.plant_beam.rho:
+        min: 0.55
+    format: .0f
+    reduce: count
+  - from: physical_draws
+    column: run
+    where:
+      variant: robust
+      model.plant_beam.rho:
+        min: 0.55
+    format: .0f
+    reduce: count
+- doc: docs/sweeps.md
+  text: '| robust_narrow (φ1''(0) ×1.17) | {} of {} | {} of {} |'
+  values:
+  - from: physical_draws
+    column: tip.settling_time
+    where:
+      variant: robust_narrow
+      model.plant_beam.rho:
+        max: 0.45
+    format: .0f
+    reduce: count
+  - from: physical_draws
+    column: run
+    where:
+      variant: robust_narrow
+      model.plant_beam.rho:
+        max: 0.45
+    format: .0f
+    reduce: count
+  - from: physical_draws
+    column: tip.settling_time
+    where:
+      variant: robust_narrow
+      model.plant_beam.rho:
+        min: 0.55
+    format: .0f
+    reduce: count
+  - from: physical_draws
+    column: run
+    where:
+      variant: robust_narrow
+      model.plant_beam.rho:
+        min: 0.55
+    format: .0f
+    reduce: count
+- doc: docs/sweeps.md
+  text: '| seed 31, sample 23 (±20 %) | {} % | {} % | {} % | {} % |'
+  values:
+  - from: robust_failures
+    file: failures.json
+    key:
+    - factors
+    - J_t
+    format: +.1f
+    percent_of: 1.0
+    minus_sign: unicode
+  - from: robust_failures
+    file: failures.json
+    key:
+    - factors
+    - omega1
+    format: +.1f
+    percent_of: 1.0
+    minus_sign: unicode
+  - from: robust_failures
+    file: failures.json
+    key:
+    - factors
+    - dphi1_0
+    format: +.1f
+    percent_of: 1.0
+    minus_sign: unicode
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - as_drawn
+    - overshoot_pct
+    format: .0f
+- doc: docs/sweeps.md
+  text: '| ±30 % study, sample 38 | {} % | {} % | {} % | {} % |'
+  values:
+  - from: box_30
+    column: slaves.plant.parameters.J_t
+    where:
+      variant: robust
+      sample: 38
+    format: +.1f
+    percent_of: 0.16866666666666666
+    minus_sign: unicode
+  - from: box_30
+    column: slaves.plant.parameters.omega1
+    where:
+      variant: robust
+      sample: 38
+    format: +.1f
+    percent_of: 20.53
+    minus_sign: unicode
+  - from: box_30
+    column: slaves.plant.parameters.dphi1_0
+    where:
+      variant: robust
+      sample: 38
+    format: +.1f
+    percent_of: 32.8184
+    minus_sign: unicode
+  - from: box_30
+    column: tip.overshoot_pct
+    where:
+      variant: robust
+      sample: 38
+    format: .0f
+- doc: docs/sweeps.md
+  text: '| ±30 % study, sample 97 | {} % | {} % | {} % | {} % |'
+  values:
+  - from: box_30
+    column: slaves.plant.parameters.J_t
+    where:
+      variant: robust
+      sample: 97
+    format: +.1f
+    percent_of: 0.16866666666666666
+    minus_sign: unicode
+  - from: box_30
+    column: slaves.plant.parameters.omega1
+    where:
+      variant: robust
+      sample: 97
+    format: +.1f
+    percent_of: 20.53
+    minus_sign: unicode
+  - from: box_30
+    column: slaves.plant.parameters.dphi1_0
+    where:
+      variant: robust
+      sample: 97
+    format: +.1f
+    percent_of: 32.8184
+    minus_sign: unicode
+  - from: box_30
+    column: tip.overshoot_pct
+    where:
+      variant: robust
+      sample: 97
+    format: .0f
+- doc: docs/sweeps.md
+  text: '| ±30 % study, sample 206 | {} % | {} % | {} % | {} % |'
+  values:
+  - from: box_30
+    column: slaves.plant.parameters.J_t
+    where:
+      variant: robust
+      sample: 206
+    format: +.1f
+    percent_of: 0.16866666666666666
+    minus_sign: unicode
+  - from: box_30
+    column: slaves.plant.parameters.omega1
+    where:
+      variant: robust
+      sample: 206
+    format: +.1f
+    percent_of: 20.53
+    minus_sign: unicode
+  - from: box_30
+    column: slaves.plant.parameters.dphi1_0
+    where:
+      variant: robust
+      sample: 206
+    format: +.1f
+    percent_of: 32.8184
+    minus_sign: unicode
+  - from: box_30
+    column: tip.overshoot_pct
+    where:
+      variant: robust
+      sample: 206
+    format: .0f
+- doc: docs/sweeps.md
+  text: '| ±30 % study, sample 366 | {} % | {} % | {} % | {} % |'
+  values:
+  - from: box_30
+    column: slaves.plant.parameters.J_t
+    where:
+      variant: robust
+      sample: 366
+    format: +.1f
+    percent_of: 0.16866666666666666
+    minus_sign: unicode
+  - from: box_30
+    column: slaves.plant.parameters.omega1
+    where:
+      variant: robust
+      sample: 366
+    format: +.1f
+    percent_of: 20.53
+    minus_sign: unicode
+  - from: box_30
+    column: slaves.plant.parameters.dphi1_0
+    where:
+      variant: robust
+      sample: 366
+    format: +.1f
+    percent_of: 32.8184
+    minus_sign: unicode
+  - from: box_30
+    column: tip.overshoot_pct
+    where:
+      variant: robust
+      sample: 366
+    format: .0f
+- doc: docs/sweeps.md
+  text: '| ±30 % study, sample 425 | {} % | {} % | {} % | {} % |'
+  values:
+  - from: box_30
+    column: slaves.plant.parameters.J_t
+    where:
+      variant: robust
+      sample: 425
+    format: +.1f
+    percent_of: 0.16866666666666666
+    minus_sign: unicode
+  - from: box_30
+    column: slaves.plant.parameters.omega1
+    where:
+      variant: robust
+      sample: 425
+    format: +.1f
+    percent_of: 20.53
+    minus_sign: unicode
+  - from: box_30
+    column: slaves.plant.parameters.dphi1_0
+    where:
+      variant: robust
+      sample: 425
+    format: +.1f
+    percent_of: 32.8184
+    minus_sign: unicode
+  - from: box_30
+    column: tip.overshoot_pct
+    where:
+      variant: robust
+      sample: 425
+    format: .0f
+- doc: docs/sweeps.md
+  text: 'They are not right-half-plane zeros: the first has ρ = {} and its flat output''s zeros at {} ± {}j.'
+  values:
+  - from: robust_failures
+    file: failures.json
+    key: rho
+    format: .3f
+  - from: robust_failures
+    file: failures.json
+    key:
+    - flat_output_zeros
+    - '0'
+    - '0'
+    format: .2f
+    minus_sign: unicode
+  - from: robust_failures
+    file: failures.json
+    key:
+    - flat_output_zeros
+    - '0'
+    - '1'
+    format: .2f
+- doc: docs/sweeps.md
+  text: '| as in the study (h = 1 ms) | {} | {} % | {} | {} Hz |'
+  values:
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - as_drawn
+    - settling_time
+    format: .2f
+    nan: —
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - as_drawn
+    - overshoot_pct
+    format: .4g
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - as_drawn
+    - s3_max_last_5s
+    format: .2g
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - as_drawn
+    - tip_frequency_hz
+    format: .1f
+- doc: docs/sweeps.md
+  text: '| h = 0.1 ms | {} | {} % | {} | {} Hz |'
+  values:
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - h_0.1ms
+    - settling_time
+    format: .2f
+    nan: —
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - h_0.1ms
+    - overshoot_pct
+    format: .4g
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - h_0.1ms
+    - s3_max_last_5s
+    format: .2g
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - h_0.1ms
+    - tip_frequency_hz
+    format: .1f
+- doc: docs/sweeps.md
+  text: '| no disturbance | {} | {} % | {} | {} Hz |'
+  values:
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - no_disturbance
+    - settling_time
+    format: .2f
+    nan: —
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - no_disturbance
+    - overshoot_pct
+    format: .4g
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - no_disturbance
+    - s3_max_last_5s
+    format: .2g
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - no_disturbance
+    - tip_frequency_hz
+    format: .1f
+- doc: docs/sweeps.md
+  text: '| the plant''s own states | {} | {} % | {} | {} Hz |'
+  values:
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - true_states
+    - settling_time
+    format: .2f
+    nan: —
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - true_states
+    - overshoot_pct
+    format: .4g
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - true_states
+    - s3_max_last_5s
+    format: .2g
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - true_states
+    - tip_frequency_hz
+    format: .1f
+- doc: docs/sweeps.md
+  text: '| the plant''s own states, h = 0.1 ms | {} | {} % | {} | {} Hz |'
+  values:
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - true_states_h_0.1ms
+    - settling_time
+    format: .2f
+    nan: —
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - true_states_h_0.1ms
+    - overshoot_pct
+    format: .4g
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - true_states_h_0.1ms
+    - s3_max_last_5s
+    format: .2g
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - true_states_h_0.1ms
+    - tip_frequency_hz
+    format: .1f
+- doc: docs/sweeps.md
+  text: '| the plant''s own states, mode 2 decoupled (φ2''(0) = φ2(l) = 1e-3) | {} | {} % | {} | {} Hz |'
+  values:
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - true_states_mode2_decoupled
+    - settling_time
+    format: .2f
+    nan: —
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - true_states_mode2_decoupled
+    - overshoot_pct
+    format: .4g
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - true_states_mode2_decoupled
+    - s3_max_last_5s
+    format: .2g
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - true_states_mode2_decoupled
+    - tip_frequency_hz
+    format: .1f
+- doc: docs/sweeps.md
+  text: '| the plant''s own states, ω1 = 20.53 rad/s (nominal) | {} | {} % | {} | {} Hz |'
+  values:
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - true_states_omega1_nominal
+    - settling_time
+    format: .2f
+    nan: —
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - true_states_omega1_nominal
+    - overshoot_pct
+    format: .4g
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - true_states_omega1_nominal
+    - s3_max_last_5s
+    format: .2g
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - true_states_omega1_nominal
+    - tip_frequency_hz
+    format: .1f
+- doc: docs/sweeps.md
+  text: '| the plant''s own states, set-point 0.01 rad | {} | {} % | {} | {} Hz |'
+  values:
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - true_states_step_0.01
+    - settling_time
+    format: .2f
+    nan: —
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - true_states_step_0.01
+    - overshoot_pct
+    format: .4g
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - true_states_step_0.01
+    - s3_max_last_5s
+    format: .2g
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - true_states_step_0.01
+    - tip_frequency_hz
+    format: .1f
+- doc: docs/sweeps.md
+  text: '| the plant''s own states, set-point 0.1 rad | {} | {} % | {} | {} Hz |'
+  values:
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - true_states_step_0.1
+    - settling_time
+    format: .2f
+    nan: —
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - true_states_step_0.1
+    - overshoot_pct
+    format: .4g
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - true_states_step_0.1
+    - s3_max_last_5s
+    format: .2g
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - true_states_step_0.1
+    - tip_frequency_hz
+    format: .1f
+- doc: docs/sweeps.md
+  text: '| the plant''s own states, set-point 0.3 rad | {} | {} % | {} | {} Hz |'
+  values:
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - true_states_step_0.3
+    - settling_time
+    format: .2f
+    nan: —
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - true_states_step_0.3
+    - overshoot_pct
+    format: .4g
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - true_states_step_0.3
+    - s3_max_last_5s
+    format: .2g
+  - from: robust_failures
+    file: failures.json
+    key:
+    - runs
+    - true_states_step_0.3
+    - tip_frequency_hz
+    format: .1f
+- doc: docs/sweeps.md
+  text: 'this plant is no integrator chain: z̄2'' = {} z̄3 instead of z̄3, and the controller''s cancellation of'
+  values:
+  - from: robust_failures
+    file: failures.json
+    key: chain_gain_zbar2
+    format: .3f
+- doc: docs/sweeps.md
+  text: f̄ leaves {} z̄3 in z̄4' (a stiffness the design does not have, of the destabilising sign). That model
+  values:
+  - from: robust_failures
+    file: failures.json
+    key: residual_zbar3_in_zbar4
+    format: +.1f
+- doc: docs/sweeps.md
+  text: '- Inside the box it is made for, the robust design settles {} of {} plants at ±20 % and {} of {} at'
+  values:
+  - from: robust_1000
+    file: summary.json
+    key: robust.settled
+    format: .0f
+    scale: 1.0
+  - from: robust_1000
+    file: summary.json
+    key: robust.runs
+    format: .0f
+    scale: 1.0
+  - from: box_25
+    file: summary.json
+    key: robust.settled
+    format: .0f
+    scale: 1.0
+  - from: box_25
+    file: summary.json
+    key: robust.runs
+    format: .0f
+    scale: 1.0
+- doc: docs/sweeps.md
+  text: '  ±25 %; at ±30 % it settles {} of {}, losing plants with a much softer first mode. Its price grows'
+  values:
+  - from: box_30
+    file: summary.json
+    key: robust.settled
+    format: .0f
+    scale: 1.0
+  - from: box_30
+    file: summary.json
+    key: robust.runs
+    format: .0f
+    scale: 1.0
+- doc: docs/sweeps.md
+  text: '  with the box: a median settling time of {} s at ±10 % and {} s at ±30 % (the nominal design: {} s'
+  values:
+  - from: box_10
+    file: summary.json
+    key: robust.median_settling_time
+    format: .2f
+    scale: 1.0
+  - from: box_30
+    file: summary.json
+    key: robust.median_settling_time
+    format: .2f
+    scale: 1.0
+  - from: box_10
+    file: summary.json
+    key: proposed.median_settling_time
+    format: .2f
+    scale: 1.0
+- doc: docs/sweeps.md
+  text: '  and {} s).'
+  values:
+  - from: box_30
+    file: summary.json
+    key: proposed.median_settling_time
+    format: .2f
+    scale: 1.0
+- doc: docs/sweeps.md
+  text: '- The nominal design loses plants steadily as the box widens ({} % settle at ±10 %, {} % at ±30 %),'
+  values:
+  - from: box_10
+    file: summary.json
+    key: proposed.fraction
+    format: .0f
+    scale: 100.0
+  - from: box_30
+    file: summary.json
+    key: proposed.fraction
+    format: .0f
+    scale: 100.0
+- doc: README.md
+  text: '  On 1000 further plants it settles {} of {} ({} to {} %, Wilson). Drawn physically around the physical beam'
+  values:
+  - from: robust_1000
+    file: summary.json
+    key: robust.settled
+    format: .0f
+    scale: 1.0
+  - from: robust_1000
+    file: summary.json
+    key: robust.runs
+    format: .0f
+    scale: 1.0
+  - from: robust_1000
+    file: summary.json
+    key: robust.ci95.0
+    format: .1f
+    scale: 100.0
+  - from: robust_1000
+    file: summary.json
+    key: robust.ci95.1
+    format: .1f
+    scale: 100.0
+- doc: README.md
+  text: '  (EI, ρ, hub inertia, tip mass through the beam solver), the nominal design settles {} % and the robust one {} %:'
+  values:
+  - from: physical_draws
+    file: summary.json
+    key: proposed.fraction
+    format: .0f
+    scale: 100.0
+  - from: physical_draws
+    file: summary.json
+    key: robust.fraction
+    format: .0f
     scale: 100.0

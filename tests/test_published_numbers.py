@@ -89,6 +89,9 @@ def test_values_come_from_the_row_the_column_and_the_arithmetic_named(tmp_path):
         value(column="t", where={"x": 1.0})
     with pytest.raises(claims.ClaimsError, match=r"no key 'v\.m' \(stops at 'm'\)"):
         value(file="summary.json", key="v.m")
+    # a failure class with no member is left out of summary.json: its count is the default given
+    assert value(file="summary.json", key="v.m.unstable", default=0.0) == 0.0
+    assert value(file="summary.json", key=["v", "n.1"], default=0.0) == 3.0
 
 
 @pytest.mark.slow
