@@ -110,7 +110,8 @@ def test_the_fast_claims_reproduce(tmp_path):
 @pytest.mark.slow
 @pytest.mark.study
 def test_every_claim_reproduces(tmp_path):
-    """The long studies too (about an hour on one core): ``pytest -m study``."""
+    """The long studies too (about an hour on one core, and about 50 minutes more for the robust design
+    studies, measured as 25 minutes on two workers): ``pytest -m study``."""
     done = subprocess.run(
         [sys.executable, "scripts/claims.py", "--check", "--runs", str(tmp_path)],
         cwd=ROOT,
