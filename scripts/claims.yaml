@@ -2872,7 +2872,7 @@ claims:
       key: robust.settled
       file: summary.json
 - doc: docs/sweeps.md
-  text: '| ±10 % | {} | {} | {} |'
+  text: '| ±10 % | {} | {} | {} | {} |'
   values:
   - from: box_10
     file: summary.json
@@ -2892,8 +2892,14 @@ claims:
     format: .0f
     scale: 1.0
     default: 0.0
+  - from: box_10
+    file: summary.json
+    key: proposed.not_settled.not settled
+    format: .0f
+    scale: 1.0
+    default: 0.0
 - doc: docs/sweeps.md
-  text: '| ±15 % | {} | {} | {} |'
+  text: '| ±15 % | {} | {} | {} | {} |'
   values:
   - from: box_15
     file: summary.json
@@ -2913,8 +2919,14 @@ claims:
     format: .0f
     scale: 1.0
     default: 0.0
+  - from: box_15
+    file: summary.json
+    key: proposed.not_settled.not settled
+    format: .0f
+    scale: 1.0
+    default: 0.0
 - doc: docs/sweeps.md
-  text: '| ±20 % | {} | {} | {} |'
+  text: '| ±20 % | {} | {} | {} | {} |'
   values:
   - from: box_20
     file: summary.json
@@ -2934,8 +2946,14 @@ claims:
     format: .0f
     scale: 1.0
     default: 0.0
+  - from: box_20
+    file: summary.json
+    key: proposed.not_settled.not settled
+    format: .0f
+    scale: 1.0
+    default: 0.0
 - doc: docs/sweeps.md
-  text: '| ±25 % | {} | {} | {} |'
+  text: '| ±25 % | {} | {} | {} | {} |'
   values:
   - from: box_25
     file: summary.json
@@ -2955,8 +2973,14 @@ claims:
     format: .0f
     scale: 1.0
     default: 0.0
+  - from: box_25
+    file: summary.json
+    key: proposed.not_settled.not settled
+    format: .0f
+    scale: 1.0
+    default: 0.0
 - doc: docs/sweeps.md
-  text: '| ±30 % | {} | {} | {} |'
+  text: '| ±30 % | {} | {} | {} | {} |'
   values:
   - from: box_30
     file: summary.json
@@ -2973,6 +2997,12 @@ claims:
   - from: box_30
     file: summary.json
     key: proposed.not_settled.diverged
+    format: .0f
+    scale: 1.0
+    default: 0.0
+  - from: box_30
+    file: summary.json
+    key: proposed.not_settled.not settled
     format: .0f
     scale: 1.0
     default: 0.0
