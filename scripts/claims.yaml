@@ -3975,7 +3975,7 @@ claims:
     format: .1f
     scale: 100.0
 - doc: README.md
-  text: '  (EI, ρ, hub inertia, tip mass through the beam solver), the nominal design settles {} % and the robust one {} %:'
+  text: '  (EI, mass per length, hub inertia, tip mass through the beam solver), the nominal design settles {} % and the robust one {} %:'
   values:
   - from: physical_draws
     file: summary.json
