@@ -127,7 +127,11 @@ def canonical_view(scenario: Any, values: dict[str, float]) -> dict[str, Any]:
         "chain_gain_zbar2": float(Az[1, 2]),
         "input_gain_zbar4": float(b[3]),
         "residual_zbar3_in_zbar4": float(Az[3, 2] + b[3] * dm.f[2]),
-        "factors": {k[len(PLANT) :]: values[k] / _nominal(scenario, k) for k in values if k.startswith(PLANT)},
+        "factors": {  # the modal values against the nominal plant's (the damping is drawn, not scaled)
+            k[len(PLANT) :]: values[k] / _nominal(scenario, k)
+            for k in values
+            if k.startswith(PLANT) and not k[len(PLANT) :].startswith("zeta")
+        },
         "nominal_omega1": first.omega,
     }
 
