@@ -90,6 +90,9 @@ def test_values_come_from_the_row_the_column_and_the_arithmetic_named(tmp_path):
         value(column="t", where={"x": 1.0})
     with pytest.raises(claims.ClaimsError, match=r"no key 'v\.m' \(stops at 'm'\)"):
         value(file="summary.json", key="v.m")
+    # a failure class with no member is left out of summary.json: its count is the default given
+    assert value(file="summary.json", key="v.m.unstable", default=0.0) == 0.0
+    assert value(file="summary.json", key=["v", "n.1"], default=0.0) == 3.0
     # a figure's table (no run column): rows by their own keys
     (out / "scaling.csv").write_text("series,column,slope,r2\na,t,1.5,0.99\nb,t,0.5,0.9\n", encoding="utf-8")
     assert value(file="scaling.csv", column="slope", where={"series": "b", "column": "t"}) == 0.5
@@ -122,7 +125,8 @@ def test_the_fast_claims_reproduce(tmp_path):
 @pytest.mark.slow
 @pytest.mark.study
 def test_every_claim_reproduces(tmp_path):
-    """The long studies too (about an hour on one core): ``pytest -m study``."""
+    """The long studies too (about an hour on one core, and about 50 minutes more for the robust design
+    studies, measured as 25 minutes on two workers): ``pytest -m study``."""
     done = subprocess.run(
         [sys.executable, "scripts/claims.py", "--check", "--runs", str(tmp_path)],
         cwd=ROOT,
