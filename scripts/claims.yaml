@@ -5929,3 +5929,39 @@ claims:
     key: robust.fraction
     format: .0f
     scale: 100.0
+# ---- docs/results.md: the text's numbers that repeat or derive from the comparison table
+- doc: docs/results.md
+  text: and gains are not public; the classical joint-angle surface overshoots like theirs ({} %
+  values:
+  - from: paper_comparison
+    key: variants.smc.tip.overshoot_pct
+    format: .1f
+- doc: docs/results.md
+  text: 'the best a linear surface can do here: it settles {} s later than the nested terminal surfaces.'
+  values:
+  - from: paper_comparison
+    key: variants.smc_canonical.tip.settling_time
+    format: .2f
+    minus:
+      key: variants.proposed.tip.settling_time
+- doc: docs/results.md
+  text: "- The PD baseline settles later than the paper's ({} s vs 6.1 s); its gains are not public either"
+  values:
+  - from: paper_comparison
+    key: variants.pd.tip.settling_time
+    format: .1f
+- doc: docs/results.md
+  text: "- The paper's bounds, computed from our gains (the paper prints none): T_ctrl = {} s (Theorem 1,"
+  values:
+  - from: paper_comparison
+    key: variants.proposed.bounds.T_ctrl
+    format: .1f
+- doc: docs/results.md
+  text: '  T_FTSMO = {} s (eq. 32). In the paper run the measured times are inside them ({} s; the'
+  values:
+  - from: paper_comparison
+    key: variants.proposed.bounds.T_ftsmo
+    format: .2f
+  - from: paper_comparison
+    key: variants.proposed.tip.settling_time
+    format: .2f
