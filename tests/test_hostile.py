@@ -332,10 +332,19 @@ def test_a_member_repeated_with_the_same_contents_is_one_member(typed2, tmp_path
     assert run(scenario, tmp_path / "out") == 0, capsys.readouterr().err
 
 
+def _private_tmp(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Extraction folders of this test only (other runs on the machine make and remove their own)."""
+    private = tmp_path / "tmp"
+    private.mkdir()
+    monkeypatch.setenv("TMPDIR", str(private))
+    monkeypatch.setattr(tempfile, "tempdir", str(private))
+
+
 def test_extraction_counts_the_bytes_a_member_really_has(typed2, tmp_path, monkeypatch):
     fmu = _evil(typed2, tmp_path, "liar", lambda zf: _member(zf, "resources/big", b"\0" * 300_000))
     monkeypatch.setattr(archive, "_checked_members", lambda zf, path: zf.infolist())  # as if its header lied
     monkeypatch.setenv("SLFM_FMU_MAX_BYTES", "100000")
+    _private_tmp(tmp_path, monkeypatch)
     before = set(Path(tempfile.gettempdir()).glob("slfm-fmu-*"))
     with pytest.raises(FMUDescriptionError, match=r"extracts to more than 100000 bytes"):
         archive.extract_fmu(fmu)
@@ -612,9 +621,11 @@ def _rss_mb() -> float:
 
 @pytest.mark.slow
 @pytest.mark.parametrize(("calls", "sandbox"), [(500, False), (6, True)])
-def test_simulate_releases_everything_it_makes(tmp_path, calls, sandbox):
+def test_simulate_releases_everything_it_makes(tmp_path, monkeypatch, calls, sandbox):
     from orchestrator.run.runner import simulate
     from orchestrator.scenario.files import load_scenario
+
+    _private_tmp(tmp_path, monkeypatch)
 
     text = LOOP.format(stop=0.005, cls="Outputs", params="")
     if sandbox:
