@@ -451,12 +451,16 @@ def config_header(name: str, guid: str, sample: float | None = None) -> str:
         kinds[v.vr] = KIND["fixed" if v.causality == "parameter" else v.causality]
         starts[v.vr] = v.start if v.start is not None else 0.0
         names[v.vr] = '"' + v.name + '"'
+    inputs = [v.vr for v in vs if v.causality == "input"]
     defines: dict[str, object] = {
         "MODEL_N_VARS": n,
         "MODEL_N_WORK": spec.work,
         "MODEL_KINDS": "{" + ", ".join(map(str, kinds)) + "}",
         "MODEL_STARTS": fmi_xml.c_array(starts),
         "MODEL_NAMES": "{" + ", ".join(names) + "}",
+        # the inputs' references, so a check of the inputs alone does not scan every parameter
+        "MODEL_N_INPUTS": len(inputs),
+        "MODEL_INPUTS": "{" + ", ".join(map(str, inputs or [0])) + "}",
     }
     vr = 1
     for port in spec.ports:

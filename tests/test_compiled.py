@@ -241,6 +241,64 @@ def test_the_fmu_refuses_a_bad_value_with_the_variable_named(capfd):
         slave.setReal([vr["eta"]], [1.0])
 
 
+def _running_controller(name: str) -> tuple[FMU2Slave, dict[str, int]]:
+    values = fmu_values("NestedTerminalSMC", {**twin_class("NestedTerminalSMC").with_defaults({}), "model": None})
+    fmu = str(ensure_builtin("NestedTerminalSMC"))
+    md = read_model_description(fmu)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier="NestedTerminalSMC", instanceName=name)
+    slave.instantiate(loggingOn=True)
+    slave.setupExperiment(startTime=0.0)
+    slave.setReal([vr[k] for k in values], list(values.values()))
+    slave.enterInitializationMode()
+    slave.exitInitializationMode()
+    return slave, vr
+
+
+@pytest.mark.parametrize("bad", [float("nan"), float("inf")])
+def test_a_running_fmu_refuses_a_non_finite_input_by_name_and_keeps_the_last_value(capfd, bad):
+    """Once running, only the inputs are checked again (the parameters passed at initialization): a
+    value that is not finite is refused with the input named, whichever input it is, and the one
+    before it stays; the instance is then in Error, as FMI asks."""
+    from fmpy.fmi1 import FMICallException
+
+    good, vr = _running_controller("good")
+    inputs = ["theta", "dtheta", "p1", "dp1", "theta_d"]
+    good.setReal([vr[n] for n in inputs], [0.1, 0.2, 0.01, 0.02, 0.5])
+    expected = good.getReal([vr["tau"], vr["s3"]])
+    capfd.readouterr()
+    for name in inputs:
+        slave, _ = _running_controller(name)
+        slave.setReal([vr[n] for n in inputs], [0.1, 0.2, 0.01, 0.02, 0.5])
+        with pytest.raises(FMICallException, match="fmi2SetReal failed"):
+            slave.setReal([vr["theta"], vr[name]], [0.1, bad])
+        message = f"fmi2SetReal at t = 0: input {name} = {bad} is invalid: expected a finite value"
+        assert message in capfd.readouterr().out
+        assert slave.getReal([vr[name]]) == good.getReal([vr[name]])  # the value before the refused one
+        assert slave.getReal([vr["tau"], vr["s3"]]) == expected
+        with pytest.raises(FMICallException):  # in Error: no further step
+            slave.doStep(0.0, 1e-3)
+        slave.freeInstance()
+    good.doStep(0.0, 1e-3)  # a finite input steps as before
+    good.freeInstance()
+
+
+def test_a_reset_fmu_checks_its_parameters_again(capfd):
+    """After a run and a reset, a bad parameter is caught at the end of initialization as on the first run."""
+    from fmpy.fmi1 import FMICallException
+
+    slave, vr = _running_controller("again")
+    slave.doStep(0.0, 1e-3)
+    slave.reset()
+    slave.setupExperiment(startTime=0.0)
+    slave.setReal([vr["eta"]], [float("nan")])
+    slave.enterInitializationMode()
+    with pytest.raises(FMICallException, match="fmi2ExitInitializationMode failed"):
+        slave.exitInitializationMode()
+    assert "parameter eta = nan is invalid: expected a finite value" in capfd.readouterr().out
+    slave.freeInstance()
+
+
 def test_build_fmu_command_builds_a_compiled_law(tmp_path, capsys):
     out = tmp_path / "ctrl.fmu"
     assert main(["build-fmu", "--model", "LinearSMC", "--fmi", "3", "--out", str(out)]) == 0

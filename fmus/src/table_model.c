@@ -12,13 +12,15 @@
 struct ModelData {
     double v[MODEL_N_VARS];
     double w[MODEL_N_WORK];
-    int begun;   /* law_begin ran for the present parameters */
-    int current; /* the outputs in v match the inputs and the state */
+    int begun;     /* law_begin ran for the present parameters */
+    int current;   /* the outputs in v match the inputs and the state */
+    int params_ok; /* law_validate passed for the present parameters (see model_validate) */
 };
 
 static const unsigned char KINDS[MODEL_N_VARS] = MODEL_KINDS;
 static const double STARTS[MODEL_N_VARS] = MODEL_STARTS;
 static const char *const NAMES[MODEL_N_VARS] = MODEL_NAMES;
+static const unsigned int INPUTS[] = MODEL_INPUTS;
 
 size_t model_data_size(void) { return sizeof(ModelData); }
 
@@ -35,18 +37,35 @@ static void begin(ModelData *m) {
     }
 }
 
+static int not_finite(const double *v, unsigned int vr, char *msg, size_t size) {
+    snprintf(msg, size, "%s %s = %g is invalid: expected a finite value", KINDS[vr] == VAR_INPUT ? "input" : "parameter",
+             NAMES[vr], v[vr]);
+    return 1;
+}
+
 int law_check_finite(const double *v, char *msg, size_t size) {
-    for (int vr = 1; vr < MODEL_N_VARS; vr++) {
-        if ((KINDS[vr] == VAR_INPUT || KINDS[vr] == VAR_FIXED) && !isfinite(v[vr])) {
-            snprintf(msg, size, "%s %s = %g is invalid: expected a finite value",
-                     KINDS[vr] == VAR_INPUT ? "input" : "parameter", NAMES[vr], v[vr]);
-            return 1;
-        }
+    for (unsigned int vr = 1; vr < MODEL_N_VARS; vr++) {
+        if ((KINDS[vr] == VAR_INPUT || KINDS[vr] == VAR_FIXED) && !isfinite(v[vr])) return not_finite(v, vr, msg, size);
     }
     return 0;
 }
 
-int model_validate(const ModelData *m, char *msg, size_t msg_size) { return law_validate(m->v, msg, msg_size); }
+/* A law reads its inputs only through law_check_finite (its own checks are on parameters), and
+ * parameters change only through model_set_real. So once law_validate has passed, its verdict until
+ * a parameter changes is the inputs' finiteness, with the message of the first input that is not
+ * finite: what law_check_finite finds first when every parameter is finite. The wrapper validates
+ * after every value set while running and before every step; this keeps that to a few compares. */
+int model_validate(const ModelData *cm, char *msg, size_t msg_size) {
+    if (cm->params_ok) {
+        for (int i = 0; i < MODEL_N_INPUTS; i++) {
+            if (!isfinite(cm->v[INPUTS[i]])) return not_finite(cm->v, INPUTS[i], msg, msg_size);
+        }
+        return 0;
+    }
+    if (law_validate(cm->v, msg, msg_size)) return 1;
+    ((ModelData *)cm)->params_ok = 1; /* a cache of a verdict, not part of the model's observable state */
+    return 0;
+}
 
 VariableKind model_variable_kind(unsigned int vr) {
     return vr < MODEL_N_VARS ? (VariableKind)KINDS[vr] : VAR_UNKNOWN;
@@ -71,7 +90,7 @@ int model_get_real(const ModelData *cm, unsigned int vr, double *value) {
 int model_set_real(ModelData *m, unsigned int vr, double value) {
     if (vr >= MODEL_N_VARS) return 1;
     switch (KINDS[vr]) {
-    case VAR_FIXED: m->begun = 0; /* fall through */
+    case VAR_FIXED: m->begun = 0; m->params_ok = 0; /* fall through */
     case VAR_INPUT: m->v[vr] = value; m->current = 0; return 0;
     default: return 1;
     }

@@ -25,7 +25,9 @@ void law_outputs(double *v, const double *w);
 /* Advance the law's state over one communication step of h with the inputs held. */
 void law_step(double *v, double *w, double h);
 
-/* Nonzero, with a message naming the variable, if a parameter or input is out of range. */
+/* Nonzero, with a message naming the variable, if a parameter or input is out of range. It reads the
+ * inputs only through law_check_finite: model_validate relies on that to check only the inputs
+ * while the parameters stay as they were when it last passed. */
 int law_validate(const double *v, char *msg, size_t size);
 
 /* Shared checks for law_validate: the first non-finite entry of v (name from the model's table). */
