@@ -6,7 +6,8 @@
  * closes, so whatever the simulation sent is on disk even if the simulation was killed.
  *
  * Python's repr costs ~0.6 us per value, as much as a whole co-simulation step per 27-column row,
- * more than a Python sink can keep up with. This file gives the same text in ~0.05 us: the
+ * more than a Python sink can keep up with. This file gives the same text in 40-50 ns (the paper
+ * loop's rows on the 2-core machine, where a loop step costs ~1.2 us for 30 values): the
  * shortest decimal that reads back to the same double, the closest one if there are several
  * (ties to even), laid out like repr (positional for decimal exponents -4..15, else d.ddde+XX;
  * "inf", "-inf", "nan").
@@ -17,8 +18,7 @@
  * else the integer times 10^k nearest the double. The scaled values come from a 126-bit power of
  * ten (tables csv_powers.h, computed exactly in Python) with round-to-odd, which keeps every
  * comparison with a multiple of 4 exact. tests/test_csv_sink.py checks the text against repr on
- * every run; reading each value back with strtod here would triple the cost (134 against 47 ns per
- * value).
+ * every run; reading each value back with strtod here would more than double the cost.
  */
 #ifdef __linux__
 #define _GNU_SOURCE /* SCHED_IDLE */
@@ -44,41 +44,108 @@ typedef unsigned long long u64;
 #define MAX_TEXT 32 /* longest value text (24) with room to spare */
 #define READ_BYTES (1 << 20) /* per read: the recorder's pipe holds as much */
 
-/* Lay out digits[0..n) (first digit nonzero unless the value is zero) times 10^exp10 like repr. */
-static size_t render(char *out, int negative, const char *digits, int n, int exp10) {
+#define DIGITS_MAX 20 /* of a 64-bit integer */
+
+/* The number of decimal digits of x > 0: floor(log10(2) * bit length) is the count or one less. */
+static int decimal_digits(u64 x) {
+    static const u64 POW10[DIGITS_MAX] = {1ULL,
+                                          10ULL,
+                                          100ULL,
+                                          1000ULL,
+                                          10000ULL,
+                                          100000ULL,
+                                          1000000ULL,
+                                          10000000ULL,
+                                          100000000ULL,
+                                          1000000000ULL,
+                                          10000000000ULL,
+                                          100000000000ULL,
+                                          1000000000000ULL,
+                                          10000000000000ULL,
+                                          100000000000000ULL,
+                                          1000000000000000ULL,
+                                          10000000000000000ULL,
+                                          100000000000000000ULL,
+                                          1000000000000000000ULL,
+                                          10000000000000000000ULL};
+    int bits = 64 - __builtin_clzll(x);
+    int t = bits * 1233 >> 12; /* 1233 / 4096 = 0.30103 (log10(2) = 0.30103): exact enough for 64 bits */
+    return t + (t < DIGITS_MAX && x >= POW10[t]);
+}
+
+/* Two digits at a time, and the 17 digits of a double in independent groups of at most eight, so
+ * the divisions do not wait on each other one digit after another (they were half the sink's time). */
+static const char PAIRS[201] = "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+                               "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+                               "8081828384858687888990919293949596979899";
+
+static void write_pair(char *p, unsigned v) { memcpy(p, PAIRS + 2 * v, 2); }
+
+static void write_eight(char *p, unsigned v) { /* v < 10^8, as exactly eight digits */
+    unsigned hi = v / 10000, lo = v % 10000;
+    write_pair(p, hi / 100);
+    write_pair(p + 2, hi % 100);
+    write_pair(p + 4, lo / 100);
+    write_pair(p + 6, lo % 100);
+}
+
+/* The digits of x > 0, ending just before `end`. */
+static void write_digits(char *end, u64 x) {
+    while (x >= 100000000ULL) {
+        end -= 8;
+        write_eight(end, (unsigned)(x % 100000000ULL));
+        x /= 100000000ULL;
+    }
+    unsigned r = (unsigned)x;
+    while (r >= 100) {
+        end -= 2;
+        write_pair(end, r % 100);
+        r /= 100;
+    }
+    if (r >= 10) write_pair(end - 2, r);
+    else end[-1] = (char)('0' + r);
+}
+
+/* Lay out the n digits of `digits` (n >= 1, no trailing zero unless it is 0) times 10^exp10 like repr:
+ * the digits are written once, in place (for d.ddd and ddd.ddd one step to the right, then the
+ * leading ones are moved back over the point). */
+static size_t render(char *out, int negative, u64 digits, int n, int exp10) {
     char *p = out;
     if (negative) *p++ = '-';
     if (exp10 >= -4 && exp10 < 16) {
         if (exp10 < 0) {
-            *p++ = '0';
-            *p++ = '.';
-            for (int i = 0; i < -exp10 - 1; i++) *p++ = '0';
-            memcpy(p, digits, (size_t)n);
+            memcpy(p, "0.0000", (size_t)(1 - exp10)); /* "0." and -exp10 - 1 zeros */
+            p += 1 - exp10;
+            write_digits(p + n, digits);
             p += n;
+        } else if (n <= exp10 + 1) { /* an integer: its digits, zeros, ".0" */
+            write_digits(p + n, digits);
+            p += n;
+            for (int i = n; i <= exp10; i++) *p++ = '0';
+            memcpy(p, ".0", 2);
+            p += 2;
         } else {
-            for (int i = 0; i <= exp10; i++) *p++ = i < n ? digits[i] : '0';
-            *p++ = '.';
-            if (n > exp10 + 1) {
-                memcpy(p, digits + exp10 + 1, (size_t)(n - exp10 - 1));
-                p += n - exp10 - 1;
-            } else {
-                *p++ = '0';
-            }
+            write_digits(p + 1 + n, digits);
+            memmove(p, p + 1, (size_t)exp10 + 1);
+            p[exp10 + 1] = '.';
+            p += n + 1;
         }
-    } else {
-        *p++ = digits[0];
-        if (n > 1) {
-            *p++ = '.';
-            memcpy(p, digits + 1, (size_t)(n - 1));
-            p += n - 1;
-        }
-        *p++ = 'e';
-        *p++ = exp10 < 0 ? '-' : '+';
-        int e = exp10 < 0 ? -exp10 : exp10; /* at least two digits, like repr: 1e-05, 1e+16 */
-        if (e >= 100) *p++ = (char)('0' + e / 100);
-        *p++ = (char)('0' + e / 10 % 10);
-        *p++ = (char)('0' + e % 10);
+        return (size_t)(p - out);
     }
+    write_digits(p + 1 + n, digits);
+    p[0] = p[1];
+    if (n > 1) {
+        p[1] = '.';
+        p += n + 1;
+    } else {
+        p += 1;
+    }
+    *p++ = 'e';
+    *p++ = exp10 < 0 ? '-' : '+';
+    int e = exp10 < 0 ? -exp10 : exp10; /* at least two digits, like repr: 1e-05, 1e+16 */
+    if (e >= 100) *p++ = (char)('0' + e / 100);
+    *p++ = (char)('0' + e / 10 % 10);
+    *p++ = (char)('0' + e % 10);
     return (size_t)(p - out);
 }
 
@@ -141,11 +208,8 @@ static size_t format_value(char *out, double x) {
         digits /= 10;
         exp10++;
     }
-    char text[20];
-    int n = 0;
-    for (u64 d = digits; d; d /= 10) n++;
-    for (int i = n - 1; i >= 0; i--, digits /= 10) text[i] = (char)('0' + digits % 10);
-    return render(out, negative, text, n, exp10 + n - 1);
+    int n = decimal_digits(digits);
+    return render(out, negative, digits, n, exp10 + n - 1);
 }
 
 /* n values as rows of `columns` comma-separated fields, each row ending in '\n'; `out` holds
