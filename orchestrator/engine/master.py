@@ -589,6 +589,16 @@ class Master:
             return InternalError(self.time(k), reason)
         return SimulationError(culprit, self.time(k), reason)
 
+    def busy_in(self) -> str | None:
+        """From another thread: ``slave NAME (Class.method)`` of a slave call running in C without a
+        Python frame of the slave's (an FMU's C path), as that frame would name it; None if there is
+        none. Also the call an interrupt came out of, for the main thread's own report."""
+        for name, slave in self.slaves.items():
+            method = slave.busy_call()
+            if method is not None:
+                return f"slave {name} ({type(slave).__name__}.{method})"
+        return None
+
     def terminate(self) -> None:
         """Terminate every slave; safe to call after a failure."""
         for s in self.slaves.values():

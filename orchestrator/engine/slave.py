@@ -160,3 +160,8 @@ class Slave(ABC):
     def log_tail(self) -> list[str]:
         """The slave's most recent log lines, for error messages."""
         return []
+
+    def busy_call(self) -> str | None:
+        """The name of the hot method (``do_step``, ...) running now in C code of the slave's own,
+        with no Python frame to show it (read from another thread); None for most slaves."""
+        return None

@@ -117,7 +117,7 @@ class NativeMaster(Master):
             loop = ", ".join(str(c) for c in self.as_jacobi)
             return f"connections run as Jacobi inside the Gauss-Seidel order ({loop}), which the native loop does not"
         for st in self._sequence:
-            if "set_inputs" in st.slave.__dict__ or any(src[4] is not None for src in st.sources):
+            if getattr(st.slave, "typed_binding", False) or any(src[4] is not None for src in st.sources):
                 return f"slave {st.name} is bound to a type the native loop does not carry (it carries Float64)"
             if st.output_hooks:
                 return f"a fault acts on an output of slave {st.name} (a Python hook)"
@@ -313,7 +313,7 @@ class NativeMaster(Master):
         the Python master's frames would name it (None: no FMU call is in progress)."""
         loop = self._loop
         if loop is None or not loop.call or not 0 <= loop.stage < len(self._sequence):
-            return None
+            return super().busy_in()
         st = self._sequence[loop.stage]
         method = ("set_inputs", "get_outputs", "do_step")[loop.call - 1]
         return f"slave {st.name} ({type(st.slave).__name__}.{method})"

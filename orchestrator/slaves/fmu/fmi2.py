@@ -28,7 +28,7 @@ from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, 
 
 from orchestrator.engine.slave import Slave, Variable
 from orchestrator.errors import SimulationError, StopRequested, clip
-from orchestrator.slaves.fmu import archive
+from orchestrator.slaves.fmu import archive, fast_calls
 from orchestrator.slaves.fmu.access import FMI2_FAMILY, TypedAccess, is_plain, slots
 from orchestrator.slaves.fmu.description import STATUS, element_names, flatten, read_description, slave_variables
 
@@ -70,6 +70,9 @@ class FMUSlave(Slave):
         self._component = ctypes.c_void_p()
         self._t_arg, self._h_arg = ctypes.c_double(), ctypes.c_double()
         self._step_args: tuple = (self._component, self._t_arg, self._h_arg, 1)
+        self._hot = (ctypes.c_void_p * 3)()  # the hot functions' addresses, for the C path
+        self._calls: Any = None  # the C path of the plain binding (fast_calls), if bound to it
+        self.typed_binding = False  # bound to other than scalar Float64 variables (typed calls)
 
     def _check_interface(self) -> None:
         if self._md.coSimulation is None:
@@ -212,6 +215,7 @@ class FMUSlave(Slave):
         self._set_real, self._get_real, self._do_step = (getattr(dll, f) for f in self.HOT_FUNCTIONS)
         for f in (self._set_real, self._get_real, self._do_step):
             f.restype = ctypes.c_int
+        self._hot[:] = [ctypes.cast(f, ctypes.c_void_p).value for f in (self._set_real, self._get_real, self._do_step)]
         self._dll = dll
         self._component.value = fmu.component
 
@@ -225,15 +229,19 @@ class FMUSlave(Slave):
     def exit_initialization(self) -> None:
         self._guard("fmi2ExitInitializationMode", self._fmu.exitInitializationMode)
 
+    FAST_CALLS = True  # the C path (fast_calls) for a plain binding, where it can be built
+
     def bind(self, inputs: Sequence[str], outputs: Sequence[str]) -> None:
         self._in_names = list(inputs)
-        if not (is_plain(self._variables, inputs) and is_plain(self._variables, outputs)):
+        for method in ("set_inputs", "get_outputs", "do_step"):
+            self.__dict__.pop(method, None)
+        self._calls = None
+        self.typed_binding = not (is_plain(self._variables, inputs) and is_plain(self._variables, outputs))
+        if self.typed_binding:
             self._in_access, self._out_access = self._typed(inputs), self._typed(outputs)
             self.set_inputs = self._set_typed  # type: ignore[method-assign]
             self.get_outputs = self._get_typed  # type: ignore[method-assign]
             return
-        self.__dict__.pop("set_inputs", None)
-        self.__dict__.pop("get_outputs", None)
         self._n_in = len(inputs)
         self._in_vr = (fmi2ValueReference * self._n_in)(*(self._vr[n] for n in inputs))
         self._in_buf = (fmi2Real * self._n_in)()
@@ -241,12 +249,49 @@ class FMUSlave(Slave):
         self._out_vr = (fmi2ValueReference * len(outputs))(*(self._vr[n] for n in outputs))
         self._out_buf = (fmi2Real * len(outputs))()
         self._out_count = ctypes.c_size_t(len(outputs))
-        # A list is what the master stores and checks: from a ctypes array that costs ~1 us per 9
-        # values element by element, from a memoryview's tolist() 0.1 us.
+        # A list is what the master stores and checks: from a ctypes array element by element it
+        # costs ~1 us per 9 values, through list() of a memoryview 0.3 us (its tolist() takes 1 us).
         self._out_view = memoryview(self._out_buf).cast("B").cast("d")
         # One prepared tuple per call: f(*args) is cheaper than loading four attributes.
         self._set_args = self._value_args(self._in_vr, self._in_count, self._in_buf)
         self._get_args = self._value_args(self._out_vr, self._out_count, self._out_buf)
+        self._bind_calls()
+
+    def _bind_calls(self) -> None:
+        """The C path for the plain binding: the same calls on the same arrays, without ctypes.
+
+        Only for the classes that declare FAST_CALLS (this one and FMU3Slave: the C code does what
+        their hot methods do); what it cannot do itself (an FMU not yet instantiated, values that are
+        not numbers, a failed call) it hands to those methods."""
+        own = "FAST_CALLS" in type(self).__dict__  # a subclass with hot methods of its own declares none
+        mod = fast_calls.module() if self.FAST_CALLS and own else None
+        if mod is None:
+            return
+        cls = type(self)
+        fmi3: Any = getattr(self, "_flags", None)  # FMU3Slave's out-arguments of fmi3DoStep
+        last_time: Any = getattr(self, "_last_time", None)
+        self._calls = calls = mod.Calls(
+            self,
+            fmi3 is not None,
+            ctypes.addressof(self._component),
+            *(ctypes.addressof(self._hot) + i * ctypes.sizeof(ctypes.c_void_p) for i in range(3)),
+            ctypes.addressof(self._in_vr),
+            ctypes.addressof(self._in_buf),
+            self._n_in,
+            ctypes.addressof(self._out_vr),
+            ctypes.addressof(self._out_buf),
+            len(self._out_buf),
+            *(ctypes.addressof(flag) for flag in fmi3) if fmi3 is not None else (0, 0, 0),
+            ctypes.addressof(last_time) if last_time is not None else 0,
+            cls.set_inputs.__get__(self),
+            cls.get_outputs.__get__(self),
+            cls.do_step.__get__(self),
+        )
+        self.set_inputs, self.get_outputs, self.do_step = calls.set, calls.get, calls.step  # type: ignore[method-assign]
+
+    def busy_call(self) -> str | None:
+        """The hot method whose FMU call runs now (or that an interrupt came out of), on the C path."""
+        return self._calls.call() if self._calls is not None else None
 
     def set_inputs(self, values: Sequence[float]) -> None:
         if self._n_in:
@@ -259,7 +304,7 @@ class FMUSlave(Slave):
         status = self._get_real(*self._get_args)
         if status > 1:
             self._outputs_failed(status)
-        return self._out_view.tolist()
+        return list(self._out_view)
 
     def _inputs_failed(self, status: int) -> None:
         """Raise the error for a setter of the bound inputs that returned ``status`` (also the native loop's)."""

@@ -25,6 +25,7 @@ class FMU3Slave(FMUSlave):
     """A co-simulation slave backed by an FMI 3.0 CS FMU (parameters as for :class:`FMUSlave`)."""
 
     HOT_FUNCTIONS = ("fmi3SetFloat64", "fmi3GetFloat64", "fmi3DoStep")
+    FAST_CALLS = True  # fast_calls.c steps it as do_step below does
     FMPY_CLASS = FMPyFMU3Slave
     CALLBACKS_KEYWORD = "logMessage"
 
