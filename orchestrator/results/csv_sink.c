@@ -6,8 +6,9 @@
  * closes, so whatever the simulation sent is on disk even if the simulation was killed.
  *
  * Python's repr costs ~0.6 us per value, as much as a whole co-simulation step per 27-column row,
- * more than a Python sink can keep up with. This file gives the same text in 40-50 ns (the paper
- * loop's rows on the 2-core machine, where a loop step costs ~1.2 us for 30 values): the
+ * more than a Python sink can keep up with. This file gives the same text in 40-50 ns (CPU per value
+ * of the compiled paper loop's 30-value rows, writes included: a row costs as much as a step of the
+ * native loop): the
  * shortest decimal that reads back to the same double, the closest one if there are several
  * (ties to even), laid out like repr (positional for decimal exponents -4..15, else d.ddde+XX;
  * "inf", "-inf", "nan").
