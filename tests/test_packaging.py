@@ -82,7 +82,8 @@ def test_the_wheel_holds_every_package_and_its_data(wheel):
         rel = init.relative_to(ROOT)
         if rel.parts[0] in PACKAGES:
             assert rel.as_posix() in names, f"{rel} is missing from the wheel"
-    assert {"fmus/src/slfm_plant.c", "fmus/src/fmu_instance.h", "orchestrator/results/csv_sink.c"} <= set(names)
+    sources = {"fmus/src/slfm_plant.c", "fmus/src/fmu_instance.h", "orchestrator/results/csv_sink.c"}
+    assert sources | {"orchestrator/slaves/fmu/fast_calls.c", "orchestrator/engine/native_loop.c"} <= set(names)
     assert {f"scenarios/{n}.yaml" for n in BUNDLED} <= set(names)
     assert not any(n.endswith((".fmu", ".so", ".pyc")) for n in names)
     entry_points = next(n for n in names if n.endswith("entry_points.txt"))

@@ -39,9 +39,9 @@ def module() -> ModuleType | None:
     if include is None:
         log.info("FMU slaves call through ctypes: this Python has no headers (Python.h) to build their C path")
         return None
-    # the interpreter's version and ABI are inputs: an extension built for another one must not load
-    key = native.digest(_SOURCE.read_bytes(), sys.version, suffix, str(include))
     try:
+        # the interpreter's version and ABI are inputs: an extension built for another one must not load
+        key = native.digest(_SOURCE.read_bytes(), sys.version, suffix, str(include))
         path = native.cached("fast-calls", key, suffix, lambda p: native.compile_c([_SOURCE], p, include=[include]))
         loader = importlib.machinery.ExtensionFileLoader(_NAME, str(path))
         spec = importlib.util.spec_from_file_location(_NAME, path, loader=loader)
