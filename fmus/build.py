@@ -207,6 +207,20 @@ def ensure_builtin(model: str = "SLFMPlant", n_modes: int = 2, fmi_version: int 
     return native.cached(name, key, ".fmu", lambda path: build_model(spec, path, fmi_version))
 
 
+def ensure_sampled(model: str, interval: float) -> Path:
+    """A compiled law's sampled FMI 3.0 build (an input clock ``sample`` of ``interval`` seconds)
+    from the per-user cache, built there first if missing or damaged.
+
+    Raises
+    ------
+    ValueError
+        ``model`` is not a compiled law, or ``interval`` is not a finite number of seconds > 0.
+    """
+    spec = compiled_spec(model, interval)
+    name, key = cache_key(spec, 3)
+    return native.cached(name, key, ".fmu", lambda path: build_model(spec, path, 3))
+
+
 @functools.lru_cache(maxsize=32)
 def _builtin_key(model: str, n_modes: int, fmi_version: int) -> tuple[ModelSpec, str, str]:
     """A built-in model's spec and cache key, derived once per process (each run of a sweep asks)."""

@@ -180,6 +180,11 @@ def _compiled(name: str) -> BuiltinFMU:
 
         return ensure_builtin(name, 2, fmi_version)
 
+    def sampled(interval: float) -> Any:
+        from fmus.build import ensure_sampled
+
+        return ensure_sampled(name, interval)
+
     return BuiltinFMU(
         name=name,
         description=f"{LAWS[name].label} (the parameters of {LAWS[name].twin})",
@@ -187,6 +192,7 @@ def _compiled(name: str) -> BuiltinFMU:
         build=build,
         twin=LAWS[name].twin,
         derive=lambda params, step: fmu_values(name, params, step),
+        sampled=sampled,
     )
 
 

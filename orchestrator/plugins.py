@@ -64,6 +64,10 @@ class BuiltinFMU:
         ``derive(params, step)`` -> the FMU's parameter values for the twin's checked parameters
         (defaults completed) and the slave's communication step (s); raises ValueError with a
         message for the user.
+    sampled : callable or None
+        ``sampled(interval)`` -> Path of the FMU's sampled FMI 3.0 build: an input clock ``sample``
+        of ``interval`` seconds (``fixed``) clocks every output, so the model runs at its ticks only
+        (a slave's ``sample:`` key); None when the FMU has no such build.
     """
 
     name: str
@@ -73,6 +77,7 @@ class BuiltinFMU:
     start_values: Callable[[Any], dict[str, float]] = lambda model: {}
     twin: str | None = None
     derive: Callable[[Mapping[str, Any], float | None], dict[str, float]] | None = None
+    sampled: Callable[[float], Path] | None = None
 
 
 @dataclass(frozen=True)

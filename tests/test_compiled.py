@@ -517,3 +517,61 @@ def test_build_fmu_builds_a_sampled_law_that_fmpy_validates(tmp_path, capsys):
     assert "clock sample: FMI 2.0 has no clocks (build for FMI 3.0)" in capsys.readouterr().err
     assert main(["build-fmu", "--sample", "0.004", "--out", str(tmp_path / "y.fmu")]) == 2
     assert "--sample is for a compiled law (NestedTerminalSMC" in capsys.readouterr().err
+
+
+def _with_controller(tmp_path: Path, name: str, lines: str) -> Path:
+    """The compiled paper loop (or the Python one: ``python``) with lines added to its controller."""
+    src = SCENARIOS / "paper_regulation.yaml" if name == "python" else compiled_copy("paper_regulation", tmp_path)
+    out = tmp_path / f"{name}.yaml"
+    out.write_text(f"extends: {src}\nname: {name}\nslaves:\n  controller:\n{lines}")
+    return out
+
+
+def test_a_scenario_samples_a_compiled_law_by_its_clock(tmp_path):
+    """``sample: 0.004`` at h = 1 ms: the sampled FMI 3.0 build, equal to the Python law at step_multiple 4."""
+    sampled = _with_controller(tmp_path, "sampled", "    sample: 0.004\n")
+    stepped = _with_controller(tmp_path, "python", "    step_multiple: 4\n")
+    worst, a, b = compare_runs(stepped, sampled, tmp_path, "--set", "time.stop=0.3")
+    assert worst == 0.0
+    ticks = b["variants"]["main"].pop("clocks")
+    assert ticks == {"controller.sample": 76.0, "controller.events": 76.0}  # t = 0, 0.004, ..., 0.3
+    assert a == b
+    log = (tmp_path / "compiled" / "run.log").read_text()
+    assert "NestedTerminalSMC-sample0.004-fmi3" in log and "event mode or clocks" in log
+
+
+@pytest.mark.parametrize(
+    ("where", "lines", "message"),
+    [
+        (
+            "compiled",
+            "    sample: 0.0025\n",
+            r"slaves\.controller\.sample: the sampled law's clock controller\.sample ticks every 0\.0025 s, but its "
+            r"interval 0\.0025 s is not a whole number of communication steps of 0\.001 s: give a whole multiple "
+            r"of 0\.001 s",
+        ),
+        ("compiled", "    sample: 0.0\n", r"slaves\.controller\.sample: expected a number > 0, found float 0\.0"),
+        ("plant", "", r"slaves\.plant\.sample: builtin:SLFMPlant has no sampled build \(those that have one: "),
+    ],
+)
+def test_a_bad_sample_is_named(tmp_path, capsys, where, lines, message):
+    if where == "plant":
+        scenario = tmp_path / "plant.yaml"
+        scenario.write_text(
+            f"extends: {compiled_copy('paper_regulation', tmp_path)}\nname: p\nslaves:\n  plant:\n    sample: 0.01\n"
+        )
+    else:
+        scenario = _with_controller(tmp_path, "bad", lines)
+    assert main(["validate", str(scenario)]) == 2
+    assert re.search(message, capsys.readouterr().err)
+
+
+def test_sample_is_refused_for_an_fmu_file(tmp_path, capsys):
+    fmu = ensure_builtin("NestedTerminalSMC", 2, 3)
+    scenario = _with_controller(tmp_path, "file", f"    fmu: {fmu}\n    sample: 0.004\n")
+    assert main(["validate", str(scenario)]) == 2
+    assert re.search(
+        r"slaves\.controller\.sample: sample: is for a builtin:NAME with a sampled build, not the file .*"
+        r"NestedTerminalSMC.*\.fmu \(an FMU file declares its own clocks\)",
+        capsys.readouterr().err,
+    )

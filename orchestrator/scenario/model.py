@@ -87,7 +87,11 @@ class SlaveConfig:
             return self.fmu
         if self.builtin is None:
             raise ValueError(f"slave {self.name!r} has no FMU")
-        return plugins.builtin_fmu(self.builtin).build(self.model, fmi_version)
+        provider = plugins.builtin_fmu(self.builtin)
+        sample = self.options.get("sample")
+        if sample is not None and provider.sampled is not None:  # the checks refused it otherwise
+            return provider.sampled(sample)
+        return provider.build(self.model, fmi_version)
 
 
 @dataclass

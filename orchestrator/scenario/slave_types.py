@@ -43,6 +43,11 @@ FMU_OPTIONS = {
     ),
     "tolerance": Field(Num(gt=0.0), default=1e-6, doc="model-exchange: relative tolerance of the integrator"),
     "max_step": Field(Num(gt=0.0), doc="model-exchange: largest internal step of the integrator (s)"),
+    "sample": Field(
+        Num(gt=0.0),
+        doc="fmu, a builtin:NAME with a sampled build (the compiled laws): its FMI 3.0 build whose input "
+        "clock 'sample' ticks every this many seconds, the law running at the ticks only",
+    ),
 }
 PYTHON_OPTIONS = {"class": Field(Str(), doc="python: package.module:Class, a subclass of PythonSlave")}
 HIL_OPTIONS = {

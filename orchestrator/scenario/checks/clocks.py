@@ -24,6 +24,9 @@ from orchestrator.slaves.fmu.clocks import ClockInfo, off_grid, read_clocks, tic
 
 
 def _clocks(cfg: SlaveConfig) -> dict[str, ClockInfo]:
+    sample = cfg.options.get("sample")
+    if cfg.builtin is not None and sample is not None:  # a sampled build: known without building it
+        return {"sample": ClockInfo("sample", 0, "input", "fixed", float(sample))}
     if cfg.fmu is None or not any(v.type == "Clock" for v in cfg.variables.values()):
         return {}
     try:
@@ -89,7 +92,13 @@ def check_clocks(
                     )
             elif clock.periodic and step is not None and not stops_at_ticks:
                 why = off_grid(clock, step)
-                if why:
+                if why and cfg.builtin is not None:  # the sampled law is held between ticks on the grid
+                    ck.add(
+                        ("slaves", name, "sample"),
+                        f"the sampled law's clock {ref} ticks every {clock.interval:g} s, but {why}: give a "
+                        f"whole multiple of {step:g} s",
+                    )
+                elif why:
                     ck.add(
                         ("time", "step"),
                         f"input clock {ref} ({clock.kind()}) misses communication points: {why}, and {name}'s FMU "

@@ -34,6 +34,10 @@ def fmu_slave(ck: Checker, name: str, spec: dict[str, Any], model: Any) -> Slave
         except plugins.PluginError as exc:
             ck.add((*path, "fmu"), str(exc))
             return None
+        if spec.get("sample") is not None and provider.sampled is None:
+            sampled = ", ".join(f"builtin:{n}" for n, p in plugins.registry().fmus.items() if p.sampled) or "none"
+            ck.add((*path, "sample"), f"{fmu_ref} has no sampled build (those that have one: {sampled})")
+            return None
         variables = dict(provider.variables(model))
         if model is not None:
             values.update(provider.start_values(model))
@@ -53,6 +57,13 @@ def fmu_slave(ck: Checker, name: str, spec: dict[str, Any], model: Any) -> Slave
                 )
             spec = {**spec, "parameters": None, "parameters_from": None}
     else:
+        if spec.get("sample") is not None:
+            ck.add(
+                (*path, "sample"),
+                f"sample: is for a builtin:NAME with a sampled build, not the file {fmu_ref} (an FMU file "
+                "declares its own clocks)",
+            )
+            return None
         too_long = path_problem(fmu_ref)
         if too_long:
             ck.add((*path, "fmu"), too_long)
