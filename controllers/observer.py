@@ -37,19 +37,51 @@ from controllers.switching import signed_pow
 from orchestrator.engine.slave import Variable
 from orchestrator.slaves.python import REQUIRED, Param, PythonSlave
 
+_MEMO: dict[tuple[Any, ...], Any] = {}
+_MEMO_SIZE = 64
+
+
+def _key(*parts: Any) -> tuple[Any, ...]:
+    """A memo key: arrays by shape and bytes (the exact values), the rest as given."""
+    return tuple((p.shape, p.dtype.str, p.tobytes()) if isinstance(p, np.ndarray) else p for p in parts)
+
+
+def _memo(key: tuple[Any, ...], compute: Any) -> Any:
+    """``compute()`` once per process for the same exact inputs; copies handed out.
+
+    The design does not change between a sweep's runs (the plant varies, the design model does
+    not), and a Riccati solution or a matrix exponential costs more than the rest of a short run's
+    set-up.
+    """
+    if key not in _MEMO:
+        if len(_MEMO) >= _MEMO_SIZE:
+            _MEMO.clear()
+        _MEMO[key] = compute()
+    value = _MEMO[key]
+    return tuple(v.copy() for v in value) if isinstance(value, tuple) else value.copy()
+
 
 def linear_gain(dm: DesignModel, params: Mapping[str, Any]) -> np.ndarray:
     """The observer's linear injection gain L (4x2) by the chosen design."""
     if params["gain_design"] == "poles":
-        from scipy.signal import place_poles  # 0.33 s to import: only for this design, not for every run
+        poles = np.array(params["poles"], dtype=float)
 
-        return place_poles(dm.A_c.T, dm.C_bar.T, np.array(params["poles"], dtype=float)).gain_matrix.T
+        def placed() -> np.ndarray:
+            from scipy.signal import place_poles  # 0.33 s to import: only for this design, not for every run
+
+            return place_poles(dm.A_c.T, dm.C_bar.T, poles).gain_matrix.T
+
+        return _memo(_key("poles", dm.A_c, dm.C_bar, poles), placed)
     Q = np.diag(np.array(params["process_noise"], dtype=float))
     R = np.diag(np.array(params["measurement_noise"], dtype=float))
-    from scipy.linalg import solve_continuous_are  # SciPy's start-up only where a gain is designed
 
-    P = solve_continuous_are(dm.A_c.T, dm.C_bar.T, Q, R)
-    return P @ dm.C_bar.T @ np.linalg.inv(R)
+    def kalman() -> np.ndarray:
+        from scipy.linalg import solve_continuous_are  # SciPy's start-up only where a gain is designed
+
+        P = solve_continuous_are(dm.A_c.T, dm.C_bar.T, Q, R)
+        return P @ dm.C_bar.T @ np.linalg.inv(R)
+
+    return _memo(_key("kalman", dm.A_c, dm.C_bar, Q, R), kalman)
 
 
 def discretization(
@@ -66,16 +98,20 @@ def discretization(
     Gy : ndarray (4 x 2)
         The measurements'.
     """
-    from scipy.linalg import expm  # SciPy's start-up only where the observer is discretized
 
-    F = dm.A_c - L @ dm.C_bar
-    G = np.column_stack([dm.B_c, L, np.eye(4)])
-    M = np.zeros((11, 11))
-    M[:4, :4] = F
-    M[:4, 4:] = G
-    E = expm(M * h_sub)
-    # K_i = k_i D, so the injection K1 |e|^mu1 + K2 |e|^mu2 is D m with m a 2-vector: fold Gw D.
-    return np.column_stack([E[:4, :4], E[:4, 7:] @ direction]), E[:4, 4], E[:4, 5:7]
+    def exact() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        from scipy.linalg import expm  # SciPy's start-up only where the observer is discretized
+
+        F = dm.A_c - L @ dm.C_bar
+        G = np.column_stack([dm.B_c, L, np.eye(4)])
+        M = np.zeros((11, 11))
+        M[:4, :4] = F
+        M[:4, 4:] = G
+        E = expm(M * h_sub)
+        # K_i = k_i D, so the injection K1 |e|^mu1 + K2 |e|^mu2 is D m with m a 2-vector: fold Gw D.
+        return np.column_stack([E[:4, :4], E[:4, 7:] @ direction]), E[:4, 4], E[:4, 5:7]
+
+    return _memo(_key("step", dm.A_c, dm.B_c, dm.C_bar, L, direction, float(h_sub)), exact)
 
 
 class FixedTimeObserver(PythonSlave):

@@ -79,7 +79,16 @@ def _load(args: argparse.Namespace, order: bool = True) -> list[Scenario]:
 
     import_code = not getattr(args, "no_import", False)
     scenario = scenario_path(args.scenario)
-    return load_scenario(scenario, args.set or [], getattr(args, "variant", None), import_code, order)
+    return load_scenario(scenario, _sets(args), getattr(args, "variant", None), import_code, order)
+
+
+COMPILED_SET = "compiled=true"
+
+
+def _sets(args: argparse.Namespace) -> list[str]:
+    """The --set overrides, with ``--compiled`` as ``compiled=true`` (applied before the others: an
+    explicit ``--set compiled=false`` has the last word)."""
+    return [*([COMPILED_SET] if getattr(args, "compiled", False) else []), *(args.set or [])]
 
 
 def _make_out(out: Path, command: str) -> bool:
@@ -213,11 +222,13 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     path = scenario_path(args.scenario)
     if args.scheduler is not None:
         check_scheduler(args.scheduler)
-    out = Path(args.out) if args.out else Path("runs") / f"{path.stem}-sweep"
+    sets = _sets(args)
+    compiled = "-compiled" if COMPILED_SET in sets else ""  # another sweep: its own default folder
+    out = Path(args.out) if args.out else Path("runs") / f"{path.stem}{compiled}-sweep"
     if not _make_out(out, "sweep"):
         return EXIT_BAD_INPUT
     summary = run_sweep(
-        path, out, args.set or [], args.workers, args.scheduler, args.dask_local, progress=True, plots=not args.no_plots
+        path, out, sets, args.workers, args.scheduler, args.dask_local, progress=True, plots=not args.no_plots
     )
     print(
         f"sweep in {out}: {summary['runs']} runs, {summary['done_now']} run now, {summary['skipped']} already done, "
@@ -324,6 +335,16 @@ def _scenario_args(p: argparse.ArgumentParser, optional: bool = False) -> None:
         help="override a value, e.g. --set slaves.controller.parameters.eta=0.2 (repeatable)",
     )
     p.add_argument("--variant", help="only this variant")
+    _compiled_arg(p)
+
+
+def _compiled_arg(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--compiled",
+        action="store_true",
+        help="run each Python slave that has a compiled twin as that twin (builtin:NAME FMU, same parameters); "
+        "the same as --set compiled=true",
+    )
 
 
 CORE = ("run", "validate", "info", "export-ssp", "sweep", "scenarios", "schema", "bench", "hil-emulator")
@@ -400,6 +421,7 @@ def build_parser(
     p.add_argument("scenario", help="scenario YAML file (or bundled name) with a sweep: section")
     p.add_argument("--out", help="output folder (default runs/<scenario>-sweep)")
     p.add_argument("--set", action="append", metavar="KEY=VALUE", help="override a value in every run (repeatable)")
+    _compiled_arg(p)
     p.add_argument("--workers", type=positive_int, help="local worker processes (default: every core)")
     p.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="run on this Dask scheduler")
     p.add_argument("--dask-local", type=positive_int, metavar="N", help="start a local Dask cluster of N workers")

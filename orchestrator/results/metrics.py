@@ -19,8 +19,11 @@ import numpy as np
 from orchestrator.settings import setting
 
 
-def _trapz(y: np.ndarray, t: np.ndarray) -> float:
-    return float(np.sum(0.5 * (y[1:] + y[:-1]) * np.diff(t))) if len(t) > 1 else 0.0
+def _trapz(y: np.ndarray, t: np.ndarray, dt: np.ndarray | None = None) -> float:
+    """The trapezoidal integral of ``y`` over ``t`` (``dt``: ``np.diff(t)``, when the caller has it)."""
+    if len(t) < 2:
+        return 0.0
+    return float(np.sum(0.5 * (y[1:] + y[:-1]) * (np.diff(t) if dt is None else dt)))
 
 
 def first_time_inside(t: np.ndarray, inside: np.ndarray) -> float:
@@ -71,16 +74,18 @@ def step_metrics(
     over = direction * (y - final)
     under = direction * (float(y[0]) - y)
     last = t >= t[-1] - steady_window
+    # each array once: the integrals of a 600 000-sample run cost more than stepping it natively
+    dt, e2, ae = np.diff(t), e**2, np.abs(e)
     return {
         "settling_time": first_time_inside(t, np.abs(y - final) <= band * scale),
-        "abs_band_time": first_time_inside(t, np.abs(e) <= abs_band),
+        "abs_band_time": first_time_inside(t, ae <= abs_band),
         "overshoot_pct": max(0.0, float(np.max(over)) / scale * 100.0),
         "undershoot_pct": max(0.0, float(np.max(under)) / scale * 100.0),
         "steady_state_rms": float(np.sqrt(np.mean(e[last] ** 2))),
-        "ise": _trapz(e**2, t),
-        "iae": _trapz(np.abs(e), t),
-        "itse": _trapz(t * e**2, t),
-        "itae": _trapz(t * np.abs(e), t),
+        "ise": _trapz(e2, t, dt),
+        "iae": _trapz(ae, t, dt),
+        "itse": _trapz(t * e2, t, dt),
+        "itae": _trapz(t * ae, t, dt),
         "final_error": float(e[-1]),
     }
 

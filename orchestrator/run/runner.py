@@ -282,6 +282,8 @@ def run_variant(
         master.close()
         rec.close()
         raise
+    if scn.compilation is not None:
+        log.info("[%s] %s", scn.variant, scn.compilation.describe())
     log.info(
         "[%s] engine: %s%s", scn.variant, engine, f" (auto fell back: {why})" if why and scn.engine == "auto" else ""
     )

@@ -16,11 +16,12 @@ from typing import Any
 from orchestrator import files
 from orchestrator.errors import InputError, Problem, ScenarioError, YAMLSyntaxError, clip
 from orchestrator.scenario.checks import validate
+from orchestrator.scenario.compiled import compile_slaves, nothing_to_compile
 from orchestrator.scenario.model import Scenario
 from orchestrator.scenario.schema import Ctx, did_you_mean, found
 from orchestrator.scenario.spec import name_problem, safe_file_name
 from orchestrator.scenario.system import expand_system
-from orchestrator.scenario.yaml_lines import MAX_TEXT, LDict, LList, Origin, load, merge
+from orchestrator.scenario.yaml_lines import MAX_TEXT, LDict, LList, Origin, copy_tree, load, merge
 
 __all__ = ["Scenario", "apply_override", "load_scenario", "merge", "parse_set"]
 
@@ -156,7 +157,7 @@ def _read_tree(path: Path, ctx: Ctx, chain: tuple[Path, ...] = (), cited: Origin
         kind = _xml_kind(path, ctx)
         return _ssp_scenario(path, kind) if kind else None
     try:
-        tree = load(text, str(path))
+        tree = load(text, str(path), cache=True)
     except YAMLSyntaxError as exc:
         ctx.add((exc.file, exc.line), "", exc.message)
         return None
@@ -295,9 +296,12 @@ def load_scenario(
             raise ScenarioError(ctx.problems, ctx.more)
         names = [variant]
     scenarios = []
+    asked: Origin | None = None  # where compiled: true was given (a variant's, the file's, --set)
+    compiled_any = False
+    kept: dict[str, str] = {}
     for name in names:
         overrides = variants.get(name) or {}
-        branch = copy.deepcopy(tree)
+        branch = copy_tree(tree)
         if not isinstance(overrides, dict):
             ctx.add(
                 variants.where(name), f"variants.{name}", f"expected a mapping of overrides, found {found(overrides)}"
@@ -318,9 +322,20 @@ def load_scenario(
                 apply_override(branch, key, copy.deepcopy(value), ("--set", None), ctx)
         if "system" in branch and not expand_system(branch, path, ctx):
             continue
+        compilation = None
+        if branch.get("compiled") is True:  # before validation: the twins are checked as any FMU slave
+            asked = branch.where("compiled")
+            compilation = compile_slaves(branch)
+            compiled_any = compiled_any or bool(compilation.compiled)
+            kept.update(compilation.kept)
         scenario = validate(path, branch, name, ctx, import_code, order)
         if scenario is not None:
+            scenario.compilation = compilation
             scenarios.append(scenario)
+    # One variant asked for alone (--variant, a sweep's run) may have nothing to compile while others
+    # do: its run log says so. A whole file with nothing to compile is a mistake.
+    if asked is not None and not compiled_any and variant is None:
+        ctx.add(asked, "compiled", nothing_to_compile(kept))
     if ctx.problems:
         raise ScenarioError(ctx.problems, ctx.more)
     return scenarios

@@ -11,6 +11,7 @@ from orchestrator import plugins
 from orchestrator.engine.graph import Connection
 from orchestrator.engine.pacing import Realtime
 from orchestrator.engine.slave import Slave, Variable
+from orchestrator.scenario.compiled import Compilation
 from orchestrator.scenario.limits import Limits
 
 
@@ -122,6 +123,7 @@ class Scenario:
     realtime: Realtime | None = None  # pacing, when the run is paced
     engine: str = "auto"  # auto, native or python (orchestrator.run.native_engine)
     limits: Limits = field(default_factory=Limits)
+    compilation: Compilation | None = None  # what compiled: true replaced (None: not asked)
 
     def time(self, k: int) -> float:
         """t_k = t0 + k h."""

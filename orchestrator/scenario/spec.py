@@ -407,6 +407,12 @@ SCHEMA = Obj(
             doc="the loop over communication points: native (in C, FMUs and built-in signals only), python, "
             "or auto (native when the scenario allows it; run.log says which ran and why)",
         ),
+        "compiled": Field(
+            Bool(),
+            default=False,
+            doc="run every Python slave that has a compiled twin as that twin (type: fmu, fmu: builtin:NAME, "
+            "the same parameters); slfm run|sweep --compiled sets it",
+        ),
         "realtime": Field(Obj.of(Realtime)),
         "model": Field(ModelSection(), doc="the plant model, as the plugin that provides it defines it"),
         "system": Field(

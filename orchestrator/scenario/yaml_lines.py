@@ -11,7 +11,9 @@ is refused rather than expanded), the keys of one mapping, and the digits of an 
 
 from __future__ import annotations
 
+import copy
 import re
+from functools import lru_cache
 from typing import Any
 
 import yaml
@@ -155,11 +157,56 @@ def _loader(file: str) -> type[yaml.SafeLoader]:
     return Loader
 
 
-def load(text: str, file: str) -> Any:
+CACHED_TEXT = 1 << 20  # documents up to this many characters are kept parsed (16 of them)
+
+
+def load(text: str, file: str, cache: bool = False) -> Any:
     """Parse YAML text; raises :class:`YAMLSyntaxError` with the line of a syntax error, a duplicate key
-    or a limit exceeded (see the module's docstring)."""
+    or a limit exceeded (see the module's docstring).
+
+    With ``cache`` the same text of the same file is parsed once per process and handed out as a
+    deep copy (a sweep's worker reads its scenario files for every run; parsing costs far more than
+    copying).
+    """
     if len(text) > MAX_TEXT:
         raise YAMLSyntaxError(file, None, f"{len(text)} characters; a scenario has at most {MAX_TEXT}")
+    if not cache or len(text) > CACHED_TEXT:
+        return _parse(text, file)
+    return copy_tree(_parsed(text, file))
+
+
+def copy_tree(node: Any, memo: dict[int, Any] | None = None) -> Any:
+    """A deep copy of a loaded tree (mappings, lists and their origins; the values are immutable
+    scalars), shared nodes (YAML aliases) shared in the copy as in the original; several times
+    faster than ``copy.deepcopy``."""
+    if not isinstance(node, dict | list):
+        return node
+    memo = {} if memo is None else memo
+    done = memo.get(id(node))
+    if done is not None:
+        return done
+    out: Any
+    if isinstance(node, dict):
+        out = LDict() if isinstance(node, LDict) else {}
+        memo[id(node)] = out
+        for key, value in node.items():
+            out[key] = copy_tree(value, memo)
+    else:
+        out = LList() if isinstance(node, LList) else []
+        memo[id(node)] = out
+        out.extend(copy_tree(value, memo) for value in node)
+    if isinstance(node, LDict | LList):
+        out.origin = node.origin
+        out.origins = copy.copy(node.origins)
+    return out
+
+
+@lru_cache(maxsize=16)
+def _parsed(text: str, file: str) -> Any:
+    return _parse(text, file)
+
+
+def _parse(text: str, file: str) -> Any:
     try:
         return yaml.load(text, Loader=_loader(file))
     except YAMLSyntaxError:
