@@ -24,6 +24,7 @@
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 from typing import Any
 
 import numpy as np
@@ -101,10 +102,18 @@ def highpass(y: np.ndarray, dt: float, cutoff: float) -> np.ndarray:
     return sosfiltfilt(sos, x, padtype="even", padlen=min(len(x) - 1, math.ceil(4.0 / (cutoff * dt))))
 
 
+@lru_cache(maxsize=8)
+def _hann(n: int) -> np.ndarray:
+    """The Hann window of n samples (the same windows over and over in a sweep), read-only."""
+    w = np.hanning(n)
+    w.flags.writeable = False
+    return w
+
+
 def dominant_line(x: np.ndarray, dt: float, cutoff: float = 0.0) -> tuple[float, float]:
     """Frequency (Hz) and amplitude of the largest line of ``x``'s Hann-windowed spectrum at or
     above ``cutoff`` (never the DC line)."""
-    w = np.hanning(len(x))
+    w = _hann(len(x))
     spectrum = np.abs(np.fft.rfft((x - np.mean(x)) * w))
     spectrum[: max(1, math.ceil(cutoff * len(x) * dt))] = 0.0
     k = int(np.argmax(spectrum))

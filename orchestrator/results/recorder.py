@@ -80,6 +80,7 @@ class Recorder:
         self._sent = 0  # bytes of them on their way to the CSV
         self._flush_bytes = self._row_bytes * int(flush_rows) if self.path is not None else 1 << 62
         self._table: np.ndarray | None = None
+        self._columns: tuple[np.ndarray | None, dict[str, np.ndarray]] = (None, {})  # of that table
         self._proc: subprocess.Popen | None = None
         self._fd = -1
         self._write_failed = False
@@ -188,10 +189,16 @@ class Recorder:
         return self._table
 
     def column(self, name: str) -> np.ndarray:
-        """One recorded signal by ``slave.variable`` name (or ``time``)."""
-        if name == "time":
-            return self.table[:, 0]
-        return self.table[:, 1 + self.names.index(name)]
+        """One recorded signal by ``slave.variable`` name (or ``time``), contiguous (the metrics' passes
+        over a long run's column cost up to half again as much on a strided view of the table)."""
+        table = self.table
+        if self._columns[0] is not table:
+            self._columns = (table, {})
+        found = self._columns[1].get(name)
+        if found is None:
+            index = 0 if name == "time" else 1 + self.names.index(name)
+            found = self._columns[1][name] = np.ascontiguousarray(table[:, index])
+        return found
 
     def write_mat(self, path: Path) -> None:
         """Write the recorded rows as a MATLAB file: ``time``, one variable per signal, ``signal_names``."""
