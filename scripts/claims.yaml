@@ -77,6 +77,19 @@ commands:
     - signals.theta_d.value=100.0
     - slaves.controller.parameters.p=0.9
     speed: fast
+  fixed_time_compiled:
+    sweep: scenarios/fixed_time_sweep.yaml
+    set:
+    - compiled=true
+    speed: slow
+  montecarlo:
+    sweep: scenarios/robustness_montecarlo.yaml
+    speed: slow
+  montecarlo_compiled:
+    sweep: scenarios/robustness_montecarlo.yaml
+    set:
+    - compiled=true
+    speed: slow
   damping:
     sweep: scenarios/damping_sweep.yaml
     speed: slow
@@ -5965,3 +5978,234 @@ claims:
   - from: paper_comparison
     key: variants.proposed.tip.settling_time
     format: .2f
+- doc: docs/performance.md
+  text: '| fixed_time_sweep, design_states | {} of {} | {} of {} | {} | {} |'
+  values:
+  - from: fixed_time
+    file: summary.json
+    key: design_states.settled
+    format: .0f
+    scale: 1.0
+  - from: fixed_time
+    file: summary.json
+    key: design_states.runs
+    format: .0f
+    scale: 1.0
+  - from: fixed_time_compiled
+    file: summary.json
+    key: design_states.settled
+    format: .0f
+    scale: 1.0
+  - from: fixed_time_compiled
+    file: summary.json
+    key: design_states.runs
+    format: .0f
+    scale: 1.0
+  - from: fixed_time
+    file: summary.json
+    key: design_states.median_settling_time
+    format: '.6g'
+    nan: NaN
+  - from: fixed_time_compiled
+    file: summary.json
+    key: design_states.median_settling_time
+    format: '.6g'
+    nan: NaN
+- doc: docs/performance.md
+  text: '| fixed_time_sweep, plant_states | {} of {} | {} of {} | {} | {} |'
+  values:
+  - from: fixed_time
+    file: summary.json
+    key: plant_states.settled
+    format: .0f
+    scale: 1.0
+  - from: fixed_time
+    file: summary.json
+    key: plant_states.runs
+    format: .0f
+    scale: 1.0
+  - from: fixed_time_compiled
+    file: summary.json
+    key: plant_states.settled
+    format: .0f
+    scale: 1.0
+  - from: fixed_time_compiled
+    file: summary.json
+    key: plant_states.runs
+    format: .0f
+    scale: 1.0
+  - from: fixed_time
+    file: summary.json
+    key: plant_states.median_settling_time
+    format: '.6g'
+    nan: NaN
+  - from: fixed_time_compiled
+    file: summary.json
+    key: plant_states.median_settling_time
+    format: '.6g'
+    nan: NaN
+- doc: docs/performance.md
+  text: '| fixed_time_sweep, plant_observer | {} of {} | {} of {} | {} | {} |'
+  values:
+  - from: fixed_time
+    file: summary.json
+    key: plant_observer.settled
+    format: .0f
+    scale: 1.0
+  - from: fixed_time
+    file: summary.json
+    key: plant_observer.runs
+    format: .0f
+    scale: 1.0
+  - from: fixed_time_compiled
+    file: summary.json
+    key: plant_observer.settled
+    format: .0f
+    scale: 1.0
+  - from: fixed_time_compiled
+    file: summary.json
+    key: plant_observer.runs
+    format: .0f
+    scale: 1.0
+  - from: fixed_time
+    file: summary.json
+    key: plant_observer.median_settling_time
+    format: '.6g'
+    nan: NaN
+  - from: fixed_time_compiled
+    file: summary.json
+    key: plant_observer.median_settling_time
+    format: '.6g'
+    nan: NaN
+- doc: docs/performance.md
+  text: '| fixed_time_sweep, smc_design_states | {} of {} | {} of {} | {} | {} |'
+  values:
+  - from: fixed_time
+    file: summary.json
+    key: smc_design_states.settled
+    format: .0f
+    scale: 1.0
+  - from: fixed_time
+    file: summary.json
+    key: smc_design_states.runs
+    format: .0f
+    scale: 1.0
+  - from: fixed_time_compiled
+    file: summary.json
+    key: smc_design_states.settled
+    format: .0f
+    scale: 1.0
+  - from: fixed_time_compiled
+    file: summary.json
+    key: smc_design_states.runs
+    format: .0f
+    scale: 1.0
+  - from: fixed_time
+    file: summary.json
+    key: smc_design_states.median_settling_time
+    format: '.6g'
+    nan: NaN
+  - from: fixed_time_compiled
+    file: summary.json
+    key: smc_design_states.median_settling_time
+    format: '.6g'
+    nan: NaN
+- doc: docs/performance.md
+  text: '| robustness_montecarlo, proposed | {} of {} | {} of {} | {} | {} |'
+  values:
+  - from: montecarlo
+    file: summary.json
+    key: proposed.settled
+    format: .0f
+    scale: 1.0
+  - from: montecarlo
+    file: summary.json
+    key: proposed.runs
+    format: .0f
+    scale: 1.0
+  - from: montecarlo_compiled
+    file: summary.json
+    key: proposed.settled
+    format: .0f
+    scale: 1.0
+  - from: montecarlo_compiled
+    file: summary.json
+    key: proposed.runs
+    format: .0f
+    scale: 1.0
+  - from: montecarlo
+    file: summary.json
+    key: proposed.median_settling_time
+    format: '.6g'
+    nan: NaN
+  - from: montecarlo_compiled
+    file: summary.json
+    key: proposed.median_settling_time
+    format: '.6g'
+    nan: NaN
+- doc: docs/performance.md
+  text: '| robustness_montecarlo, robust | {} of {} | {} of {} | {} | {} |'
+  values:
+  - from: montecarlo
+    file: summary.json
+    key: robust.settled
+    format: .0f
+    scale: 1.0
+  - from: montecarlo
+    file: summary.json
+    key: robust.runs
+    format: .0f
+    scale: 1.0
+  - from: montecarlo_compiled
+    file: summary.json
+    key: robust.settled
+    format: .0f
+    scale: 1.0
+  - from: montecarlo_compiled
+    file: summary.json
+    key: robust.runs
+    format: .0f
+    scale: 1.0
+  - from: montecarlo
+    file: summary.json
+    key: robust.median_settling_time
+    format: '.6g'
+    nan: NaN
+  - from: montecarlo_compiled
+    file: summary.json
+    key: robust.median_settling_time
+    format: '.6g'
+    nan: NaN
+- doc: docs/performance.md
+  text: '| robustness_montecarlo, smc_canonical | {} of {} | {} of {} | {} | {} |'
+  values:
+  - from: montecarlo
+    file: summary.json
+    key: smc_canonical.settled
+    format: .0f
+    scale: 1.0
+  - from: montecarlo
+    file: summary.json
+    key: smc_canonical.runs
+    format: .0f
+    scale: 1.0
+  - from: montecarlo_compiled
+    file: summary.json
+    key: smc_canonical.settled
+    format: .0f
+    scale: 1.0
+  - from: montecarlo_compiled
+    file: summary.json
+    key: smc_canonical.runs
+    format: .0f
+    scale: 1.0
+  - from: montecarlo
+    file: summary.json
+    key: smc_canonical.median_settling_time
+    format: '.6g'
+    nan: NaN
+  - from: montecarlo_compiled
+    file: summary.json
+    key: smc_canonical.median_settling_time
+    format: '.6g'
+    nan: NaN
