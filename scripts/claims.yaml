@@ -6209,3 +6209,113 @@ claims:
     key: smc_canonical.median_settling_time
     format: '.6g'
     nan: NaN
+# ---- docs/sweeps.md and README: per-decade costs the text quotes from the fixed-time and damping tables
+- doc: docs/sweeps.md
+  text: '- **The linear SMC** on the same model is not fixed-time: a constant {} s per decade at'
+  values:
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: smc_design_states
+      signals.theta_d.value: 10000.0
+      time.step: 0.0001
+    format: .2f
+    minus:
+      where:
+        variant: smc_design_states
+        signals.theta_d.value: 1000.0
+        time.step: 0.0001
+- doc: docs/sweeps.md
+  text: '  h = 0.1 ms ({} s at 1 ms), the logarithmic growth of exponential convergence, without bound.'
+  values:
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: smc_design_states
+      signals.theta_d.value: 10000.0
+      time.step: 0.001
+    format: .2f
+    minus:
+      where:
+        variant: smc_design_states
+        signals.theta_d.value: 1000.0
+        time.step: 0.001
+- doc: README.md
+  text: peak-to-peak 8.1e-5 rad) that the band does not see. A linear SMC costs a constant {} s per decade.
+  values:
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: smc_design_states
+      signals.theta_d.value: 10000.0
+      time.step: 0.0001
+    format: .1f
+    minus:
+      where:
+        variant: smc_design_states
+        signals.theta_d.value: 1000.0
+        time.step: 0.0001
+- doc: docs/sweeps.md
+  text: '- **The paper''s loop** (two-mode plant, observer) costs {} to {} s per decade up to 1e3 rad and'
+  values:
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 1.0
+      time.step: 0.0001
+    format: .1f
+    minus:
+      where:
+        variant: plant_observer
+        signals.theta_d.value: 0.1
+        time.step: 0.0001
+  - from: fixed_time
+    column: tip.abs_band_time
+    where:
+      variant: plant_observer
+      signals.theta_d.value: 10.0
+      time.step: 0.0001
+    format: .1f
+    minus:
+      where:
+        variant: plant_observer
+        signals.theta_d.value: 1.0
+        time.step: 0.0001
+- doc: docs/sweeps.md
+  text: '  Up to ζ2 = 0.02 the decade from 100 to 1e3 rad costs {} s × 0.01/ζ2: inversely proportional to'
+  values:
+  - from: damping
+    column: tip.abs_band_time
+    where:
+      signals.theta_d.value: 1000.0
+      slaves.plant.parameters.zeta2: 0.01
+    format: .1f
+    minus:
+      where:
+        signals.theta_d.value: 100.0
+        slaves.plant.parameters.zeta2: 0.01
+# ---- docs/sweeps.md: the observer study's per-decade costs and range, quoted in the text
+- doc: docs/sweeps.md
+  text: by the initial error; above it the observer with the default gains costs {} to {} s per decade (about 0.4 on
+  values:
+  - from: observer_sweep
+    column: observer.convergence_time
+    where:
+      variant: alongside_linear
+      slaves.observer.parameters.initial.0: 785400.0
+    format: .2f
+    minus:
+      where:
+        variant: alongside_linear
+        slaves.observer.parameters.initial.0: 78540.0
+  - from: observer_sweep
+    column: observer.convergence_time
+    where:
+      variant: alongside_linear
+      slaves.observer.parameters.initial.0: 7854000.0
+    format: .2f
+    minus:
+      where:
+        variant: alongside_linear
+        slaves.observer.parameters.initial.0: 785400.0

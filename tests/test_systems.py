@@ -500,6 +500,8 @@ def test_the_longest_existing_name_wins_and_an_ambiguous_key_names_both():
     assert key_parts({}, "slaves.p.parameters.Spring_Joint.k")[0] == ["slaves", "p", "parameters", "Spring_Joint.k"]
     assert key_parts(tree, "slaves.c.parameters.table.a")[0] == ["slaves", "c", "parameters", "table", "a"]
     assert key_parts(tree, "time.step")[0] == ["time", "step"]
+    listed = {"slaves": {"o": {"parameters": {"initial": [1.0, 2.0]}}}}  # a list's items by index
+    assert key_parts(listed, "slaves.o.parameters.initial.1")[0] == ["slaves", "o", "parameters", "initial", "1"]
     _, problem = key_parts(tree, "slaves.c.parameters.gains.kp")
     assert problem is not None and "slaves.c.parameters.gains.kp" in problem and "'gains'" in problem
     from orchestrator.scenario.files import apply_override
@@ -510,6 +512,16 @@ def test_the_longest_existing_name_wins_and_an_ambiguous_key_names_both():
 
 
 # ---------------------------------------------------------------------------------------- a Discard
+def test_a_sweep_sets_one_item_of_a_list_parameter():
+    """The observer study sweeps slaves.observer.parameters.initial.0: one item, the others kept."""
+    scenario = load_scenario(
+        Path(__file__).parent.parent / "scenarios" / "observer_study.yaml",
+        ["slaves.observer.parameters.initial.0=785.0"],
+        "alongside_linear",
+    )[0]
+    assert list(scenario.slaves["observer"].values["initial"]) == [785.0, 0.0, 0.0, 0.0]
+
+
 @pytest.mark.parametrize("sandbox", [False, True])
 def test_a_discard_whose_status_query_fails_is_a_failed_step(tmp_path, lag, sandbox):
     scenario = _loop_yaml(tmp_path, lag)

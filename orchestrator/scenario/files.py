@@ -60,7 +60,8 @@ NAME_MAPS = ("parameters", "initial")
 
 def key_parts(tree: Any, dotted: str) -> tuple[list[str], str | None]:
     """``dotted`` split into keys; under ``slaves.NAME.parameters`` or ``.initial`` the rest is one
-    variable name, dots and all, unless a shorter name there holds a mapping to descend into.
+    variable name, dots and all, unless a shorter name there holds a mapping or a list (its items by
+    index: ``initial.0``) to descend into.
 
     Returns
     -------
@@ -78,7 +79,7 @@ def key_parts(tree: Any, dotted: str) -> tuple[list[str], str | None]:
     rest = parts[3:]
     prefixes = [".".join(rest[:n]) for n in range(len(rest), 0, -1)]
     existing = [p for p in prefixes if p in names]
-    nested = [p for p in existing if p != prefixes[0] and isinstance(names[p], dict)]
+    nested = [p for p in existing if p != prefixes[0] and isinstance(names[p], dict | list)]  # list: by index
     if prefixes[0] in names and nested:
         return parts, (
             f"names both {'.'.join(parts[:3])}.{prefixes[0]} and {nested[0]!r}'s key "
