@@ -2256,7 +2256,7 @@ claims:
         time.step: 0.0001
     log10: true
 - doc: docs/sweeps.md
-  text: '| default gains, k1 = k2 = 1 | {} | {} | {} | {} | {} | {} | **{}** | 5.52 |'
+  text: '| default gains, k1 = k2 = 1 | {} | {} | {} | {} | {} | {} | **{}** | {} |'
   values:
   - from: observer_sweep
     column: observer.convergence_time
@@ -2300,8 +2300,14 @@ claims:
       variant: alongside_linear
       slaves.observer.parameters.initial.0: 785400000.0
     format: '#.4g'
+  - from: observer_sweep
+    column: bounds.T_ftsmo
+    where:
+      variant: alongside_linear
+      slaves.observer.parameters.initial.0: 785400000.0
+    format: .2f
 - doc: docs/sweeps.md
-  text: '| k1 = k2 = ‖L‖ = 5.15e4 (20 sub-steps) | {} to {} | {} | {} | {} | {} | {} | {} | **1.07e-4** |'
+  text: '| k1 = k2 = ‖L‖ = 5.15e4 (20 sub-steps) | {} to {} | {} | {} | {} | {} | {} | {} | **{}** |'
   values:
   - from: observer_sweep
     column: observer.convergence_time
@@ -2355,6 +2361,12 @@ claims:
       variant: alongside_nonlinear
       slaves.observer.parameters.initial.0: 785400000.0
     format: '#.4g'
+  - from: observer_sweep
+    column: bounds.T_ftsmo
+    where:
+      variant: alongside_nonlinear
+      slaves.observer.parameters.initial.0: 785400000.0
+    format: .2e
 - doc: docs/sweeps.md
   text: '  stays within {} s up to 3.16e4 rad at h = 0.1 ms, but its increments do not shrink steadily'
   values:
@@ -6319,3 +6331,60 @@ claims:
       where:
         variant: alongside_linear
         slaves.observer.parameters.initial.0: 785400.0
+- doc: docs/sweeps.md
+  text: 'dominate, eq. (32) promises {} s while {} to {} s are measured: a factor of {} to {}.'
+  values:
+  - from: observer_sweep
+    column: bounds.T_ftsmo
+    where:
+      variant: alongside_nonlinear
+      slaves.observer.parameters.initial.0: 785400000.0
+    format: .2e
+  - from: observer_sweep
+    column: observer.convergence_time
+    where:
+      variant: alongside_nonlinear
+    reduce: min
+    format: .1f
+  - from: observer_sweep
+    column: observer.convergence_time
+    where:
+      variant: alongside_nonlinear
+    reduce: max
+    format: .1f
+  - from: observer_sweep
+    column: observer.convergence_time
+    where:
+      variant: alongside_nonlinear
+    reduce: min
+    format: .0e
+    divide:
+      column: bounds.T_ftsmo
+      where:
+        variant: alongside_nonlinear
+        slaves.observer.parameters.initial.0: 785400000.0
+  - from: observer_sweep
+    column: observer.convergence_time
+    where:
+      variant: alongside_nonlinear
+    reduce: max
+    format: .0e
+    divide:
+      column: bounds.T_ftsmo
+      where:
+        variant: alongside_nonlinear
+        slaves.observer.parameters.initial.0: 785400000.0
+- doc: docs/results.md
+  text: '  nonlinear injection to matter eq. (32) is off by a factor of {}. Theorem 2''s matrix condition'
+  values:
+  - from: observer_sweep
+    column: observer.convergence_time
+    where:
+      variant: alongside_nonlinear
+    reduce: min
+    format: .0e
+    divide:
+      column: bounds.T_ftsmo
+      where:
+        variant: alongside_nonlinear
+        slaves.observer.parameters.initial.0: 785400000.0
