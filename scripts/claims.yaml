@@ -6244,13 +6244,13 @@ claims:
     column: tip.abs_band_time
     where:
       variant: smc_design_states
-      signals.theta_d.value: 10000.0
+      signals.theta_d.value: 100000.0
       time.step: 0.001
     format: .2f
     minus:
       where:
         variant: smc_design_states
-        signals.theta_d.value: 1000.0
+        signals.theta_d.value: 10000.0
         time.step: 0.001
 - doc: README.md
   text: peak-to-peak 8.1e-5 rad) that the band does not see. A linear SMC costs a constant {} s per decade.
