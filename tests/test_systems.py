@@ -25,6 +25,14 @@ from orchestrator.results.recorder import read_csv
 from orchestrator.scenario.files import key_parts, load_scenario
 from orchestrator.scenario.schema import Ctx
 
+
+def read_sweep_rows(path: Path) -> list[dict[str, str]]:
+    import csv
+
+    with path.open(encoding="utf-8") as f:
+        return list(csv.DictReader(f))
+
+
 NS = (
     'xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" '
     'xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" '
@@ -600,6 +608,26 @@ def test_a_sweep_parameter_naming_nothing_is_refused_before_any_run(tmp_path, la
     err = capsys.readouterr().err
     assert "sweep.parameters.slaves.crane.parameters.stiffness: names nothing this scenario has" in err
     assert not (out / "sweep.csv").exists()
+
+
+def test_swept_names_are_checked_against_the_variants_the_sweep_runs(tmp_path):
+    """damping_sweep runs plant_states (two modes) only; fixed_time_sweep's first variant has one mode
+    and no zeta2, which must not refuse the sweep."""
+    out = tmp_path / "damping"
+    args = ["sweep", str(Path(__file__).parent.parent / "scenarios" / "damping_sweep.yaml"), "--out", str(out)]
+    assert main([*args, "--set", "time.stop=0.02", "--no-plots", "--workers", "1"]) == 0
+    rows = read_sweep_rows(out / "sweep.csv")
+    assert sorted(float(r["slaves.plant.parameters.zeta2"]) for r in rows) == [
+        0.005,
+        0.005,
+        0.01,
+        0.01,
+        0.02,
+        0.02,
+        0.04,
+        0.04,
+    ]
+    assert {r["status"] for r in rows} == {"completed"}
 
 
 def test_a_seed_that_inherited_seeds_replace_is_refused(tmp_path, lag):

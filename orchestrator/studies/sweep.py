@@ -400,8 +400,9 @@ def run_sweep(
         raise SweepError(f"{scenario}: sweep: {too_many}")
     points = draws(spec, nominal[0])
     keys = list(spec["parameters"])
-    if points:
-        _check_names(scenario, sets, spec, points[0][1], nominal[0])
+    if points:  # against a variant the sweep runs (another may lack what it sweeps: a one-mode plant)
+        swept = next(s for s in nominal if s.variant == variants[0])
+        _check_names(scenario, sets, spec, points[0][1], swept)
     tasks = [
         SweepTask(
             run=i * len(variants) + j,
