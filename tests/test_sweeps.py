@@ -205,3 +205,26 @@ def test_a_sweep_applies_the_scenarios_timed_events_like_a_run(tmp_path):
         # a torque of 0.02 N m from t = 0.5 s: theta(2 s) = 0.02 (1.5 s)^2 / (2 J_t), the event applied
         assert theta_end == pytest.approx(0.02 * 1.5**2 / (2 * inertia), rel=1e-9)
         assert float(rows[inertia]["hub.final_error"]) == pytest.approx(theta_end - 1.0, abs=1e-15)
+
+
+SWEEPS = sorted(
+    p
+    for p in (Path(__file__).parent.parent / "scenarios").glob("*.yaml")
+    if "\nsweep:" in p.read_text(encoding="utf-8")
+)
+
+
+@pytest.mark.parametrize("path", SWEEPS, ids=lambda p: p.stem)
+def test_every_bundled_sweep_loads_its_first_sample_in_every_variant_it_runs(path):
+    """The first sample's overrides are valid in each swept variant (a swept key that stops naming
+    what it names, such as one item of a list parameter, refuses every run of a study)."""
+    from orchestrator.scenario.files import load_scenario
+    from orchestrator.studies.sweep import draws, overrides
+
+    nominal = load_scenario(path)
+    spec = nominal[0].tree["sweep"]
+    variants = spec.get("variants") or [s.variant for s in nominal]
+    _, sample = draws(spec, nominal[0])[0]
+    for variant in variants:
+        (scenario,) = load_scenario(path, overrides(sample, spec), variant)
+        assert scenario.variant == variant
