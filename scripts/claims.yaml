@@ -3246,7 +3246,7 @@ claims:
     format: .2g
 # ---- the Monte Carlo table (docs/sweeps.md)
 - doc: docs/sweeps.md
-  text: '| proposed (nominal design, η = 30) | {} / {} ({} %) | {} to {} % | {} / {} / {} | {} s | {} right-half-plane zero, {} unstable, {} diverged, {} not settled |'
+  text: '| proposed (nominal design, η = 30) | {} / {} ({} %) | {} to {} % | {} / {} / {} | {} s | {} right-half-plane zero, {} unstable, {} diverged, {} not settled, {} step size |'
   values:
   - from: montecarlo
     file: summary.json
@@ -3341,6 +3341,14 @@ claims:
     - not_settled
     - not settled
     format: .0f
+  - from: montecarlo
+    file: summary.json
+    key:
+    - proposed
+    - not_settled
+    - step size
+    format: .0f
+    default: 0.0
 - doc: docs/sweeps.md
   text: '| robust (`model.design: robust`, η = 30) | **{} / {}** ({} %) | {} to {} % | {} / {} / {} | {} s | none |'
   values:
