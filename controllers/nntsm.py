@@ -74,7 +74,7 @@ class NestedTerminalSMC(DesignedController):
         problems = super().check_parameters(params)
         if problems:
             return problems
-        problems += _gains(params).problems()
+        problems += surface_gains(params).problems()
         if not 0.0 < params["p"] < 1.0:
             problems.append(("p", f"expected 0 < p < 1 (eq. 14), found {params['p']:g}"))
         if not params["q"] > 1.0:
@@ -114,7 +114,7 @@ class NestedTerminalSMC(DesignedController):
 
     def configure(self, params: Mapping[str, Any]) -> None:
         prepare_model(self, params)
-        self.gains = _gains(params)
+        self.gains = surface_gains(params)
         self._h = params["sample_time"]
         # The reaching law's constants as one tuple: no dictionary lookups in output().
         self._law = tuple(params[k] for k in ("c1", "p", "c2", "q", "switching", "width", "eta", "tau_max"))
@@ -151,7 +151,8 @@ class NestedTerminalSMC(DesignedController):
         return out
 
 
-def _gains(params: Mapping[str, Any]) -> SurfaceGains:
+def surface_gains(params: Mapping[str, Any]) -> SurfaceGains:
+    """The surfaces' gains among a NestedTerminalSMC's parameters."""
     return SurfaceGains(
         alpha=tuple(params["alpha"]),
         kappa1=tuple(params["kappa1"]),

@@ -42,6 +42,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from controllers.design_model import design_model
+from controllers.nntsm import surface_gains
 from controllers.surfaces import SurfaceGains, surfaces
 from fmus.beam import PlantParameters
 
@@ -205,15 +206,7 @@ def band_time(
             f"high_power: the continuous-time reference integrates the smooth high-power term, found "
             f"{params['high_power']!r}"
         )
-    gains = SurfaceGains(
-        alpha=tuple(params["alpha"]),
-        kappa1=tuple(params["kappa1"]),
-        kappa2=tuple(params["kappa2"]),
-        gamma1=params["gamma1"],
-        gamma2=params["gamma2"],
-        eps=params["eps"],
-        high_power=params["high_power"],
-    )
+    gains = surface_gains(params)
     law = Law(params["c1"], params["p"], params["c2"], params["q"], params["eta"], params["width"])
     dm = design_model(params["model"])
     modes = extra_modes(params["model"], plant, (float(dm.f[2]), float(dm.f[3])), dm.scale)
@@ -349,15 +342,7 @@ def observer_loop(
             f"{controller['switching']!r}"
         )
     smooth = math.tanh if controller["switching"] == "tanh" else (lambda x: max(-1.0, min(1.0, x)))
-    gains = SurfaceGains(
-        alpha=tuple(controller["alpha"]),
-        kappa1=tuple(controller["kappa1"]),
-        kappa2=tuple(controller["kappa2"]),
-        gamma1=controller["gamma1"],
-        gamma2=controller["gamma2"],
-        eps=controller["eps"],
-        high_power=controller["high_power"],
-    )
+    gains = surface_gains(controller)
     law = Law(
         controller["c1"], controller["p"], controller["c2"], controller["q"], controller["eta"], controller["width"]
     )

@@ -14,8 +14,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from controllers.nntsm import surface_gains
 from controllers.reference import band_time, error_from_surfaces, surfaces_from_error
-from controllers.surfaces import SurfaceGains, surfaces
+from controllers.surfaces import surfaces
 from orchestrator.scenario.files import load_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -140,15 +141,7 @@ def test_every_claim_reproduces(tmp_path):
 # ---------------------------------------------------------------- the continuous-time reference
 def test_the_reference_surfaces_are_the_controllers_and_invert():
     params = _design_params()
-    gains = SurfaceGains(
-        alpha=tuple(params["alpha"]),
-        kappa1=tuple(params["kappa1"]),
-        kappa2=tuple(params["kappa2"]),
-        gamma1=params["gamma1"],
-        gamma2=params["gamma2"],
-        eps=params["eps"],
-        high_power=params["high_power"],
-    )
+    gains = surface_gains(params)
     rng = np.random.default_rng(24)
     for _ in range(200):
         e = rng.normal(0.0, 1.0, 4) * 10.0 ** rng.uniform(-3, 3)

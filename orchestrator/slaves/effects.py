@@ -66,6 +66,13 @@ def _signal(unit: str) -> tuple[tuple[Variable, ...], tuple[Variable, ...]]:
     )
 
 
+def _counts_or_quantum(problems: list[tuple[str, str]], params: Mapping[str, Any]) -> list[tuple[str, str]]:
+    """A sensor's quantization is given by encoder counts or by a quantum, not both."""
+    if not problems and params["counts"] and params["quantum"]:
+        problems.append(("quantum", "give counts or quantum, not both"))
+    return problems
+
+
 class Sensor(PythonSlave):
     """Delay, white noise and quantization of a measured signal."""
 
@@ -80,10 +87,7 @@ class Sensor(PythonSlave):
 
     @classmethod
     def check_parameters(cls, params: Mapping[str, Any]) -> list[tuple[str, str]]:
-        problems = super().check_parameters(params)
-        if not problems and params["counts"] and params["quantum"]:
-            problems.append(("quantum", "give counts or quantum, not both"))
-        return problems
+        return _counts_or_quantum(super().check_parameters(params), params)
 
     def configure(self, params: Mapping[str, Any]) -> None:
         self._q = _quantum(params, "counts", "quantum")
@@ -132,10 +136,7 @@ class OffsetSensor(PythonSlave):
 
     @classmethod
     def check_parameters(cls, params: Mapping[str, Any]) -> list[tuple[str, str]]:
-        problems = super().check_parameters(params)
-        if not problems and params["counts"] and params["quantum"]:
-            problems.append(("quantum", "give counts or quantum, not both"))
-        return problems
+        return _counts_or_quantum(super().check_parameters(params), params)
 
     def configure(self, params: Mapping[str, Any]) -> None:
         self._q = _quantum(params, "counts", "quantum")
