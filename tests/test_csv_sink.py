@@ -2,10 +2,14 @@
 
 from __future__ import annotations
 
+import ctypes
 import math
+import os
+import signal
 import struct
 import subprocess
 import sys
+import time
 from fractions import Fraction
 from pathlib import Path
 
@@ -13,7 +17,7 @@ import numpy as np
 import pytest
 
 from orchestrator.results import csv_sink_build
-from orchestrator.results.csv_sink import format_rows
+from orchestrator.results.csv_sink import format_rows, frame_header
 from orchestrator.results.csv_sink_build import _floor_log10, _power, native_sink
 from orchestrator.results.recorder import Recorder, read_csv
 
@@ -25,9 +29,15 @@ def sink() -> Path:
     return program
 
 
-def run_sink(program: Path, tmp_path: Path, data: bytes, columns: int, pieces: int = 1) -> bytes:
+def rows_frame(data: bytes) -> bytes:
+    return frame_header(len(data), text=False) + data
+
+
+def run_sink(program: Path, tmp_path: Path, data: bytes, columns: int, pieces: int = 1, framed: bool = False) -> bytes:
+    """The CSV the sink writes from ``data``: rows of doubles sent as one frame, or frames as they are."""
     out = tmp_path / "out.csv"
     out.write_bytes(b"")
+    data = data if framed else rows_frame(data)
     proc = subprocess.Popen([str(program), str(out), str(columns)], stdin=subprocess.PIPE)
     step = max(1, len(data) // pieces + 3)  # odd sizes: rows and values split across reads
     for i in range(0, len(data), step):
@@ -36,6 +46,14 @@ def run_sink(program: Path, tmp_path: Path, data: bytes, columns: int, pieces: i
     proc.stdin.close()
     assert proc.wait(timeout=60) == 0
     return out.read_bytes()
+
+
+def python_sink(tmp_path: Path) -> Path:
+    """The Python sink as one program path (run_sink starts a program with FILE COLUMNS)."""
+    program = tmp_path / "python-sink"
+    program.write_text(f'#!/bin/sh\nexec "{sys.executable}" -m orchestrator.results.csv_sink "$@"\n')
+    program.chmod(0o755)
+    return program
 
 
 def edge_values() -> list[float]:
@@ -60,6 +78,12 @@ def test_c_sink_writes_exactly_what_repr_writes(sink, tmp_path):
     got = run_sink(sink, tmp_path, data, 7, pieces=37)
     assert got == format_rows(data, 7)
     assert got.count(b"\n") == len(values) // 7
+    # the same code as the recorder's library, on the same values
+    lib = csv_sink_build.formatter()
+    assert lib is not None
+    out = ctypes.create_string_buffer(lib.slfm_text_bytes(len(values)))
+    length = lib.slfm_format_rows(data, len(values), 7, out)
+    assert out.raw[:length] == got
 
 
 @pytest.mark.parametrize(
@@ -83,9 +107,45 @@ def test_c_sink_text_of_known_values(sink, tmp_path, value, text):
     assert run_sink(sink, tmp_path, struct.pack("<d", value), 1) == f"{text}\n".encode()
 
 
-def test_a_partial_last_row_is_not_written(sink, tmp_path):
-    data = struct.pack("<4d", 1.5, 2.5, 3.5, 4.5) + struct.pack("<d", 9.0)  # two rows of 2, then half a row
-    assert run_sink(sink, tmp_path, data, 2) == b"1.5,2.5\n3.5,4.5\n"
+@pytest.mark.parametrize("python", [False, True], ids=["c", "python"])
+def test_a_frame_cut_short_keeps_its_whole_rows_and_lines(sink, tmp_path, python):
+    program = python_sink(tmp_path) if python else sink
+    # a simulation killed while sending: three rows of 2 announced, two and a half arrived
+    data = frame_header(48, text=False) + struct.pack("<4d", 1.5, 2.5, 3.5, 4.5) + struct.pack("<d", 9.0)
+    assert run_sink(program, tmp_path, data, 2, framed=True) == b"1.5,2.5\n3.5,4.5\n"
+    text = b"1.0,2.0\n3.0,4.0\n5.0,6"
+    data = frame_header(len(text) + 3, text=True) + text
+    assert run_sink(program, tmp_path, data, 2, pieces=4, framed=True) == b"1.0,2.0\n3.0,4.0\n"
+
+
+@pytest.mark.parametrize("python", [False, True], ids=["c", "python"])
+def test_rows_and_text_frames_interleave_in_order(sink, tmp_path, python):
+    program = python_sink(tmp_path) if python else sink
+    rng = np.random.default_rng(7)
+    values = rng.normal(size=(300, 3)) * 10.0 ** rng.integers(-12, 12, size=(300, 3))
+    stream = b""
+    for i, (lo, hi) in enumerate([(0, 40), (40, 41), (41, 200), (200, 300)]):
+        chunk = values[lo:hi].astype("<f8").tobytes()
+        if i % 2:
+            text = format_rows(chunk, 3)
+            stream += frame_header(len(text), text=True) + text
+        else:
+            stream += rows_frame(chunk)
+    got = run_sink(program, tmp_path, stream, 3, pieces=11, framed=True)
+    assert got == format_rows(values.astype("<f8").tobytes(), 3)
+
+
+@pytest.mark.parametrize("python", [False, True], ids=["c", "python"])
+def test_a_header_that_is_no_frame_is_refused(sink, tmp_path, python):
+    command = [sys.executable, "-m", "orchestrator.results.csv_sink"] if python else [str(sink)]
+    out = tmp_path / "x.csv"
+    out.write_bytes(b"")
+    wrong = [(frame_header(17, text=False), "17 bytes of rows"), (frame_header(0, text=True), "0 bytes of text")]
+    for header, why in wrong:
+        proc = subprocess.run([*command, str(out), "2"], input=header + bytes(17), capture_output=True)
+        assert proc.returncode == 2
+        assert f"a frame header of {why}: not a frame of 2 columns" in proc.stderr.decode()
+    assert out.read_bytes() == b""
 
 
 def test_a_row_wider_than_one_read(sink, tmp_path):
@@ -143,3 +203,40 @@ def test_recorder_streams_every_row_it_keeps(tmp_path, monkeypatch, native):
     assert header == ["time", *names]
     np.testing.assert_array_equal(data, expected)  # exact: every value reads back to the same double
     assert path.read_bytes().split(b"\n", 1)[1] == format_rows(expected.astype("<f8").tobytes(), 4)
+
+
+@pytest.mark.parametrize("native", [True, False], ids=["c-sink", "python-sink"])
+def test_the_recorder_formats_what_a_stopped_sink_leaves_waiting(tmp_path, monkeypatch, native):
+    if not native:
+        monkeypatch.setattr(csv_sink_build, "native_sink", lambda: None)
+    assert csv_sink_build.formatter() is not None, "the C formatter did not build (is gcc installed?)"
+    path = tmp_path / "rows.csv"
+    rec = Recorder(path, ["a.x", "b.y"], [0, 1], n_steps=600, flush_rows=50)
+    assert rec._proc is not None
+    formatted_here = []
+    format_here = rec._format_here
+    monkeypatch.setattr(rec, "_format_here", lambda rows: formatted_here.append(len(rows)) or format_here(rows))
+    rng = np.random.default_rng(11)
+    values = rng.normal(size=(600, 2)) * 10.0 ** rng.integers(-15, 15, size=(600, 2))
+    os.kill(rec._proc.pid, signal.SIGSTOP)  # the sink reads nothing: every chunk after the first waits
+    try:
+        for k in range(300):
+            rec(k, k * 1e-3, list(values[k]))
+    finally:
+        os.kill(rec._proc.pid, signal.SIGCONT)
+    assert len(formatted_here) == 5  # chunks 2 to 6 of 50 rows (3 doubles each) found the first waiting
+    assert formatted_here == [50 * 3 * 8] * 5
+
+    def drained() -> None:  # a SCHED_IDLE sink runs only when a core is free
+        deadline = time.monotonic() + 120
+        while rec._sink_is_behind() and time.monotonic() < deadline:
+            time.sleep(0.01)
+
+    for k in range(300, 600):  # a sink that keeps up gets rows
+        if k % 50 == 0:
+            drained()
+        rec(k, k * 1e-3, list(values[k]))
+    rec.close()
+    assert len(formatted_here) == 5
+    expected = np.column_stack([np.arange(600) * 1e-3, values])
+    assert path.read_bytes().split(b"\n", 1)[1] == format_rows(expected.astype("<f8").tobytes(), 3)

@@ -1,15 +1,20 @@
-/* The CSV sink: reads rows of little-endian doubles on standard input, appends them as CSV lines
- * to a file. Usage: _csv_sink FILE COLUMNS (built and started by orchestrator/results/recorder.py; the
- * header is already in FILE; orchestrator/results/csv_sink.py is the same program in Python).
+/* The CSV sink: reads frames on standard input and appends them as CSV lines to a file. Usage:
+ * _csv_sink FILE COLUMNS (built and started by orchestrator/results/recorder.py; the header is
+ * already in FILE; orchestrator/results/csv_sink.py is the same program in Python). Built with
+ * -DSLFM_CSV_LIBRARY it is instead the shared library of slfm_format_rows, with which the recorder
+ * formats rows itself while this process is behind, so that both cores share the formatting.
+ *
+ * A frame is an 8-byte little-endian header, the payload's length in bytes with bit 63 set for
+ * text, then the payload: rows of COLUMNS little-endian doubles, or whole CSV lines to copy.
  *
  * It ignores SIGINT and SIGTERM (a Ctrl-C reaches the whole process group) and ends when its input
- * closes, so whatever the simulation sent is on disk even if the simulation was killed.
+ * closes, so whatever the simulation sent is on disk even if the simulation was killed: of a frame
+ * cut short, the whole rows (or lines) that arrived.
  *
  * Python's repr costs ~0.6 us per value, as much as a whole co-simulation step per 27-column row,
- * more than a Python sink can keep up with. This file gives the same text in 40-50 ns (CPU per value
- * of the compiled paper loop's 30-value rows, writes included: a row costs as much as a step of the
- * native loop): the
- * shortest decimal that reads back to the same double, the closest one if there are several
+ * more than a Python sink can keep up with. This file gives the same text in 25-30 ns (CPU per value
+ * of the compiled paper loop's 30-value rows: a row costs about one and a half steps of the native
+ * loop, which is why the recorder shares the work): the shortest decimal that reads back to the same double, the closest one if there are several
  * (ties to even), laid out like repr (positional for decimal exponents -4..15, else d.ddde+XX;
  * "inf", "-inf", "nan").
  *
@@ -43,7 +48,8 @@ __extension__ typedef unsigned __int128 u128; /* gcc and clang on 64-bit targets
 typedef unsigned long long u64;
 
 #define MAX_TEXT 32 /* longest value text (24) with room to spare */
-#define READ_BYTES (1 << 20) /* per read: the recorder's pipe holds as much */
+#define TEXT_SLACK 64 /* after a buffer's last text: render's fixed-length copies write up to 34 bytes from a value's start */
+#define READ_BYTES (1 << 18) /* per read: a few of the recorder's chunks, so that what waits in the pipe shows how far behind this is */
 
 #define DIGITS_MAX 20 /* of a 64-bit integer */
 
@@ -74,73 +80,59 @@ static int decimal_digits(u64 x) {
     return t + (t < DIGITS_MAX && x >= POW10[t]);
 }
 
-/* Two digits at a time, and the 17 digits of a double in independent groups of at most eight, so
- * the divisions do not wait on each other one digit after another (they were half the sink's time). */
-static const char PAIRS[201] = "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
-                               "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
-                               "8081828384858687888990919293949596979899";
-
-static void write_pair(char *p, unsigned v) { memcpy(p, PAIRS + 2 * v, 2); }
-
-static void write_eight(char *p, unsigned v) { /* v < 10^8, as exactly eight digits */
-    unsigned hi = v / 10000, lo = v % 10000;
-    write_pair(p, hi / 100);
-    write_pair(p + 2, hi % 100);
-    write_pair(p + 4, lo / 100);
-    write_pair(p + 6, lo % 100);
+/* Eight decimal digits of v < 10^8 as ASCII, most significant first, in one 64-bit word (a little-
+ * endian store puts its lowest byte first): the halves, quarters and single digits are split in
+ * parallel lanes, each quotient a multiply and shift that is exact in its range (10486 / 2^20 for
+ * x / 100 below 10^4, 103 / 2^10 for x / 10 below 100), without a table lookup. */
+static u64 eight_digits(unsigned v) {
+    u64 x = (u64)(v / 10000) | (u64)(v % 10000) << 32;
+    u64 hundreds = (x * 10486 >> 20) & 0x0000007F0000007FULL;
+    x = hundreds | (x - hundreds * 100) << 16;
+    u64 tens = (x * 103 >> 10) & 0x000F000F000F000FULL;
+    return (tens | (x - tens * 10) << 8) | 0x3030303030303030ULL;
 }
 
-/* The digits of x > 0, ending just before `end`. */
-static void write_digits(char *end, u64 x) {
-    while (x >= 100000000ULL) {
-        end -= 8;
-        write_eight(end, (unsigned)(x % 100000000ULL));
-        x /= 100000000ULL;
-    }
-    unsigned r = (unsigned)x;
-    while (r >= 100) {
-        end -= 2;
-        write_pair(end, r % 100);
-        r /= 100;
-    }
-    if (r >= 10) write_pair(end - 2, r);
-    else end[-1] = (char)('0' + r);
+/* The 17 digits of x < 10^17, zero-padded, at digits[0..17). */
+static void write_seventeen(char *digits, u64 x) {
+    u64 high = x / 100000000ULL, low, high8;
+    unsigned first = (unsigned)(high / 100000000ULL);
+    digits[0] = (char)('0' + first);
+    high8 = eight_digits((unsigned)(high - (u64)first * 100000000ULL));
+    low = eight_digits((unsigned)(x - high * 100000000ULL));
+    memcpy(digits + 1, &high8, 8);
+    memcpy(digits + 9, &low, 8);
 }
 
-/* Lay out the n digits of `digits` (n >= 1, no trailing zero unless it is 0) times 10^exp10 like repr:
- * the digits are written once, in place (for d.ddd and ddd.ddd one step to the right, then the
- * leading ones are moved back over the point). */
-static size_t render(char *out, int negative, u64 digits, int n, int exp10) {
+/* Lay out the n significant digits at `d` (n >= 1, no trailing zero unless it is 0) times 10^exp10
+ * like repr. Every copy has a fixed length, so it compiles to moves, not calls: they may write past
+ * the text's end, into the room format_rows keeps after it. */
+static size_t render(char *out, int negative, const char *d, int n, int exp10) {
     char *p = out;
     if (negative) *p++ = '-';
     if (exp10 >= -4 && exp10 < 16) {
         if (exp10 < 0) {
-            memcpy(p, "0.0000", (size_t)(1 - exp10)); /* "0." and -exp10 - 1 zeros */
+            memcpy(p, "0.000000", 8); /* "0." and -exp10 - 1 zeros */
             p += 1 - exp10;
-            write_digits(p + n, digits);
+            memcpy(p, d, 17);
             p += n;
         } else if (n <= exp10 + 1) { /* an integer: its digits, zeros, ".0" */
-            write_digits(p + n, digits);
+            memcpy(p, d, 17);
             p += n;
             for (int i = n; i <= exp10; i++) *p++ = '0';
             memcpy(p, ".0", 2);
             p += 2;
         } else {
-            write_digits(p + 1 + n, digits);
-            memmove(p, p + 1, (size_t)exp10 + 1);
+            memcpy(p, d, 16);
             p[exp10 + 1] = '.';
+            memcpy(p + exp10 + 2, d + exp10 + 1, 16);
             p += n + 1;
         }
         return (size_t)(p - out);
     }
-    write_digits(p + 1 + n, digits);
-    p[0] = p[1];
-    if (n > 1) {
-        p[1] = '.';
-        p += n + 1;
-    } else {
-        p += 1;
-    }
+    p[0] = d[0];
+    p[1] = '.';
+    memcpy(p + 2, d + 1, 16);
+    p += n > 1 ? n + 1 : 1;
     *p++ = 'e';
     *p++ = exp10 < 0 ? '-' : '+';
     int e = exp10 < 0 ? -exp10 : exp10; /* at least two digits, like repr: 1e-05, 1e+16 */
@@ -156,17 +148,15 @@ static size_t copy_text(char *out, const char *text) {
     return n;
 }
 
-/* floor(cp * 10^-k * 2^q), with its lowest bit set if that is not an integer (round to odd).
+/* floor(cp * G / 2^128), with its lowest bit set if that is not an integer (round to odd); cp comes
+ * shifted left so that the floor is the product's top word, without a shift of variable length.
  * The product with G is 192 bits wide; its lowest 64 are left out of the inexact test because
- * they hold G's rounding-up error (cp * 1 < 2^57), which never carries out of them when the
+ * they hold G's rounding-up error (cp * 1 < 2^61), which never carries out of them when the
  * exact product is an integer, and a non-integer's fraction always shows above them (Schubfach). */
-static u64 round_to_odd(u64 cp, int index, int shift) {
+static u64 round_to_odd(u64 cp, int index) {
     u128 low = (u128)cp * G_LO[index];
     u128 mid = (u128)cp * G_HI[index] + (low >> 64);
-    int s = shift - 64;
-    u64 floor = (u64)(mid >> s);
-    int inexact = (mid & (((u128)1 << s) - 1)) != 0;
-    return floor | (u64)inexact;
+    return (u64)(mid >> 64) | (u64)((u64)mid != 0);
 }
 
 static size_t format_value(char *out, double x) {
@@ -184,9 +174,9 @@ static size_t format_value(char *out, double x) {
     u64 cb = c << 2, cbr = cb + 2, cbl = irregular ? cb - 1 : cb - 2;
     int k = irregular ? K_IRREGULAR[q - Q_MIN] : K_REGULAR[q - Q_MIN];
     int index = k - K_MIN;
-    int shift = 125 - BETA[index] - q;
-    u64 vb = round_to_odd(cb, index, shift), vbl = round_to_odd(cbl, index, shift);
-    u64 vbr = round_to_odd(cbr, index, shift);
+    int h = q + BETA[index] + 3; /* 3..6: cb << h < 2^61 */
+    u64 vb = round_to_odd(cb << h, index), vbl = round_to_odd(cbl << h, index);
+    u64 vbr = round_to_odd(cbr << h, index);
     u64 out_bit = c & 1; /* an odd significand does not own its interval's ends (ties go to even) */
     u64 s = vb >> 2, digits;
     int exp10 = k;
@@ -210,19 +200,34 @@ static size_t format_value(char *out, double x) {
         exp10++;
     }
     int n = decimal_digits(digits);
-    return render(out, negative, digits, n, exp10 + n - 1);
+    char padded[40] = {0}; /* 17 digits, and room for render's fixed-length reads (up to 33 bytes) */
+    write_seventeen(padded, digits);
+    return render(out, negative, padded + 17 - n, n, exp10 + n - 1);
 }
 
-/* n values as rows of `columns` comma-separated fields, each row ending in '\n'; `out` holds
- * MAX_TEXT bytes per value. Returns the number of bytes written. */
+/* n values (whole rows) as rows of `columns` comma-separated fields, each row ending in '\n'; `out`
+ * holds MAX_TEXT bytes per value and TEXT_SLACK more. Returns the number of bytes written. */
 static size_t format_rows(const double *values, size_t n, size_t columns, char *out) {
     char *p = out;
-    for (size_t i = 0; i < n; i++) {
-        p += format_value(p, values[i]);
-        *p++ = (i + 1) % columns ? ',' : '\n';
+    for (size_t i = 0; i < n; i += columns) { /* whole rows: n is a multiple of columns */
+        for (size_t j = 0; j < columns; j++) {
+            p += format_value(p, values[i + j]);
+            *p++ = ',';
+        }
+        p[-1] = '\n';
     }
     return (size_t)(p - out);
 }
+
+#ifdef SLFM_CSV_LIBRARY
+/* The recorder's entry: the text of n values (whole rows) into out, which holds
+ * slfm_text_bytes(n) bytes; returns its length. */
+size_t slfm_format_rows(const double *values, size_t n, size_t columns, char *out) {
+    return format_rows(values, n, columns, out);
+}
+
+size_t slfm_text_bytes(size_t n) { return n * MAX_TEXT + TEXT_SLACK; }
+#else
 
 /* Write n bytes; on failure, *done holds how many made it to the file. */
 static int write_all(int fd, const char *p, size_t n, size_t *done) {
@@ -258,6 +263,21 @@ static void yield_to_the_simulation(void) {
     if (nice(10) == -1 && errno) perror("slfm csv sink: nice");
 }
 
+#define TEXT_FLAG (1ULL << 63)
+#define FRAME_MAX (1ULL << 40) /* bytes of one frame's payload: far more than a recorder's chunk */
+
+/* What is left of the frame being read, and its kind. */
+typedef struct {
+    u64 left;
+    int text;
+} Frame;
+
+/* The payload bytes of at[0..n) that can be handled now: whole rows, or whole lines. */
+static size_t ready(const Frame *f, const char *at, size_t n, size_t row) {
+    if (n > f->left) n = (size_t)f->left;
+    return f->text ? whole_lines(at, n) : n - n % row;
+}
+
 int main(int argc, char **argv) {
     char *end = NULL;
     unsigned long columns = argc == 3 ? strtoul(argv[2], &end, 10) : 0;
@@ -274,34 +294,65 @@ int main(int argc, char **argv) {
         fprintf(stderr, "slfm csv sink: cannot open %s: %s\n", argv[1], strerror(errno));
         return 1;
     }
+    /* room for the rows of one read, and at least one whole line of text with its header */
     size_t row = 8 * columns, rows = READ_BYTES / row > 0 ? READ_BYTES / row : 1;
-    size_t cap = row * rows, have = 0;
-    double *in = malloc(cap);
-    char *out = malloc(columns * rows * MAX_TEXT);
-    if (!in || !out) {
+    size_t cap = row * rows > columns * MAX_TEXT ? row * rows : columns * MAX_TEXT;
+    cap += 8;
+    size_t have = 0;
+    char *in = malloc(cap);
+    double *values = malloc(row * rows);
+    char *out = malloc(columns * rows * MAX_TEXT + TEXT_SLACK);
+    if (!in || !values || !out) {
         fprintf(stderr, "slfm csv sink: out of memory\n");
         return 1;
     }
+    Frame frame = {0, 0};
     for (;;) {
-        ssize_t r = read(0, (char *)in + have, cap - have);
+        ssize_t r = read(0, in + have, cap - have);
         if (r < 0 && errno == EINTR) continue;
         if (r <= 0) break; /* end of input (or a broken pipe): every whole row is written */
         have += (size_t)r;
-        size_t whole = have - have % row;
-        if (whole == 0) continue;
-        off_t kept = lseek(fd, 0, SEEK_END);
-        size_t done;
-        if (write_all(fd, out, format_rows(in, whole / 8, columns, out), &done)) {
-            /* a full disk or a file-size limit: cut the file back to its last whole row (every row
-             * that fitted stays), so what is there is a readable CSV, and say why on the way out */
-            int failure = errno;
-            off_t keep = kept + (off_t)whole_lines(out, done);
-            if (kept >= 0 && ftruncate(fd, keep) != 0) perror("slfm csv sink: ftruncate");
-            fprintf(stderr, "slfm csv sink: errno %d: cannot write %s: %s\n", failure, argv[1], strerror(failure));
-            return 3;
+        size_t at = 0;
+        for (;;) {
+            if (frame.left == 0) {
+                if (have - at < 8) break;
+                u64 header;
+                memcpy(&header, in + at, 8);
+                frame.text = (header & TEXT_FLAG) != 0;
+                frame.left = header & ~TEXT_FLAG;
+                if (frame.left == 0 || frame.left > FRAME_MAX || (!frame.text && frame.left % row)) {
+                    fprintf(stderr, "slfm csv sink: a frame header of %llu bytes of %s: not a frame of %lu columns\n",
+                            frame.left, frame.text ? "text" : "rows", columns);
+                    return 2;
+                }
+                at += 8;
+            }
+            size_t n = ready(&frame, in + at, have - at, row);
+            if (n == 0) break;
+            const char *text = in + at;
+            size_t length = n;
+            if (!frame.text) { /* copied out: the doubles of a read need not be aligned */
+                memcpy(values, in + at, n);
+                text = out;
+                length = format_rows(values, n / 8, columns, out);
+            }
+            off_t kept = lseek(fd, 0, SEEK_END);
+            size_t done;
+            if (write_all(fd, text, length, &done)) {
+                /* a full disk or a file-size limit: cut the file back to its last whole row (every row
+                 * that fitted stays), so what is there is a readable CSV, and say why on the way out */
+                int failure = errno;
+                off_t keep = kept + (off_t)whole_lines(text, done);
+                if (kept >= 0 && ftruncate(fd, keep) != 0) perror("slfm csv sink: ftruncate");
+                fprintf(stderr, "slfm csv sink: errno %d: cannot write %s: %s\n", failure, argv[1], strerror(failure));
+                return 3;
+            }
+            at += n;
+            frame.left -= n;
         }
-        memmove(in, (char *)in + whole, have - whole);
-        have -= whole;
+        memmove(in, in + at, have - at);
+        have -= at;
     }
     return close(fd) == 0 ? 0 : 1;
 }
+#endif

@@ -4,10 +4,13 @@ The C sink formats a value in ~0.05 us where Python's ``repr`` takes ~0.6 us, an
 where a Python interpreter takes tens of milliseconds of memory traffic that slows the simulation
 beside it. Its power-of-ten tables are computed here with Python's exact integers. Without a C
 compiler (or on a big-endian machine) the Python sink, orchestrator.results.csv_sink, writes the same text.
+The same source built as a shared library (:func:`formatter`) lets the recorder format rows itself
+while the sink is behind.
 """
 
 from __future__ import annotations
 
+import ctypes
 import sys
 import tempfile
 from functools import cache
@@ -73,10 +76,14 @@ def powers_header() -> str:
     )
 
 
-def _build(program: Path, header: str) -> None:
+_LIBRARY_FLAGS = ("-DSLFM_CSV_LIBRARY", "-fvisibility=default")
+
+
+def _build(out: Path, header: str, library: bool = False) -> None:
     with tempfile.TemporaryDirectory(prefix="slfm-csv-") as tmp:
         (Path(tmp) / "csv_powers.h").write_text(header)
-        native.compile_c([_SOURCE], program, include=[Path(tmp)], shared=False)
+        flags = _LIBRARY_FLAGS if library else ()
+        native.compile_c([_SOURCE], out, include=[Path(tmp)], shared=library, flags=flags)
 
 
 @cache
@@ -90,6 +97,30 @@ def native_sink() -> Path | None:
         return native.cached("csv-sink", native.digest(_SOURCE.read_bytes(), header), "", lambda p: _build(p, header))
     except (SlfmError, OSError):  # no compiler, a failed build or an unusable cache: the Python sink writes the same
         return None
+
+
+@cache
+def formatter() -> ctypes.CDLL | None:
+    """The sink's formatter as a library (``slfm_format_rows``, ``slfm_text_bytes``), built like
+    :func:`native_sink`; None where that is not built."""
+    if sys.byteorder != "little":  # it reads native doubles, the recorder keeps little-endian ones
+        return None
+    header = powers_header()
+    try:
+        path = native.cached(
+            "csv-format",
+            native.digest(_SOURCE.read_bytes(), header, *_LIBRARY_FLAGS),
+            ".so",
+            lambda p: _build(p, header, library=True),
+        )
+        lib = ctypes.CDLL(str(path))
+    except (SlfmError, OSError):
+        return None
+    lib.slfm_format_rows.argtypes = [ctypes.c_void_p, ctypes.c_size_t, ctypes.c_size_t, ctypes.c_void_p]
+    lib.slfm_format_rows.restype = ctypes.c_size_t
+    lib.slfm_text_bytes.argtypes = [ctypes.c_size_t]
+    lib.slfm_text_bytes.restype = ctypes.c_size_t
+    return lib
 
 
 def sink_command(path: Path, columns: int) -> list[str]:

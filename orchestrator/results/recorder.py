@@ -8,18 +8,26 @@ or even SIGKILL of the simulation leaves every row sent so far on disk, because 
 its input before it exits. Values are written as Python's ``repr`` writes them, the shortest text
 that reads back to the same double. If the sink cannot be started or dies, the recorder formats
 in-process instead, with ``repr``.
+
+A loop that records faster than the sink formats (the native engine's: a row costs the sink more
+than a step costs the loop) finds a whole chunk still waiting in the pipe at its next flush; it
+then formats that chunk itself, with the C sink's own code, and sends the text, so that both cores
+share the formatting instead of the loop waiting for one.
 """
 
 from __future__ import annotations
 
 import csv
+import ctypes
 import fcntl
 import io
 import os
 import re
 import struct
 import subprocess
+import sys
 import tempfile
+import termios
 import zlib
 from collections.abc import Sequence
 from pathlib import Path
@@ -29,8 +37,8 @@ import numpy as np
 from orchestrator import files
 from orchestrator.engine.slots import slot_getter
 from orchestrator.errors import WriteError
-from orchestrator.results.csv_sink import format_rows
-from orchestrator.results.csv_sink_build import sink_command
+from orchestrator.results.csv_sink import format_rows, frame_header
+from orchestrator.results.csv_sink_build import formatter, sink_command
 
 _F_SETPIPE_SZ = 1031  # Linux: enlarge the pipe so the loop does not wait for the sink
 
@@ -84,6 +92,9 @@ class Recorder:
         self._proc: subprocess.Popen | None = None
         self._fd = -1
         self._write_failed = False
+        self._formatter: ctypes.CDLL | None = None
+        self._text = bytearray()  # the text of a chunk formatted here
+        self._waiting = bytearray(4)  # FIONREAD's answer: bytes in the pipe the sink has not read
         if self.path is None:
             return
         files.start(self.path, header_line(self.names).encode())
@@ -104,6 +115,8 @@ class Recorder:
                     pass
             except OSError:
                 self._proc = None
+            if self._proc is not None:
+                self._formatter = formatter()  # the C sink's formatter, to share its work
 
     @property
     def rows(self) -> int:
@@ -127,11 +140,12 @@ class Recorder:
         if self._end == self._sent or self.path is None or self._write_failed:
             return
         if self._proc is not None:
-            data = self._data[self._sent : self._end]  # a copy: the buffer stays free to grow
             try:
-                view = memoryview(data)
-                while view:
-                    view = view[os.write(self._fd, view) :]
+                with memoryview(self._data)[self._sent : self._end] as rows:
+                    if self._sink_is_behind():
+                        self._send(self._format_here(rows), text=True)
+                    else:
+                        self._send(rows, text=False)
                 self._sent = self._end
                 return
             except OSError:  # the sink died: why?
@@ -142,6 +156,39 @@ class Recorder:
             self._write_failed = True
             raise
         self._sent = self._end
+
+    def _sink_is_behind(self) -> bool:
+        """Whether a whole chunk still waits in the pipe (and this process can format one)."""
+        if self._formatter is None:
+            return False
+        try:
+            fcntl.ioctl(self._fd, termios.FIONREAD, self._waiting)
+        except OSError:  # no such query here: the sink formats everything
+            self._formatter = None
+            return False
+        return int.from_bytes(self._waiting, sys.byteorder) >= self._flush_bytes
+
+    def _format_here(self, rows: memoryview) -> memoryview:
+        """The CSV text of whole rows, made by the C sink's own formatter (the same bytes)."""
+        assert self._formatter is not None  # only when _sink_is_behind said so
+        n = len(rows) // 8
+        need = self._formatter.slfm_text_bytes(n)
+        if len(self._text) < need:
+            self._text = bytearray(need)
+        src = (ctypes.c_char * len(rows)).from_buffer(rows)
+        out = (ctypes.c_char * need).from_buffer(self._text)
+        length = self._formatter.slfm_format_rows(src, n, self.width, out)
+        del src, out  # they pin the buffers
+        return memoryview(self._text)[:length]
+
+    def _send(self, payload: memoryview, text: bool) -> None:
+        """One frame to the sink; OSError if its pipe is gone."""
+        view = memoryview(frame_header(len(payload), text))
+        while view:
+            view = view[os.write(self._fd, view) :]
+        view = payload
+        while view:
+            view = view[os.write(self._fd, view) :]
 
     def _sink_ended(self) -> None:
         """After the sink's pipe broke or closed: its failure to write is ours; any other end of it
