@@ -29,6 +29,10 @@ if TYPE_CHECKING:  # the commands import what they need when they run: `slfm --h
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_INTERRUPTED = 0, 1, 2, 130
 
+# The matrices here are 4 by 4 at most: OpenBLAS's threads only spin, after each call, on the core
+# that the CSV sink and the sweep's other worker need (NumPy and SciPy read this when imported).
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
 
 def version() -> str:
     """The installed distribution's version (``unknown`` when run from a checkout without installing)."""
