@@ -240,3 +240,13 @@ def test_the_recorder_formats_what_a_stopped_sink_leaves_waiting(tmp_path, monke
     assert len(formatted_here) == 5
     expected = np.column_stack([np.arange(600) * 1e-3, values])
     assert path.read_bytes().split(b"\n", 1)[1] == format_rows(expected.astype("<f8").tobytes(), 3)
+
+
+def test_the_sink_bench_checks_its_text_and_its_arguments():
+    script = [sys.executable, "scripts/csv_sink_bench.py"]
+    root = Path(__file__).resolve().parents[1]
+    done = subprocess.run([*script, "--rows", "1200", "--repeats", "1"], cwd=root, capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert "1200 rows of 30 values" in done.stdout and "to file" in done.stdout and "to /dev/null" in done.stdout
+    done = subprocess.run([*script, "--rows", "0"], cwd=root, capture_output=True, text=True)
+    assert done.returncode == 1 and "--rows must be 1..10000000" in done.stderr
