@@ -3,9 +3,10 @@
 The registry (``scripts/claims.yaml``) names the commands (``slfm run`` or ``slfm sweep`` of a
 scenario, fast or slow) and the claims: a line of a document with ``{}`` where the numbers go, and
 for each number where it comes from (a key of metrics.json, a column of one row of sweep.csv, a key
-of summary.json, the minimum or maximum of a recorded signal, or the difference of two of these)
-and the precision it is printed with. ``--check`` runs the commands and fails on any line of a
-document that does not hold the re-made numbers as printed; ``--write`` rewrites those lines.
+of summary.json, the minimum or maximum of a recorded signal, the difference or ratio of two of
+these, or the minimum, maximum, mean or sum of several) and the precision it is printed with.
+``--check`` runs the commands and fails on any line of a document that does not hold the re-made
+numbers as printed; ``--write`` rewrites those lines.
 
     python scripts/claims.py --check [--fast] [--runs DIR] [--only NAME]
     python scripts/claims.py --write [--fast] [--runs DIR]
@@ -135,7 +136,7 @@ def load_registry(path: Path = REGISTRY) -> tuple[dict[str, Command], list[dict[
         if claim["text"].count("{}") != len(claim["values"]):
             raise _fail(where, f"{claim['text'].count('{}')} places {{}} in text but {len(claim['values'])} values")
         for j, value in enumerate(claim["values"]):
-            for part in (value, value.get("minus") or {}, value.get("divide") or {}):
+            for part in (value, value.get("minus") or {}, value.get("divide") or {}, *(value.get("of") or [])):
                 source = part.get("from", value.get("from"))
                 if source not in commands:
                     raise _fail(f"{where}.values[{j}]", f"from: expected one of {', '.join(commands)}, found {source}")
@@ -148,11 +149,12 @@ def claim_speed(claim: dict[str, Any], commands: dict[str, Command]) -> bool:
 
 
 def _sources(claim: dict[str, Any]) -> set[str]:
-    """Every command a claim reads, its values' and their minus:/divide: parts'."""
+    """Every command a claim reads, its values' and their minus:, divide: and of: parts'."""
     names = set()
     for v in claim["values"]:
         names.add(v["from"])
         names |= {v[k].get("from", v["from"]) for k in ("minus", "divide") if k in v}
+        names |= {part.get("from", v["from"]) for part in v.get("of") or []}
     return names
 
 
@@ -196,6 +198,8 @@ def _rows(
 
 
 WHERE_KEYS = ("key", "column", "signal")
+COMBINE = {"min": np.min, "max": np.max, "mean": np.mean, "sum": np.sum}
+"""How ``of:`` combines its parts (a NaN part makes the result NaN: a number that is not there)."""
 
 
 def _part(spec: dict[str, Any], part: dict[str, Any]) -> dict[str, Any]:
@@ -210,7 +214,14 @@ def _part(spec: dict[str, Any], part: dict[str, Any]) -> dict[str, Any]:
 def measure(spec: dict[str, Any], outs: dict[str, Path], cache: dict[Path, Any]) -> float:
     """The number one value of a claim names, from its command's output folder."""
     out = outs[spec["from"]]
-    if "key" in spec:  # dotted path in metrics.json (of a run) or summary.json (of a sweep)
+    if "of" in spec:  # several numbers (a row's decade costs, say) combined by min, max, mean or sum
+        base = {k: spec[k] for k in ("from", "file") if k in spec}  # a part names its place; command and file default
+        combine = spec.get("combine")
+        if combine not in COMBINE or not isinstance(spec["of"], list) or not spec["of"]:
+            raise ClaimsError(f"of: expected a list of parts and combine: {', '.join(COMBINE)}, found {combine!r}")
+        parts = [measure({**base, **part}, outs, cache) for part in spec["of"]]
+        value = float(COMBINE[combine](parts))
+    elif "key" in spec:  # dotted path in metrics.json (of a run) or summary.json (of a sweep)
         name = spec.get("file", "metrics.json")
         data = cache.setdefault(out / name, json.loads((out / name).read_text(encoding="utf-8")))
         path = spec["key"] if isinstance(spec["key"], list) else spec["key"].split(".")
@@ -258,11 +269,13 @@ def measure(spec: dict[str, Any], outs: dict[str, Path], cache: dict[Path, Any])
         else:
             raise ClaimsError(f"reduce: expected min, max, at or max_abs_from, found {reduce!r}")
     else:
-        raise ClaimsError(f"a value needs key:, column: or signal:, found {sorted(spec)}")
+        raise ClaimsError(f"a value needs key:, column:, signal: or of:, found {sorted(spec)}")
     if "minus" in spec:
         value -= measure(_part(spec, spec["minus"]), outs, cache)
     if "divide" in spec:
         value /= measure(_part(spec, spec["divide"]), outs, cache)
+    if spec.get("abs"):
+        value = abs(value)
     if spec.get("log10"):
         value = math.log10(value) if value > 0.0 else math.nan
     value *= spec.get("scale", 1.0)
@@ -274,15 +287,15 @@ def measure(spec: dict[str, Any], outs: dict[str, Path], cache: dict[Path, Any])
 def render(value: float, spec: dict[str, Any]) -> str:
     """``value`` as the documents print it: ``format`` (a Python format spec), exponents without
     zeros or plus (1.2e-5, 3.16e4), ``nan`` (default 'NaN') for a missing value, '< B' below
-    ``below: B`` (rounding noise), U+2212 for minus when ``minus_sign: unicode``."""
+    ``below: B`` (rounding noise), U+2212 for a negative number's sign when ``minus_sign: unicode``."""
     if not math.isfinite(value):
         return spec.get("nan", "NaN")
     if "below" in spec and abs(value) < spec["below"]:  # rounding noise: printed as a bound, not a value
         return "< " + render(spec["below"], {"format": "g"})
     text = format(value, spec.get("format", ".3g"))
     text = re.sub(r"e([-+])0*(\d)", lambda m: "e" + ("-" if m.group(1) == "-" else "") + m.group(2), text)
-    if spec.get("minus_sign") == "unicode":
-        text = text.replace("-", "−")
+    if spec.get("minus_sign") == "unicode" and text.startswith("-"):  # the sign, not an exponent's
+        text = "−" + text[1:]
     return text
 
 

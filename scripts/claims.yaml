@@ -2,7 +2,9 @@
 # (scripts/claims.py). A claim is one line of a document with {} where its numbers go; each value
 # names its command (from), where the number is (key: in metrics.json or, with file:, another JSON
 # file; column: and where: one row of sweep.csv; signal: and reduce: a recorded signal of a
-# one-variant run; minus: a second number subtracted; percent_of: relative to a printed reference;
+# one-variant run; minus: a second number subtracted; divide: divided by a second number; of: a list
+# of numbers, each naming its place, and combine: min, max, mean or sum of them; abs: the absolute value;
+# scale: a factor; percent_of: relative to a printed reference;
 # default: the value of a key the JSON file leaves out, such as a failure class with no member)
 # and how it is printed (format: a Python format spec; exponents print as 1.2e-5; nan: the text of a
 # missing value; below: B prints '< B' for rounding noise; minus_sign: unicode for U+2212).
@@ -182,6 +184,28 @@ commands:
     script: scripts/robust_failures.py
     output: failures.json
     speed: slow
+  # ---- numbers the documents quote from the model, the design and single runs (audit)
+  model_numbers: {script: scripts/model_numbers.py, output: model.json, speed: fast}
+  proposed_nominal:
+    run: scenarios/robustness_montecarlo.yaml
+    variant: proposed
+    set: [signals.disturbance.amplitude=0.0]
+    speed: fast
+  robust_nominal:
+    run: scenarios/robustness_montecarlo.yaml
+    variant: robust
+    set: [signals.disturbance.amplitude=0.0]
+    speed: fast
+  proposed_rhp:
+    run: scenarios/robustness_montecarlo.yaml
+    variant: proposed
+    set: &id001 [slaves.plant.parameters.J_t=0.2024, slaves.plant.parameters.dphi1_0=39.382079999999995, signals.disturbance.amplitude=0.0, time.stop=12.0]
+    speed: fast
+  robust_rhp:
+    run: scenarios/robustness_montecarlo.yaml
+    variant: robust
+    set: *id001
+    speed: fast
 claims:
 - doc: README.md
   text: '| tip settling time | {} s | 2.66 s |'
@@ -6396,3 +6420,129 @@ claims:
       where:
         variant: alongside_nonlinear
         slaves.observer.parameters.initial.0: 785400000.0
+# ---- numbers quoted in the text, registered where they are quoted (audit)
+- doc: docs/controllers.md
+  text: T[0,0] = {}, so errors in z are tiny
+  values:
+  - {from: model_numbers, file: model.json, key: design.scale, format: .1e}
+- doc: docs/controllers.md
+  text: (c = {}; exactly −1/(J_t φ1'(0)) when
+  values:
+  - {from: model_numbers, file: model.json, key: design.c, format: .4f, minus_sign: unicode}
+- doc: docs/controllers.md
+  text: Slowest observer pole {} s⁻¹.
+  values:
+  - {from: model_numbers, file: model.json, key: observer.poles.2.0, format: .1f, minus_sign: unicode}
+- doc: docs/controllers.md
+  text: 'K_i = k_i L/‖L‖ = {} L (‖L‖ = {}): next to L ẽ_y it'
+  values:
+  - {from: model_numbers, file: model.json, key: observer.direction, format: .3g}
+  - {from: model_numbers, file: model.json, key: observer.L_norm, format: .3g}
+- doc: docs/controllers.md
+  text: Kalman observer (poles {} ± {}j,
+  values:
+  - {from: model_numbers, file: model.json, key: observer.poles.0.0, format: .1f, minus_sign: unicode}
+  - {from: model_numbers, file: model.json, key: observer.poles.1.1, format: .1f}
+- doc: docs/controllers.md
+  text: '  {} ± {}j). Eq. (32) depends only on'
+  values:
+  - {from: model_numbers, file: model.json, key: observer.poles.2.0, format: .1f, minus_sign: unicode}
+  - {from: model_numbers, file: model.json, key: observer.poles.3.1, format: .1f}
+- doc: docs/controllers.md
+  text: 'its eigenvalues are {}, {}, {} and {}: indefinite.'
+  values:
+  - {from: model_numbers, file: model.json, key: observer.theorem2_eigenvalues.0, format: .0f, minus_sign: unicode}
+  - {from: model_numbers, file: model.json, key: observer.theorem2_eigenvalues.1, format: .0e, minus_sign: unicode}
+  - {from: model_numbers, file: model.json, key: observer.theorem2_eigenvalues.2, format: +.2g, minus_sign: unicode}
+  - {from: model_numbers, file: model.json, key: observer.theorem2_eigenvalues.3, format: +.0f, minus_sign: unicode}
+- doc: docs/controllers.md
+  text: its eigenvalues are {} and {}, so the inequality
+  values:
+  - {from: model_numbers, file: model.json, key: observer.sym_CK_eigenvalues.0, format: .4f, minus_sign: unicode}
+  - {from: model_numbers, file: model.json, key: observer.sym_CK_eigenvalues.1, format: +.4f, minus_sign: unicode}
+- doc: docs/controllers.md
+  text: divided by T00 = {} N m.
+  values:
+  - {from: model_numbers, file: model.json, key: design.scale, format: .1e}
+- doc: docs/controllers.md
+  text: '(±20 % box: ρ_max = {}, {} rad/s at the corner with J_t and φ1''(0) high and ω1 low; {} of the 16'
+  values:
+  - {from: proposed_nominal, key: variants.proposed.robustness.rho_max, format: .3g}
+  - {from: proposed_nominal, key: variants.proposed.robustness.rhp_zero_min, format: .3g}
+  - {from: proposed_nominal, key: variants.proposed.robustness.rhp_corners, format: .0f, scale: 16.0}
+- doc: docs/controllers.md
+  text: over J_t (here ×{}), so ρ ≤ 1
+  values:
+  - {from: proposed_nominal, key: variants.proposed.robustness.rho_max, format: .3g}
+- doc: docs/controllers.md
+  text: '(η = 30: {} s nominal'
+  values:
+  - {from: proposed_nominal, key: variants.proposed.tip.settling_time, format: .2f}
+- doc: docs/controllers.md
+  text: design, {} s robust, overshoot {} %);
+  values:
+  - {from: robust_nominal, key: variants.robust.tip.settling_time, format: .2f}
+  - {from: robust_nominal, key: variants.robust.tip.overshoot_pct, format: .2f}
+- doc: docs/controllers.md
+  text: design is unstable (overshoot {} %) and the robust one settles in {} s
+  values:
+  - {from: proposed_rhp, key: variants.proposed.tip.overshoot_pct, format: .0f}
+  - {from: robust_rhp, key: variants.robust.tip.settling_time, format: .2f}
+- doc: docs/controllers.md
+  text: (T3 = {} s, T_ctrl = {} s).
+  values:
+  - {from: paper_comparison, key: variants.proposed.bounds.T3, format: .2f}
+  - {from: paper_comparison, key: variants.proposed.bounds.T_ctrl, format: .1f}
+- doc: docs/controllers.md
+  text: T_ctrl = {} s against a measured {} s; T_FTSMO = {} s < T_ctrl
+  values:
+  - {from: paper_comparison, key: variants.proposed.bounds.T_ctrl, format: .1f}
+  - {from: paper_comparison, key: variants.proposed.tip.settling_time, format: .2f}
+  - {from: paper_comparison, key: variants.proposed.bounds.T_ftsmo, format: .2f}
+- doc: docs/results.md
+  text: ω2 = {} rad/s, φ2'(0) = {}, φ2(l) = {}. Mode 1
+  values:
+  - {from: model_numbers, file: model.json, key: beam.modes.1.omega, format: .4f}
+  - {from: model_numbers, file: model.json, key: beam.modes.1.dphi0, format: .4f}
+  - {from: model_numbers, file: model.json, key: beam.modes.1.phil, format: .4f, minus_sign: unicode}
+- doc: docs/results.md
+  text: 'gives {} and {}): the `paper` preset'
+  values:
+  - {from: model_numbers, file: model.json, key: beam.modes.0.dphi0, format: .4f}
+  - {from: model_numbers, file: model.json, key: beam.modes.0.phil, format: .4f, minus_sign: unicode}
+- doc: docs/results.md
+  text: (T[0,0] = {}), so the fractional
+  values:
+  - {from: model_numbers, file: model.json, key: design.scale, format: .1e}
+- doc: docs/sweeps.md
+  text: ω1 = {} rad/s, φ1'(0) = {}, φ1(l) = {}). Over the {} corners of this
+  values:
+  - {from: model_numbers, file: model.json, key: beam.modes.0.omega, format: .2f}
+  - {from: model_numbers, file: model.json, key: beam.modes.0.dphi0, format: .3f}
+  - {from: model_numbers, file: model.json, key: beam.modes.0.phil, format: .3f, minus_sign: unicode}
+  - {from: model_numbers, file: model.json, key: physical_box.corners, format: .0f}
+- doc: docs/sweeps.md
+  text: box J_t φ1'(0) moves by ×{} to ×{} (the modal
+  values:
+  - {from: model_numbers, file: model.json, key: physical_box.rho.min, format: .3f}
+  - {from: model_numbers, file: model.json, key: physical_box.rho.max, format: .3f}
+- doc: docs/sweeps.md
+  text: 'move together: J_t ×{} to ×{}, ω1 ×{} to ×{}.'
+  values:
+  - {from: model_numbers, file: model.json, key: physical_box.J_t.min, format: .2f}
+  - {from: model_numbers, file: model.json, key: physical_box.J_t.max, format: .2f}
+  - {from: model_numbers, file: model.json, key: physical_box.omega1.min, format: .2f}
+  - {from: model_numbers, file: model.json, key: physical_box.omega1.max, format: .2f}
+- doc: docs/sweeps.md
+  text: range (φ1'(0) ×{}).
+  values:
+  - {from: model_numbers, file: model.json, key: physical_box.rho.max, format: .2f}
+- doc: docs/sweeps.md
+  text: stays within ×{} to ×{}. On the physical
+  values:
+  - {from: model_numbers, file: model.json, key: physical_box.rho.min, format: .3f}
+  - {from: model_numbers, file: model.json, key: physical_box.rho.max, format: .3f}
+- doc: docs/sweeps.md
+  text: (×{} for ±20 %), so this is a result
+  values:
+  - {from: proposed_nominal, key: variants.proposed.robustness.rho_max, format: .3g}

@@ -131,7 +131,7 @@ def _settles(tmp_path, variant: str, factor: float) -> dict:
 def test_a_plant_with_a_right_half_plane_zero_defeats_the_nominal_design_not_the_robust_one(tmp_path):
     # J_t and dphi1(0) 20 % high: rho = 1.44 on the nominal design
     nominal, robust = _settles(tmp_path, "proposed", 1.2), _settles(tmp_path, "robust", 1.2)
-    assert nominal["settling_time"] is None and nominal["overshoot_pct"] > 100.0  # measured 3000 %
+    assert nominal["settling_time"] is None and nominal["overshoot_pct"] > 100.0  # measured 3770 %
     assert robust["settling_time"] is not None and robust["settling_time"] < 8.0  # measured 4.42 s
     assert robust["overshoot_pct"] < 10.0  # measured 5.95 %
 

@@ -17,6 +17,7 @@ import pytest
 from controllers.nntsm import surface_gains
 from controllers.reference import band_time, error_from_surfaces, surfaces_from_error
 from controllers.surfaces import surfaces
+from fmus.presets import preset
 from orchestrator.scenario.files import load_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -37,6 +38,7 @@ def test_numbers_print_as_the_documents_print_them():
     assert claims.render(31622.8, {"format": ".3g"}) == "3.16e4"
     assert claims.render(2.02, {"format": "#.4g"}) == "2.020"
     assert claims.render(-0.51, {"format": ".2f", "minus_sign": "unicode"}) == "−0.51"
+    assert claims.render(-8.3e-5, {"format": ".0e", "minus_sign": "unicode"}) == "−8e-5"  # the sign alone
     assert claims.render(math.nan, {"nan": "—"}) == "—" and claims.render(math.nan, {}) == "NaN"
     assert claims.render(1.6e-14, {"format": ".2g", "below": 1e-12}) == "< 1e-12"
 
@@ -99,6 +101,44 @@ def test_values_come_from_the_row_the_column_and_the_arithmetic_named(tmp_path):
     assert value(file="scaling.csv", column="slope", where={"series": "b", "column": "t"}) == 0.5
     with pytest.raises(claims.ClaimsError, match=r"scaling\.csv: 2 rows match \{'column': 't'\}, expected one"):
         value(file="scaling.csv", column="slope", where={"column": "t"})
+
+
+def test_several_numbers_combine_into_one(tmp_path):
+    out = tmp_path / "s"
+    out.mkdir()
+    (out / "sweep.csv").write_text("run,x,t\n0,1.0,2.0\n1,10.0,3.5\n2,100.0,4.5\n3,1000.0,\n", encoding="utf-8")
+    (out / "r.json").write_text(json.dumps({"t": {"1": 2.0, "10": 3.5, "100": 4.5}}), encoding="utf-8")
+    outs, cache = {"s": out}, {}
+    decades = [  # the cost of each decade: the time at its end minus the time at its start
+        {"column": "t", "where": {"x": 10.0}, "minus": {"where": {"x": 1.0}}},
+        {"column": "t", "where": {"x": 100.0}, "minus": {"where": {"x": 10.0}}},
+    ]
+
+    def value(**spec):
+        return claims.measure({"from": "s", **spec}, outs, cache)
+
+    assert value(of=decades, combine="min") == 1.0
+    assert value(of=decades, combine="max") == 1.5
+    assert value(of=decades, combine="mean", scale=2.0) == 2.5
+    # the parts share the value's file; a part names its own key
+    assert value(file="r.json", of=[{"key": ["t", "1"]}, {"key": ["t", "100"]}], combine="max") == 4.5
+    assert value(column="t", where={"x": 1.0}, minus={"where": {"x": 100.0}}, abs=True) == 2.5
+    # a missing number (the empty cell) is not skipped: the combination is missing too
+    assert math.isnan(value(of=[*decades, {"column": "t", "where": {"x": 1000.0}}], combine="max"))
+    assert value(of=decades, combine="sum") == 2.5
+    with pytest.raises(
+        claims.ClaimsError, match=r"of: expected a list of parts and combine: min, max, mean, sum, found 'x'"
+    ):
+        value(of=decades, combine="x")
+    bad = tmp_path / "claims.yaml"
+    bad.write_text(
+        "commands:\n  a: {run: x.yaml, speed: fast}\n"
+        "claims:\n  - {doc: README.md, text: '{}', values: [{from: a, of: [{key: k}, {from: b, key: k}]}]}\n"
+    )
+    with pytest.raises(claims.ClaimsError, match=r"claims\[0\]\.values\[0\]: from: expected one of a, found b"):
+        claims.load_registry(bad)
+    mixed = {"values": [{"from": "a", "of": [{"key": "k"}, {"from": "b", "key": "k"}]}]}
+    assert claims._sources(mixed) == {"a", "b"}
 
 
 def test_a_command_passes_its_arguments_and_keeps_its_figures_when_asked(tmp_path):
@@ -280,3 +320,26 @@ def test_the_scaling_figure_draws_a_reference_without_adding_it_to_the_slopes(tm
         table = list(csv.DictReader(fh))
     assert len(table) == 1 and float(table[0]["slope_against_h"]) == pytest.approx(1.0)
     assert (tmp_path / "scaling.png").stat().st_size > 10_000
+
+
+def test_the_model_numbers_are_the_solvers_and_the_designs(tmp_path):
+    spec = importlib.util.spec_from_file_location("model_numbers", ROOT / "scripts" / "model_numbers.py")
+    numbers = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(numbers)
+    assert numbers.main(["--out", str(tmp_path / "m")]) == 0
+    model = json.loads((tmp_path / "m" / "model.json").read_text(encoding="utf-8"))
+    first, second = model["beam"]["modes"]
+    assert first["omega"] == pytest.approx(20.5325, abs=1e-4) and second["dphi0"] == pytest.approx(14.6803, abs=1e-4)
+    box = model["physical_box"]
+    assert box["corners"] == 16 and box["J_t"]["min"] == pytest.approx(0.8)  # J_h and rho both 20 % low, no tip mass
+    assert box["rho"]["min"] == pytest.approx(0.8944, abs=1e-4) and box["rho"]["max"] == pytest.approx(1.1695, abs=1e-4)
+    # c = -1/(J_t dphi1(0)) when zeta = 0; the paper's mode 1 and zeta = 0.01 move it only slightly
+    c, paper = model["design"]["c"], preset("paper", 1)
+    assert c == pytest.approx(-1.0 / (paper.J_t * paper.modes[0].dphi0), rel=1e-3)
+    observer = model["observer"]
+    assert observer["direction"] == pytest.approx(1.0 / observer["L_norm"])
+    assert all(pole[0] < 0.0 for pole in observer["poles"])  # a stable observer: complex pairs [re, im]
+    eig = observer["theorem2_eigenvalues"]
+    assert eig == sorted(eig) and eig[0] < 0.0 < eig[-1]  # indefinite: Theorem 2's condition fails
+    (tmp_path / "file").write_text("x", encoding="utf-8")
+    assert numbers.main(["--out", str(tmp_path / "file")]) == 1  # a file where the folder should be
