@@ -274,13 +274,13 @@ def measure(spec: dict[str, Any], outs: dict[str, Path], cache: dict[Path, Any])
         value -= measure(_part(spec, spec["minus"]), outs, cache)
     if "divide" in spec:
         value /= measure(_part(spec, spec["divide"]), outs, cache)
-    if spec.get("abs"):
-        value = abs(value)
     if spec.get("log10"):
         value = math.log10(value) if value > 0.0 else math.nan
     value *= spec.get("scale", 1.0)
     if "percent_of" in spec:  # the relative difference to a printed reference (the paper's), in percent
         value = 100.0 * (value / spec["percent_of"] - 1.0)
+    if spec.get("abs"):  # a size, last: of a relative difference in percent too
+        value = abs(value)
     return value
 
 

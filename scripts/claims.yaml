@@ -199,12 +199,12 @@ commands:
   proposed_rhp:
     run: scenarios/robustness_montecarlo.yaml
     variant: proposed
-    set: &id001 [slaves.plant.parameters.J_t=0.2024, slaves.plant.parameters.dphi1_0=39.382079999999995, signals.disturbance.amplitude=0.0, time.stop=12.0]
+    set: [slaves.plant.parameters.J_t=0.2024, slaves.plant.parameters.dphi1_0=39.382079999999995, signals.disturbance.amplitude=0.0, time.stop=12.0]
     speed: fast
   robust_rhp:
     run: scenarios/robustness_montecarlo.yaml
     variant: robust
-    set: *id001
+    set: [slaves.plant.parameters.J_t=0.2024, slaves.plant.parameters.dphi1_0=39.382079999999995, signals.disturbance.amplitude=0.0, time.stop=12.0]
     speed: fast
 claims:
 - doc: README.md
@@ -2402,19 +2402,6 @@ claims:
     reduce: max
     format: '#.3g'
 - doc: docs/sweeps.md
-  text: '  (Wilson interval 98.7 to 100 %), not a guarantee beyond it; on another seed (21, 250 plants) it settles {} of {}'
-  values:
-  - from: robust_seed21
-    file: summary.json
-    key: robust.settled
-    format: .0f
-    scale: 1.0
-  - from: robust_seed21
-    file: summary.json
-    key: robust.runs
-    format: .0f
-    scale: 1.0
-- doc: docs/sweeps.md
   text: '  ({} to {} %, Wilson);'
   values:
   - from: robust_seed21
@@ -4488,16 +4475,6 @@ claims:
     format: '#.4g'
 # ---- numbers of docs/sweeps.md's text that repeat a registered table cell
 - doc: docs/sweeps.md
-  text: '  7 to 9 s per decade without levelling off ({} s at 3.16e4 rad). The controller never sees'
-  values:
-  - from: fixed_time
-    column: tip.abs_band_time
-    where:
-      variant: plant_states
-      signals.theta_d.value: 31622.776601683792
-      time.step: 0.0001
-    format: '#.4g'
-- doc: docs/sweeps.md
   text: '  ({} s for the decade ending at 1e4 rad): the data neither shows fixed-time behaviour nor excludes it'
   values:
   - from: fixed_time
@@ -4521,15 +4498,6 @@ claims:
     where:
       variant: alongside_linear
       slaves.observer.parameters.initial.0: 785.0
-    format: .2f
-- doc: docs/sweeps.md
-  text: near 8e8 rad ({} s at 7.85e8 rad). With gains large enough for the nonlinear injection to
-  values:
-  - from: observer_sweep
-    column: observer.convergence_time
-    where:
-      variant: alongside_linear
-      slaves.observer.parameters.initial.0: 785400000.0
     format: .2f
 - doc: docs/sweeps.md
   text: '| robust (`model.design: robust`, η = 30) | {} / {} | {} to {} % | {} s | {} unstable (seed 31, sample 23; not settled at h = 0.1 ms either) |'
@@ -6341,29 +6309,6 @@ claims:
         slaves.plant.parameters.zeta2: 0.01
 # ---- docs/sweeps.md: the observer study's per-decade costs and range, quoted in the text
 - doc: docs/sweeps.md
-  text: by the initial error; above it the observer with the default gains costs {} to {} s per decade (about 0.4 on
-  values:
-  - from: observer_sweep
-    column: observer.convergence_time
-    where:
-      variant: alongside_linear
-      slaves.observer.parameters.initial.0: 785400.0
-    format: .2f
-    minus:
-      where:
-        variant: alongside_linear
-        slaves.observer.parameters.initial.0: 78540.0
-  - from: observer_sweep
-    column: observer.convergence_time
-    where:
-      variant: alongside_linear
-      slaves.observer.parameters.initial.0: 7854000.0
-    format: .2f
-    minus:
-      where:
-        variant: alongside_linear
-        slaves.observer.parameters.initial.0: 785400.0
-- doc: docs/sweeps.md
   text: 'dominate, eq. (32) promises {} s while {} to {} s are measured: a factor of {} to {}.'
   values:
   - from: observer_sweep
@@ -6546,3 +6491,751 @@ claims:
   text: (×{} for ±20 %), so this is a result
   values:
   - {from: proposed_nominal, key: variants.proposed.robustness.rho_max, format: .3g}
+- doc: README.md
+  text: '- **Chattering**: explicit sign''s sliding-variable amplitude grows with slope {} in h; implicit'
+  values:
+  - from: discretization
+    file: scaling.csv
+    column: slope_against_time.step
+    where: {series: 'proposed, sign', column: chattering.surface.amplitude}
+    format: .2f
+- doc: README.md
+  text: '  its torque varies {}× less at h = 5 ms;'
+  values:
+  - from: discretization
+    column: chattering.torque.tv_rate
+    where: {variant: proposed, slaves.controller.parameters.switching: sign, time.step: 0.005}
+    format: .0f
+    divide:
+      where: {variant: proposed, slaves.controller.parameters.switching: implicit, time.step: 0.005}
+- doc: docs/chattering.md
+  text: so its total variation per second grows like 1/h (slope {} and {}).
+  values:
+  - from: discretization
+    file: scaling.csv
+    column: slope_against_time.step
+    where: {series: 'proposed, sign', column: chattering.torque.tv_rate}
+    format: .2f
+    minus_sign: unicode
+  - from: discretization
+    file: scaling.csv
+    column: slope_against_time.step
+    where: {series: 'smc_canonical, sign', column: chattering.torque.tv_rate}
+    format: .2f
+    minus_sign: unicode
+- doc: docs/chattering.md
+  text: remains that still grows with h (slope {} and {}), because the implicit step
+  values:
+  - from: discretization
+    file: scaling.csv
+    column: slope_against_time.step
+    where: {series: 'proposed, implicit', column: chattering.surface.amplitude}
+    format: .2f
+  - from: discretization
+    file: scaling.csv
+    column: slope_against_time.step
+    where: {series: 'smc_canonical, implicit', column: chattering.surface.amplitude}
+    format: .2f
+- doc: docs/chattering.md
+  text: 'tanh behaves like sat: at every h its sliding variable''s amplitude is within {} % of sat''s ({} % for'
+  values:
+  - from: discretization
+    of:
+    - column: chattering.surface.amplitude
+      where: {variant: proposed, slaves.controller.parameters.switching: tanh, time.step: 0.0001}
+      divide:
+        where: {variant: proposed, slaves.controller.parameters.switching: sat, time.step: 0.0001}
+      percent_of: 1.0
+      abs: true
+    - column: chattering.surface.amplitude
+      where: {variant: proposed, slaves.controller.parameters.switching: tanh, time.step: 0.0002}
+      divide:
+        where: {variant: proposed, slaves.controller.parameters.switching: sat, time.step: 0.0002}
+      percent_of: 1.0
+      abs: true
+    - column: chattering.surface.amplitude
+      where: {variant: proposed, slaves.controller.parameters.switching: tanh, time.step: 0.0005}
+      divide:
+        where: {variant: proposed, slaves.controller.parameters.switching: sat, time.step: 0.0005}
+      percent_of: 1.0
+      abs: true
+    - column: chattering.surface.amplitude
+      where: {variant: proposed, slaves.controller.parameters.switching: tanh, time.step: 0.001}
+      divide:
+        where: {variant: proposed, slaves.controller.parameters.switching: sat, time.step: 0.001}
+      percent_of: 1.0
+      abs: true
+    - column: chattering.surface.amplitude
+      where: {variant: proposed, slaves.controller.parameters.switching: tanh, time.step: 0.002}
+      divide:
+        where: {variant: proposed, slaves.controller.parameters.switching: sat, time.step: 0.002}
+      percent_of: 1.0
+      abs: true
+    - column: chattering.surface.amplitude
+      where: {variant: proposed, slaves.controller.parameters.switching: tanh, time.step: 0.005}
+      divide:
+        where: {variant: proposed, slaves.controller.parameters.switching: sat, time.step: 0.005}
+      percent_of: 1.0
+      abs: true
+    combine: max
+    format: .0f
+  - from: discretization
+    of:
+    - column: chattering.surface.amplitude
+      where: {variant: smc_canonical, slaves.controller.parameters.switching: tanh, time.step: 0.0001}
+      divide:
+        where: {variant: smc_canonical, slaves.controller.parameters.switching: sat, time.step: 0.0001}
+      percent_of: 1.0
+      abs: true
+    - column: chattering.surface.amplitude
+      where: {variant: smc_canonical, slaves.controller.parameters.switching: tanh, time.step: 0.0002}
+      divide:
+        where: {variant: smc_canonical, slaves.controller.parameters.switching: sat, time.step: 0.0002}
+      percent_of: 1.0
+      abs: true
+    - column: chattering.surface.amplitude
+      where: {variant: smc_canonical, slaves.controller.parameters.switching: tanh, time.step: 0.0005}
+      divide:
+        where: {variant: smc_canonical, slaves.controller.parameters.switching: sat, time.step: 0.0005}
+      percent_of: 1.0
+      abs: true
+    - column: chattering.surface.amplitude
+      where: {variant: smc_canonical, slaves.controller.parameters.switching: tanh, time.step: 0.001}
+      divide:
+        where: {variant: smc_canonical, slaves.controller.parameters.switching: sat, time.step: 0.001}
+      percent_of: 1.0
+      abs: true
+    - column: chattering.surface.amplitude
+      where: {variant: smc_canonical, slaves.controller.parameters.switching: tanh, time.step: 0.002}
+      divide:
+        where: {variant: smc_canonical, slaves.controller.parameters.switching: sat, time.step: 0.002}
+      percent_of: 1.0
+      abs: true
+    - column: chattering.surface.amplitude
+      where: {variant: smc_canonical, slaves.controller.parameters.switching: tanh, time.step: 0.005}
+      divide:
+        where: {variant: smc_canonical, slaves.controller.parameters.switching: sat, time.step: 0.005}
+      percent_of: 1.0
+      abs: true
+    combine: max
+    format: .0f
+- doc: docs/chattering.md
+  text: the SMC) and its torque's variation within {} %.
+  values:
+  - from: discretization
+    of:
+    - column: chattering.torque.tv_rate
+      where: {variant: proposed, slaves.controller.parameters.switching: tanh, time.step: 0.0001}
+      divide:
+        where: {variant: proposed, slaves.controller.parameters.switching: sat, time.step: 0.0001}
+      percent_of: 1.0
+      abs: true
+    - column: chattering.torque.tv_rate
+      where: {variant: proposed, slaves.controller.parameters.switching: tanh, time.step: 0.0002}
+      divide:
+        where: {variant: proposed, slaves.controller.parameters.switching: sat, time.step: 0.0002}
+      percent_of: 1.0
+      abs: true
+    - column: chattering.torque.tv_rate
+      where: {variant: proposed, slaves.controller.parameters.switching: tanh, time.step: 0.0005}
+      divide:
+        where: {variant: proposed, slaves.controller.parameters.switching: sat, time.step: 0.0005}
+      percent_of: 1.0
+      abs: true
+    - column: chattering.torque.tv_rate
+      where: {variant: proposed, slaves.controller.parameters.switching: tanh, time.step: 0.001}
+      divide:
+        where: {variant: proposed, slaves.controller.parameters.switching: sat, time.step: 0.001}
+      percent_of: 1.0
+      abs: true
+    - column: chattering.torque.tv_rate
+      where: {variant: proposed, slaves.controller.parameters.switching: tanh, time.step: 0.002}
+      divide:
+        where: {variant: proposed, slaves.controller.parameters.switching: sat, time.step: 0.002}
+      percent_of: 1.0
+      abs: true
+    - column: chattering.torque.tv_rate
+      where: {variant: proposed, slaves.controller.parameters.switching: tanh, time.step: 0.005}
+      divide:
+        where: {variant: proposed, slaves.controller.parameters.switching: sat, time.step: 0.005}
+      percent_of: 1.0
+      abs: true
+    - column: chattering.torque.tv_rate
+      where: {variant: smc_canonical, slaves.controller.parameters.switching: tanh, time.step: 0.0001}
+      divide:
+        where: {variant: smc_canonical, slaves.controller.parameters.switching: sat, time.step: 0.0001}
+      percent_of: 1.0
+      abs: true
+    - column: chattering.torque.tv_rate
+      where: {variant: smc_canonical, slaves.controller.parameters.switching: tanh, time.step: 0.0002}
+      divide:
+        where: {variant: smc_canonical, slaves.controller.parameters.switching: sat, time.step: 0.0002}
+      percent_of: 1.0
+      abs: true
+    - column: chattering.torque.tv_rate
+      where: {variant: smc_canonical, slaves.controller.parameters.switching: tanh, time.step: 0.0005}
+      divide:
+        where: {variant: smc_canonical, slaves.controller.parameters.switching: sat, time.step: 0.0005}
+      percent_of: 1.0
+      abs: true
+    - column: chattering.torque.tv_rate
+      where: {variant: smc_canonical, slaves.controller.parameters.switching: tanh, time.step: 0.001}
+      divide:
+        where: {variant: smc_canonical, slaves.controller.parameters.switching: sat, time.step: 0.001}
+      percent_of: 1.0
+      abs: true
+    - column: chattering.torque.tv_rate
+      where: {variant: smc_canonical, slaves.controller.parameters.switching: tanh, time.step: 0.002}
+      divide:
+        where: {variant: smc_canonical, slaves.controller.parameters.switching: sat, time.step: 0.002}
+      percent_of: 1.0
+      abs: true
+    - column: chattering.torque.tv_rate
+      where: {variant: smc_canonical, slaves.controller.parameters.switching: tanh, time.step: 0.005}
+      divide:
+        where: {variant: smc_canonical, slaves.controller.parameters.switching: sat, time.step: 0.005}
+      percent_of: 1.0
+      abs: true
+    combine: max
+    format: .1f
+- doc: README.md
+  text: '  rate ζ2ω2 = 0.559 1/s and adds {} to {} s per decade above 10 rad; with the observer the loop'
+  values:
+  - from: reference_plant_states
+    file: reference.json
+    of:
+    - key: [series_increments, plant_states, '100']
+    - key: [series_increments, plant_states, '1000']
+    - key: [series_increments, plant_states, '10000']
+    - key: [series_increments, plant_states, '100000']
+    combine: min
+    format: .0f
+  - from: reference_plant_states
+    file: reference.json
+    of:
+    - key: [series_increments, plant_states, '100']
+    - key: [series_increments, plant_states, '1000']
+    - key: [series_increments, plant_states, '10000']
+    - key: [series_increments, plant_states, '100000']
+    combine: max
+    format: .0f
+- doc: docs/sweeps.md
+  text: The two-mode plant with true states costs in continuous time what it costs at h = 0.1 ms, {} to {} s
+  values:
+  - from: reference_plant_states
+    file: reference.json
+    of:
+    - key: [series_increments, plant_states, '100']
+    - key: [series_increments, plant_states, '1000']
+    - key: [series_increments, plant_states, '10000']
+    - key: [series_increments, plant_states, '100000']
+    combine: min
+    format: .0f
+  - from: reference_plant_states
+    file: reference.json
+    of:
+    - key: [series_increments, plant_states, '100']
+    - key: [series_increments, plant_states, '1000']
+    - key: [series_increments, plant_states, '10000']
+    - key: [series_increments, plant_states, '100000']
+    combine: max
+    format: .0f
+- doc: docs/sweeps.md
+  text: '  time grows like an exponentially convergent loop''s ({} to {} s per decade from 0.1 to 10 rad): the super-linear'
+  values:
+  - from: reference
+    file: reference.json
+    of:
+    - key: [increments, '1']
+    - key: [increments, '10']
+    combine: min
+    format: .2f
+  - from: reference
+    file: reference.json
+    of:
+    - key: [increments, '1']
+    - key: [increments, '10']
+    combine: max
+    format: .2f
+- doc: docs/results.md
+  text: '  model levels off at {} s in continuous time as the initial error grows (fixed-time behaviour, up to where the step'
+  values:
+  - {from: reference, file: reference.json, key: asymptote, format: '#.4g'}
+- doc: docs/sweeps.md
+  text: '  {} to {} s per decade without levelling off ({} s at 3.16e4 rad). The controller never sees'
+  values:
+  - from: fixed_time
+    of:
+    - column: tip.abs_band_time
+      where: {variant: plant_states, signals.theta_d.value: 100.0, time.step: 0.0001}
+      minus:
+        where: {variant: plant_states, signals.theta_d.value: 10.0, time.step: 0.0001}
+    - column: tip.abs_band_time
+      where: {variant: plant_states, signals.theta_d.value: 1000.0, time.step: 0.0001}
+      minus:
+        where: {variant: plant_states, signals.theta_d.value: 100.0, time.step: 0.0001}
+    - column: tip.abs_band_time
+      where: {variant: plant_states, signals.theta_d.value: 10000.0, time.step: 0.0001}
+      minus:
+        where: {variant: plant_states, signals.theta_d.value: 1000.0, time.step: 0.0001}
+    combine: min
+    format: .0f
+  - from: fixed_time
+    of:
+    - column: tip.abs_band_time
+      where: {variant: plant_states, signals.theta_d.value: 100.0, time.step: 0.0001}
+      minus:
+        where: {variant: plant_states, signals.theta_d.value: 10.0, time.step: 0.0001}
+    - column: tip.abs_band_time
+      where: {variant: plant_states, signals.theta_d.value: 1000.0, time.step: 0.0001}
+      minus:
+        where: {variant: plant_states, signals.theta_d.value: 100.0, time.step: 0.0001}
+    - column: tip.abs_band_time
+      where: {variant: plant_states, signals.theta_d.value: 10000.0, time.step: 0.0001}
+      minus:
+        where: {variant: plant_states, signals.theta_d.value: 1000.0, time.step: 0.0001}
+    combine: max
+    format: .0f
+  - from: fixed_time
+    column: tip.abs_band_time
+    where: {variant: plant_states, signals.theta_d.value: 31622.776601683792, time.step: 0.0001}
+    format: '#.4g'
+- doc: README.md
+  text: '  settles in {} % (95 % CI {} to {} %), mostly failing on plants that give its flat output a'
+  values:
+  - from: montecarlo
+    file: summary.json
+    key: [proposed, fraction]
+    format: .0f
+    scale: 100.0
+  - from: montecarlo
+    file: summary.json
+    key: [proposed, ci95, 0]
+    format: .0f
+    scale: 100.0
+  - from: montecarlo
+    file: summary.json
+    key: [proposed, ci95, 1]
+    format: .0f
+    scale: 100.0
+- doc: README.md
+  text: '  settles {} of these {} (95 % CI {} to {} %): a result for plants inside the box it was designed for.'
+  values:
+  - from: montecarlo
+    file: summary.json
+    key: [robust, settled]
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key: [robust, runs]
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key: [robust, ci95, 0]
+    format: .0f
+    scale: 100.0
+  - from: montecarlo
+    file: summary.json
+    key: [robust, ci95, 1]
+    format: .0f
+    scale: 100.0
+- doc: docs/sweeps.md
+  text: controllers; the {} runs that did not settle were run again at h = 0.1 ms).
+  values:
+  - from: montecarlo
+    file: summary.json
+    of:
+    - key: [proposed, runs]
+    - key: [proposed, settled]
+      scale: -1.0
+    - key: [robust, runs]
+    - key: [robust, settled]
+      scale: -1.0
+    - key: [smc_canonical, runs]
+    - key: [smc_canonical, settled]
+      scale: -1.0
+    combine: sum
+    format: .0f
+- doc: docs/sweeps.md
+  text: and {} % over the three untuned seeds.
+  values:
+  - from: montecarlo
+    file: summary.json
+    key: [proposed, fraction]
+    format: .0f
+    scale: 100.0
+- doc: docs/sweeps.md
+  text: '- Of the proposed design''s {} failures, {} are plants whose J_t φ1''(0) exceeds the design''s: the'
+  values:
+  - from: montecarlo
+    file: summary.json
+    of:
+    - key: [proposed, runs]
+    - key: [proposed, settled]
+      scale: -1.0
+    combine: sum
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    key: [proposed, not_settled, right-half-plane zero]
+    format: .0f
+    default: 0.0
+- doc: docs/sweeps.md
+  text: '  flat output it slides on then has a right-half-plane zero. The other {} have ρ < 1 but a softer'
+  values:
+  - from: montecarlo
+    file: summary.json
+    of:
+    - key: [proposed, runs]
+    - key: [proposed, settled]
+      scale: -1.0
+    - key: [proposed, not_settled, right-half-plane zero]
+      default: 0.0
+      scale: -1.0
+    combine: sum
+    format: .0f
+- doc: docs/sweeps.md
+  text: design, whose flat output keeps ρ ≤ 1 over the whole box, settles all {} of these
+  values:
+  - from: montecarlo
+    file: summary.json
+    key: [robust, settled]
+    format: .0f
+- doc: docs/sweeps.md
+  text: '  draws, including those {}, which the zero argument'
+  values:
+  - from: montecarlo
+    file: summary.json
+    of:
+    - key: [proposed, runs]
+    - key: [proposed, settled]
+      scale: -1.0
+    - key: [proposed, not_settled, right-half-plane zero]
+      default: 0.0
+      scale: -1.0
+    combine: sum
+    format: .0f
+- doc: docs/sweeps.md
+  text: '  (Wilson interval {} to {} %), not a guarantee beyond it; on another seed (21, 250 plants) it settles {} of {}'
+  values:
+  - from: montecarlo
+    file: summary.json
+    key: [robust, ci95, 0]
+    format: .1f
+    scale: 100.0
+  - from: montecarlo
+    file: summary.json
+    key: [robust, ci95, 1]
+    format: .0f
+    scale: 100.0
+  - {from: robust_seed21, file: summary.json, key: robust.settled, format: .0f}
+  - {from: robust_seed21, file: summary.json, key: robust.runs, format: .0f}
+- doc: docs/sweeps.md
+  text: it costs {} s of median settling
+  values:
+  - from: montecarlo
+    file: summary.json
+    key: [robust, median_settling_time]
+    format: .1f
+    minus:
+      key: [proposed, median_settling_time]
+- doc: docs/sweeps.md
+  text: '  time ({} s against {} s). On the nominal plant it settles in {} s (overshoot {} %)'
+  values:
+  - from: montecarlo
+    file: summary.json
+    key: [robust, median_settling_time]
+    format: .2f
+  - from: montecarlo
+    file: summary.json
+    key: [proposed, median_settling_time]
+    format: .2f
+  - {from: robust_nominal, key: variants.robust.tip.settling_time, format: .2f}
+  - {from: robust_nominal, key: variants.robust.tip.overshoot_pct, format: .2f}
+- doc: docs/sweeps.md
+  text: '  against {} s for the nominal design at the same η.'
+  values:
+  - {from: proposed_nominal, key: variants.proposed.tip.settling_time, format: .2f}
+- doc: docs/sweeps.md
+  text: the nominal design's count moves from {} to {} between seeds
+  values:
+  - from: montecarlo
+    file: summary.json
+    of:
+    - key: [proposed, seeds, '11', settled]
+    - key: [proposed, seeds, '12', settled]
+    - key: [proposed, seeds, '13', settled]
+    combine: min
+    format: .0f
+  - from: montecarlo
+    file: summary.json
+    of:
+    - key: [proposed, seeds, '11', settled]
+    - key: [proposed, seeds, '12', settled]
+    - key: [proposed, seeds, '13', settled]
+    combine: max
+    format: .0f
+- doc: README.md
+  text: '- **The observer** is in effect linear with the default gains (about {} s per decade of initial'
+  values:
+  - from: observer_sweep
+    of:
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 7854.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785.0}
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 78540.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 7854.0}
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785400.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 78540.0}
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 7854000.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785400.0}
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 78540000.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 7854000.0}
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785400000.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 78540000.0}
+    combine: mean
+    format: .1f
+- doc: README.md
+  text: '  error; it passes its bound T_FTSMO = {} s between 7.85e7 rad ({} s) and 7.85e8 rad ({} s)); eq. (32) is not'
+  values:
+  - from: observer_sweep
+    column: bounds.T_ftsmo
+    where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785.0}
+    format: .2f
+  - from: observer_sweep
+    column: observer.convergence_time
+    where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 78540000.0}
+    format: .3f
+  - from: observer_sweep
+    column: observer.convergence_time
+    where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785400000.0}
+    format: .3f
+- doc: docs/results.md
+  text: '  size ends it); the observer does not: its time grows about {} s per decade of initial'
+  values:
+  - from: observer_sweep
+    of:
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 7854.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785.0}
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 78540.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 7854.0}
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785400.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 78540.0}
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 7854000.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785400.0}
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 78540000.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 7854000.0}
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785400000.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 78540000.0}
+    combine: mean
+    format: .1f
+- doc: docs/results.md
+  text: '  estimation error and passes T_FTSMO between 7.85e7 rad ({} s) and 7.85e8 rad ({} s), and with gains large enough for its'
+  values:
+  - from: observer_sweep
+    column: observer.convergence_time
+    where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 78540000.0}
+    format: .3f
+  - from: observer_sweep
+    column: observer.convergence_time
+    where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785400000.0}
+    format: .3f
+- doc: docs/controllers.md
+  text: with the default gains k1 = k2 = 1 the convergence time grows about {} s
+  values:
+  - from: observer_sweep
+    of:
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 7854.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785.0}
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 78540.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 7854.0}
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785400.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 78540.0}
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 7854000.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785400.0}
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 78540000.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 7854000.0}
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785400000.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 78540000.0}
+    combine: mean
+    format: .1f
+- doc: docs/controllers.md
+  text: T_FTSMO = {} s between 7.85e7 rad ({} s) and 7.85e8 rad ({} s); with k1 = k2 = ‖L‖ = {}, where the nonlinear injection
+  values:
+  - from: observer_sweep
+    column: bounds.T_ftsmo
+    where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785.0}
+    format: .2f
+  - from: observer_sweep
+    column: observer.convergence_time
+    where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 78540000.0}
+    format: .3f
+  - from: observer_sweep
+    column: observer.convergence_time
+    where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785400000.0}
+    format: .3f
+  - {from: model_numbers, file: model.json, key: observer.L_norm, format: .3g}
+- doc: docs/controllers.md
+  text: 'dominates as Theorem 2 asks, eq. (32) gives {} s and {} to {} s are measured. Why:'
+  values:
+  - from: observer_sweep
+    column: bounds.T_ftsmo
+    where: {variant: alongside_nonlinear, slaves.observer.parameters.initial.0: 785.0}
+    format: .2e
+  - from: observer_sweep
+    column: observer.convergence_time
+    where: {variant: alongside_nonlinear}
+    reduce: min
+    format: .1f
+  - from: observer_sweep
+    column: observer.convergence_time
+    where: {variant: alongside_nonlinear}
+    reduce: max
+    format: .1f
+- doc: docs/controllers.md
+  text: which sets the convergence time below about 1e3 rad ({} s).
+  values:
+  - from: observer_sweep
+    column: observer.convergence_time
+    where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785.0}
+    format: .2f
+- doc: docs/sweeps.md
+  text: by the initial error; above it the observer with the default gains costs {} to {} s per decade (about {} on
+  values:
+  - from: observer_sweep
+    of:
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 7854.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785.0}
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 78540.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 7854.0}
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785400.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 78540.0}
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 7854000.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785400.0}
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 78540000.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 7854000.0}
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785400000.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 78540000.0}
+    combine: min
+    format: .2f
+  - from: observer_sweep
+    of:
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 7854.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785.0}
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 78540.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 7854.0}
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785400.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 78540.0}
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 7854000.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785400.0}
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 78540000.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 7854000.0}
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785400000.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 78540000.0}
+    combine: max
+    format: .2f
+  - from: observer_sweep
+    of:
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 7854.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785.0}
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 78540.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 7854.0}
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785400.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 78540.0}
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 7854000.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785400.0}
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 78540000.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 7854000.0}
+    - column: observer.convergence_time
+      where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785400000.0}
+      minus:
+        where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 78540000.0}
+    combine: mean
+    format: .1f
+- doc: docs/sweeps.md
+  text: average), the logarithmic growth of a linear observer, and passes its own bound T_FTSMO = {} s
+  values:
+  - from: observer_sweep
+    column: bounds.T_ftsmo
+    where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785.0}
+    format: .2f
+- doc: docs/sweeps.md
+  text: between 7.85e7 and 7.85e8 rad ({} and {} s there). With gains large enough for the nonlinear injection to
+  values:
+  - from: observer_sweep
+    column: observer.convergence_time
+    where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 78540000.0}
+    format: .3f
+  - from: observer_sweep
+    column: observer.convergence_time
+    where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785400000.0}
+    format: .2f
