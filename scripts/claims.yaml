@@ -206,6 +206,19 @@ commands:
     variant: robust
     set: [slaves.plant.parameters.J_t=0.2024, slaves.plant.parameters.dphi1_0=39.382079999999995, signals.disturbance.amplitude=0.0, time.stop=12.0]
     speed: fast
+  montecarlo_2026:
+    sweep: scenarios/robustness_montecarlo.yaml
+    set: ['sweep.variants=[proposed]', 'sweep.seeds=[2026]']
+    speed: slow
+  montecarlo_2026_eta:
+    sweep: scenarios/robustness_montecarlo.yaml
+    set: ['sweep.variants=[proposed]', 'sweep.seeds=[2026]', slaves.controller.parameters.eta=0.05, slaves.controller.parameters.disturbance_bound=0.0]
+    speed: slow
+  quanser: {run: scenarios/quanser_regulation.yaml, speed: fast}
+  compiled_sampled:
+    run: scenarios/paper_regulation_compiled.yaml
+    set: [slaves.controller.sample=0.004]
+    speed: fast
 claims:
 - doc: README.md
   text: '| tip settling time | {} s | 2.66 s |'
@@ -7239,3 +7252,45 @@ claims:
     column: observer.convergence_time
     where: {variant: alongside_linear, slaves.observer.parameters.initial.0: 785400000.0}
     format: .2f
+- doc: docs/sweeps.md
+  text: '  the nominal design settled in {} of {} runs of seed 2026 (median {} s); with η = 30 (d̄ = 25)'
+  values:
+  - from: montecarlo_2026_eta
+    file: summary.json
+    key: [proposed, settled]
+    format: .0f
+  - from: montecarlo_2026_eta
+    file: summary.json
+    key: [proposed, runs]
+    format: .0f
+  - from: montecarlo_2026_eta
+    file: summary.json
+    key: [proposed, median_settling_time]
+    format: .2f
+- doc: docs/sweeps.md
+  text: '  in {} of {} on that seed (median {} s)'
+  values:
+  - from: montecarlo_2026
+    file: summary.json
+    key: [proposed, settled]
+    format: .0f
+  - from: montecarlo_2026
+    file: summary.json
+    key: [proposed, runs]
+    format: .0f
+  - from: montecarlo_2026
+    file: summary.json
+    key: [proposed, median_settling_time]
+    format: .2f
+- doc: docs/hil.md
+  text: settles in {} s, overshoot {} %, peak {} V, steady-state RMS
+  values:
+  - {from: quanser, key: variants.main.tip.settling_time, format: .3f}
+  - {from: quanser, key: variants.main.tip.overshoot_pct, format: .2f}
+  - {from: quanser, key: variants.main.control.peak_abs, format: .2f}
+- doc: docs/compiled.md
+  text: 'bit to the Python controller at `step_multiple: 4` and the same metrics, with {} ticks'
+  values:
+  - from: compiled_sampled
+    key: [variants, main, clocks, controller.sample]
+    format: .0f
