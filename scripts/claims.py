@@ -3,8 +3,9 @@
 The registry (``scripts/claims.yaml``) names the commands (``slfm run`` or ``slfm sweep`` of a
 scenario, fast or slow) and the claims: a line of a document with ``{}`` where the numbers go, and
 for each number where it comes from (a key of metrics.json, a column of one row of sweep.csv, a key
-of summary.json, the minimum or maximum of a recorded signal, the difference or ratio of two of
-these, or the minimum, maximum, mean or sum of several) and the precision it is printed with.
+of summary.json, the minimum or maximum of a recorded signal or its largest difference from another
+run's, the difference or ratio of two of these, or the minimum, maximum, mean or sum of several) and
+the precision it is printed with.
 ``--check`` runs the commands and fails on any line of a document that does not hold the re-made
 numbers as printed; ``--write`` rewrites those lines.
 
@@ -140,6 +141,9 @@ def load_registry(path: Path = REGISTRY) -> tuple[dict[str, Command], list[dict[
                 source = part.get("from", value.get("from"))
                 if source not in commands:
                     raise _fail(f"{where}.values[{j}]", f"from: expected one of {', '.join(commands)}, found {source}")
+            if "against" in value and value["against"] not in commands:
+                found = value["against"]
+                raise _fail(f"{where}.values[{j}]", f"against: expected one of {', '.join(commands)}, found {found}")
     return commands, claims
 
 
@@ -155,6 +159,7 @@ def _sources(claim: dict[str, Any]) -> set[str]:
         names.add(v["from"])
         names |= {v[k].get("from", v["from"]) for k in ("minus", "divide") if k in v}
         names |= {part.get("from", v["from"]) for part in v.get("of") or []}
+        names |= {v["against"]} if "against" in v else set()
     return names
 
 
@@ -211,6 +216,17 @@ def _part(spec: dict[str, Any], part: dict[str, Any]) -> dict[str, Any]:
     return {**base, **part}
 
 
+def _signal(out: Path, signal: str, cache: dict[Any, Any]) -> tuple[np.ndarray, np.ndarray]:
+    """A recorded signal of a one-variant run and its times (results.csv, read once)."""
+    key = ("results", out)
+    if key not in cache:
+        cache[key] = np.genfromtxt(out / "results.csv", delimiter=",", names=True)
+    table, column = cache[key], signal.replace(".", "")
+    if column not in (table.dtype.names or ()):
+        raise ClaimsError(f"{out / 'results.csv'}: no recorded signal {signal!r}")
+    return table[column], table["time"]
+
+
 def measure(spec: dict[str, Any], outs: dict[str, Path], cache: dict[Path, Any]) -> float:
     """The number one value of a claim names, from its command's output folder."""
     out = outs[spec["from"]]
@@ -252,22 +268,23 @@ def measure(spec: dict[str, Any], outs: dict[str, Path], cache: dict[Path, Any])
         else:
             value = cells[0]
     elif "signal" in spec:  # a recorded signal of a one-variant run: min, max, its value at or largest |y| from a time
-        key = ("results", out)
-        if key not in cache:
-            cache[key] = np.genfromtxt(out / "results.csv", delimiter=",", names=True)
-        table = cache[key]
-        column, reduce = spec["signal"].replace(".", ""), spec["reduce"]
-        if column not in (table.dtype.names or ()):
-            raise ClaimsError(f"{out / 'results.csv'}: no recorded signal {spec['signal']!r}")
-        y, t = table[column], table["time"]
-        if reduce in ("min", "max"):
+        y, t = _signal(out, spec["signal"], cache)
+        reduce = spec["reduce"]
+        if reduce == "max_abs_diff":  # the largest difference from the same signal of another run, point by point
+            if spec.get("against") not in outs:
+                raise ClaimsError(f"reduce: max_abs_diff needs against: a command, found {spec.get('against')!r}")
+            other, t_other = _signal(outs[spec["against"]], spec["signal"], cache)
+            if t.shape != t_other.shape or not np.array_equal(t, t_other):
+                raise ClaimsError(f"{spec['signal']}: the runs of {spec['from']} and {spec['against']} differ in time")
+            value = float(np.max(np.abs(y - other)))
+        elif reduce in ("min", "max"):
             value = float(getattr(np, reduce)(y))
         elif reduce == "at":  # the sample at (the first at or after) time
             value = float(y[np.searchsorted(t, spec["time"] - 1e-12)])
         elif reduce == "max_abs_from":  # the largest |y| from time on
             value = float(np.max(np.abs(y[t >= spec["time"] - 1e-12])))
         else:
-            raise ClaimsError(f"reduce: expected min, max, at or max_abs_from, found {reduce!r}")
+            raise ClaimsError(f"reduce: expected min, max, at, max_abs_from or max_abs_diff, found {reduce!r}")
     else:
         raise ClaimsError(f"a value needs key:, column:, signal: or of:, found {sorted(spec)}")
     if "minus" in spec:

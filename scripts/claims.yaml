@@ -2,7 +2,7 @@
 # (scripts/claims.py). A claim is one line of a document with {} where its numbers go; each value
 # names its command (from), where the number is (key: in metrics.json or, with file:, another JSON
 # file; column: and where: one row of sweep.csv; signal: and reduce: a recorded signal of a
-# one-variant run; minus: a second number subtracted; divide: divided by a second number; of: a list
+# one-variant run, reduce: max_abs_diff with against: its largest difference from another run's; minus: a second number subtracted; divide: divided by a second number; of: a list
 # of numbers, each naming its place, and combine: min, max, mean or sum of them; abs: the absolute value;
 # scale: a factor; percent_of: relative to a printed reference;
 # default: the value of a key the JSON file leaves out, such as a failure class with no member)
@@ -218,6 +218,11 @@ commands:
   compiled_sampled:
     run: scenarios/paper_regulation_compiled.yaml
     set: [slaves.controller.sample=0.004]
+    speed: fast
+  compiled_gauss_seidel: {run: scenarios/paper_regulation_compiled.yaml, speed: fast}
+  compiled_jacobi:
+    run: scenarios/paper_regulation_compiled.yaml
+    set: [algorithm=jacobi, slaves.plant.initial.tau=0.011494164209479707]
     speed: fast
 claims:
 - doc: README.md
@@ -7294,3 +7299,7 @@ claims:
   - from: compiled_sampled
     key: [variants, main, clocks, controller.sample]
     format: .0f
+- doc: docs/exchange.md
+  text: '  {} rad: the controller''s torque reaches the plant one step later in Jacobi.'
+  values:
+  - {from: compiled_jacobi, signal: plant.theta_t, reduce: max_abs_diff, against: compiled_gauss_seidel, format: .1e}

@@ -141,6 +141,22 @@ def test_several_numbers_combine_into_one(tmp_path):
     assert claims._sources(mixed) == {"a", "b"}
 
 
+def test_a_signal_differs_from_another_runs_by_its_largest_difference(tmp_path):
+    outs = {name: tmp_path / name for name in ("a", "b", "c")}
+    for out, tip in zip(outs.values(), ("0.0,1.0,2.0", "0.0,1.5,1.0", "0.0,1.0"), strict=True):
+        out.mkdir()
+        rows = zip(("0.0", "0.1", "0.2"), tip.split(","), strict=False)
+        (out / "results.csv").write_text("time,plant.theta_t\n" + "".join(f"{t},{y}\n" for t, y in rows), encoding="utf-8")
+    cache: dict = {}
+    spec = {"from": "a", "signal": "plant.theta_t", "reduce": "max_abs_diff", "against": "b"}
+    assert claims.measure(spec, outs, cache) == 1.0
+    with pytest.raises(claims.ClaimsError, match=r"plant\.theta_t: the runs of a and c differ in time"):
+        claims.measure({**spec, "against": "c"}, outs, cache)
+    with pytest.raises(claims.ClaimsError, match=r"max_abs_diff needs against: a command, found None"):
+        claims.measure({k: v for k, v in spec.items() if k != "against"}, outs, cache)
+    assert claims._sources({"values": [spec]}) == {"a", "b"}
+
+
 def test_a_command_passes_its_arguments_and_keeps_its_figures_when_asked(tmp_path):
     script = claims.Command("r", "script", "scripts/x.py", None, (), True, "r.json", ("--series", "a"))
     assert script.argv(tmp_path)[1:] == ["scripts/x.py", "--out", str(tmp_path), "--series", "a"]
