@@ -2,12 +2,13 @@
 # (scripts/claims.py). A claim is one line of a document with {} where its numbers go; each value
 # names its command (from), where the number is (key: in metrics.json or, with file:, another JSON
 # file; column: and where: one row of sweep.csv; signal: and reduce: a recorded signal of a
-# one-variant run, reduce: max_abs_diff with against: its largest difference from another run's; minus: a second number subtracted; divide: divided by a second number; of: a list
-# of numbers, each naming its place, and combine: min, max, mean or sum of them; abs: the absolute value;
-# scale: a factor; percent_of: relative to a printed reference;
-# default: the value of a key the JSON file leaves out, such as a failure class with no member)
-# and how it is printed (format: a Python format spec; exponents print as 1.2e-5; nan: the text of a
-# missing value; below: B prints '< B' for rounding noise; minus_sign: unicode for U+2212).
+# one-variant run, reduce: max_abs_diff with against: its largest difference from another run's;
+# minus: a second number subtracted; divide: divided by a second number; of: a list of numbers,
+# each naming its place, and combine: min, max, mean or sum of them; scale: a factor; percent_of:
+# relative to a printed reference; abs: the absolute value, last; default: the value of a key the
+# JSON file leaves out, such as a failure class with no member) and how it is printed (format: a
+# Python format spec; exponents print as 1.2e-5; nan: the text of a missing value; below: B prints
+# '< B' for rounding noise; minus_sign: unicode for U+2212 as a negative number's sign).
 commands:
   paper_comparison:
     run: scenarios/paper_comparison.yaml
