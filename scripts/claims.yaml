@@ -85,9 +85,6 @@ commands:
     set:
     - compiled=true
     speed: slow
-  montecarlo:
-    sweep: scenarios/robustness_montecarlo.yaml
-    speed: slow
   montecarlo_compiled:
     sweep: scenarios/robustness_montecarlo.yaml
     set:
