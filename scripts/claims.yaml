@@ -6715,8 +6715,9 @@ claims:
     combine: max
     format: .1f
 - doc: README.md
-  text: '  rate ζ2ω2 = 0.559 1/s and adds {} to {} s per decade above 10 rad; with the observer the loop'
+  text: '  rate ζ2ω2 = {} 1/s and adds {} to {} s per decade above 10 rad; with the observer the loop'
   values:
+  - {from: model_numbers, file: model.json, key: plant.zeta_omega.1, format: .3f}
   - from: reference_plant_states
     file: reference.json
     of:
@@ -7301,3 +7302,36 @@ claims:
   text: '  {} rad: the controller''s torque reaches the plant one step later in Jacobi.'
   values:
   - {from: compiled_jacobi, signal: plant.theta_t, reduce: max_abs_diff, against: compiled_gauss_seidel, format: .1e}
+- doc: docs/sweeps.md
+  text: '  then its open-loop ring-down at ζ2ω2 = {} 1/s, set by the assumed damping ζ2 = 0.01, not by the'
+  values:
+  - {from: model_numbers, file: model.json, key: plant.zeta_omega.1, format: .3f}
+- doc: docs/chattering.md
+  text: ends in a sustained cycle near {} Hz, just above mode 2's {} Hz, with
+  values:
+  - {from: ft_observer_100, key: variants.plant_observer.chattering.tip.cycle_hz, format: .2g}
+  - {from: model_numbers, file: model.json, key: plant.hz.1, format: .1f}
+- doc: docs/controllers.md
+  text: shows up in θ_c ({} p2) and is read as
+  values:
+  - {from: model_numbers, file: model.json, key: beam.modes.1.dphi0, format: .2f}
+- doc: docs/controllers.md
+  text: bias from the unmodelled mode (RMS {} % of the
+  values:
+  - {from: paper_comparison, key: variants.proposed.observer.rms_error, format: .1f, scale: 100.0}
+- doc: docs/sweeps.md
+  text: (T_ctrl = {} s, plus T_FTSMO = {} s with the
+  values:
+  - {from: paper_comparison, key: variants.proposed.bounds.T_ctrl, format: .1f}
+  - {from: paper_comparison, key: variants.proposed.bounds.T_ftsmo, format: .2f}
+- doc: docs/results.md
+  text: '  within ±{} %). Its steady-state error is far below the paper''s'
+  values:
+  - from: paper_comparison
+    of:
+    - {key: variants.proposed.tip.ise, percent_of: 0.651, abs: true}
+    - {key: variants.proposed.tip.iae, percent_of: 1.165, abs: true}
+    - {key: variants.proposed.tip.itse, percent_of: 0.462, abs: true}
+    - {key: variants.proposed.tip.itae, percent_of: 1.088, abs: true}
+    combine: max
+    format: .1f

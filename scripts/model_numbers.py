@@ -7,8 +7,9 @@
 - ``physical_box``: over the corners of robust_physical_study.yaml's box (EI, rho and J_h by their
   percent, m_p over its range), the smallest and largest ratio to the nominal beam of J_t, omega1
   and J_t dphi1(0) (the zero test's rho);
-- ``design``: the paper preset's design model (paper_comparison.yaml, variant proposed): the
-  flat output's coefficient c (zbar1 = theta + c p1) and T[0,0];
+- ``plant``: the paper run's plant (paper_comparison.yaml, variant proposed): each mode's
+  open-loop decay rate zeta omega (1/s) and frequency omega / 2 pi (Hz);
+- ``design``: its design model: the flat output's coefficient c (zbar1 = theta + c p1) and T[0,0];
 - ``observer``: its default linear gain L (a steady-state Kalman gain): the 2-norm of L, the
   injection direction's factor 1/||L|| (K_i = k_i L/||L||), the poles of A - L C, the eigenvalues
   of Theorem 2's matrix C^T C (A - L C) + (A - L C)^T C^T C and those of sym(C K1), all in the
@@ -82,9 +83,14 @@ def _sorted(values: np.ndarray) -> list[Any]:
     return [float(z.real) if abs(z.imag) < 1e-12 * max(1.0, abs(z)) else [z.real, z.imag] for z in out]
 
 
-def design_and_observer() -> tuple[dict[str, Any], dict[str, Any]]:
-    """The paper run's design model and observer gain, and what controllers.md derives from them."""
+def design_and_observer() -> tuple[dict[str, Any], dict[str, Any], dict[str, Any]]:
+    """The paper run's plant, design model and observer gain, and what controllers.md derives from them."""
     (scenario,) = load_scenario(PAPER, [], variant="proposed")
+    model = scenario.model
+    plant = {
+        "zeta_omega": [z * m.omega for z, m in zip(model.zeta, model.modes, strict=True)],
+        "hz": [m.omega / (2.0 * np.pi) for m in model.modes],
+    }
     dm = design_model(scenario.model)
     params = scenario.slaves["observer"].values
     L = linear_gain(dm, params)
@@ -102,15 +108,21 @@ def design_and_observer() -> tuple[dict[str, Any], dict[str, Any]]:
         "theorem2_eigenvalues": _sorted(np.linalg.eigvalsh(0.5 * (theorem2 + theorem2.T))),
         "sym_CK_eigenvalues": _sorted(np.linalg.eigvalsh(0.5 * (CK + CK.T))),
     }
-    return design, observer
+    return plant, design, observer
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--out", default=str(ROOT / "runs" / "model_numbers"), help="folder of model.json")
     args = parser.parse_args(argv)
-    design, observer = design_and_observer()
-    numbers = {"beam": beam_modes(), "physical_box": physical_box(), "design": design, "observer": observer}
+    plant, design, observer = design_and_observer()
+    numbers = {
+        "beam": beam_modes(),
+        "physical_box": physical_box(),
+        "plant": plant,
+        "design": design,
+        "observer": observer,
+    }
     text = json.dumps(numbers, indent=2)
     try:
         files.write_atomic(files.make_folder(Path(args.out)) / "model.json", text + "\n")

@@ -350,6 +350,7 @@ def test_the_model_numbers_are_the_solvers_and_the_designs(tmp_path):
     assert box["corners"] == 16 and box["J_t"]["min"] == pytest.approx(0.8)  # J_h and rho both 20 % low, no tip mass
     assert box["rho"]["min"] == pytest.approx(0.8944, abs=1e-4) and box["rho"]["max"] == pytest.approx(1.1695, abs=1e-4)
     # c = -1/(J_t dphi1(0)) when zeta = 0; the paper's mode 1 and zeta = 0.01 move it only slightly
+    assert model["plant"]["zeta_omega"][1] == pytest.approx(0.01 * second["omega"])  # the paper run's zeta2 = 0.01
     c, paper = model["design"]["c"], preset("paper", 1)
     assert c == pytest.approx(-1.0 / (paper.J_t * paper.modes[0].dphi0), rel=1e-3)
     observer = model["observer"]
