@@ -145,8 +145,8 @@ def test_a_signal_differs_from_another_runs_by_its_largest_difference(tmp_path):
     outs = {name: tmp_path / name for name in ("a", "b", "c")}
     for out, tip in zip(outs.values(), ("0.0,1.0,2.0", "0.0,1.5,1.0", "0.0,1.0"), strict=True):
         out.mkdir()
-        rows = zip(("0.0", "0.1", "0.2"), tip.split(","), strict=False)
-        (out / "results.csv").write_text("time,plant.theta_t\n" + "".join(f"{t},{y}\n" for t, y in rows), encoding="utf-8")
+        rows = "".join(f"{t},{y}\n" for t, y in zip(("0.0", "0.1", "0.2"), tip.split(","), strict=False))
+        (out / "results.csv").write_text("time,plant.theta_t\n" + rows, encoding="utf-8")
     cache: dict = {}
     spec = {"from": "a", "signal": "plant.theta_t", "reduce": "max_abs_diff", "against": "b"}
     assert claims.measure(spec, outs, cache) == 1.0
