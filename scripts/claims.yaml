@@ -7335,3 +7335,46 @@ claims:
     - {key: variants.proposed.tip.itae, percent_of: 1.088, abs: true}
     combine: max
     format: .1f
+- doc: docs/chattering.md
+  text: With noise alone the two models are within a factor of {} of each other;
+  values:
+  - from: measurement
+    of:
+    - column: tip.steady_state_rms
+      where: {variant: rig_sat, slaves.tip_sensor.parameters.noise_std: 1.0e-05, slaves.tip_sensor.parameters.counts: 0, slaves.tip_sensor.parameters.delay_steps: 0}
+      divide:
+        where: {variant: sat, slaves.tip_sensor.parameters.noise_std: 1.0e-05, slaves.tip_sensor.parameters.counts: 0, slaves.tip_sensor.parameters.delay_steps: 0}
+    - column: tip.steady_state_rms
+      where: {variant: rig_sat, slaves.tip_sensor.parameters.noise_std: 0.0001, slaves.tip_sensor.parameters.counts: 0, slaves.tip_sensor.parameters.delay_steps: 0}
+      divide:
+        where: {variant: sat, slaves.tip_sensor.parameters.noise_std: 0.0001, slaves.tip_sensor.parameters.counts: 0, slaves.tip_sensor.parameters.delay_steps: 0}
+    - column: tip.steady_state_rms
+      where: {variant: rig_sat, slaves.tip_sensor.parameters.noise_std: 0.001, slaves.tip_sensor.parameters.counts: 0, slaves.tip_sensor.parameters.delay_steps: 0}
+      divide:
+        where: {variant: sat, slaves.tip_sensor.parameters.noise_std: 0.001, slaves.tip_sensor.parameters.counts: 0, slaves.tip_sensor.parameters.delay_steps: 0}
+    - column: chattering.tip.ptp
+      where: {variant: rig_sat, slaves.tip_sensor.parameters.noise_std: 1.0e-05, slaves.tip_sensor.parameters.counts: 0, slaves.tip_sensor.parameters.delay_steps: 0}
+      divide:
+        where: {variant: sat, slaves.tip_sensor.parameters.noise_std: 1.0e-05, slaves.tip_sensor.parameters.counts: 0, slaves.tip_sensor.parameters.delay_steps: 0}
+    - column: chattering.tip.ptp
+      where: {variant: rig_sat, slaves.tip_sensor.parameters.noise_std: 0.0001, slaves.tip_sensor.parameters.counts: 0, slaves.tip_sensor.parameters.delay_steps: 0}
+      divide:
+        where: {variant: sat, slaves.tip_sensor.parameters.noise_std: 0.0001, slaves.tip_sensor.parameters.counts: 0, slaves.tip_sensor.parameters.delay_steps: 0}
+    - column: chattering.tip.ptp
+      where: {variant: rig_sat, slaves.tip_sensor.parameters.noise_std: 0.001, slaves.tip_sensor.parameters.counts: 0, slaves.tip_sensor.parameters.delay_steps: 0}
+      divide:
+        where: {variant: sat, slaves.tip_sensor.parameters.noise_std: 0.001, slaves.tip_sensor.parameters.counts: 0, slaves.tip_sensor.parameters.delay_steps: 0}
+    - column: chattering.torque.hp_rms
+      where: {variant: rig_sat, slaves.tip_sensor.parameters.noise_std: 1.0e-05, slaves.tip_sensor.parameters.counts: 0, slaves.tip_sensor.parameters.delay_steps: 0}
+      divide:
+        where: {variant: sat, slaves.tip_sensor.parameters.noise_std: 1.0e-05, slaves.tip_sensor.parameters.counts: 0, slaves.tip_sensor.parameters.delay_steps: 0}
+    - column: chattering.torque.hp_rms
+      where: {variant: rig_sat, slaves.tip_sensor.parameters.noise_std: 0.0001, slaves.tip_sensor.parameters.counts: 0, slaves.tip_sensor.parameters.delay_steps: 0}
+      divide:
+        where: {variant: sat, slaves.tip_sensor.parameters.noise_std: 0.0001, slaves.tip_sensor.parameters.counts: 0, slaves.tip_sensor.parameters.delay_steps: 0}
+    - column: chattering.torque.hp_rms
+      where: {variant: rig_sat, slaves.tip_sensor.parameters.noise_std: 0.001, slaves.tip_sensor.parameters.counts: 0, slaves.tip_sensor.parameters.delay_steps: 0}
+      divide:
+        where: {variant: sat, slaves.tip_sensor.parameters.noise_std: 0.001, slaves.tip_sensor.parameters.counts: 0, slaves.tip_sensor.parameters.delay_steps: 0}
+    combine: max
+    format: .1f

@@ -7,6 +7,7 @@ import csv
 import importlib.util
 import json
 import math
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -50,6 +51,13 @@ def test_every_claim_names_a_line_its_document_has():
         text = (ROOT / claim["doc"]).read_text(encoding="utf-8")
         assert claims._pattern(claim["text"]).search(text), (claim["doc"], claim["text"])
         assert claims._sources(claim) <= set(commands)
+
+
+def test_the_readme_states_how_many_claims_the_registry_holds():
+    commands, registered = claims.load_registry()
+    fast = sum(not claims.claim_speed(claim, commands) for claim in registered)
+    stated = re.search(r"(\d+) claims \((\d+) of them fast\)", (ROOT / "README.md").read_text(encoding="utf-8"))
+    assert stated and (int(stated[1]), int(stated[2])) == (len(registered), fast)
 
 
 def test_a_registry_mistake_is_named(tmp_path):
