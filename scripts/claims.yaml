@@ -222,6 +222,16 @@ commands:
     run: scenarios/paper_regulation_compiled.yaml
     set: [algorithm=jacobi, slaves.plant.initial.tau=0.011494164209479707]
     speed: fast
+  observer_poles:
+    run: scenarios/paper_comparison.yaml
+    variant: proposed
+    set: [slaves.observer.parameters.gain_design=poles]
+    speed: fast
+  observer_poles_fast:
+    run: scenarios/paper_comparison.yaml
+    variant: proposed
+    set: [slaves.observer.parameters.gain_design=poles, 'slaves.observer.parameters.poles=[-60.0,-70.0,-80.0,-90.0]']
+    speed: fast
 claims:
 - doc: README.md
   text: '| tip settling time | {} s | 2.66 s |'
@@ -7378,3 +7388,12 @@ claims:
         where: {variant: sat, slaves.tip_sensor.parameters.noise_std: 0.001, slaves.tip_sensor.parameters.counts: 0, slaves.tip_sensor.parameters.delay_steps: 0}
     combine: max
     format: .1f
+- doc: docs/controllers.md
+  text: '  first-mode motion; the loop then settles in {} s with the default poles (−30 to −45 s⁻¹) and in {} s with'
+  values:
+  - {from: observer_poles, key: variants.proposed.tip.settling_time, format: .2f}
+  - {from: observer_poles_fast, key: variants.proposed.tip.settling_time, format: .2f}
+- doc: docs/controllers.md
+  text: '  −60 to −90 s⁻¹, instead of {} s. The'
+  values:
+  - {from: paper_comparison, key: variants.proposed.tip.settling_time, format: .2f}
