@@ -7397,3 +7397,39 @@ claims:
   text: '  −60 to −90 s⁻¹, instead of {} s. The'
   values:
   - {from: paper_comparison, key: variants.proposed.tip.settling_time, format: .2f}
+- doc: README.md
+  text: '  with the nested controller diverges from {} rad at h = 1 ms ({} rad at 0.1 ms). On the two-mode'
+  values:
+  - from: fixed_time
+    column: signals.theta_d.value
+    where: {time.step: 0.001, status: failed}
+    reduce: min
+    format: .0e
+  - from: fixed_time
+    column: signals.theta_d.value
+    where: {time.step: 0.0001, status: failed}
+    reduce: min
+    format: .0e
+- doc: docs/sweeps.md
+  text: '  controller fails (a NaN after {} to {} steps) from {} rad at h = 1 ms and at {} rad at'
+  values:
+  - from: fixed_time
+    column: run.ticks
+    where: {status: failed}
+    reduce: min
+    format: .0f
+  - from: fixed_time
+    column: run.ticks
+    where: {status: failed}
+    reduce: max
+    format: .0f
+  - from: fixed_time
+    column: signals.theta_d.value
+    where: {time.step: 0.001, status: failed}
+    reduce: min
+    format: .0e
+  - from: fixed_time
+    column: signals.theta_d.value
+    where: {time.step: 0.0001, status: failed}
+    reduce: min
+    format: .0e
