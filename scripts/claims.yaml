@@ -7433,3 +7433,8 @@ claims:
     where: {time.step: 0.0001, status: failed}
     reduce: min
     format: .0e
+- doc: docs/sweeps.md
+  text: '  robust: raising φ1''(0) (×{} or ×{}) does not help'
+  values:
+  - {from: proposed_nominal, key: variants.proposed.robustness.rho_max, format: .3g}
+  - {from: model_numbers, file: model.json, key: physical_box.rho.max, format: .2f}
