@@ -208,10 +208,7 @@ commands:
     sweep: scenarios/robustness_montecarlo.yaml
     set: ['sweep.variants=[proposed]', 'sweep.seeds=[2026]']
     speed: slow
-  montecarlo_2026_eta:
-    sweep: scenarios/robustness_montecarlo.yaml
-    set: ['sweep.variants=[proposed]', 'sweep.seeds=[2026]', slaves.controller.parameters.eta=0.05, slaves.controller.parameters.disturbance_bound=0.0]
-    speed: slow
+  montecarlo_2026_eta: {sweep: scenarios/robustness_default_eta.yaml, speed: slow}
   quanser: {run: scenarios/quanser_regulation.yaml, speed: fast}
   compiled_sampled:
     run: scenarios/paper_regulation_compiled.yaml
@@ -6867,7 +6864,7 @@ claims:
     format: .0f
     scale: 100.0
 - doc: docs/sweeps.md
-  text: controllers; the {} runs that did not settle were run again at h = 0.1 ms).
+  text: ; the {} runs that did not settle were run again at h = 0.1 ms).
   values:
   - from: montecarlo
     file: summary.json
@@ -6965,6 +6962,7 @@ claims:
     key: [robust, median_settling_time]
     format: .1f
     minus:
+      file: summary.json
       key: [proposed, median_settling_time]
 - doc: docs/sweeps.md
   text: '  time ({} s against {} s). On the nominal plant it settles in {} s (overshoot {} %)'
@@ -7271,15 +7269,15 @@ claims:
   values:
   - from: montecarlo_2026_eta
     file: summary.json
-    key: [proposed, settled]
+    key: [default_eta, settled]
     format: .0f
   - from: montecarlo_2026_eta
     file: summary.json
-    key: [proposed, runs]
+    key: [default_eta, runs]
     format: .0f
   - from: montecarlo_2026_eta
     file: summary.json
-    key: [proposed, median_settling_time]
+    key: [default_eta, median_settling_time]
     format: .2f
 - doc: docs/sweeps.md
   text: '  in {} of {} on that seed (median {} s)'
