@@ -46,10 +46,11 @@ def _venv(path: Path, wheel: Path) -> Path:
     python = path / "bin" / "python"
     deps = {sysconfig.get_path("purelib"), sysconfig.get_path("platlib")}
     (_site(python) / "_dependencies.pth").write_text("\n".join(sorted(deps)) + "\n")
-    proc = subprocess.run(
+    proc = subprocess.run(  # without PYTHONPATH: a checkout on it (its egg-info) would pass for the installed wheel
         [sys.executable, "-m", "pip", "--python", str(python), "install", "-q", "--no-deps", str(wheel)],
         capture_output=True,
         text=True,
+        env={**os.environ, "PYTHONPATH": ""},
     )
     assert proc.returncode == 0, proc.stderr
     return python
@@ -107,7 +108,7 @@ def test_an_installed_wheel_runs_from_any_folder_and_never_writes_into_itself(wh
         cwd=work,
         env={**os.environ, "PYTHONPATH": ""},
     )
-    assert all(p.startswith(str(site)) for p in where.stdout.split()), where.stdout
+    assert where.returncode == 0 and all(p.startswith(str(site)) for p in where.stdout.split()), where.stderr
 
     proc = _slfm(python, work, cache, "--version")
     assert proc.returncode == 0 and proc.stdout.strip() == "slfm 0.1.0"
