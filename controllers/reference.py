@@ -22,13 +22,18 @@ further mode j is driven, open loop, by the torque the surfaces ask for,
 
 and adds phi_j(l)/l p_j to the tip. Those modes ride along as extra states of the same integration.
 
-With the observer in the loop (``plant_observer``) nothing decouples: :func:`observer_band_time`
+With the observer in the loop (``plant_observer``) nothing decouples: :func:`observer_loop`
 integrates the plant (every mode), the observer of eq. (24) in continuous time and the controller
-acting on its estimates, in the plant's coordinates relative to the set-point. There the
-sub-linear powers |x|^a sgn x of the reaching law and of the observer's injection, whose slope is
-unbounded at 0, are taken as x (x^2 + delta^2)^((a - 1)/2) with delta = 1e-9 (scaled units):
-equal to within 1e-9 of x for |x| >> delta, and Lipschitz, so that an implicit solver's Newton
-iteration converges where s3 and the output errors cross zero.
+acting on its estimates, both plant and observer relative to the set-point (theta - theta_d and
+zbar_hat - zbar_d: the rigid body makes both rest there), so that Radau's tolerances act on the
+errors and no rounding of theta_d reaches them. There the sub-linear powers |x|^a sgn x of the
+reaching law and of the observer's injection, whose slope is unbounded at 0, are taken as
+x (x^2 + delta^2)^((a - 1)/2) with delta = 1e-9 (scaled units): equal to within 1e-9 of x for
+|x| >> delta, and Lipschitz, so that an implicit solver's Newton iteration converges where s3 and
+the output errors cross zero. The same loop closes with the linear SMC of controllers/smc.py
+(``law="linear"``), and with sgn replaced by sat(s / w) (``boundary_layer=w``): the smooth right
+side whose limit as w goes to 0 is the ideal sliding motion that ``sign`` and ``implicit``
+switching tend to as the step goes to 0.
 """
 
 from __future__ import annotations
@@ -305,7 +310,71 @@ class ObserverLoop:
     sol: Any
     tip_error: Any  # t -> theta_t - theta_d (rad)
     torque: Any  # t -> the controller's torque (N m)
-    surface: Any  # t -> s3 (scaled units)
+    surface: Any  # t -> the sliding variable (s3, or the linear SMC's s; scaled units)
+
+
+LAWS = ("nested", "linear")
+"""The controllers :func:`observer_loop` closes the loop with: controllers.nntsm's nested one and
+controllers.smc's linear SMC."""
+
+
+def _switch_of(controller: Mapping[str, Any], boundary_layer: float | None) -> Any:
+    """The smooth replacement of sgn: the controller's own (sat or tanh), or sat(s / boundary_layer)."""
+    if boundary_layer is not None:
+        if not boundary_layer > 0.0:
+            raise ValueError(f"boundary_layer: expected a width > 0, found {boundary_layer!r}")
+        width = float(boundary_layer)
+        return lambda s: max(-1.0, min(1.0, s / width))
+    if controller["switching"] not in ("sat", "tanh"):
+        raise ValueError(
+            "switching: the continuous-time loop needs a smooth right side (sat or tanh, or a boundary_layer "
+            f"for sign and implicit), found {controller['switching']!r}"
+        )
+    width = float(controller["width"])
+    if controller["switching"] == "tanh":
+        return lambda s: math.tanh(s / width)
+    return lambda s: max(-1.0, min(1.0, s / width))
+
+
+def _nested_law(controller: Mapping[str, Any], boundary_layer: float | None) -> Any:
+    """psi - psi_d -> (torque, s3) of the nested controller (sub-linear |s3|^p smoothed below DELTA)."""
+    from controllers.nntsm import NestedTerminalSMC
+
+    controller = NestedTerminalSMC.with_defaults(controller)
+    if controller["high_power"] != "smooth":
+        raise ValueError(f"high_power: the reference integrates the smooth term, found {controller['high_power']!r}")
+    switch = _switch_of(controller, boundary_layer)
+    gains = surface_gains(controller)
+    c1, p, c2, q, eta = (float(controller[k]) for k in ("c1", "p", "c2", "q", "eta"))
+    dm = design_model(controller["model"])
+    T_c, f, scale = dm.T_bar, dm.f, dm.scale
+
+    def law(err: np.ndarray) -> tuple[float, float]:
+        e = T_c @ err  # f . zbar_d = 0 (the rigid body: f0 = 0), so f . zbar = f . e
+        sv, phi = surfaces((float(e[0]), float(e[1]), float(e[2]), float(e[3])), gains)
+        s3 = sv[3]
+        reach = c1 * _soft_pow(s3, p) + c2 * math.copysign(abs(s3) ** q, s3)
+        return scale * (float(f @ e) - phi - reach - eta * switch(s3)), s3
+
+    return law, controller["tau_max"]
+
+
+def _linear_law(controller: Mapping[str, Any], boundary_layer: float | None) -> Any:
+    """psi - psi_d -> (torque, s) of the linear SMC: tau = -(c A psi + lam s + k sw(s)) / (c B)."""
+    from controllers.design_model import one_mode_matrices
+    from controllers.smc import LinearSMC, surface_vector
+
+    controller = LinearSMC.with_defaults(controller)
+    switch = _switch_of(controller, boundary_layer)
+    A, B, _ = one_mode_matrices(controller["model"].design_model)
+    c = surface_vector(controller)
+    cA, cB, lam, k = c @ A, float(c @ B), float(controller["lam"]), float(controller["k"])
+
+    def law(err: np.ndarray) -> tuple[float, float]:
+        s = float(c @ err)  # A psi_d = 0: c A psi = c A (psi - psi_d)
+        return -(float(cA @ err) + lam * s + k * switch(s)) / cB, s
+
+    return law, controller["tau_max"]
 
 
 def observer_loop(
@@ -317,36 +386,53 @@ def observer_loop(
     rtol: float = 1e-8,
     atol: float = 1e-9,
     disturbance: Any = None,
+    law: str = "nested",
+    boundary_layer: float | None = None,
 ) -> ObserverLoop:
     """The paper's loop in continuous time: the plant (every mode) at rest at 0, the observer of
-    eq. (24) from its ``initial`` estimate, the nested controller on the estimates (its ``sat`` or
-    ``tanh`` switching; ``sign`` and ``implicit`` have no smooth right side and are refused), and a
-    matched disturbance torque ``disturbance(t)`` (N m) on the plant only, as plant.tau_d.
+    eq. (24) from its ``initial`` estimate, the controller on the estimates, and a matched
+    disturbance torque ``disturbance(t)`` (N m) on the plant only, as plant.tau_d.
+
+    The plant and the observer are integrated relative to the set-point (theta - theta_d and
+    zbar_hat - zbar_d; the rigid body makes both equilibria at rest), so that the tolerances and
+    the smoothing of the sub-linear powers act on the errors, not on theta_d.
+
+    Parameters
+    ----------
+    controller, observer : mapping
+        The parameters of the scenario's controller and fixed-time observer.
+    plant : PlantParameters
+        The plant (every mode is integrated).
+    theta_d : float
+        The set-point (rad); the plant starts at rest at 0.
+    stop : float
+        End of the integration (s).
+    rtol, atol : float
+        Radau's tolerances.
+    disturbance : callable, optional
+        t -> the matched disturbance torque (N m).
+    law : {"nested", "linear"}
+        The controller: controllers.nntsm's nested one or controllers.smc's linear SMC.
+    boundary_layer : float, optional
+        Replace sgn by sat(s / boundary_layer), whatever the controller's switching: the smooth
+        right side whose limit as the width goes to 0 is the sliding motion of ``sign`` and
+        ``implicit``. None: the controller's own switching, which must be ``sat`` or ``tanh``.
 
     Raises
     ------
     ValueError
-        The exact high-power term, or a switching without a smooth right side.
+        The exact high-power term, a switching without a smooth right side and no boundary
+        layer, or an unknown law.
     RuntimeError
         Radau failed.
     """
-    from controllers.nntsm import NestedTerminalSMC
     from controllers.observer import FixedTimeObserver, linear_gain
 
-    controller, observer = NestedTerminalSMC.with_defaults(controller), FixedTimeObserver.with_defaults(observer)
-    if controller["high_power"] != "smooth":
-        raise ValueError(f"high_power: the reference integrates the smooth term, found {controller['high_power']!r}")
-    if controller["switching"] not in ("sat", "tanh"):
-        raise ValueError(
-            "switching: the continuous-time loop needs a smooth right side (sat or tanh), found "
-            f"{controller['switching']!r}"
-        )
-    smooth = math.tanh if controller["switching"] == "tanh" else (lambda x: max(-1.0, min(1.0, x)))
-    gains = surface_gains(controller)
-    law = Law(
-        controller["c1"], controller["p"], controller["c2"], controller["q"], controller["eta"], controller["width"]
-    )
-    dm, dmo = design_model(controller["model"]), design_model(observer["model"])
+    if law not in LAWS:
+        raise ValueError(f"law: expected one of {', '.join(LAWS)}, found {law!r}")
+    control, tau_max = (_nested_law if law == "nested" else _linear_law)(controller, boundary_layer)
+    observer = FixedTimeObserver.with_defaults(observer)
+    dmo = design_model(observer["model"])
     L = linear_gain(dmo, observer)
     direction = L / np.linalg.norm(L, 2)
     k1, k2, mu1, mu2, clip = (observer[k] for k in ("k1", "k2", "mu1", "mu2", "e_clip"))
@@ -355,37 +441,29 @@ def observer_loop(
     zeta = np.array(plant.zeta)
     dphi0 = np.array([m.dphi0 for m in plant.modes])
     tip_gain = np.array([m.phil / plant.l for m in plant.modes])
-    T_c, Ti_o = dm.T_bar, np.linalg.inv(dmo.T_bar)
-    zd = dm.T_bar[:, 0] * theta_d
-    f, tau_max = dm.f, controller["tau_max"]
+    Ti_o, A_o, B_o, C_o = np.linalg.inv(dmo.T_bar), dmo.A_c, dmo.B_c / dmo.scale, dmo.C_bar
 
-    def control(z_obs: np.ndarray) -> tuple[float, float]:
-        psi = Ti_o @ z_obs
-        e = T_c @ psi - zd
-        sv, phi = surfaces((float(e[0]), float(e[1]), float(e[2]), float(e[3])), gains)
-        s3 = sv[3]
-        reach = law.c1 * _soft_pow(s3, law.p) + law.c2 * math.copysign(abs(s3) ** law.q, s3)
-        v = float(f @ (e + zd)) - phi - reach - law.eta * smooth(s3 / law.width)
-        tau = dm.scale * v
-        return (max(-tau_max, min(tau_max, tau)) if tau_max > 0.0 else tau), s3
+    def torque_of(z_rel: np.ndarray) -> tuple[float, float]:
+        tau, s = control(Ti_o @ z_rel)  # psi_hat - psi_d (T_bar^-1 zbar_d = psi_d)
+        return (max(-tau_max, min(tau_max, tau)) if tau_max > 0.0 else tau), s
 
     def rhs(t: float, x: np.ndarray) -> np.ndarray:
         p, dp, z = x[2 : 2 + 2 * n : 2], x[3 : 2 + 2 * n : 2], x[2 + 2 * n :]
-        tau = control(z)[0]
+        tau = torque_of(z)[0]
         applied = tau + (disturbance(t) if disturbance is not None else 0.0)
-        theta = theta_d + x[0]
-        ey = np.array([theta + tip_gain @ p, theta + dphi0 @ p]) - dmo.C_bar @ z
+        # y - C_bar zbar_hat, both relative to theta_d (C_bar zbar_d = [theta_d, theta_d])
+        ey = np.array([x[0] + tip_gain @ p, x[0] + dphi0 @ p]) - C_o @ z
         m = [k1 * _soft_pow(float(e), mu1) + k2 * math.copysign(min(abs(float(e)), clip) ** mu2, e) for e in ey]
         out = np.empty(len(x))
         out[0], out[1] = x[1], applied / plant.J_t
         out[2 : 2 + 2 * n : 2] = dp
         out[3 : 2 + 2 * n : 2] = -2.0 * zeta * omega * dp - omega**2 * p + dphi0 * applied
-        out[2 + 2 * n :] = dmo.A_c @ z + dmo.B_c * (tau / dmo.scale) + L @ ey + direction @ np.array(m)
+        out[2 + 2 * n :] = A_o @ z + B_o * tau + L @ ey + direction @ np.array(m)  # A_c zbar_d = 0
         return out
 
     x0 = np.zeros(6 + 2 * n)
-    x0[0] = -theta_d  # in the plant's coordinates relative to the set-point
-    x0[2 + 2 * n :] = dmo.T_bar @ np.array(observer["initial"], dtype=float)
+    x0[0] = -theta_d
+    x0[2 + 2 * n :] = dmo.T_bar @ (np.array(observer["initial"], dtype=float) - np.array([theta_d, 0.0, 0.0, 0.0]))
     sol = solve_ivp(rhs, (0.0, stop), x0, method="Radau", rtol=rtol, atol=atol, dense_output=True)
     if sol.status == -1 or sol.sol is None:
         raise RuntimeError(f"Radau failed towards {theta_d:g} rad: {sol.message}")
@@ -397,7 +475,7 @@ def observer_loop(
 
     def along(t: np.ndarray, which: int) -> np.ndarray:
         z = dense(t)[2 + 2 * n :]
-        return np.array([control(z[:, k])[which] for k in range(z.shape[1])])
+        return np.array([torque_of(z[:, k])[which] for k in range(z.shape[1])])
 
     return ObserverLoop(sol, tip_error, lambda t: along(np.atleast_1d(t), 0), lambda t: along(np.atleast_1d(t), 1))
 

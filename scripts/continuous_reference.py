@@ -1,19 +1,20 @@
 """The fixed-time study's loops in continuous time (controllers/reference.py), and the figure with them.
 
     python scripts/continuous_reference.py [--out DIR] [--series NAME,...] [--max-error X] [--rtol R]
-                                           [--sweep SWEEP_DIR]
+                                           [--check] [--sweep SWEEP_DIR]
 
 Integrates, with Radau, the settings of fixed_time_sweep.yaml that use the nested controller:
 ``design_states`` (the design model, in the surfaces' coordinates) from 1e-2 to 1e5 rad in half
 decades (the sweep's grid) and on to 1e20 rad; ``plant_states`` (the two-mode plant fed its true
 states: the surfaces plus the driven second mode) and ``plant_observer`` (plant, observer and
-controller in the plant's coordinates) over the sweep's grid. Prints the time to the 1 mrad tip
+controller, relative to the set-point) over the sweep's grid. Prints the time to the 1 mrad tip
 band, the cost of each decade and the design model's asymptote (the time from 1e20 rad), and
 writes DIR/reference.json (``points``, ``increments`` and ``asymptote``: design_states; ``series``
 and ``series_increments``: every setting) and DIR/reference.csv; after each point it keeps what it
 has in DIR/reference.partial.json, so that a second call with the same DIR and tolerances computes
-only what is missing (the observer loop takes minutes
-per point; ``--max-error X`` stops each setting's grid at X rad).
+only what is missing (``--max-error X`` stops each setting's grid at X rad). ``--check``
+integrates every point again at a tenth of the tolerance, keeps it under ``check`` and prints the
+largest difference of the band times (``check.NAME.max_difference``).
 
 ``--sweep SWEEP_DIR`` (a finished ``slfm sweep scenarios/fixed_time_sweep.yaml --out SWEEP_DIR``)
 then redraws SWEEP_DIR/fixed_time.png and fixed_time.csv with the continuous-time curves dashed
@@ -108,6 +109,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--rtol", type=float, help="Radau's relative tolerance (default: 1e-10; 1e-8 with the observer)"
     )
+    parser.add_argument(
+        "--check", action="store_true", help="integrate every point again at a tenth of the tolerance, and compare"
+    )
     parser.add_argument("--sweep", help="a fixed_time_sweep output folder whose figure to redraw with the curves")
     args = parser.parse_args(argv)
     chosen = [s.strip() for s in args.series.split(",") if s.strip()]
@@ -143,6 +147,22 @@ def main(argv: list[str] | None = None) -> int:
                 write(out, result, done=False)
             r = pts[key]
             print(f"{name:>16} {x:>20.6g} {r['abs_band_time']:>14.6f} {r['steps']:>12.0f}", flush=True)
+            if args.check:
+                check = result.setdefault("check", {})
+                if check.get(name, {}).get("rtol") != rtol / 10:
+                    check[name] = {"rtol": rtol / 10, "points": {}}
+                if key not in check[name]["points"]:
+                    check[name]["points"][key] = point(name, x, rtol / 10)
+                    write(out, result, done=False)
+                c = check[name]["points"][key]
+                print(f"{'(rtol / 10)':>16} {x:>20.6g} {c['abs_band_time']:>14.6f} {c['steps']:>12.0f}", flush=True)
+        if args.check:
+            checked = result["check"][name]
+            pairs = [(v["abs_band_time"], pts[k]["abs_band_time"]) for k, v in checked["points"].items() if k in pts]
+            # a NaN on one side only is a disagreement; on both, the same verdict (outside at the end)
+            diffs = [0.0 if math.isnan(a) and math.isnan(b) else abs(a - b) for a, b in pairs]
+            checked["max_difference"] = math.nan if any(math.isnan(d) for d in diffs) else max(diffs)
+            print(f"{name}: at rtol {rtol / 10:g} the band times differ by at most {checked['max_difference']:.2g} s")
         times = {float(k): v["abs_band_time"] for k, v in pts.items()}
         result.setdefault("series_increments", {})[name] = increments(times)
         print(f"{name}: decade increments (s): " + ", ".join(f"{k}: {v:.3f}" for k, v in increments(times).items()))

@@ -368,3 +368,152 @@ def test_the_model_numbers_are_the_solvers_and_the_designs(tmp_path):
     assert eig == sorted(eig) and eig[0] < 0.0 < eig[-1]  # indefinite: Theorem 2's condition fails
     (tmp_path / "file").write_text("x", encoding="utf-8")
     assert numbers.main(["--out", str(tmp_path / "file")]) == 1  # a file where the folder should be
+
+
+# ------------------------------------------- the observer loop in continuous time, boundary layers
+def _discretization(variant: str, switching: str) -> tuple:
+    (scenario,) = load_scenario(
+        ROOT / "scenarios" / "discretization_sweep.yaml",
+        [f"slaves.controller.parameters.switching={switching}"],
+        variant=variant,
+    )
+    d = scenario.slaves["disturbance"].values
+    return scenario, lambda t: d["amplitude"] * math.sin(2.0 * math.pi * d["frequency"] * t)
+
+
+def test_the_observer_loop_reference_from_10_rad_is_integrated_relative_to_the_set_point():
+    from controllers.reference import observer_band_time
+
+    (scenario,) = load_scenario(ROOT / "scenarios" / "fixed_time_sweep.yaml", [], variant="plant_observer")
+    ref = observer_band_time(
+        scenario.slaves["controller"].values, scenario.slaves["observer"].values, scenario.model, 10.0, stop=12.0
+    )
+    # measured: 4.9645 s in continuous time (rtol 1e-8 and 1e-9 alike), 4.983 s at h = 0.1 ms, 5.158 s at 1 ms;
+    # the tolerance acts on the errors, so the loop at rest ends exactly there
+    assert ref["abs_band_time"] == pytest.approx(4.9645, abs=5e-4)
+    assert abs(ref["final_tip_error"]) < 1e-9
+
+
+def test_the_linear_smc_loop_is_the_limit_of_the_fixed_step_runs(tmp_path):
+    """The SMC's continuous-time loop (sat switching, observer, disturbance) against the fixed-step
+    runs at 0.2 and 0.1 ms over 1 s: the runs' torque approaches it at first order in h."""
+    from controllers.reference import observer_loop
+    from orchestrator.cli import main
+
+    scenario, disturbance = _discretization("smc_canonical", "sat")
+    theta_d = scenario.slaves["theta_d"].values["value"]
+    loop = observer_loop(
+        scenario.slaves["controller"].values,
+        scenario.slaves["observer"].values,
+        scenario.model,
+        theta_d,
+        1.0,
+        disturbance=disturbance,
+        law="linear",
+    )
+    errors = []
+    for h in (2e-4, 1e-4):
+        out = tmp_path / f"h{h:g}"
+        sets = ["slaves.controller.parameters.switching=sat", f"time.step={h}", "time.stop=1.0"]
+        args = ["run", str(ROOT / "scenarios" / "discretization_sweep.yaml"), "--variant", "smc_canonical"]
+        assert main([*args, "--no-plots", "--quiet", "--out", str(out), *(x for s in sets for x in ("--set", s))]) == 0
+        with open(out / "results.csv", newline="") as fh:
+            rows = list(csv.DictReader(fh))
+        t = np.array([float(r["time"]) for r in rows])
+        tau = np.array([float(r["controller.tau"]) for r in rows])
+        s = np.array([float(r["controller.s"]) for r in rows])
+        assert loop.torque(t[0])[0] == pytest.approx(tau[0], rel=1e-12)  # the same law at the same state
+        assert loop.surface(t[0])[0] == pytest.approx(s[0], rel=1e-12)
+        errors.append(float(np.max(np.abs(loop.torque(t) - tau))))
+    peak = float(np.max(np.abs(loop.torque(np.linspace(0.0, 1.0, 1001)))))
+    # measured: 3.3e-4 N m at 0.1 ms against a peak of 0.147 N m, about twice that at 0.2 ms
+    assert errors[1] < 5e-3 * peak
+    assert 1.6 < errors[0] / errors[1] < 2.5
+
+
+def test_the_boundary_layer_loop_narrows_the_sliding_variable_with_the_width():
+    """sat(s / w) for the SMC's sign: over 3 to 5 s, inside the layer, s ~ w d / (k + lam w), so a
+    tenfold narrower layer gives a tenfold smaller s less the linear term (factor 9.6 for k = 0.5,
+    lam = 5, w = 5e-3 and 5e-4), and the torque stays what the disturbance asks for."""
+    from controllers.reference import observer_loop
+
+    scenario, disturbance = _discretization("smc_canonical", "sign")
+    peaks, torques = [], []
+    t = np.linspace(3.0, 5.0, 4001)
+    for w in (5e-3, 5e-4):
+        loop = observer_loop(
+            scenario.slaves["controller"].values,
+            scenario.slaves["observer"].values,
+            scenario.model,
+            scenario.slaves["theta_d"].values["value"],
+            5.0,
+            disturbance=disturbance,
+            law="linear",
+            boundary_layer=w,
+        )
+        s = loop.surface(t)
+        assert np.max(np.abs(s)) < w  # inside the layer: sat is linear there
+        peaks.append(float(np.ptp(s)))
+        torques.append(loop.torque(t))
+    assert peaks[0] / peaks[1] == pytest.approx(9.6, rel=0.1)
+    assert np.max(np.abs(torques[0] - torques[1])) < 0.05 * np.max(np.abs(torques[1]))
+
+
+def test_the_continuous_time_loop_refuses_a_bad_boundary_layer_or_law():
+    from controllers.reference import observer_loop
+
+    scenario, _ = _discretization("proposed", "sign")
+    args = (scenario.slaves["controller"].values, scenario.slaves["observer"].values, scenario.model, 0.785, 1.0)
+    with pytest.raises(ValueError, match=r"boundary_layer: expected a width > 0, found 0.0"):
+        observer_loop(*args, boundary_layer=0.0)
+    with pytest.raises(ValueError, match=r"law: expected one of nested, linear, found 'pid'"):
+        observer_loop(*args, law="pid")
+
+
+def _script(name: str):
+    spec = importlib.util.spec_from_file_location(name, ROOT / "scripts" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_the_reference_script_checks_its_points_at_a_tenth_of_the_tolerance(tmp_path, capsys):
+    script = _script("continuous_reference")
+    args = ["--series", "design_states", "--max-error", "0.032", "--check", "--out", str(tmp_path)]
+    assert script.main(args) == 0
+    result = json.loads((tmp_path / "reference.json").read_text())
+    check = result["check"]["design_states"]
+    assert check["rtol"] == pytest.approx(1e-11) and sorted(check["points"]) == ["0.01", "0.0316228"]
+    main_times = [result["series"]["design_states"][k]["abs_band_time"] for k in ("0.01", "0.0316228")]
+    checked = [check["points"][k]["abs_band_time"] for k in ("0.01", "0.0316228")]
+    assert check["max_difference"] == pytest.approx(max(abs(a - b) for a, b in zip(main_times, checked)))
+    assert check["max_difference"] < 1e-6  # measured: 1.1607 s and 1.5624 s at both tolerances, 5e-10 s apart
+    assert "the band times differ by at most" in capsys.readouterr().out
+
+
+def test_the_sliding_limit_is_the_narrowest_layer_with_its_convergence():
+    script = _script("discretization_reference")
+
+    def run(amplitude: float, tv: float) -> dict:
+        return {
+            "surface": {"amplitude": amplitude, "tv_rate": 1.0, "ptp": 2.0 * amplitude},
+            "torque": {"amplitude": 1e-8, "tv_rate": tv, "ptp": 3e-5},
+            "tip": {"amplitude": 1e-10, "tv_rate": 1e-5, "ptp": 6e-6},
+        }
+
+    result = {
+        "boundary_layer": {
+            "proposed": {"0.05": run(5e-5, 8e-5), "0.005": run(5e-6, 6.6e-5), "0.0005": run(5e-7, 6.4e-5)}
+        }
+    }
+    script.summary(result)
+    limit = result["limit"]["proposed"]
+    assert limit["width"] == 5e-4 and limit["torque.tv_rate"] == 6.4e-5 and limit["surface.ptp"] == 1e-6
+    assert limit["torque.tv_rate_change"] == pytest.approx(0.2e-5 / 6.4e-5)
+    assert limit["surface.amplitude_per_width"] == pytest.approx(1e-3)
+
+
+def test_the_discretization_reference_refuses_a_number_of_layers_out_of_range(capsys):
+    script = _script("discretization_reference")
+    assert script.main(["--layers", "0"]) == 2
+    assert "--layers: expected 1 to 9, found 0" in capsys.readouterr().err

@@ -48,10 +48,12 @@ def scaling_figure(
     conf: dict[str, Any],
     reference: Mapping[str, Mapping[str, float]] | None = None,
     reference_label: str = "reference",
+    limits: Mapping[str, Mapping[str, float]] | None = None,
+    limits_label: str = "limit",
 ) -> list[Path]:
     """scaling.png (one panel per column) and scaling.csv (the fitted slopes) in ``out``; ``reference``
-    maps a series to {column: value}, each drawn dashed in the series' colour (scaling.csv holds the
-    sweep's slopes only)."""
+    maps a series to {column: value}, each drawn dashed in the series' colour, ``limits`` likewise
+    dotted (scaling.csv holds the sweep's slopes only)."""
     x_key, groups = conf["x"], conf.get("group") or []
     fit, plain = list(conf.get("fit") or []), list(conf.get("plain") or [])
     columns = fit + plain
@@ -73,9 +75,10 @@ def scaling_figure(
                 text = label
             if pts:
                 (line,) = ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", markersize=3, label=text)
-                value = (reference or {}).get(label, {}).get(column)
-                if value is not None and math.isfinite(value) and (value > 0 or column not in fit):
-                    ax.axhline(value, color=line.get_color(), linestyle="--", linewidth=1.0)
+                for values, style in ((reference, "--"), (limits, ":")):
+                    value = (values or {}).get(label, {}).get(column)
+                    if value is not None and math.isfinite(value) and (value > 0 or column not in fit):
+                        ax.axhline(value, color=line.get_color(), linestyle=style, linewidth=1.0)
         ax.set_xscale("log")
         if column in fit:
             ax.set_yscale("log")
@@ -83,6 +86,8 @@ def scaling_figure(
         ax.grid(True, which="both", alpha=0.3)
         if reference:
             ax.plot([], [], "k--", linewidth=1.0, label=reference_label)
+        if limits:
+            ax.plot([], [], "k:", linewidth=1.0, label=limits_label)
         if ax.get_legend_handles_labels()[0]:
             ax.legend(fontsize=6, ncol=2)
     axes[-1, 0].set_xlabel(x_key)
