@@ -12,9 +12,11 @@ the limit the fixed-step values approach as h goes to 0.
 - ``sign`` and ``implicit`` (variants proposed and smc_canonical) have none; as h goes to 0 both
   tend to the ideal sliding motion (Filippov's), which is the limit of the loop with sgn replaced
   by sat(s / w) as the boundary layer w goes to 0. Integrated for w = the scenario's width (0.05)
-  and N - 1 further widths, each a tenth of the one before (``--layers N``, default 5): the
-  sliding variable's amplitude goes to 0 with w, the torque's variation converges to the
-  equivalent control's; the values at the smallest w are that limit.
+  and N - 1 further widths, each a tenth of the one before (``--layers N``, default 8: down to
+  5e-9; narrower, the sliding variable comes down to what Radau's absolute tolerance of 1e-9 on
+  the states resolves, and stops scaling with w): the sliding variable's amplitude goes to 0 with
+  w, the torque's variation converges to the equivalent control's; the values at the smallest w
+  are that limit.
 
 Writes DIR/reference.json once all are measured (``switching``: sat and tanh; ``boundary_layer``:
 per controller and width; ``limit``: per controller, the smallest width's values); after each
@@ -22,8 +24,9 @@ loop it keeps what it has in DIR/reference.partial.json, so that a second call w
 and rtol computes only what is missing.
 
 ``--sweep SWEEP_DIR`` (a finished ``slfm sweep scenarios/discretization_sweep.yaml --out SWEEP_DIR``)
-then redraws SWEEP_DIR/scaling.png with the sat and tanh values dashed across each panel in their
-series' colour, and the sliding limit of the torque variation and the tip dotted in the colours
+then redraws SWEEP_DIR/scaling.png with the continuous-time values of the proposed controller's sat
+and tanh and the SMC's sat (its widest layer) dashed across each panel in their series' colour, and
+the sliding limit of the torque variation and the tip dotted in the colours
 of the sign and implicit series.
 Exit codes: 0 done, 2 a wrong argument or a sweep folder without its table, 1 Radau failed.
 """
@@ -131,6 +134,12 @@ def redraw(sweep_dir: Path, result: dict[str, Any]) -> list[Path]:
     for switching, metrics in result["switching"].items():
         values = {f"chattering.{sig}.{key}": v for sig in SIGNALS for key, v in metrics[sig].items()}
         reference[f"proposed, {switching}"] = values
+    # the SMC's widest layer is the scenario's own width: its sat loop
+    smc = result["boundary_layer"].get("smc_canonical", {}).get(f"{scenario_width('smc_canonical'):g}")
+    if smc is not None:
+        reference["smc_canonical, sat"] = {
+            f"chattering.{sig}.{key}": v for sig in SIGNALS for key, v in smc[sig].items()
+        }
     limits = {}
     for variant, limit in result.get("limit", {}).items():
         # the sliding variable's limit is 0 (its amplitude scales with w): only what converges is drawn
@@ -141,7 +150,7 @@ def redraw(sweep_dir: Path, result: dict[str, Any]) -> list[Path]:
         rows,
         conf,
         reference,
-        "continuous time (Radau), sat and tanh",
+        "continuous time (Radau): proposed, sat and tanh; SMC, sat",
         limits,
         "sliding limit (Radau, sat(s/w), w -> 0), sign and implicit",
     )
@@ -151,7 +160,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--out", default="runs/discretization_reference", help="output folder (and cache)")
     parser.add_argument("--rtol", type=float, default=1e-8, help="Radau's relative tolerance")
-    parser.add_argument("--layers", type=int, default=5, help=f"boundary layers per controller (1 to {MAX_LAYERS})")
+    parser.add_argument("--layers", type=int, default=8, help=f"boundary layers per controller (1 to {MAX_LAYERS})")
     parser.add_argument("--sweep", help="a discretization_sweep output folder whose figure to redraw")
     args = parser.parse_args(argv)
     if not 1 <= args.layers <= MAX_LAYERS:

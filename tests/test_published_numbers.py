@@ -517,3 +517,16 @@ def test_the_discretization_reference_refuses_a_number_of_layers_out_of_range(ca
     script = _script("discretization_reference")
     assert script.main(["--layers", "0"]) == 2
     assert "--layers: expected 1 to 9, found 0" in capsys.readouterr().err
+
+
+def test_the_scaling_figure_draws_limits_dotted_beside_the_references(tmp_path):
+    from orchestrator.studies.scaling import scaling_figure
+
+    rows = [{"variant": "a", "h": str(h), "y": str(3.0 * h), "g": g} for h in (1e-4, 1e-3, 1e-2) for g in "xz"]
+    conf = {"x": "h", "group": ["g"], "fit": ["y"]}
+    plain, dotted = tmp_path / "plain", tmp_path / "dotted"
+    plain.mkdir(), dotted.mkdir()
+    scaling_figure(plain, rows, conf, {"a, x": {"y": 1e-4}}, "continuous time")
+    scaling_figure(dotted, rows, conf, {"a, x": {"y": 1e-4}}, "continuous time", {"a, z": {"y": 2e-4}}, "limit")
+    assert (plain / "scaling.csv").read_text() == (dotted / "scaling.csv").read_text()  # the slopes alone
+    assert (plain / "scaling.png").read_bytes() != (dotted / "scaling.png").read_bytes()
