@@ -118,15 +118,20 @@ commands:
     script: scripts/discretization_reference.py
     output: reference.json
     speed: slow
+  discretization_reference_9:  # one boundary layer narrower than the limit's: where the scaling ends
+    script: scripts/discretization_reference.py
+    args: [--layers, '9']
+    output: reference.json
+    speed: slow
   # the fixed-time study's other settings in continuous time (docs/sweeps.md)
   reference_plant_states:
     script: scripts/continuous_reference.py
     args: [--series, plant_states]
     output: reference.json
     speed: slow
-  reference_plant_observer:
+  reference_plant_observer:  # the whole grid, and again at a tenth of the tolerance
     script: scripts/continuous_reference.py
-    args: [--series, plant_observer, --max-error, 1]
+    args: [--series, plant_observer, --check]
     output: reference.json
     speed: slow
   robust_1000:
@@ -1549,7 +1554,7 @@ claims:
         signals.theta_d.value: 10000.0
         time.step: 0.0001
 - doc: docs/sweeps.md
-  text: 'The continuous-time loop goes on: the decade ending at 1e6 rad costs {} s, and the time from'
+  text: 'The design model''s continuous-time loop goes on: the decade ending at 1e6 rad costs {} s, and the time from'
   values:
   - from: reference
     file: reference.json
@@ -4309,7 +4314,7 @@ claims:
     reduce: max
 # ---- the discretization study in continuous time (docs/chattering.md)
 - doc: docs/chattering.md
-  text: 'with its values dashed, the limit of h → 0: with sat, s3 amplitude {}, torque variation'
+  text: 's3 amplitude {}, torque variation'
   values:
   - {from: discretization_reference, file: reference.json, key: [switching, sat, surface, amplitude], format: .2g}
 - doc: docs/chattering.md
@@ -4320,6 +4325,92 @@ claims:
   - {from: discretization, column: chattering.surface.amplitude, where: {variant: proposed, slaves.controller.parameters.switching: sat, time.step: 0.0001}, format: .2g}
   - {from: discretization, column: chattering.torque.tv_rate, where: {variant: proposed, slaves.controller.parameters.switching: sat, time.step: 0.0001}, format: .3g}
   - {from: discretization, column: chattering.tip.ptp, where: {variant: proposed, slaves.controller.parameters.switching: sat, time.step: 0.0001}, format: .2g}
+# ---- the sliding limit of sign and implicit: sat(s/w) as w goes to 0 (docs/chattering.md)
+- doc: docs/chattering.md
+  text: '| proposed, s3 amplitude | {} | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '0.05', surface, amplitude], format: .3g}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '0.005', surface, amplitude], format: .3g}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '0.0005', surface, amplitude], format: .3g}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '5e-05', surface, amplitude], format: .3g}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '5e-06', surface, amplitude], format: .3g}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '5e-07', surface, amplitude], format: .3g}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '5e-08', surface, amplitude], format: .3g}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '5e-09', surface, amplitude], format: .3g}
+- doc: docs/chattering.md
+  text: '| proposed, torque variation (N m/s) | {} | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '0.05', torque, tv_rate], format: .3e}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '0.005', torque, tv_rate], format: .3e}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '0.0005', torque, tv_rate], format: .3e}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '5e-05', torque, tv_rate], format: .3e}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '5e-06', torque, tv_rate], format: .3e}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '5e-07', torque, tv_rate], format: .3e}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '5e-08', torque, tv_rate], format: .3e}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '5e-09', torque, tv_rate], format: .3e}
+- doc: docs/chattering.md
+  text: '| SMC, s amplitude | {} | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '0.05', surface, amplitude], format: .3g}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '0.005', surface, amplitude], format: .3g}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '0.0005', surface, amplitude], format: .3g}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '5e-05', surface, amplitude], format: .3g}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '5e-06', surface, amplitude], format: .3g}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '5e-07', surface, amplitude], format: .3g}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '5e-08', surface, amplitude], format: .3g}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '5e-09', surface, amplitude], format: .3g}
+- doc: docs/chattering.md
+  text: '| SMC, torque variation (N m/s) | {} | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '0.05', torque, tv_rate], format: .3e}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '0.005', torque, tv_rate], format: .3e}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '0.0005', torque, tv_rate], format: .3e}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '5e-05', torque, tv_rate], format: .3e}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '5e-06', torque, tv_rate], format: .3e}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '5e-07', torque, tv_rate], format: .3e}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '5e-08', torque, tv_rate], format: .3e}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '5e-09', torque, tv_rate], format: .3e}
+- doc: docs/chattering.md
+  text: '- The SMC''s s scales with w from 5e-4 down (amplitude {} w at 5e-9; inside the layer'
+  values:
+  - {from: discretization_reference, file: reference.json, key: [limit, smc_canonical, surface.amplitude_per_width], format: .1e}
+- doc: docs/chattering.md
+  text: '  s ≈ w d / (k + λw)), and its torque variation converges to {} N m/s: what implicit'
+  values:
+  - {from: discretization_reference, file: reference.json, key: [limit, smc_canonical, torque.tv_rate], format: .3e}
+- doc: docs/chattering.md
+  text: '  w = 5e-7 down it scales with w (amplitude {} w at 5e-9), and the torque variation'
+  values:
+  - {from: discretization_reference, file: reference.json, key: [limit, proposed, surface.amplitude_per_width], format: .2e}
+- doc: docs/chattering.md
+  text: '  converges to {} N m/s (the last tenfold narrowing moves it by {} of itself): what'
+  values:
+  - {from: discretization_reference, file: reference.json, key: [limit, proposed, torque.tv_rate], format: .4g}
+  - {from: discretization_reference, file: reference.json, key: [limit, proposed, torque.tv_rate_change], format: .2g}
+- doc: docs/chattering.md
+  text: '- The tip''s limits are {} rad (proposed) and {} rad (SMC): the disturbance''s own'
+  values:
+  - {from: discretization_reference, file: reference.json, key: [limit, proposed, tip.ptp], format: .3g}
+  - {from: discretization_reference, file: reference.json, key: [limit, smc_canonical, tip.ptp], format: .2e}
+- doc: docs/chattering.md
+  text: '  1e-9 on the states): at w = 5e-10 (`--layers 9`) the proposed controller''s s3 amplitude is {}'
+  values:
+  - {from: discretization_reference_9, file: reference.json, key: [limit, proposed, surface.amplitude], format: .1g}
+- doc: docs/chattering.md
+  text: '  instead of the {} the scaling gives, and its torque variation {} N m/s.'
+  values:
+  - {from: discretization_reference, file: reference.json, key: [limit, proposed, surface.amplitude], format: .1g, scale: 0.1}
+  - {from: discretization_reference_9, file: reference.json, key: [limit, proposed, torque.tv_rate], format: .4g}
+- doc: docs/chattering.md
+  text: '  switching gives at h = 0.1 ms ({}), where sign gives {} N m/s.'
+  values:
+  - {from: discretization, column: chattering.torque.tv_rate, where: {variant: smc_canonical, slaves.controller.parameters.switching: implicit, time.step: 0.0001}, format: .3g}
+  - {from: discretization, column: chattering.torque.tv_rate, where: {variant: smc_canonical, slaves.controller.parameters.switching: sign, time.step: 0.0001}, format: .3g}
+- doc: docs/chattering.md
+  text: '  implicit switching gives at h = 0.1 ms ({}), where sign gives {} N m/s.'
+  values:
+  - {from: discretization, column: chattering.torque.tv_rate, where: {variant: proposed, slaves.controller.parameters.switching: implicit, time.step: 0.0001}, format: .3g}
+  - {from: discretization, column: chattering.torque.tv_rate, where: {variant: proposed, slaves.controller.parameters.switching: sign, time.step: 0.0001}, format: .3g}
 # ---- the fixed-time study's other settings in continuous time (docs/sweeps.md)
 - doc: docs/sweeps.md
   text: '| plant_states, continuous time (Radau) | {} | {} | {} | {} | {} | {} | {} | {} | {} |'
@@ -4448,54 +4539,64 @@ claims:
     - plant_states
     - '100000'
     format: .2f
+# ---- the observer loop in continuous time: the row, and the same row at a tenth of the tolerance
 - doc: docs/sweeps.md
-  text: '{}, {} and {} s from 0.01, 0.1 and 1 rad, beside {}, {} and {} s at h = 0.1 ms.'
+  text: '| plant_observer, continuous time (Radau) | {} | {} | {} | {} | {} | {} | {} | {} | {} |'
   values:
-  - from: reference_plant_observer
-    file: reference.json
-    key:
-    - series
-    - plant_observer
-    - '0.01'
-    - abs_band_time
-    format: '#.4g'
-  - from: reference_plant_observer
-    file: reference.json
-    key:
-    - series
-    - plant_observer
-    - '0.1'
-    - abs_band_time
-    format: '#.4g'
-  - from: reference_plant_observer
-    file: reference.json
-    key:
-    - series
-    - plant_observer
-    - '1'
-    - abs_band_time
-    format: '#.4g'
-  - from: fixed_time
-    column: tip.abs_band_time
-    where:
-      variant: plant_observer
-      signals.theta_d.value: 0.01
-      time.step: 0.0001
-    format: '#.4g'
-  - from: fixed_time
-    column: tip.abs_band_time
-    where:
-      variant: plant_observer
-      signals.theta_d.value: 0.1
-      time.step: 0.0001
-    format: '#.4g'
-  - from: fixed_time
-    column: tip.abs_band_time
-    where:
-      variant: plant_observer
-      signals.theta_d.value: 1.0
-      time.step: 0.0001
-    format: '#.4g'
+  - {from: reference_plant_observer, file: reference.json, key: [series, plant_observer, '0.01', abs_band_time], format: '#.4g'}
+  - {from: reference_plant_observer, file: reference.json, key: [series, plant_observer, '0.1', abs_band_time], format: '#.4g'}
+  - {from: reference_plant_observer, file: reference.json, key: [series, plant_observer, '1', abs_band_time], format: '#.4g'}
+  - {from: reference_plant_observer, file: reference.json, key: [series, plant_observer, '10', abs_band_time], format: '#.4g'}
+  - {from: reference_plant_observer, file: reference.json, key: [series, plant_observer, '100', abs_band_time], format: '#.4g'}
+  - {from: reference_plant_observer, file: reference.json, key: [series, plant_observer, '1000', abs_band_time], format: '#.4g'}
+  - {from: reference_plant_observer, file: reference.json, key: [series, plant_observer, '10000', abs_band_time], format: '#.4g'}
+  - {from: reference_plant_observer, file: reference.json, key: [series, plant_observer, '31622.8', abs_band_time], format: '#.4g'}
+  - {from: reference_plant_observer, file: reference.json, key: [series, plant_observer, '100000', abs_band_time], format: '#.4g'}
+- doc: docs/sweeps.md
+  text: '| plant_observer, continuous time (Radau) | {} | {} | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - {from: reference_plant_observer, file: reference.json, key: [check, plant_observer, points, '0.01', abs_band_time], format: '#.4g'}
+  - {from: reference_plant_observer, file: reference.json, key: [check, plant_observer, points, '0.1', abs_band_time], format: '#.4g'}
+  - {from: reference_plant_observer, file: reference.json, key: [check, plant_observer, points, '1', abs_band_time], format: '#.4g'}
+  - {from: reference_plant_observer, file: reference.json, key: [check, plant_observer, points, '10', abs_band_time], format: '#.4g'}
+  - {from: reference_plant_observer, file: reference.json, key: [check, plant_observer, points, '100', abs_band_time], format: '#.4g'}
+  - {from: reference_plant_observer, file: reference.json, key: [check, plant_observer, points, '1000', abs_band_time], format: '#.4g'}
+  - {from: reference_plant_observer, file: reference.json, key: [check, plant_observer, points, '10000', abs_band_time], format: '#.4g'}
+  - {from: reference_plant_observer, file: reference.json, key: [check, plant_observer, points, '31622.8', abs_band_time], format: '#.4g'}
+  - {from: reference_plant_observer, file: reference.json, key: [check, plant_observer, points, '100000', abs_band_time], format: '#.4g'}
+- doc: docs/sweeps.md
+  text: '| plant_observer, continuous time | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - {from: reference_plant_observer, file: reference.json, key: [series_increments, plant_observer, '0.1'], format: .2f, minus_sign: unicode}
+  - {from: reference_plant_observer, file: reference.json, key: [series_increments, plant_observer, '1'], format: .2f, minus_sign: unicode}
+  - {from: reference_plant_observer, file: reference.json, key: [series_increments, plant_observer, '10'], format: .2f, minus_sign: unicode}
+  - {from: reference_plant_observer, file: reference.json, key: [series_increments, plant_observer, '100'], format: .2f, minus_sign: unicode}
+  - {from: reference_plant_observer, file: reference.json, key: [series_increments, plant_observer, '1000'], format: .2f, minus_sign: unicode}
+  - {from: reference_plant_observer, file: reference.json, key: [series_increments, plant_observer, '10000'], format: .2f, minus_sign: unicode}
+  - {from: reference_plant_observer, file: reference.json, key: [series_increments, plant_observer, '100000'], format: .2f, minus_sign: unicode}
+- doc: docs/sweeps.md
+  text: 'most {} s apart; at rtol 1e-8 the time from 1e3 rad is off in the second decimal). It matches'
+  values:
+  - {from: reference_plant_observer, file: reference.json, key: [check, plant_observer, max_difference], format: .1e}
+- doc: docs/sweeps.md
+  text: '10 rad {} s in continuous time, {} s at 0.1 ms; from 1e3 rad {} s and {} s).'
+  values:
+  - {from: reference_plant_observer, file: reference.json, key: [series, plant_observer, '10', abs_band_time], format: '#.4g'}
+  - {from: fixed_time, column: tip.abs_band_time, where: {variant: plant_observer, signals.theta_d.value: 10.0, time.step: 0.0001}, format: '#.4g'}
+  - {from: reference_plant_observer, file: reference.json, key: [series, plant_observer, '1000', abs_band_time], format: '#.4g'}
+  - {from: fixed_time, column: tip.abs_band_time, where: {variant: plant_observer, signals.theta_d.value: 1000.0, time.step: 0.0001}, format: '#.4g'}
+- doc: docs/sweeps.md
+  text: '  1e4 rad. In continuous time its decade costs are as irregular ({} s for the decade ending'
+  values:
+  - {from: reference_plant_observer, file: reference.json, key: [series_increments, plant_observer, '10000'], format: .2f, minus_sign: unicode}
+- doc: docs/sweeps.md
+  text: '  at 1e4 rad, {} s for the next; rows above): the irregularity is the loop''s, not the step''s,'
+  values:
+  - {from: reference_plant_observer, file: reference.json, key: [series_increments, plant_observer, '100000'], format: .2f}
+- doc: docs/sweeps.md
+  text: '  and the time has not levelled off by 1e5 rad ({} s). It is faster than the loop on true states'
+  values:
+  - {from: reference_plant_observer, file: reference.json, key: [series, plant_observer, '100000', abs_band_time], format: '#.4g'}
 # ---- numbers of docs/sweeps.md's text that repeat a registered table cell
 - doc: docs/sweeps.md
   text: '  ({} s for the decade ending at 1e4 rad): the data neither shows fixed-time behaviour nor excludes it'

@@ -45,7 +45,7 @@ ERRORS = {
     "plant_states": GRID,
     "plant_observer": GRID,
 }
-RTOL = {"design_states": 1e-10, "plant_states": 1e-10, "plant_observer": 1e-8}
+RTOL = {"design_states": 1e-10, "plant_states": 1e-10, "plant_observer": 1e-9}
 PARTIAL = "reference.partial.json"
 FINE_STEP = "0.0001"
 """The fixed-step series whose colour a reference takes (the sweep's smaller step)."""
@@ -107,7 +107,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--series", default=",".join(ERRORS), help=f"comma-separated, of {', '.join(ERRORS)}")
     parser.add_argument("--max-error", type=float, default=math.inf, help="only initial errors up to this (rad)")
     parser.add_argument(
-        "--rtol", type=float, help="Radau's relative tolerance (default: 1e-10; 1e-8 with the observer)"
+        "--rtol", type=float, help="Radau's relative tolerance (default: 1e-10; 1e-9 with the observer)"
     )
     parser.add_argument(
         "--check", action="store_true", help="integrate every point again at a tenth of the tolerance, and compare"
