@@ -118,6 +118,11 @@ commands:
     script: scripts/discretization_reference.py
     output: reference.json
     speed: slow
+  discretization_reference_tight:  # the same at a tenth of the tolerance: the printed digits must not move
+    script: scripts/discretization_reference.py
+    args: [--rtol, '1e-9']
+    output: reference.json
+    speed: slow
   discretization_reference_9:  # one boundary layer narrower than the limit's: where the scaling ends
     script: scripts/discretization_reference.py
     args: [--layers, '9']
@@ -4329,14 +4334,14 @@ claims:
 - doc: docs/chattering.md
   text: '| proposed, s3 amplitude | {} | {} | {} | {} | {} | {} | {} | {} |'
   values:
-  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '0.05', surface, amplitude], format: .3g}
-  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '0.005', surface, amplitude], format: .3g}
-  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '0.0005', surface, amplitude], format: .3g}
-  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '5e-05', surface, amplitude], format: .3g}
-  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '5e-06', surface, amplitude], format: .3g}
-  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '5e-07', surface, amplitude], format: .3g}
-  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '5e-08', surface, amplitude], format: .3g}
-  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '5e-09', surface, amplitude], format: .3g}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '0.05', surface, amplitude], format: .1g}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '0.005', surface, amplitude], format: .1g}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '0.0005', surface, amplitude], format: .1g}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '5e-05', surface, amplitude], format: .1g}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '5e-06', surface, amplitude], format: .1g}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '5e-07', surface, amplitude], format: .1g}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '5e-08', surface, amplitude], format: .1g}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, proposed, '5e-09', surface, amplitude], format: .1g}
 - doc: docs/chattering.md
   text: '| proposed, torque variation (N m/s) | {} | {} | {} | {} | {} | {} | {} | {} |'
   values:
@@ -4351,14 +4356,14 @@ claims:
 - doc: docs/chattering.md
   text: '| SMC, s amplitude | {} | {} | {} | {} | {} | {} | {} | {} |'
   values:
-  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '0.05', surface, amplitude], format: .3g}
-  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '0.005', surface, amplitude], format: .3g}
-  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '0.0005', surface, amplitude], format: .3g}
-  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '5e-05', surface, amplitude], format: .3g}
-  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '5e-06', surface, amplitude], format: .3g}
-  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '5e-07', surface, amplitude], format: .3g}
-  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '5e-08', surface, amplitude], format: .3g}
-  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '5e-09', surface, amplitude], format: .3g}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '0.05', surface, amplitude], format: .1g}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '0.005', surface, amplitude], format: .1g}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '0.0005', surface, amplitude], format: .1g}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '5e-05', surface, amplitude], format: .1g}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '5e-06', surface, amplitude], format: .1g}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '5e-07', surface, amplitude], format: .1g}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '5e-08', surface, amplitude], format: .1g}
+  - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '5e-09', surface, amplitude], format: .1g}
 - doc: docs/chattering.md
   text: '| SMC, torque variation (N m/s) | {} | {} | {} | {} | {} | {} | {} | {} |'
   values:
@@ -4370,6 +4375,51 @@ claims:
   - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '5e-07', torque, tv_rate], format: .3e}
   - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '5e-08', torque, tv_rate], format: .3e}
   - {from: discretization_reference, file: reference.json, key: [boundary_layer, smc_canonical, '5e-09', torque, tv_rate], format: .3e}
+# the same rows at rtol 1e-9
+- doc: docs/chattering.md
+  text: '| proposed, s3 amplitude | {} | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, proposed, '0.05', surface, amplitude], format: .1g}
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, proposed, '0.005', surface, amplitude], format: .1g}
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, proposed, '0.0005', surface, amplitude], format: .1g}
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, proposed, '5e-05', surface, amplitude], format: .1g}
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, proposed, '5e-06', surface, amplitude], format: .1g}
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, proposed, '5e-07', surface, amplitude], format: .1g}
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, proposed, '5e-08', surface, amplitude], format: .1g}
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, proposed, '5e-09', surface, amplitude], format: .1g}
+- doc: docs/chattering.md
+  text: '| proposed, torque variation (N m/s) | {} | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, proposed, '0.05', torque, tv_rate], format: .3e}
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, proposed, '0.005', torque, tv_rate], format: .3e}
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, proposed, '0.0005', torque, tv_rate], format: .3e}
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, proposed, '5e-05', torque, tv_rate], format: .3e}
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, proposed, '5e-06', torque, tv_rate], format: .3e}
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, proposed, '5e-07', torque, tv_rate], format: .3e}
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, proposed, '5e-08', torque, tv_rate], format: .3e}
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, proposed, '5e-09', torque, tv_rate], format: .3e}
+- doc: docs/chattering.md
+  text: '| SMC, s amplitude | {} | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, smc_canonical, '0.05', surface, amplitude], format: .1g}
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, smc_canonical, '0.005', surface, amplitude], format: .1g}
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, smc_canonical, '0.0005', surface, amplitude], format: .1g}
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, smc_canonical, '5e-05', surface, amplitude], format: .1g}
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, smc_canonical, '5e-06', surface, amplitude], format: .1g}
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, smc_canonical, '5e-07', surface, amplitude], format: .1g}
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, smc_canonical, '5e-08', surface, amplitude], format: .1g}
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, smc_canonical, '5e-09', surface, amplitude], format: .1g}
+- doc: docs/chattering.md
+  text: '| SMC, torque variation (N m/s) | {} | {} | {} | {} | {} | {} | {} | {} |'
+  values:
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, smc_canonical, '0.05', torque, tv_rate], format: .3e}
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, smc_canonical, '0.005', torque, tv_rate], format: .3e}
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, smc_canonical, '0.0005', torque, tv_rate], format: .3e}
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, smc_canonical, '5e-05', torque, tv_rate], format: .3e}
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, smc_canonical, '5e-06', torque, tv_rate], format: .3e}
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, smc_canonical, '5e-07', torque, tv_rate], format: .3e}
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, smc_canonical, '5e-08', torque, tv_rate], format: .3e}
+  - {from: discretization_reference_tight, file: reference.json, key: [boundary_layer, smc_canonical, '5e-09', torque, tv_rate], format: .3e}
 - doc: docs/chattering.md
   text: '- The SMC''s s scales with w from 5e-4 down (amplitude {} w at 5e-9; inside the layer'
   values:
@@ -4381,7 +4431,7 @@ claims:
 - doc: docs/chattering.md
   text: '  w = 5e-7 down it scales with w (amplitude {} w at 5e-9), and the torque variation'
   values:
-  - {from: discretization_reference, file: reference.json, key: [limit, proposed, surface.amplitude_per_width], format: .2e}
+  - {from: discretization_reference, file: reference.json, key: [limit, proposed, surface.amplitude_per_width], format: .1e}
 - doc: docs/chattering.md
   text: '  converges to {} N m/s (the last tenfold narrowing moves it by {} of itself): what'
   values:
@@ -4404,7 +4454,7 @@ claims:
 - doc: docs/chattering.md
   text: '  switching gives at h = 0.1 ms ({}), where sign gives {} N m/s.'
   values:
-  - {from: discretization, column: chattering.torque.tv_rate, where: {variant: smc_canonical, slaves.controller.parameters.switching: implicit, time.step: 0.0001}, format: .3g}
+  - {from: discretization, column: chattering.torque.tv_rate, where: {variant: smc_canonical, slaves.controller.parameters.switching: implicit, time.step: 0.0001}, format: .2e}
   - {from: discretization, column: chattering.torque.tv_rate, where: {variant: smc_canonical, slaves.controller.parameters.switching: sign, time.step: 0.0001}, format: .3g}
 - doc: docs/chattering.md
   text: '  implicit switching gives at h = 0.1 ms ({}), where sign gives {} N m/s.'
