@@ -487,7 +487,7 @@ def observer_band_time(
     initial_error: float,
     band: float = 1e-3,
     stop: float = 60.0,
-    rtol: float = 1e-8,
+    rtol: float = 1e-9,
 ) -> dict[str, float]:
     """Time until the tip error stays inside ``band`` (rad) in continuous time, the plant starting
     at rest ``initial_error`` rad from the set-point and the observer at its ``initial`` estimate,
@@ -504,7 +504,8 @@ def observer_band_time(
     band, stop : float
         Absolute tip band (rad) and end of the integration (s).
     rtol : float
-        Relative tolerance of Radau (the absolute one is 1e-6 of the band).
+        Relative tolerance of Radau (the absolute one is 1e-6 of the band). At 1e-8 the time from
+        1e3 rad is off in the second decimal; 1e-9 and 1e-10 agree to 7e-4 s over the fixed-time grid.
 
     Returns
     -------
