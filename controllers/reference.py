@@ -303,6 +303,14 @@ def _soft_pow(x: float, a: float) -> float:
     return x * (x * x + DELTA * DELTA) ** (0.5 * (a - 1.0))
 
 
+class IntegrationError(RuntimeError):
+    """Radau could not integrate the loop to its end: where it stopped and why."""
+
+    def __init__(self, theta_d: float, reached: float, message: str) -> None:
+        super().__init__(f"Radau failed towards {theta_d:g} rad at t = {reached:.6g} s: {message}")
+        self.reached = reached
+
+
 @dataclass(frozen=True)
 class ObserverLoop:
     """A solved observer loop: the dense solution and how to read the signals of the scenario from it."""
@@ -466,7 +474,7 @@ def observer_loop(
     x0[2 + 2 * n :] = dmo.T_bar @ (np.array(observer["initial"], dtype=float) - np.array([theta_d, 0.0, 0.0, 0.0]))
     sol = solve_ivp(rhs, (0.0, stop), x0, method="Radau", rtol=rtol, atol=atol, dense_output=True)
     if sol.status == -1 or sol.sol is None:
-        raise RuntimeError(f"Radau failed towards {theta_d:g} rad: {sol.message}")
+        raise IntegrationError(theta_d, float(sol.t[-1]), str(sol.message))
     dense = sol.sol
 
     def tip_error(t: Any) -> Any:

@@ -1,7 +1,7 @@
 """The fixed-time study's loops in continuous time (controllers/reference.py), and the figure with them.
 
-    python scripts/continuous_reference.py [--out DIR] [--series NAME,...] [--max-error X] [--rtol R]
-                                           [--check] [--sweep SWEEP_DIR]
+    python scripts/continuous_reference.py [--out DIR] [--series NAME,...] [--max-error X] [--errors X,...]
+                                           [--rtol R] [--check] [--sweep SWEEP_DIR]
 
 Integrates, with Radau, the settings of fixed_time_sweep.yaml that use the nested controller:
 ``design_states`` (the design model, in the surfaces' coordinates) from 1e-2 to 1e5 rad in half
@@ -12,7 +12,9 @@ band, the cost of each decade and the design model's asymptote (the time from 1e
 writes DIR/reference.json (``points``, ``increments`` and ``asymptote``: design_states; ``series``
 and ``series_increments``: every setting) and DIR/reference.csv; after each point it keeps what it
 has in DIR/reference.partial.json, so that a second call with the same DIR and tolerances computes
-only what is missing (``--max-error X`` stops each setting's grid at X rad). ``--check``
+only what is missing (``--max-error X`` stops each setting's grid at X rad; ``--errors X,Y``
+integrates those initial errors instead of the grid; where Radau cannot go on, the point keeps
+the time it reached, ``failed_at``, and a NaN band time). ``--check``
 integrates every point again at a tenth of the tolerance, keeps it under ``check`` and prints the
 largest difference of the band times (``check.NAME.max_difference``).
 
@@ -34,7 +36,7 @@ from typing import Any
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from controllers.reference import band_time, observer_band_time  # noqa: E402
+from controllers.reference import IntegrationError, band_time, observer_band_time  # noqa: E402
 from orchestrator import files  # noqa: E402
 from orchestrator.scenario.files import load_scenario  # noqa: E402
 
@@ -59,7 +61,11 @@ def point(series: str, x: float, rtol: float) -> dict[str, float]:
         return band_time(controller, x, rtol=rtol)
     if series == "plant_states":
         return band_time(controller, x, rtol=rtol, plant=scenario.model)
-    return observer_band_time(controller, scenario.slaves["observer"].values, scenario.model, x, rtol=rtol)
+    try:
+        return observer_band_time(controller, scenario.slaves["observer"].values, scenario.model, x, rtol=rtol)
+    except IntegrationError as exc:  # kept as a point: where the integration ends is the result
+        print(f"continuous_reference: {exc}", file=sys.stderr)
+        return {"abs_band_time": math.nan, "steps": math.nan, "final_tip_error": math.nan, "failed_at": exc.reached}
 
 
 def increments(times: dict[float, float]) -> dict[str, float]:
@@ -80,7 +86,7 @@ def write(out: Path, result: dict[str, Any], done: bool) -> None:
         (out / PARTIAL).unlink(missing_ok=True)
     rows = ["series,initial_error,abs_band_time,steps"]
     for name, pts in result["series"].items():
-        rows += [f"{name},{k},{v['abs_band_time']:.9g},{int(v['steps'])}" for k, v in pts.items()]
+        rows += [f"{name},{k},{v['abs_band_time']:.9g},{v['steps']:.0f}" for k, v in pts.items()]
     files.write_atomic(out / "reference.csv", "\n".join(rows) + "\n")
 
 
@@ -106,6 +112,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", default="runs/continuous_reference", help="output folder (and cache)")
     parser.add_argument("--series", default=",".join(ERRORS), help=f"comma-separated, of {', '.join(ERRORS)}")
     parser.add_argument("--max-error", type=float, default=math.inf, help="only initial errors up to this (rad)")
+    parser.add_argument("--errors", help="comma-separated initial errors (rad) to integrate instead of the grid")
     parser.add_argument(
         "--rtol", type=float, help="Radau's relative tolerance (default: 1e-10; 1e-9 with the observer)"
     )
@@ -122,6 +129,18 @@ def main(argv: list[str] | None = None) -> int:
             file=sys.stderr,
         )
         return 2
+    errors = None
+    if args.errors is not None:
+        try:
+            errors = [float(x) for x in args.errors.split(",")]
+        except ValueError:
+            errors = []
+        if not errors or not all(0.0 < x < math.inf for x in errors) or len(errors) > 100:
+            print(
+                f"continuous_reference: --errors: expected 1 to 100 values > 0 (rad), found {args.errors}",
+                file=sys.stderr,
+            )
+            return 2
     if args.sweep and not (Path(args.sweep) / "sweep.csv").exists():
         print(f"continuous_reference: --sweep: {args.sweep} holds no sweep.csv (run the sweep first)", file=sys.stderr)
         return 2
@@ -140,13 +159,15 @@ def main(argv: list[str] | None = None) -> int:
         if result["rtol"].get(name) != rtol:  # another tolerance: nothing of it is re-used
             result["series"][name], result["rtol"][name] = {}, rtol
         pts = result["series"][name]
-        for x in [x for x in ERRORS[name] if x <= args.max_error * (1 + 1e-9)]:
+        for x in [x for x in (errors or ERRORS[name]) if x <= args.max_error * (1 + 1e-9)]:
             key = f"{x:.6g}"
             if key not in pts:
                 pts[key] = point(name, x, rtol)
                 write(out, result, done=False)
             r = pts[key]
             print(f"{name:>16} {x:>20.6g} {r['abs_band_time']:>14.6f} {r['steps']:>12.0f}", flush=True)
+            if "failed_at" in r:
+                print(f"{'':>16} {'':>20} Radau stopped at t = {r['failed_at']:.6g} s", flush=True)
             if args.check:
                 check = result.setdefault("check", {})
                 if check.get(name, {}).get("rtol") != rtol / 10:

@@ -530,3 +530,31 @@ def test_the_scaling_figure_draws_limits_dotted_beside_the_references(tmp_path):
     scaling_figure(dotted, rows, conf, {"a, x": {"y": 1e-4}}, "continuous time", {"a, z": {"y": 2e-4}}, "limit")
     assert (plain / "scaling.csv").read_text() == (dotted / "scaling.csv").read_text()  # the slopes alone
     assert (plain / "scaling.png").read_bytes() != (dotted / "scaling.png").read_bytes()
+
+
+@pytest.mark.slow
+def test_the_observer_loop_from_1e7_rad_escapes_where_radau_stops_at_every_tolerance():
+    """From 1e7 rad the loop's state grows without bound within 1.4 ms: Radau stops at the same
+    time, with the same state, at rtol 1e-8 and 1e-10 (measured: 1.39264 ms at 1e-8, 1e-9 and 1e-10)."""
+    from controllers.reference import IntegrationError, observer_band_time
+
+    (scenario,) = load_scenario(ROOT / "scenarios" / "fixed_time_sweep.yaml", [], variant="plant_observer")
+    args = (scenario.slaves["controller"].values, scenario.slaves["observer"].values, scenario.model, 1e7)
+    reached = []
+    for rtol in (1e-8, 1e-10):
+        with pytest.raises(
+            IntegrationError, match=r"Radau failed towards 1e\+07 rad at t = 0\.0013926\d* s: Required"
+        ) as exc:
+            observer_band_time(*args, stop=0.01, rtol=rtol)
+        reached.append(exc.value.reached)
+    assert reached[0] == pytest.approx(reached[1], rel=1e-6)
+
+
+def test_the_reference_script_keeps_where_the_integration_stopped(tmp_path, capsys):
+    script = _script("continuous_reference")
+    assert script.main(["--series", "plant_observer", "--errors", "1e7", "--rtol", "1e-8", "--out", str(tmp_path)]) == 0
+    point = json.loads((tmp_path / "reference.json").read_text())["series"]["plant_observer"]["1e+07"]
+    assert math.isnan(point["abs_band_time"]) and point["failed_at"] == pytest.approx(1.39264e-3, rel=1e-5)
+    assert "Radau stopped at t = 0.00139264 s" in capsys.readouterr().out
+    assert script.main(["--errors", "1e3,x", "--out", str(tmp_path)]) == 2
+    assert "--errors: expected 1 to 100 values > 0 (rad), found 1e3,x" in capsys.readouterr().err
