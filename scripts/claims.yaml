@@ -134,6 +134,11 @@ commands:
     args: [--series, plant_states]
     output: reference.json
     speed: slow
+  reference_plant_observer_far:  # beyond the grid: where Radau stops, at two tolerances
+    script: scripts/continuous_reference.py
+    args: [--series, plant_observer, --errors, '1e6,1e7', --check]
+    output: reference.json
+    speed: slow
   reference_plant_observer:  # the whole grid, and again at a tenth of the tolerance
     script: scripts/continuous_reference.py
     args: [--series, plant_observer, --check]
@@ -4647,6 +4652,19 @@ claims:
   text: '  and the time has not levelled off by 1e5 rad ({} s). It is faster than the loop on true states'
   values:
   - {from: reference_plant_observer, file: reference.json, key: [series, plant_observer, '100000', abs_band_time], format: '#.4g'}
+- doc: docs/sweeps.md
+  text: '1e6 rad Radau stops at a time that depends on the tolerance ({} s at rtol 1e-9, {} s at'
+  values:
+  - {from: reference_plant_observer_far, file: reference.json, key: [series, plant_observer, '1e+06', failed_at], format: .3g}
+  - {from: reference_plant_observer_far, file: reference.json, key: [check, plant_observer, points, '1e+06', failed_at], format: .3g}
+- doc: docs/sweeps.md
+  text: 'the solver''s limit, not shown to be the loop''s. From 1e7 rad it stops at {} ms at rtol 1e-9'
+  values:
+  - {from: reference_plant_observer_far, file: reference.json, key: [series, plant_observer, '1e+07', failed_at], format: .4g, scale: 1000.0}
+- doc: docs/sweeps.md
+  text: 'and {} ms at 1e-10, with the same state, grown by orders of magnitude within the first'
+  values:
+  - {from: reference_plant_observer_far, file: reference.json, key: [check, plant_observer, points, '1e+07', failed_at], format: .4g, scale: 1000.0}
 # ---- numbers of docs/sweeps.md's text that repeat a registered table cell
 - doc: docs/sweeps.md
   text: '  ({} s for the decade ending at 1e4 rad): the data neither shows fixed-time behaviour nor excludes it'
