@@ -431,8 +431,8 @@ def observer_loop(
     ValueError
         The exact high-power term, a switching without a smooth right side and no boundary
         layer, or an unknown law.
-    RuntimeError
-        Radau failed.
+    IntegrationError
+        Radau could not go on (a RuntimeError; ``reached`` is the time it stopped at).
     """
     from controllers.observer import FixedTimeObserver, linear_gain
 
