@@ -2,10 +2,11 @@
 
 The registry (``scripts/claims.yaml``) names the commands (``slfm run`` or ``slfm sweep`` of a
 scenario, fast or slow) and the claims: a line of a document with ``{}`` where the numbers go, and
-for each number where it comes from (a key of metrics.json, a column of one row of sweep.csv, a key
-of summary.json, the minimum or maximum of a recorded signal or its largest difference from another
-run's, the difference or ratio of two of these, or the minimum, maximum, mean or sum of several) and
-the precision it is printed with.
+for each number where it comes from (a key of metrics.json, a column of one row of sweep.csv or the
+minimum, maximum, median, mean or count of a column over the rows that match, runs chosen also by
+why they did not settle; a key of summary.json, the minimum or maximum of a recorded signal or its
+largest difference from another run's, the difference or ratio of two of these, or the minimum,
+maximum, mean or sum of several) and the precision it is printed with.
 ``--check`` runs the commands and fails on any line of a document that does not hold the re-made
 numbers as printed; ``--write`` rewrites those lines.
 
@@ -38,6 +39,10 @@ import numpy as np
 import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from orchestrator.studies.sweep import failure_classes  # noqa: E402
+
 REGISTRY = ROOT / "scripts" / "claims.yaml"
 NUMBER = r"[-−+]?(?:\d+(?:\.\d*)?|\.\d+)(?:e[-+]?\d+)?"
 MAX_CLAIMS = 10_000
@@ -191,7 +196,12 @@ def _rows(
         # one row per run (the last, should a table hold a run twice); a figure's table has no runs
         cache[path] = list({r.get("run"): r for r in table}.values()) if name == "sweep.csv" else table
     rows = cache[path]
+    if "class" in where and name == "sweep.csv":  # why a run did not settle, as summary.json counts it
+        classes = cache.setdefault(("classes", out), failure_classes(out, ROOT))
+        rows = [r for r in rows if classes.get(r.get("run", "")) == where["class"]]
     for key, want in where.items():
+        if key == "class":
+            continue
         if isinstance(want, dict):  # a range: {min: A, max: B}, either bound optional
             lo, hi = want.get("min", -math.inf), want.get("max", math.inf)
             rows = [r for r in rows if lo * (1 - 1e-9) <= _number(r.get(key)) <= hi * (1 + 1e-9)]
@@ -258,7 +268,7 @@ def measure(spec: dict[str, Any], outs: dict[str, Path], cache: dict[Path, Any])
         cells = [_number(r.get(spec["column"])) for r in rows]
         if reduce == "count":
             value = float(sum(1 for c in cells if math.isfinite(c)))
-        elif reduce in ("min", "max", "median"):
+        elif reduce in ("min", "max", "median", "mean"):
             finite = [c for c in cells if math.isfinite(c)]
             value = float(getattr(np, reduce)(finite)) if finite else math.nan
         elif len(rows) != 1:

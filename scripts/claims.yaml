@@ -1,7 +1,9 @@
 # The numbers README.md and docs/ publish from runs, each with the command that makes it
 # (scripts/claims.py). A claim is one line of a document with {} where its numbers go; each value
 # names its command (from), where the number is (key: in metrics.json or, with file:, another JSON
-# file; column: and where: one row of sweep.csv; signal: and reduce: a recorded signal of a
+# file; column: and where: one row of sweep.csv, or with reduce: (min, max, median, mean, count)
+# the rows that match, where: class: selecting runs by why they did not settle, as summary.json
+# counts them (settled, unstable, diverged, ...); signal: and reduce: a recorded signal of a
 # one-variant run, reduce: max_abs_diff with against: its largest difference from another run's;
 # minus: a second number subtracted; divide: divided by a second number; of: a list of numbers,
 # each naming its place, and combine: min, max, mean or sum of them; scale: a factor; percent_of:
@@ -7087,6 +7089,33 @@ claims:
       scale: -1.0
     combine: sum
     format: .0f
+- doc: docs/sweeps.md
+  text: '  first mode than the settled plants (mean ω1 {} rad/s for the unstable, {} for the diverged,'
+  values:
+  - from: montecarlo
+    column: slaves.plant.parameters.omega1
+    where:
+      variant: proposed
+      class: unstable
+    reduce: mean
+    format: .1f
+  - from: montecarlo
+    column: slaves.plant.parameters.omega1
+    where:
+      variant: proposed
+      class: diverged
+    reduce: mean
+    format: .1f
+- doc: docs/sweeps.md
+  text: '  {} for the settled): a cause the zero test does not cover.'
+  values:
+  - from: montecarlo
+    column: slaves.plant.parameters.omega1
+    where:
+      variant: proposed
+      class: settled
+    reduce: mean
+    format: .1f
 - doc: docs/sweeps.md
   text: design, whose flat output keeps ρ ≤ 1 over the whole box, settles all {} of these
   values:

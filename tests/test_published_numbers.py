@@ -19,6 +19,7 @@ from controllers.nntsm import surface_gains
 from controllers.reference import band_time, error_from_surfaces, surfaces_from_error
 from controllers.surfaces import surfaces
 from fmus.presets import preset
+from orchestrator.errors import SweepError
 from orchestrator.scenario.files import load_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -558,3 +559,49 @@ def test_the_reference_script_keeps_where_the_integration_stopped(tmp_path, caps
     assert "Radau stopped at t = 0.00139264 s" in capsys.readouterr().out
     assert script.main(["--errors", "1e3,x", "--out", str(tmp_path)]) == 2
     assert "--errors: expected 1 to 100 values > 0 (rad), found 1e3,x" in capsys.readouterr().err
+
+
+def test_runs_are_selected_by_why_they_did_not_settle_as_the_summary_counts_them(tmp_path):
+    from orchestrator.studies.summary import summarize
+    from orchestrator.studies.sweep import failure_classes
+
+    out = tmp_path / "mc"
+    out.mkdir()
+    meta = {"signature": "x", "scenario": "scenarios/robustness_montecarlo.yaml", "sets": [], "sweep": {}, "runs": 5}
+    (out / "sweep.json").write_text(json.dumps(meta), encoding="utf-8")
+    header = "run,variant,status,error,slaves.plant.parameters.omega1,slaves.plant.parameters.J_t"
+    header += ",tip.settling_time,tip.overshoot_pct,control.saturated_fraction"
+    rows = [
+        "0,proposed,completed,,21.0,,2.5,0.0,0.0",
+        "1,proposed,completed,,19.0,,,150.0,0.0",  # unstable
+        "2,proposed,failed,slave controller.tau failed at t = 4.4 s: output is nan,17.0,,,,",  # diverged
+        "3,proposed,completed,,20.0,,,150.0,0.0",  # unstable
+        "4,proposed,completed,,18.0,0.4,,,0.0",  # J_t doubled: the flat output's zero in the right half-plane
+    ]
+    (out / "sweep.csv").write_text("\n".join([header, *rows]) + "\n", encoding="utf-8")
+    classes = failure_classes(out, ROOT)
+    assert classes == {
+        "0": "settled",
+        "1": "unstable",
+        "2": "diverged",
+        "3": "unstable",
+        "4": "right-half-plane zero",
+    }
+    # the classes summary.json counts for the same rows
+    nominal = {s.variant: s for s in load_scenario(ROOT / "scenarios" / "robustness_montecarlo.yaml")}
+    from orchestrator import plugins
+
+    table = list(csv.DictReader((out / "sweep.csv").open(encoding="utf-8")))
+    counted = summarize(table, nominal, "tip", plugins.registry().classifiers)["proposed"]["not_settled"]
+    assert counted == {"unstable": 2, "diverged": 1, "right-half-plane zero": 1}
+    outs, cache = {"mc": out}, {}
+
+    def value(**spec):
+        return claims.measure({"from": "mc", "column": "slaves.plant.parameters.omega1", **spec}, outs, cache)
+
+    assert value(where={"class": "unstable"}, reduce="mean") == 19.5
+    assert value(where={"class": "diverged"}) == 17.0
+    assert value(where={"class": "settled", "variant": "proposed"}, reduce="count") == 1.0
+    assert math.isnan(value(where={"class": "step size"}, reduce="mean"))
+    with pytest.raises(SweepError, match=r"no sweep\.json: not a sweep's folder"):
+        failure_classes(tmp_path, ROOT)

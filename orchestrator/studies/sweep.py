@@ -43,7 +43,7 @@ from orchestrator.scenario.files import Scenario, key_parts, load_scenario
 from orchestrator.scenario.limits import sweep_problem, sweep_size
 from orchestrator.scenario.slave_types import slave_type
 from orchestrator.studies import executors
-from orchestrator.studies.summary import json_ready, settled, summarize
+from orchestrator.studies.summary import failure_class, json_ready, settled, summarize
 
 STEP_KEYS = (
     "settling_time",
@@ -350,6 +350,44 @@ def _read_meta(path: Path) -> dict[str, Any] | None:
     if not isinstance(meta, dict) or not isinstance(meta.get("signature"), str):
         raise SweepError(f"{path} is not a sweep record; remove it (with sweep.csv) or choose another --out")
     return meta
+
+
+def failure_classes(out: Path, root: Path | None = None) -> dict[str, str]:
+    """Why each run of the finished sweep in ``out`` did not settle, as summary.json counts it.
+
+    Parameters
+    ----------
+    out : Path
+        The sweep's folder (sweep.json and sweep.csv).
+    root : Path, optional
+        The folder the sweep's scenario path in sweep.json is relative to (default: the current one).
+
+    Returns
+    -------
+    dict
+        Run number (as in sweep.csv) to its class: ``settled``, or a class of
+        :func:`orchestrator.studies.summary.failure_class`; empty for a sweep without step metrics.
+
+    Raises
+    ------
+    SweepError
+        ``out`` holds no sweep (or a damaged sweep.json).
+    """
+    meta = _read_meta(out / "sweep.json")
+    if meta is None:
+        raise SweepError(f"{out}: no sweep.json: not a sweep's folder")
+    scenario = Path(str(meta["scenario"]))
+    nominal = load_scenario(
+        root / scenario if root is not None and not scenario.is_absolute() else scenario, meta["sets"]
+    )
+    by = (nominal[0].metrics or {}).get("settled_by")
+    if by is None:
+        return {}
+    variants = {scn.variant: scn for scn in nominal}
+    classifiers = plugins.registry().classifiers
+    return {
+        r["run"]: failure_class(r, variants.get(r["variant"]), by, classifiers) for r in read_table(out / "sweep.csv")
+    }
 
 
 def run_sweep(
