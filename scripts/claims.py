@@ -3,7 +3,7 @@
 The registry (``scripts/claims.yaml``) names the commands (``slfm run`` or ``slfm sweep`` of a
 scenario, fast or slow) and the claims: a line of a document with ``{}`` where the numbers go, and
 for each number where it comes from (a key of metrics.json, a column of one row of sweep.csv or the
-minimum, maximum, median, mean or count of a column over the rows that match, runs chosen also by
+minimum, maximum, median, mean, sum or count of a column over the rows that match, runs chosen also by
 why they did not settle; a key of summary.json, the minimum or maximum of a recorded signal or its
 largest difference from another run's, the difference or ratio of two of these, or the minimum,
 maximum, mean or sum of several) and the precision it is printed with.
@@ -268,7 +268,7 @@ def measure(spec: dict[str, Any], outs: dict[str, Path], cache: dict[Path, Any])
         cells = [_number(r.get(spec["column"])) for r in rows]
         if reduce == "count":
             value = float(sum(1 for c in cells if math.isfinite(c)))
-        elif reduce in ("min", "max", "median", "mean"):
+        elif reduce in ("min", "max", "median", "mean", "sum"):
             finite = [c for c in cells if math.isfinite(c)]
             value = float(getattr(np, reduce)(finite)) if finite else math.nan
         elif len(rows) != 1:

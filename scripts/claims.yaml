@@ -1,7 +1,7 @@
 # The numbers README.md and docs/ publish from runs, each with the command that makes it
 # (scripts/claims.py). A claim is one line of a document with {} where its numbers go; each value
 # names its command (from), where the number is (key: in metrics.json or, with file:, another JSON
-# file; column: and where: one row of sweep.csv, or with reduce: (min, max, median, mean, count)
+# file; column: and where: one row of sweep.csv, or with reduce: (min, max, median, mean, sum, count)
 # the rows that match, where: class: selecting runs by why they did not settle, as summary.json
 # counts them (settled, unstable, diverged, ...); signal: and reduce: a recorded signal of a
 # one-variant run, reduce: max_abs_diff with against: its largest difference from another run's;
@@ -7634,3 +7634,29 @@ claims:
   values:
   - {from: proposed_nominal, key: variants.proposed.robustness.rho_max, format: .3g}
   - {from: model_numbers, file: model.json, key: physical_box.rho.max, format: .2f}
+- doc: docs/performance.md
+  text: 'native loop, stepping {} million communication steps (`run.ticks` summed: the 60 runs'
+  values:
+  - from: fixed_time_compiled
+    column: run.ticks
+    reduce: sum
+    scale: 1.0e-6
+    format: .1f
+- doc: docs/performance.md
+  text: 'The Monte Carlo study ({} runs of 10 s at h = 1 ms, {} million steps, and the {} that do'
+  values:
+  - from: montecarlo_compiled
+    column: run.ticks
+    reduce: count
+    format: .0f
+  - from: montecarlo_compiled
+    column: run.ticks
+    reduce: sum
+    scale: 1.0e-6
+    format: .1f
+  - from: montecarlo_compiled
+    column: run.ticks
+    where:
+      recheck.status: completed
+    reduce: count
+    format: .0f

@@ -96,6 +96,7 @@ def test_values_come_from_the_row_the_column_and_the_arithmetic_named(tmp_path):
     assert value(column="t", where={"variant": "b", "x": 1.0}, divide={"where": {"variant": "a", "x": 1.0}}) == 2.8
     assert value(column="t", where={"x": {"max": 1.0}}, reduce="max") == 7.0  # run 2 held twice: once
     assert value(column="t", where={"variant": "b"}, reduce="count") == 1.0
+    assert value(column="t", where={"variant": "a"}, reduce="sum") == 6.5
     assert math.isnan(value(column="t", where={"variant": "b", "x": 10.0}))
     assert value(file="summary.json", key=["v", "n.1"]) == 3.0
     with pytest.raises(claims.ClaimsError, match=r"2 rows match \{'x': 1\.0\}, expected one"):
