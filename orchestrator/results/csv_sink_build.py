@@ -49,8 +49,10 @@ def _power(k: int) -> tuple[int, int]:
     return g, beta
 
 
+@cache
 def powers_header() -> str:
-    """csv_powers.h: the exact tables of csv_sink.c, computed with Python's integers."""
+    """csv_powers.h: the exact tables of csv_sink.c, computed with Python's integers (once: the sink
+    and its library are built from the same tables)."""
     qs = range(Q_MIN, Q_MAX + 1)
     k_regular = [_floor_log10(2**q, 1) if q >= 0 else _floor_log10(1, 2**-q) for q in qs]
     k_irregular = [_floor_log10(3 * 2**q, 4) if q >= 0 else _floor_log10(3, 4 * 2**-q) for q in qs]
