@@ -16,10 +16,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from orchestrator.results import csv_sink_build
-from orchestrator.results.csv_sink import format_rows, frame_header
+from orchestrator.results import csv_sink_build, recorder
+from orchestrator.results.csv_sink import TEXT_FLAG, format_rows, frame_header
 from orchestrator.results.csv_sink_build import _floor_log10, _power, native_sink
 from orchestrator.results.recorder import Recorder, read_csv
+from orchestrator.results.sink_ring import SinkRing
 
 
 @pytest.fixture(scope="module")
@@ -205,6 +206,13 @@ def test_recorder_streams_every_row_it_keeps(tmp_path, monkeypatch, native):
     assert path.read_bytes().split(b"\n", 1)[1] == format_rows(expected.astype("<f8").tobytes(), 4)
 
 
+def sink_is_busy(rec: Recorder) -> bool:
+    """Whether the sink has rows to format that the recorder's next chunk could find waiting."""
+    if rec._ring is not None:
+        return rec._ring.rows_unfinished()[0] > 0
+    return rec._sink_is_behind()
+
+
 @pytest.mark.parametrize("native", [True, False], ids=["c-sink", "python-sink"])
 def test_the_recorder_formats_what_a_stopped_sink_leaves_waiting(tmp_path, monkeypatch, native):
     if not native:
@@ -213,23 +221,26 @@ def test_the_recorder_formats_what_a_stopped_sink_leaves_waiting(tmp_path, monke
     path = tmp_path / "rows.csv"
     rec = Recorder(path, ["a.x", "b.y"], [0, 1], n_steps=600, flush_rows=50)
     assert rec._proc is not None
+    assert (rec._ring is not None) == native  # the C sink reads payloads from shared memory, the Python one does not
     formatted_here = []
-    format_here = rec._format_here
-    monkeypatch.setattr(rec, "_format_here", lambda rows: formatted_here.append(len(rows)) or format_here(rows))
+    format_here = rec._format
+    monkeypatch.setattr(rec, "_format", lambda rows, *at: formatted_here.append(len(rows)) or format_here(rows, *at))
     rng = np.random.default_rng(11)
     values = rng.normal(size=(600, 2)) * 10.0 ** rng.integers(-15, 15, size=(600, 2))
-    os.kill(rec._proc.pid, signal.SIGSTOP)  # the sink reads nothing: every chunk after the first waits
+    os.kill(rec._proc.pid, signal.SIGSTOP)  # the sink reads nothing: chunks wait
     try:
         for k in range(300):
             rec(k, k * 1e-3, list(values[k]))
     finally:
         os.kill(rec._proc.pid, signal.SIGCONT)
-    assert len(formatted_here) == 5  # chunks 2 to 6 of 50 rows (3 doubles each) found the first waiting
-    assert formatted_here == [50 * 3 * 8] * 5
+    # Of six chunks of 50 rows (3 doubles each): with the ring, those after two unfinished ones; through
+    # the pipe, those that find a whole chunk waiting in it (all but the first).
+    here = 4 if native else 5
+    assert formatted_here == [50 * 3 * 8] * here
 
     def drained() -> None:  # a SCHED_IDLE sink runs only when a core is free
         deadline = time.monotonic() + 120
-        while rec._sink_is_behind() and time.monotonic() < deadline:
+        while sink_is_busy(rec) and time.monotonic() < deadline:
             time.sleep(0.01)
 
     for k in range(300, 600):  # a sink that keeps up gets rows
@@ -237,7 +248,7 @@ def test_the_recorder_formats_what_a_stopped_sink_leaves_waiting(tmp_path, monke
             drained()
         rec(k, k * 1e-3, list(values[k]))
     rec.close()
-    assert len(formatted_here) == 5
+    assert len(formatted_here) == here
     expected = np.column_stack([np.arange(600) * 1e-3, values])
     assert path.read_bytes().split(b"\n", 1)[1] == format_rows(expected.astype("<f8").tobytes(), 3)
 
@@ -250,3 +261,94 @@ def test_the_sink_bench_checks_its_text_and_its_arguments():
     assert "1200 rows of 30 values" in done.stdout and "to file" in done.stdout and "to /dev/null" in done.stdout
     done = subprocess.run([*script, "--rows", "0"], cwd=root, capture_output=True, text=True)
     assert done.returncode == 1 and "--rows must be 1..10000000" in done.stderr
+
+
+def start_ring_sink(sink: Path, out: Path, columns: int, ring: SinkRing) -> subprocess.Popen:
+    out.write_bytes(b"")
+    command = [str(sink), str(out), str(columns), str(ring.size), str(ring.fd), str(ring.ack_write)]
+    proc = subprocess.Popen(
+        command, stdin=subprocess.PIPE, stderr=subprocess.PIPE, pass_fds=(ring.fd, ring.ack_write), bufsize=0
+    )
+    ring.started()
+    return proc
+
+
+def test_the_c_sink_reads_payloads_from_a_shared_ring(sink, tmp_path):
+    ring = SinkRing(2048)
+    out = tmp_path / "ring.csv"
+    proc = start_ring_sink(sink, out, 3, ring)
+    rng = np.random.default_rng(5)
+    expected, wrapped = b"", 0
+    for i in range(40):
+        rows = (rng.normal(size=(i % 7 + 1, 3)) * 10.0 ** rng.integers(-9, 9, size=(i % 7 + 1, 3))).astype("<f8")
+        payload = rows.tobytes()
+        expected += format_rows(payload, 3)
+        if i % 5 == 4:  # through the pipe, between frames in the ring
+            proc.stdin.write(frame_header(len(payload), text=False) + payload)
+            ring.piped(len(payload), rows=True)
+            continue
+        text = i % 3 == 0  # text of odd lengths: the next payload starts at the next multiple of 8
+        if text:
+            payload = format_rows(payload, 3)
+        offset, flags = ring.place(len(payload))
+        ring.map[offset : offset + len(payload)] = payload
+        wrapped += bool(flags & SinkRing.WRAP_FLAG)
+        header = ring.put(flags, len(payload), rows=not text) | (TEXT_FLAG if text else 0)
+        proc.stdin.write(header.to_bytes(8, "little"))
+        proc.stdin.flush()
+    ring.wait_all()  # every frame acknowledged: the CSV is complete before the sink exits
+    assert out.read_bytes() == expected
+    assert wrapped >= 2 and ring.rows_unfinished() == (0, 0)
+    proc.stdin.close()
+    assert proc.wait(timeout=60) == 0
+    ring.close()
+
+
+def test_a_ring_frame_past_the_ring_or_without_one_is_refused(sink, tmp_path):
+    ring = SinkRing(4096)
+    proc = start_ring_sink(sink, tmp_path / "x.csv", 2, ring)
+    header = (4096 + 16) | SinkRing.RING_FLAG
+    _, err = proc.communicate(header.to_bytes(8, "little"), timeout=60)
+    assert proc.returncode == 2
+    assert "a frame of 4112 bytes at 0: past the ring's end (4096 bytes)" in err.decode()
+    ring.close()
+    header = (16 | SinkRing.RING_FLAG).to_bytes(8, "little")
+    proc = subprocess.run([str(sink), str(tmp_path / "x.csv"), "2"], input=header, capture_output=True)
+    assert proc.returncode == 2
+    assert "a frame header of 16 bytes of rows in a ring: not a frame of 2 columns" in proc.stderr.decode()
+    proc = subprocess.run([str(sink), "x.csv", "2", "4100", "3", "4"], input=b"", capture_output=True)
+    assert proc.returncode == 2 and "RING_BYTES a multiple of 8" in proc.stderr.decode()
+
+
+@pytest.mark.parametrize("native", [True, False], ids=["c-sink", "python-sink"])
+def test_the_recorder_formats_the_rest_when_its_sink_is_killed(tmp_path, monkeypatch, native):
+    if not native:
+        monkeypatch.setattr(csv_sink_build, "native_sink", lambda: None)
+    path = tmp_path / "rows.csv"
+    rec = Recorder(path, ["a.x", "b.y"], [0, 1], n_steps=400, flush_rows=20)
+    assert rec._proc is not None
+    values = np.random.default_rng(2).normal(size=(400, 2))
+    for k in range(400):
+        if k == 150:
+            os.kill(rec._proc.pid, signal.SIGKILL)
+        rec(k, k * 1e-3, list(values[k]))
+    rec.close()
+    assert rec._proc is None and rec._ring is None
+    expected = np.column_stack([np.arange(400) * 1e-3, values])
+    assert path.read_bytes().split(b"\n", 1)[1] == format_rows(expected.astype("<f8").tobytes(), 3)
+
+
+def test_a_recorder_does_not_wait_for_its_sink_to_exit(tmp_path):
+    path = tmp_path / "rows.csv"
+    rec = Recorder(path, ["a.x"], [0], n_steps=1000, flush_rows=100)
+    proc = rec._proc
+    assert proc is not None and rec._ring is not None
+    for k in range(1000):
+        rec(k, k * 1e-3, [k * 0.5])
+    rec.close()
+    assert rec._proc is None and proc in recorder._exiting  # left to exit: the CSV was complete
+    _, data = read_csv(path)
+    np.testing.assert_array_equal(data, np.column_stack([np.arange(1000) * 1e-3, np.arange(1000) * 0.5]))
+    assert proc.wait(timeout=60) == 0
+    recorder._reap()
+    assert proc not in recorder._exiting

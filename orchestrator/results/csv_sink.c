@@ -7,6 +7,16 @@
  * A frame is an 8-byte little-endian header, the payload's length in bytes with bit 63 set for
  * text, then the payload: rows of COLUMNS little-endian doubles, or whole CSV lines to copy.
  *
+ * _csv_sink FILE COLUMNS RING_BYTES RING_FD ACK_FD: the payloads may instead be in a ring of
+ * RING_BYTES shared with the recorder (mapped from RING_FD; a header with bit 62 set, the payload
+ * not in the pipe), so that
+ * no payload is copied through the pipe (into it, then out of it: a sixth of the CPU time the
+ * stream costs). Each payload starts at the next multiple of 8 after the previous one, or at the
+ * ring's start if the header has bit 61 set. After each frame (in the ring or not) this writes the
+ * count of ring bytes it is done with (8 bytes, the skipped ones included) to ACK_FD, so that the
+ * recorder knows which bytes it may overwrite, how far behind this is, and when the CSV is
+ * complete (it need not wait for this process to exit, which takes most of a millisecond).
+ *
  * It ignores SIGINT and SIGTERM (a Ctrl-C reaches the whole process group) and ends when its input
  * closes, so whatever the simulation sent is on disk even if the simulation was killed: of a frame
  * cut short, the whole rows (or lines) that arrived.
@@ -34,12 +44,14 @@
 #endif
 #include <errno.h>
 #include <fcntl.h>
+#include <stdint.h>
 #include <math.h>
 #include <signal.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 #include <unistd.h>
 
 #include "csv_powers.h"
@@ -264,7 +276,11 @@ static void yield_to_the_simulation(void) {
 }
 
 #define TEXT_FLAG (1ULL << 63)
+#define RING_FLAG (1ULL << 62)
+#define WRAP_FLAG (1ULL << 61)
+#define FLAGS (TEXT_FLAG | RING_FLAG | WRAP_FLAG)
 #define FRAME_MAX (1ULL << 40) /* bytes of one frame's payload: far more than a recorder's chunk */
+#define RING_MAX (1ULL << 32)
 
 /* What is left of the frame being read, and its kind. */
 typedef struct {
@@ -278,30 +294,107 @@ static size_t ready(const Frame *f, const char *at, size_t n, size_t row) {
     return f->text ? whole_lines(at, n) : n - n % row;
 }
 
-int main(int argc, char **argv) {
+/* The ring shared with the recorder, and how far this process is through it. */
+typedef struct {
+    const char *base;
+    u64 bytes;
+    u64 done; /* ring bytes consumed since the start, the skipped ones included */
+    int acks; /* where to say so */
+} Ring;
+
+/* Append text (whole lines) to the file: 0, or the exit code after a failed write, which cuts the file back to
+ * its last whole line (every line that fitted stays), so what is there is a readable CSV. */
+static int append(int fd, const char *path, const char *text, size_t length) {
+    off_t kept = lseek(fd, 0, SEEK_END);
+    size_t done;
+    if (write_all(fd, text, length, &done) == 0) return 0;
+    int failure = errno;
+    off_t keep = kept + (off_t)whole_lines(text, done);
+    if (kept >= 0 && ftruncate(fd, keep) != 0) perror("slfm csv sink: ftruncate");
+    fprintf(stderr, "slfm csv sink: errno %d: cannot write %s: %s\n", failure, path, strerror(failure));
+    return 3;
+}
+
+/* Say that a frame is written and how far this is through the ring: 0, or the exit code if the recorder is gone. */
+static int acknowledge(const Ring *ring) {
+    u64 done = ring->done;
+    if (write(ring->acks, &done, sizeof done) == (ssize_t)sizeof done) return 0;
+    perror("slfm csv sink: the ring's acknowledgement");
+    return 1;
+}
+
+/* A frame whose payload of `length` bytes is in the ring: append it, then acknowledge it. */
+static int ring_frame(Ring *ring, u64 header, u64 length, int fd, const char *path, size_t columns, char *out) {
+    u64 at = (ring->done + 7) & ~7ULL, offset = at % ring->bytes;
+    if (header & WRAP_FLAG) {
+        at += ring->bytes - offset;
+        offset = 0;
+    }
+    if (length > ring->bytes - offset) {
+        fprintf(stderr, "slfm csv sink: a frame of %llu bytes at %llu: past the ring's end (%llu bytes)\n",
+                length, offset, ring->bytes);
+        return 2;
+    }
+    const char *payload = ring->base + offset;
+    int code = header & TEXT_FLAG ? append(fd, path, payload, (size_t)length)
+                                  : append(fd, path, out, format_rows((const double *)(const void *)payload,
+                                                                      (size_t)length / 8, columns, out));
+    if (code) return code;
+    ring->done = at + length;
+    return acknowledge(ring);
+}
+
+/* A non-negative integer argument up to `most`, or -1. */
+static long long number(const char *text, unsigned long long most) {
     char *end = NULL;
-    unsigned long columns = argc == 3 ? strtoul(argv[2], &end, 10) : 0;
-    if (argc != 3 || *end != '\0' || columns == 0 || columns > 1000000) {
-        fprintf(stderr, "usage: %s FILE COLUMNS (COLUMNS a positive integer)\n", argv[0]);
+    errno = 0;
+    unsigned long long n = strtoull(text, &end, 10);
+    return *text >= '0' && *text <= '9' && *end == '\0' && errno == 0 && n <= most ? (long long)n : -1;
+}
+
+int main(int argc, char **argv) {
+    long long columns = argc == 3 || argc == 6 ? number(argv[2], 1000000) : -1;
+    long long ring_bytes = argc == 6 ? number(argv[3], RING_MAX) : 0;
+    long long ring_fd = argc == 6 ? number(argv[4], 1 << 20) : 0, acks = argc == 6 ? number(argv[5], 1 << 20) : 0;
+    if (columns <= 0 || ring_bytes < 0 || ring_fd < 0 || acks < 0 ||
+        (argc == 6 && (ring_bytes < 8 * columns || ring_bytes % 8))) {
+        fprintf(stderr, "usage: %s FILE COLUMNS [RING_BYTES RING_FD ACK_FD] (COLUMNS a positive integer; RING_BYTES "
+                        "a multiple of 8 that holds a row)\n",
+                argv[0]);
         return 2;
     }
     signal(SIGINT, SIG_IGN);
     signal(SIGTERM, SIG_IGN);
     signal(SIGXFSZ, SIG_IGN); /* past a file-size limit write() then fails with EFBIG, and the file is cut back */
+    signal(SIGPIPE, SIG_IGN); /* an acknowledgement to a recorder that is gone fails with EPIPE instead */
     yield_to_the_simulation();
+    Ring ring = {NULL, (u64)ring_bytes, 0, (int)acks};
+    if (ring_bytes) {
+#ifdef MAP_POPULATE
+        int populate = MAP_POPULATE; /* the pages mapped at once, not one fault each */
+#else
+        int populate = 0;
+#endif
+        void *base = mmap(NULL, (size_t)ring_bytes, PROT_READ, MAP_SHARED | populate, (int)ring_fd, 0);
+        if (base == MAP_FAILED) {
+            fprintf(stderr, "slfm csv sink: cannot map the ring: %s\n", strerror(errno));
+            return 1;
+        }
+        ring.base = base;
+    }
     int fd = open(argv[1], O_WRONLY | O_APPEND);
     if (fd < 0) {
         fprintf(stderr, "slfm csv sink: cannot open %s: %s\n", argv[1], strerror(errno));
         return 1;
     }
-    /* room for the rows of one read, and at least one whole line of text with its header */
-    size_t row = 8 * columns, rows = READ_BYTES / row > 0 ? READ_BYTES / row : 1;
-    size_t cap = row * rows > columns * MAX_TEXT ? row * rows : columns * MAX_TEXT;
-    cap += 8;
-    size_t have = 0;
+    /* room for one read (at least one whole line of text with its header), and the text of its values or of a
+     * ring's worth of rows */
+    size_t row = 8 * (size_t)columns, cap = (READ_BYTES > columns * MAX_TEXT ? READ_BYTES : columns * MAX_TEXT) + 8;
+    size_t rows = (size_t)(ring_bytes / row), have = 0;
+    size_t most = cap / 8 > rows * (size_t)columns ? cap / 8 : rows * (size_t)columns;
     char *in = malloc(cap);
-    double *values = malloc(row * rows);
-    char *out = malloc(columns * rows * MAX_TEXT + TEXT_SLACK);
+    double *values = malloc(cap);
+    char *out = malloc(most * MAX_TEXT + TEXT_SLACK);
     if (!in || !values || !out) {
         fprintf(stderr, "slfm csv sink: out of memory\n");
         return 1;
@@ -318,14 +411,22 @@ int main(int argc, char **argv) {
                 if (have - at < 8) break;
                 u64 header;
                 memcpy(&header, in + at, 8);
+                at += 8;
+                u64 length = header & ~FLAGS;
+                if (length && length <= FRAME_MAX && (header & TEXT_FLAG || length % row == 0) && ring.base &&
+                    header & RING_FLAG) {
+                    int code = ring_frame(&ring, header, length, fd, argv[1], (size_t)columns, out);
+                    if (code) return code;
+                    continue;
+                }
                 frame.text = (header & TEXT_FLAG) != 0;
-                frame.left = header & ~TEXT_FLAG;
-                if (frame.left == 0 || frame.left > FRAME_MAX || (!frame.text && frame.left % row)) {
-                    fprintf(stderr, "slfm csv sink: a frame header of %llu bytes of %s: not a frame of %lu columns\n",
-                            frame.left, frame.text ? "text" : "rows", columns);
+                frame.left = length;
+                if (header & (RING_FLAG | WRAP_FLAG) || frame.left == 0 || frame.left > FRAME_MAX ||
+                    (!frame.text && frame.left % row)) {
+                    fprintf(stderr, "slfm csv sink: a frame header of %llu bytes of %s%s: not a frame of %lld columns\n",
+                            length, frame.text ? "text" : "rows", header & RING_FLAG ? " in a ring" : "", columns);
                     return 2;
                 }
-                at += 8;
             }
             size_t n = ready(&frame, in + at, have - at, row);
             if (n == 0) break;
@@ -336,19 +437,11 @@ int main(int argc, char **argv) {
                 text = out;
                 length = format_rows(values, n / 8, columns, out);
             }
-            off_t kept = lseek(fd, 0, SEEK_END);
-            size_t done;
-            if (write_all(fd, text, length, &done)) {
-                /* a full disk or a file-size limit: cut the file back to its last whole row (every row
-                 * that fitted stays), so what is there is a readable CSV, and say why on the way out */
-                int failure = errno;
-                off_t keep = kept + (off_t)whole_lines(text, done);
-                if (kept >= 0 && ftruncate(fd, keep) != 0) perror("slfm csv sink: ftruncate");
-                fprintf(stderr, "slfm csv sink: errno %d: cannot write %s: %s\n", failure, argv[1], strerror(failure));
-                return 3;
-            }
+            int code = append(fd, argv[1], text, length);
+            if (code) return code;
             at += n;
             frame.left -= n;
+            if (frame.left == 0 && ring.base && (code = acknowledge(&ring))) return code;
         }
         memmove(in, in + at, have - at);
         have -= at;

@@ -18,6 +18,7 @@ from pathlib import Path
 
 from orchestrator import native
 from orchestrator.errors import SlfmError
+from orchestrator.results.sink_ring import SinkRing
 
 _SOURCE = Path(__file__).with_name("csv_sink.c")
 
@@ -125,9 +126,17 @@ def formatter() -> ctypes.CDLL | None:
     return lib
 
 
-def sink_command(path: Path, columns: int) -> list[str]:
-    """The command line of the process that appends rows of ``columns`` doubles to ``path`` as CSV."""
+def sink_command(path: Path, columns: int, ring: SinkRing | None = None) -> list[str]:
+    """The command line of the process that appends rows of ``columns`` doubles to ``path`` as CSV:
+    with ``ring``, the C sink reading payloads from it (the Python sink reads none, so it gets no
+    ring: see :func:`uses_ring`)."""
     program = native_sink()
     if program is not None:
-        return [str(program), str(path), str(columns)]
+        shared = [] if ring is None else [str(ring.size), str(ring.fd), str(ring.ack_write)]
+        return [str(program), str(path), str(columns), *shared]
     return [sys.executable, "-m", "orchestrator.results.csv_sink", str(path), str(columns)]
+
+
+def uses_ring() -> bool:
+    """Whether the sink :func:`sink_command` starts reads payloads from a shared ring (the C sink)."""
+    return native_sink() is not None

@@ -9,10 +9,16 @@ its input before it exits. Values are written as Python's ``repr`` writes them, 
 that reads back to the same double. If the sink cannot be started or dies, the recorder formats
 in-process instead, with ``repr``.
 
-A loop that records faster than the sink formats (the native engine's: a row costs the sink more
-than a step costs the loop) finds a whole chunk still waiting in the pipe at its next flush; it
+The C sink gets its payloads in memory shared with this process (orchestrator.results.sink_ring),
+only the frames' headers through the pipe, and says when it has written each frame; the Python
+sink gets them through the pipe. A loop that records faster than the sink formats (the native
+engine's: a row costs the sink more than a step costs the loop) finds the sink behind at its next
+flush (two chunks of rows not finished; through the pipe, a whole chunk still waiting in it) and
 then formats that chunk itself, with the C sink's own code, and sends the text, so that both cores
-share the formatting instead of the loop waiting for one.
+share the formatting instead of the loop waiting for one. Near the run's end it does so as soon as
+the rows still to come are fewer than those the sink has yet to format, so that the two finish
+together. Once the C sink has written every frame, the CSV is complete and the run goes on
+without waiting for the sink to exit.
 """
 
 from __future__ import annotations
@@ -21,6 +27,7 @@ import csv
 import ctypes
 import fcntl
 import io
+import mmap
 import os
 import re
 import struct
@@ -37,10 +44,12 @@ import numpy as np
 from orchestrator import files
 from orchestrator.engine.slots import slot_getter
 from orchestrator.errors import WriteError
-from orchestrator.results.csv_sink import format_rows, frame_header
-from orchestrator.results.csv_sink_build import formatter, sink_command
+from orchestrator.results.csv_sink import TEXT_FLAG, format_rows, frame_header
+from orchestrator.results.csv_sink_build import formatter, sink_command, uses_ring
+from orchestrator.results.sink_ring import SinkRing
 
 _F_SETPIPE_SZ = 1031  # Linux: enlarge the pipe so the loop does not wait for the sink
+_BEHIND = 2  # frames of rows the sink has not finished: one it formats, one waiting
 
 
 class Recorder:
@@ -85,6 +94,7 @@ class Recorder:
         # room for the whole run (at most 2^20 rows at first: a longer run grows the buffer as it goes)
         self._data = bytearray(self._row_bytes * min(max(int(n_steps), 0) // self.decimation + 2, 1 << 20))
         self._end = 0  # bytes of whole rows recorded
+        self._last = self._row_bytes * (max(int(n_steps), 0) // self.decimation + 1)  # where the rows should end
         self._sent = 0  # bytes of them on their way to the CSV
         self._flush_bytes = self._row_bytes * int(flush_rows) if self.path is not None else 1 << 62
         self._table: np.ndarray | None = None
@@ -95,17 +105,22 @@ class Recorder:
         self._formatter: ctypes.CDLL | None = None
         self._text = bytearray()  # the text of a chunk formatted here
         self._waiting = bytearray(4)  # FIONREAD's answer: bytes in the pipe the sink has not read
+        self._ring: SinkRing | None = None
         if self.path is None:
             return
         files.start(self.path, header_line(self.names).encode())
         if sink:
+            _reap()
             self._errors = tempfile.TemporaryFile()  # the sink's reason, should it fail to write
+            self._formatter = formatter()  # the C sink's formatter, to share its work
+            ring = self._ring = self._new_ring(int(flush_rows))
             try:
                 self._proc = proc = subprocess.Popen(
-                    sink_command(self.path.resolve(), self.width),
+                    sink_command(self.path.resolve(), self.width, ring),
                     stdin=subprocess.PIPE,
                     stderr=self._errors,
                     cwd=str(Path(__file__).resolve().parents[2]),
+                    pass_fds=(ring.fd, ring.ack_write) if ring is not None else (),
                 )
                 assert proc.stdin is not None  # a pipe
                 self._fd = proc.stdin.fileno()
@@ -115,8 +130,32 @@ class Recorder:
                     pass
             except OSError:
                 self._proc = None
-            if self._proc is not None:
-                self._formatter = formatter()  # the C sink's formatter, to share its work
+            if ring is not None:
+                ring.started()
+            if self._proc is None:
+                self._formatter = None
+                self._close_ring()
+
+    def _new_ring(self, flush_rows: int) -> SinkRing | None:
+        """The ring a C sink reads payloads from: room for four chunks of text; None where there is
+        no C sink, no shared memory, or a chunk would need more than 64 MB."""
+        if not uses_ring():
+            return None
+        chunk = self._row_bytes * flush_rows
+        if self._formatter is not None:
+            chunk = max(chunk, self._formatter.slfm_text_bytes(flush_rows * self.width))
+        size = -(-4 * chunk // 4096) * 4096
+        if size > 1 << 26:
+            return None
+        try:
+            return SinkRing(size)
+        except OSError:
+            return None
+
+    def _close_ring(self) -> None:
+        if self._ring is not None:
+            self._ring.close()
+            self._ring = None
 
     @property
     def rows(self) -> int:
@@ -142,7 +181,9 @@ class Recorder:
         if self._proc is not None:
             try:
                 with memoryview(self._data)[self._sent : self._end] as rows:
-                    if self._sink_is_behind():
+                    if self._ring is not None and len(rows) <= self._ring.size // 4:
+                        self._send_in_ring(rows, self._ring)
+                    elif self._sink_is_behind():
                         self._send(self._format_here(rows), text=True)
                     else:
                         self._send(rows, text=False)
@@ -157,6 +198,28 @@ class Recorder:
             raise
         self._sent = self._end
 
+    def _send_in_ring(self, rows: memoryview, ring: SinkRing) -> None:
+        """One frame of rows, or of their text when the sink has not finished two frames of rows,
+        its payload in the ring; OSError if the sink is gone."""
+        n = len(rows) // 8
+        frames, pending = ring.rows_unfinished()
+        # near the end, rows the sink would format after the loop is done are formatted here meanwhile
+        if self._formatter is not None and (frames >= _BEHIND or (frames and self._last - self._end <= pending)):
+            need = self._formatter.slfm_text_bytes(n)
+            if need <= ring.size // 4:
+                offset, flags = ring.place(need)
+                length = self._format(rows, ring.map, offset)
+                self._write_header(ring.put(flags, length, rows=False) | TEXT_FLAG)
+                return
+        offset, flags = ring.place(len(rows))
+        ring.map[offset : offset + len(rows)] = rows
+        self._write_header(ring.put(flags, len(rows), rows=True))
+
+    def _write_header(self, header: int) -> None:
+        view = memoryview(header.to_bytes(8, "little"))
+        while view:
+            view = view[os.write(self._fd, view) :]
+
     def _sink_is_behind(self) -> bool:
         """Whether a whole chunk still waits in the pipe (and this process can format one)."""
         if self._formatter is None:
@@ -169,17 +232,23 @@ class Recorder:
         return int.from_bytes(self._waiting, sys.byteorder) >= self._flush_bytes
 
     def _format_here(self, rows: memoryview) -> memoryview:
-        """The CSV text of whole rows, made by the C sink's own formatter (the same bytes)."""
+        """The CSV text of whole rows in this process's own buffer."""
         assert self._formatter is not None  # only when _sink_is_behind said so
-        n = len(rows) // 8
-        need = self._formatter.slfm_text_bytes(n)
+        need = self._formatter.slfm_text_bytes(len(rows) // 8)
         if len(self._text) < need:
             self._text = bytearray(need)
+        return memoryview(self._text)[: self._format(rows, self._text, 0)]
+
+    def _format(self, rows: memoryview, into: bytearray | mmap.mmap, offset: int) -> int:
+        """Write the CSV text of whole rows at ``into[offset:]`` (room for ``slfm_text_bytes`` of
+        their values) with the C sink's own formatter (the same bytes); returns its length."""
+        assert self._formatter is not None  # only when there is one
+        n = len(rows) // 8
         src = (ctypes.c_char * len(rows)).from_buffer(rows)
-        out = (ctypes.c_char * need).from_buffer(self._text)
-        length = self._formatter.slfm_format_rows(src, n, self.width, out)
+        out = (ctypes.c_char * self._formatter.slfm_text_bytes(n)).from_buffer(into, offset)
+        length: int = self._formatter.slfm_format_rows(src, n, self.width, out)
         del src, out  # they pin the buffers
-        return memoryview(self._text)[:length]
+        return length
 
     def _send(self, payload: memoryview, text: bool) -> None:
         """One frame to the sink; OSError if its pipe is gone."""
@@ -189,6 +258,9 @@ class Recorder:
         view = payload
         while view:
             view = view[os.write(self._fd, view) :]
+        if self._ring is not None:
+            self._ring.piped(len(payload), rows=not text)
+            self._ring.rows_unfinished()  # its acknowledgements read, so that their pipe never fills
 
     def _sink_ended(self) -> None:
         """After the sink's pipe broke or closed: its failure to write is ours; any other end of it
@@ -200,6 +272,7 @@ class Recorder:
         except OSError:
             pass
         code = proc.wait()
+        self._close_ring()
         self._errors.seek(0)
         message = self._errors.read().decode(errors="replace").strip()
         if code == 3:  # it could not write the file, and cut it back to its last whole row
@@ -223,9 +296,29 @@ class Recorder:
         try:
             self.flush()
         finally:
-            if self._proc is not None:
+            if self._proc is not None and not self._sink_finished():
                 self._sink_ended()
                 self.flush()  # what a sink that ended early did not write
+
+    def _sink_finished(self) -> bool:
+        """Whether the sink acknowledged every frame: the CSV is complete, and the sink is left to
+        exit by itself (reaped later); False if it ended first, or has no ring to say so."""
+        if self._ring is None:
+            return False
+        try:
+            self._ring.wait_all()
+        except OSError:
+            return False
+        proc, self._proc = self._proc, None
+        assert proc is not None and proc.stdin is not None  # only while the sink runs
+        try:
+            proc.stdin.close()
+        except OSError:
+            pass
+        self._close_ring()
+        self._errors.close()
+        _exiting.append(proc)
+        return True
 
     @property
     def table(self) -> np.ndarray:
@@ -250,6 +343,14 @@ class Recorder:
     def write_mat(self, path: Path) -> None:
         """Write the recorded rows as a MATLAB file: ``time``, one variable per signal, ``signal_names``."""
         write_mat(path, self.names, self.table)
+
+
+_exiting: list[subprocess.Popen] = []  # sinks that finished their CSV and exit on their own
+
+
+def _reap() -> None:
+    """Collect the exit status of every sink in ``_exiting`` that has exited."""
+    _exiting[:] = [proc for proc in _exiting if proc.poll() is None]
 
 
 def _whole_rows(path: Path) -> int:
