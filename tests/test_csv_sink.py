@@ -339,6 +339,9 @@ def test_the_recorder_formats_the_rest_when_its_sink_is_killed(tmp_path, monkeyp
 
 
 def test_a_recorder_does_not_wait_for_its_sink_to_exit(tmp_path):
+    for earlier, _ in recorder._exiting:  # other tests' sinks
+        earlier.wait(timeout=60)
+    recorder._reap()
     path = tmp_path / "rows.csv"
     rec = Recorder(path, ["a.x"], [0], n_steps=1000, flush_rows=100)
     proc = rec._proc
@@ -346,9 +349,10 @@ def test_a_recorder_does_not_wait_for_its_sink_to_exit(tmp_path):
     for k in range(1000):
         rec(k, k * 1e-3, [k * 0.5])
     rec.close()
-    assert rec._proc is None and proc in recorder._exiting  # left to exit: the CSV was complete
+    assert rec._proc is None and [p for p, _ in recorder._exiting] == [proc]  # left to exit: the CSV was complete
     _, data = read_csv(path)
     np.testing.assert_array_equal(data, np.column_stack([np.arange(1000) * 1e-3, np.arange(1000) * 0.5]))
     assert proc.wait(timeout=60) == 0
+    ring = recorder._exiting[0][1]
     recorder._reap()
-    assert proc not in recorder._exiting
+    assert recorder._exiting == [] and ring.fd == -1 and ring.map.closed

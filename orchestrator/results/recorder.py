@@ -315,9 +315,10 @@ class Recorder:
             proc.stdin.close()
         except OSError:
             pass
-        self._close_ring()
         self._errors.close()
-        _exiting.append(proc)
+        assert self._ring is not None  # checked above
+        _exiting.append((proc, self._ring))  # unmapped once the sink is gone: that costs a third of a millisecond
+        self._ring = None
         return True
 
     @property
@@ -345,12 +346,18 @@ class Recorder:
         write_mat(path, self.names, self.table)
 
 
-_exiting: list[subprocess.Popen] = []  # sinks that finished their CSV and exit on their own
+_exiting: list[tuple[subprocess.Popen, SinkRing]] = []  # sinks that finished their CSV and exit on their own
 
 
 def _reap() -> None:
-    """Collect the exit status of every sink in ``_exiting`` that has exited."""
-    _exiting[:] = [proc for proc in _exiting if proc.poll() is None]
+    """Collect the exit status of every sink in ``_exiting`` that has exited, and close its ring."""
+    running = []
+    for proc, ring in _exiting:
+        if proc.poll() is None:
+            running.append((proc, ring))
+        else:
+            ring.close()
+    _exiting[:] = running
 
 
 def _whole_rows(path: Path) -> int:
