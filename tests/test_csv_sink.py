@@ -356,3 +356,16 @@ def test_a_recorder_does_not_wait_for_its_sink_to_exit(tmp_path):
     ring = recorder._exiting[0][1]
     recorder._reap()
     assert recorder._exiting == [] and ring.fd == -1 and ring.map.closed
+
+
+def test_the_stream_bench_runs_its_three_cases_and_checks_its_arguments():
+    script = [sys.executable, "scripts/csv_stream_bench.py"]
+    root = Path(__file__).resolve().parents[1]
+    done = subprocess.run([*script, "--steps", "600", "--repeats", "1"], cwd=root, capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    lines = done.stdout.splitlines()
+    assert lines[0] == "600 steps of the compiled paper loop on the native engine, 1 runs per case:"
+    assert [line.split("  ")[1].strip() for line in lines[1:]] == ["shared memory", "pipe", "rows in memory"]
+    assert "1.000x the shared memory's" in lines[1]
+    done = subprocess.run([*script, "--repeats", "0"], cwd=root, capture_output=True, text=True)
+    assert done.returncode == 1 and "--steps must be 1..10000000 and --repeats 1..1000" in done.stderr

@@ -147,6 +147,7 @@ def test_bench_prints_every_figure_as_json():
     ratio = result["compiled_python_master_us_per_step"] / result["native_loop_us_per_step"]
     assert result["native_vs_python_master"] == ratio == result["native_vs_python_master_paired"]
     assert result["native_speedup"] == result["closed_loop_us_per_step"] / result["native_loop_us_per_step"]
+    assert result["native_speedup_paired"] == result["native_speedup"]
     assert result["ecos_us_per_step"] is None or result["ecos_us_per_step"] > 0.0, result.get("ecos_note")
 
 

@@ -3,7 +3,9 @@ fallback of the C sink (orchestrator/results/csv_sink.c, see orchestrator.result
 
 The recorder writes frames to this process's standard input: an 8-byte little-endian header (the
 payload's length in bytes, bit 63 set for text) and the payload, rows of little-endian float64 or
-whole CSV lines. What arrives is appended to the CSV in whole lines.
+whole CSV lines. What arrives is appended to the CSV in whole lines. (The C sink can also take the
+payloads from memory shared with the recorder, orchestrator.results.sink_ring; this one is given
+them through the pipe.)
 
 It ignores SIGINT and SIGTERM (a Ctrl-C reaches the whole process group) and ends when its
 input closes, so whatever the simulation sent is on disk even if the simulation was killed (of a

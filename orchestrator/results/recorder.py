@@ -72,6 +72,9 @@ class Recorder:
         Rows per chunk sent to the CSV.
     sink : bool
         Format in a separate process (default); False formats in-process.
+    ring : bool
+        Hand the C sink its payloads in shared memory (default); False sends them through the
+        pipe (for comparison: ``scripts/csv_stream_bench.py``).
     """
 
     def __init__(
@@ -83,6 +86,7 @@ class Recorder:
         decimation: int = 1,
         flush_rows: int = 500,
         sink: bool = True,
+        ring: bool = True,
     ) -> None:
         self.path = Path(path) if path is not None else None
         self.names = list(names)
@@ -113,14 +117,14 @@ class Recorder:
             _reap()
             self._errors = tempfile.TemporaryFile()  # the sink's reason, should it fail to write
             self._formatter = formatter()  # the C sink's formatter, to share its work
-            ring = self._ring = self._new_ring(int(flush_rows))
+            shared = self._ring = self._new_ring(int(flush_rows)) if ring else None
             try:
                 self._proc = proc = subprocess.Popen(
-                    sink_command(self.path.resolve(), self.width, ring),
+                    sink_command(self.path.resolve(), self.width, shared),
                     stdin=subprocess.PIPE,
                     stderr=self._errors,
                     cwd=str(Path(__file__).resolve().parents[2]),
-                    pass_fds=(ring.fd, ring.ack_write) if ring is not None else (),
+                    pass_fds=(shared.fd, shared.ack_write) if shared is not None else (),
                 )
                 assert proc.stdin is not None  # a pipe
                 self._fd = proc.stdin.fileno()
@@ -130,8 +134,8 @@ class Recorder:
                     pass
             except OSError:
                 self._proc = None
-            if ring is not None:
-                ring.started()
+            if shared is not None:
+                shared.started()
             if self._proc is None:
                 self._formatter = None
                 self._close_ring()

@@ -183,6 +183,7 @@ def _closed_loop(
                 "native_vs_python_master": python_us / native_us,
                 "native_vs_python_master_paired": _paired_ratio(loops["fast_python"], loops["native"]),
                 "native_speedup": closed / native_us,  # against this scenario's own (Python-slave) loop
+                "native_speedup_paired": _paired_ratio(loops["closed"], loops["native"]),
                 "native_recorded_signals": len(fast.record),
             }
         )
