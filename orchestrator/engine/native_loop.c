@@ -260,6 +260,10 @@ static int set_stage(Loop *L, int64_t s) {
     return OBSERVE;
 }
 
+/* Whether tick k is one of a stage's (every `multiple`-th): most stages step every tick, and a
+ * 64-bit division per stage and phase was a tenth of the loop's time. */
+static int active(int64_t k, int64_t multiple) { return multiple == 1 || k % multiple == 0; }
+
 /* Master.evaluate without its hooks, then the recorder's row. */
 static int evaluate(Loop *L, int64_t k) {
     double t = L->t0 + (double)k * L->h;
@@ -267,23 +271,23 @@ static int evaluate(Loop *L, int64_t k) {
     if (!L->jacobi) {
         for (int64_t s = 0; s < L->n_stages; s++) {
             Stage *st = &L->stages[s];
-            if (st->pre_read && k % st->multiple == 0 && (rc = read_stage(L, s, t)) != OBSERVE) return rc;
+            if (st->pre_read && active(k, st->multiple) && (rc = read_stage(L, s, t)) != OBSERVE) return rc;
         }
         for (int64_t s = 0; s < L->n_stages; s++) {
             Stage *st = &L->stages[s];
-            if (k % st->multiple != 0) continue;
+            if (!active(k, st->multiple)) continue;
             if ((rc = set_stage(L, s)) != OBSERVE) return rc;
             if (st->post_read && (rc = read_stage(L, s, t)) != OBSERVE) return rc;
         }
     } else {
         for (int64_t s = 0; s < L->n_stages; s++) {
-            if (k % L->stages[s].multiple == 0 && (rc = read_stage(L, s, t)) != OBSERVE) return rc;
+            if (active(k, L->stages[s].multiple) && (rc = read_stage(L, s, t)) != OBSERVE) return rc;
         }
         for (int64_t s = 0; s < L->n_stages; s++) {
-            if (k % L->stages[s].multiple == 0 && (rc = set_stage(L, s)) != OBSERVE) return rc;
+            if (active(k, L->stages[s].multiple) && (rc = set_stage(L, s)) != OBSERVE) return rc;
         }
     }
-    if (L->rows != NULL && k % L->decimation == 0) {
+    if (L->rows != NULL && active(k, L->decimation)) {
         if (L->row_end >= L->row_capacity) return fail(L, -1, BAD_CALL, 0, 0);
         double *row = L->rows + L->row_end * (1 + L->n_rec);
         row[0] = t;
@@ -298,7 +302,7 @@ static int advance(Loop *L, int64_t k) {
     double t = L->t0 + (double)k * L->h;
     for (int64_t s = 0; s < L->n_stages; s++) {
         Stage *st = &L->stages[s];
-        if (k % st->multiple != 0) continue;
+        if (!active(k, st->multiple)) continue;
         double h = L->decimated ? (double)st->multiple * L->h : L->h;
         L->stage = s;
         L->call = 3;
