@@ -261,7 +261,8 @@ static int set_stage(Loop *L, int64_t s) {
 }
 
 /* Whether tick k is one of a stage's (every `multiple`-th): most stages step every tick, and a
- * 64-bit division per stage and phase was a tenth of the loop's time. */
+ * 64-bit division per stage and phase (12 per tick of the paper's loop) took a fifth of this
+ * file's own time in perf, a few per cent of the whole loop. */
 static int active(int64_t k, int64_t multiple) { return multiple == 1 || k % multiple == 0; }
 
 /* Master.evaluate without its hooks, then the recorder's row. */
