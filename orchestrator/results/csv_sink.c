@@ -9,13 +9,12 @@
  *
  * _csv_sink FILE COLUMNS RING_BYTES RING_FD ACK_FD: the payloads may instead be in a ring of
  * RING_BYTES shared with the recorder (mapped from RING_FD; a header with bit 62 set, the payload
- * not in the pipe), so that
- * no payload is copied through the pipe (into it, then out of it: a sixth of the CPU time the
- * stream costs). Each payload starts at the next multiple of 8 after the previous one, or at the
- * ring's start if the header has bit 61 set. After each frame (in the ring or not) this writes the
- * count of ring bytes it is done with (8 bytes, the skipped ones included) to ACK_FD, so that the
- * recorder knows which bytes it may overwrite, how far behind this is, and when the CSV is
- * complete (it need not wait for this process to exit, which takes most of a millisecond).
+ * not in the pipe), so that no payload is copied into the pipe and out of it again. Each payload
+ * starts at the next multiple of 8 after the previous one, or at the ring's start if the header has
+ * bit 61 set. After each frame (in the ring or not) this writes the count of ring bytes it is done
+ * with (8 bytes, the skipped ones included) to ACK_FD, so that the recorder knows which bytes it
+ * may overwrite, how far behind this is, and when the CSV is complete (it need not wait for this
+ * process to exit, which takes longer).
  *
  * It ignores SIGINT and SIGTERM (a Ctrl-C reaches the whole process group) and ends when its input
  * closes, so whatever the simulation sent is on disk even if the simulation was killed: of a frame

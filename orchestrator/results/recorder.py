@@ -321,7 +321,7 @@ class Recorder:
             pass
         self._errors.close()
         assert self._ring is not None  # checked above
-        _exiting.append((proc, self._ring))  # unmapped once the sink is gone: that costs a third of a millisecond
+        _exiting.append((proc, self._ring))  # unmapped once the sink is gone (it takes longer than the rest of close)
         self._ring = None
         return True
 
