@@ -369,3 +369,21 @@ def test_the_stream_bench_runs_its_three_cases_and_checks_its_arguments():
     assert "1.000x the shared memory's" in lines[1]
     done = subprocess.run([*script, "--repeats", "0"], cwd=root, capture_output=True, text=True)
     assert done.returncode == 1 and "--steps must be 1..10000000 and --repeats 1..1000" in done.stderr
+
+
+def test_chunks_too_big_for_the_ring_go_through_the_pipe_in_order(tmp_path, monkeypatch):
+    monkeypatch.setattr(recorder, "_RING_MAX", 16384)  # a quarter of it: 4096 bytes, less than a chunk of 150 rows
+    path = tmp_path / "rows.csv"
+    rec = Recorder(path, ["a.x", "b.y", "c.z"], [0, 1, 2], n_steps=1000, flush_rows=150)
+    assert rec._ring is not None and rec._ring.size == 16384
+    values = np.random.default_rng(4).normal(size=(1000, 3))
+    for k in range(1000):
+        rec(k, k * 1e-3, list(values[k]))
+        if k == 499:
+            rec.flush()  # a chunk of 50 rows (1600 bytes) fits in the ring, between those that do not
+    frames, in_ring = rec._ring._frames, rec._ring._made
+    rec.close()
+    assert frames == 7  # six chunks of 150 rows (or of those before the flush), and the one of 50
+    assert in_ring == 50 * 4 * 8  # only that one in the ring
+    expected = np.column_stack([np.arange(1000) * 1e-3, values])
+    assert path.read_bytes().split(b"\n", 1)[1] == format_rows(expected.astype("<f8").tobytes(), 4)

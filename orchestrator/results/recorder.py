@@ -49,6 +49,7 @@ from orchestrator.results.csv_sink_build import formatter, sink_command, uses_ri
 from orchestrator.results.sink_ring import SinkRing
 
 _F_SETPIPE_SZ = 1031  # Linux: enlarge the pipe so the loop does not wait for the sink
+_RING_MAX = 1 << 24  # bytes of the C sink's ring
 _BEHIND = 2  # frames of rows the sink has not finished: one it formats, one waiting
 
 
@@ -141,16 +142,15 @@ class Recorder:
                 self._close_ring()
 
     def _new_ring(self, flush_rows: int) -> SinkRing | None:
-        """The ring a C sink reads payloads from: room for four chunks of text; None where there is
-        no C sink, no shared memory, or a chunk would need more than 64 MB."""
+        """The ring a C sink reads payloads from: room for four chunks of text, at most 16 MB (its
+        pages are made when it is; a wider chunk goes through the pipe); None where there is no C
+        sink or no shared memory."""
         if not uses_ring():
             return None
         chunk = self._row_bytes * flush_rows
         if self._formatter is not None:
             chunk = max(chunk, self._formatter.slfm_text_bytes(flush_rows * self.width))
-        size = -(-4 * chunk // 4096) * 4096
-        if size > 1 << 26:
-            return None
+        size = min(-(-4 * chunk // 4096) * 4096, _RING_MAX)
         try:
             return SinkRing(size)
         except OSError:
