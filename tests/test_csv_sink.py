@@ -318,6 +318,11 @@ def test_a_ring_frame_past_the_ring_or_without_one_is_refused(sink, tmp_path):
     assert "a frame header of 16 bytes of rows in a ring: not a frame of 2 columns" in proc.stderr.decode()
     proc = subprocess.run([str(sink), "x.csv", "2", "4100", "3", "4"], input=b"", capture_output=True)
     assert proc.returncode == 2 and "RING_BYTES a multiple of 8" in proc.stderr.decode()
+    ring = SinkRing(4096)  # said to be twice as large as it is
+    command = [str(sink), str(tmp_path / "x.csv"), "2", "8192", str(ring.fd), str(ring.ack_write)]
+    proc = subprocess.run(command, input=b"", capture_output=True, pass_fds=(ring.fd, ring.ack_write))
+    assert proc.returncode == 2 and f"descriptor {ring.fd} is no ring of 8192 bytes" in proc.stderr.decode()
+    ring.close()
 
 
 @pytest.mark.parametrize("native", [True, False], ids=["c-sink", "python-sink"])
@@ -348,10 +353,16 @@ def test_a_recorder_does_not_wait_for_its_sink_to_exit(tmp_path):
     assert proc is not None and rec._ring is not None
     for k in range(1000):
         rec(k, k * 1e-3, [k * 0.5])
-    rec.close()
-    assert rec._proc is None and [p for p, _ in recorder._exiting] == [proc]  # left to exit: the CSV was complete
-    _, data = read_csv(path)
-    np.testing.assert_array_equal(data, np.column_stack([np.arange(1000) * 1e-3, np.arange(1000) * 0.5]))
+    rec.flush()
+    rec._ring.wait_all()  # every frame written
+    os.kill(proc.pid, signal.SIGSTOP)  # a sink that cannot exit now
+    try:
+        rec.close()  # returns all the same: the CSV is complete
+        assert proc.poll() is None and rec._proc is None and [p for p, _ in recorder._exiting] == [proc]
+        _, data = read_csv(path)
+        np.testing.assert_array_equal(data, np.column_stack([np.arange(1000) * 1e-3, np.arange(1000) * 0.5]))
+    finally:
+        os.kill(proc.pid, signal.SIGCONT)
     assert proc.wait(timeout=60) == 0
     ring = recorder._exiting[0][1]
     recorder._reap()
@@ -387,3 +398,55 @@ def test_chunks_too_big_for_the_ring_go_through_the_pipe_in_order(tmp_path, monk
     assert in_ring == 50 * 4 * 8  # only that one in the ring
     expected = np.column_stack([np.arange(1000) * 1e-3, values])
     assert path.read_bytes().split(b"\n", 1)[1] == format_rows(expected.astype("<f8").tobytes(), 4)
+
+
+KILLED_SIMULATION = """
+import os, signal, sys
+from orchestrator.results.recorder import Recorder
+rec = Recorder(sys.argv[1], ["a.x", "b.y"], [0, 1], n_steps=600, flush_rows=50, ring=sys.argv[2] == "ring")
+os.kill(rec._proc.pid, signal.SIGSTOP)  # behind: every chunk waits for it, in the ring or in the pipe
+for k in range(300):
+    rec(k, k * 1e-3, [k * 0.5, -k * 1.0])
+open(sys.argv[3], "w").write(str(rec._proc.pid))  # not to stdout: the sink holds that open
+os.kill(os.getpid(), signal.SIGKILL)  # the simulation dies (an FMU's segfault, the OOM killer)
+"""
+
+
+@pytest.mark.parametrize("ring", ["ring", "pipe"])
+def test_what_a_killed_simulation_sent_reaches_the_disk(tmp_path, ring):
+    path = tmp_path / "rows.csv"
+    root = Path(__file__).resolve().parents[1]
+    pid_file = tmp_path / "sink.pid"
+    command = [sys.executable, "-c", KILLED_SIMULATION, str(path), ring, str(pid_file)]
+    child = subprocess.run(command, cwd=root, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=120)
+    assert child.returncode == -signal.SIGKILL
+    sink_pid = int(pid_file.read_text())
+    os.kill(sink_pid, signal.SIGCONT)
+    deadline = time.monotonic() + 60
+    while Path(f"/proc/{sink_pid}").exists() and time.monotonic() < deadline:  # reaped by init once done
+        time.sleep(0.01)
+    k = np.arange(300)
+    expected = np.column_stack([k * 1e-3, k * 0.5, -k * 1.0])
+    assert path.read_bytes().split(b"\n", 1)[1] == format_rows(expected.astype("<f8").tobytes(), 3)
+
+
+def test_an_interrupt_in_the_middle_of_a_frame_loses_no_row(tmp_path, monkeypatch):
+    path = tmp_path / "rows.csv"
+    rec = Recorder(path, ["a.x"], [0], n_steps=1000, flush_rows=100)
+    assert rec._ring is not None
+    write_header, calls = rec._write_header, []
+
+    def interrupted(header: int) -> None:  # the interrupt guard's second signal, after the frame was counted
+        calls.append(header)
+        if len(calls) == 3:
+            raise KeyboardInterrupt
+        write_header(header)
+
+    monkeypatch.setattr(rec, "_write_header", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        for k in range(1000):
+            rec(k, k * 1e-3, [k * 0.25])
+    assert rec.rows == 300 and rec._ring._frames == 3  # counted, never sent
+    rec.close()  # does not wait for an acknowledgement that cannot come
+    k = np.arange(300)
+    assert path.read_bytes().split(b"\n", 1)[1] == format_rows(np.column_stack([k * 1e-3, k * 0.25]).tobytes(), 2)

@@ -51,6 +51,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/mman.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "csv_powers.h"
@@ -279,7 +280,7 @@ static void yield_to_the_simulation(void) {
 #define WRAP_FLAG (1ULL << 61)
 #define FLAGS (TEXT_FLAG | RING_FLAG | WRAP_FLAG)
 #define FRAME_MAX (1ULL << 40) /* bytes of one frame's payload: far more than a recorder's chunk */
-#define RING_MAX (1ULL << 32)
+#define RING_MAX (1ULL << 26) /* bytes: the recorder's rings are 16 MB at most */
 
 /* What is left of the frame being read, and its kind. */
 typedef struct {
@@ -314,12 +315,11 @@ static int append(int fd, const char *path, const char *text, size_t length) {
     return 3;
 }
 
-/* Say that a frame is written and how far this is through the ring: 0, or the exit code if the recorder is gone. */
-static int acknowledge(const Ring *ring) {
+/* Say that a frame is written and how far this is through the ring. A recorder that is gone (killed) reads
+ * no more: then this stops saying so and goes on writing what it was sent, which is complete in the ring. */
+static void acknowledge(Ring *ring) {
     u64 done = ring->done;
-    if (write(ring->acks, &done, sizeof done) == (ssize_t)sizeof done) return 0;
-    perror("slfm csv sink: the ring's acknowledgement");
-    return 1;
+    if (ring->acks >= 0 && write(ring->acks, &done, sizeof done) != (ssize_t)sizeof done) ring->acks = -1;
 }
 
 /* A frame whose payload of `length` bytes is in the ring: append it, then acknowledge it. */
@@ -340,7 +340,8 @@ static int ring_frame(Ring *ring, u64 header, u64 length, int fd, const char *pa
                                                                       (size_t)length / 8, columns, out));
     if (code) return code;
     ring->done = at + length;
-    return acknowledge(ring);
+    acknowledge(ring);
+    return 0;
 }
 
 /* A non-negative integer argument up to `most`, or -1. */
@@ -374,6 +375,11 @@ int main(int argc, char **argv) {
 #else
         int populate = 0;
 #endif
+        struct stat shared;
+        if (fstat((int)ring_fd, &shared) != 0 || shared.st_size < ring_bytes) {
+            fprintf(stderr, "slfm csv sink: descriptor %lld is no ring of %lld bytes\n", ring_fd, ring_bytes);
+            return 2;
+        }
         void *base = mmap(NULL, (size_t)ring_bytes, PROT_READ, MAP_SHARED | populate, (int)ring_fd, 0);
         if (base == MAP_FAILED) {
             fprintf(stderr, "slfm csv sink: cannot map the ring: %s\n", strerror(errno));
@@ -440,7 +446,7 @@ int main(int argc, char **argv) {
             if (code) return code;
             at += n;
             frame.left -= n;
-            if (frame.left == 0 && ring.base && (code = acknowledge(&ring))) return code;
+            if (frame.left == 0 && ring.base) acknowledge(&ring);
         }
         memmove(in, in + at, have - at);
         have -= at;

@@ -111,6 +111,7 @@ class Recorder:
         self._text = bytearray()  # the text of a chunk formatted here
         self._waiting = bytearray(4)  # FIONREAD's answer: bytes in the pipe the sink has not read
         self._ring: SinkRing | None = None
+        self._abandoned = False  # a frame to the sink was cut short: the CSV on disk says how far it got
         if self.path is None:
             return
         files.start(self.path, header_line(self.names).encode())
@@ -195,6 +196,9 @@ class Recorder:
                 return
             except OSError:  # the sink died: why?
                 self._sink_ended()
+            except BaseException:  # an interrupt in the middle of a frame: what the sink got is not known
+                self._abandoned = True
+                raise
         try:
             files.append(self.path, format_rows(self._data[self._sent : self._end], self.width))
         except WriteError:
@@ -208,7 +212,8 @@ class Recorder:
         n = len(rows) // 8
         frames, pending = ring.rows_unfinished()
         # near the end, rows the sink would format after the loop is done are formatted here meanwhile
-        if self._formatter is not None and (frames >= _BEHIND or (frames and self._last - self._end <= pending)):
+        left = self._last - self._end  # bytes of rows to come, if the run is as long as announced
+        if self._formatter is not None and (frames >= _BEHIND or (frames and 0 <= left <= pending)):
             need = self._formatter.slfm_text_bytes(n)
             if need <= ring.size // 4:
                 offset, flags = ring.place(need)
@@ -277,6 +282,7 @@ class Recorder:
             pass
         code = proc.wait()
         self._close_ring()
+        abandoned, self._abandoned = self._abandoned, False
         self._errors.seek(0)
         message = self._errors.read().decode(errors="replace").strip()
         if code == 3:  # it could not write the file, and cut it back to its last whole row
@@ -284,7 +290,7 @@ class Recorder:
             why = files.reason(OSError(int(found[1]), found[2])) if found else "the CSV sink could not write it"
             self._write_failed = True
             raise WriteError(self.path, why)
-        if code != 0:
+        if code != 0 or abandoned:
             on_disk = _whole_rows(self.path)
             self._sent = min(on_disk, self.rows) * self._row_bytes
 
@@ -300,7 +306,7 @@ class Recorder:
         try:
             self.flush()
         finally:
-            if self._proc is not None and not self._sink_finished():
+            if self._proc is not None and (self._abandoned or not self._sink_finished()):
                 self._sink_ended()
                 self.flush()  # what a sink that ended early did not write
 

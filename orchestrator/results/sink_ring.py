@@ -141,7 +141,10 @@ class SinkRing:
     def close(self) -> None:
         """Unmap the ring and close the descriptors."""
         if hasattr(self, "map"):
-            self.map.close()
+            try:
+                self.map.close()
+            except BufferError:  # a view of it outlived an interrupt: it is unmapped when collected
+                pass
         for fd in (self.fd, self.ack_read, self.ack_write):
             if fd >= 0:
                 os.close(fd)
