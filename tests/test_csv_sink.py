@@ -430,14 +430,17 @@ def test_what_a_killed_simulation_sent_reaches_the_disk(tmp_path, ring):
     assert path.read_bytes().split(b"\n", 1)[1] == format_rows(expected.astype("<f8").tobytes(), 3)
 
 
-def test_an_interrupt_in_the_middle_of_a_frame_loses_no_row(tmp_path, monkeypatch):
+@pytest.mark.parametrize("sent", [False, True], ids=["before-the-header", "after-the-header"])
+def test_an_interrupt_in_the_middle_of_a_frame_loses_no_row(tmp_path, monkeypatch, sent):
     path = tmp_path / "rows.csv"
     rec = Recorder(path, ["a.x"], [0], n_steps=1000, flush_rows=100)
     assert rec._ring is not None
     write_header, calls = rec._write_header, []
 
-    def interrupted(header: int) -> None:  # the interrupt guard's second signal, after the frame was counted
+    def interrupted(header: int) -> None:  # the interrupt guard's second signal, in the middle of a frame
         calls.append(header)
+        if len(calls) == 3 and sent:
+            write_header(header)  # the sink writes this frame: it must not be written twice
         if len(calls) == 3:
             raise KeyboardInterrupt
         write_header(header)
@@ -446,7 +449,7 @@ def test_an_interrupt_in_the_middle_of_a_frame_loses_no_row(tmp_path, monkeypatc
     with pytest.raises(KeyboardInterrupt):
         for k in range(1000):
             rec(k, k * 1e-3, [k * 0.25])
-    assert rec.rows == 300 and rec._ring._frames == 3  # counted, never sent
-    rec.close()  # does not wait for an acknowledgement that cannot come
+    assert rec.rows == 300 and rec._ring._frames == 3  # counted, and sent or not
+    rec.close()  # waits for no acknowledgement that may not come, and sends nothing more
     k = np.arange(300)
     assert path.read_bytes().split(b"\n", 1)[1] == format_rows(np.column_stack([k * 1e-3, k * 0.25]).tobytes(), 2)

@@ -183,6 +183,8 @@ class Recorder:
         appended after the rows the failure lost would leave a gap in the table)."""
         if self._end == self._sent or self.path is None or self._write_failed:
             return
+        if self._proc is not None and self._abandoned:  # no more frames: it writes what it got, this the rest
+            self._sink_ended()
         if self._proc is not None:
             try:
                 with memoryview(self._data)[self._sent : self._end] as rows:
