@@ -418,20 +418,20 @@ int main(int argc, char **argv) {
                 memcpy(&header, in + at, 8);
                 at += 8;
                 u64 length = header & ~FLAGS;
-                if (length && length <= FRAME_MAX && (header & TEXT_FLAG || length % row == 0) && ring.base &&
-                    header & RING_FLAG) {
+                int text = (header & TEXT_FLAG) != 0, in_ring = (header & RING_FLAG) != 0;
+                if (length == 0 || length > FRAME_MAX || (!text && length % row) || (in_ring && !ring.base) ||
+                    (header & WRAP_FLAG && !in_ring)) {
+                    fprintf(stderr, "slfm csv sink: a frame header of %llu bytes of %s%s: not a frame of %lld columns\n",
+                            length, text ? "text" : "rows", in_ring ? " in a ring" : "", columns);
+                    return 2;
+                }
+                if (in_ring) {
                     int code = ring_frame(&ring, header, length, fd, argv[1], (size_t)columns, out);
                     if (code) return code;
                     continue;
                 }
-                frame.text = (header & TEXT_FLAG) != 0;
+                frame.text = text;
                 frame.left = length;
-                if (header & (RING_FLAG | WRAP_FLAG) || frame.left == 0 || frame.left > FRAME_MAX ||
-                    (!frame.text && frame.left % row)) {
-                    fprintf(stderr, "slfm csv sink: a frame header of %llu bytes of %s%s: not a frame of %lld columns\n",
-                            length, frame.text ? "text" : "rows", header & RING_FLAG ? " in a ring" : "", columns);
-                    return 2;
-                }
             }
             size_t n = ready(&frame, in + at, have - at, row);
             if (n == 0) break;

@@ -51,6 +51,7 @@ class SinkRing:
             self.close()
             raise
         self._made = 0  # ring bytes used since the start, the skipped ones included
+        self._placed = 0  # where the payload :meth:`place` made room for starts, counted likewise
         self._done = 0  # of them, those the sink is done with
         self._frames = 0  # frames sent
         self._finished = 0  # of them, those the sink acknowledged
@@ -83,15 +84,13 @@ class SinkRing:
             offset, flags = 0, self.RING_FLAG | self.WRAP_FLAG
         while at + length - self._done > self.size:
             self._read_acks(wait=True)
+        self._placed = at
         return offset, flags
 
     def put(self, flags: int, length: int, rows: bool) -> int:
         """Count a payload of ``length`` bytes written where :meth:`place` said, with its flags;
         returns its frame's header."""
-        at = (self._made + 7) & ~7
-        if flags & self.WRAP_FLAG:
-            at += self.size - at % self.size
-        self._made = at + length
+        self._made = self._placed + length
         self.piped(length, rows)
         return length | flags
 
